@@ -1,0 +1,3 @@
+target_sources(neatfx_core PRIVATE
+  xor.cpp
+)

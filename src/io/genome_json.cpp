@@ -1,0 +1,181 @@
+// Genome <-> JSON (format in io/genome_json.h), strict validation with field-naming errors.
+#include "io/genome_json.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <sstream>
+
+namespace neatfx::io {
+
+namespace {
+
+using nlohmann::json;
+using neat::NodeKind;
+
+const char* kind_name(NodeKind k) {
+    switch (k) {
+        case NodeKind::Input: return "input";
+        case NodeKind::Bias: return "bias";
+        case NodeKind::Output: return "output";
+        case NodeKind::Hidden: return "hidden";
+    }
+    return "hidden";
+}
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+    throw GenomeJsonError(where + ": " + what);
+}
+
+void require_object(const json& j, const std::string& where,
+                    std::initializer_list<const char*> allowed) {
+    if (!j.is_object()) fail(where, "expected an object");
+    for (auto it = j.begin(); it != j.end(); ++it)
+        if (std::none_of(allowed.begin(), allowed.end(),
+                         [&](const char* a) { return it.key() == a; }))
+            fail(where + "." + it.key(), "unknown field");
+}
+
+const json& field(const json& j, const std::string& where, const char* name) {
+    const auto it = j.find(name);
+    if (it == j.end()) fail(where + "." + name, "missing");
+    return *it;
+}
+
+uint32_t get_u32(const json& j, const std::string& where) {
+    if (!j.is_number_integer()) fail(where, "expected a non-negative integer");
+    if (j.is_number_unsigned()) {
+        const auto v = j.get<uint64_t>();
+        if (v > std::numeric_limits<uint32_t>::max()) fail(where, "too large");
+        return static_cast<uint32_t>(v);
+    }
+    const auto v = j.get<int64_t>();
+    if (v < 0 || v > std::numeric_limits<uint32_t>::max()) fail(where, "out of range");
+    return static_cast<uint32_t>(v);
+}
+
+bool get_bool(const json& j, const std::string& where) {
+    if (!j.is_boolean()) fail(where, "expected true or false");
+    return j.get<bool>();
+}
+
+neat::Activation get_activation(const json& j, const std::string& where) {
+    if (!j.is_string()) fail(where, "expected an activation name");
+    const auto a = neat::activation_from_name(j.get<std::string>());
+    if (!a) fail(where, "unknown activation \"" + j.get<std::string>() + "\"");
+    return *a;
+}
+
+NodeKind get_kind(const json& j, const std::string& where) {
+    if (j.is_string()) {
+        const std::string s = j.get<std::string>();
+        for (NodeKind k : {NodeKind::Input, NodeKind::Bias, NodeKind::Output, NodeKind::Hidden})
+            if (s == kind_name(k)) return k;
+    }
+    fail(where, "expected one of input, bias, output, hidden");
+}
+
+}  // namespace
+
+json genome_to_json(const neat::Genome& g) {
+    json nodes = json::array(), connections = json::array();
+    for (const auto& n : g.nodes) {
+        nodes.push_back({{"id", n.id},
+                         {"kind", kind_name(n.kind)},
+                         {"activation", neat::activation_name(n.activation)}});
+    }
+    for (const auto& c : g.connections)
+        connections.push_back({{"innovation", c.innovation}, {"in", c.in}, {"out", c.out},
+                               {"weight", c.weight}, {"enabled", c.enabled}});
+    return {{"format", "neatfx.genome"},
+            {"version", kGenomeFormatVersion},
+            {"hidden_activation", neat::activation_name(g.hidden_activation)},
+            {"output_activation", neat::activation_name(g.output_activation)},
+            {"per_node_activation", g.per_node_activation},
+            {"nodes", std::move(nodes)},
+            {"connections", std::move(connections)}};
+}
+
+neat::Genome genome_from_json(const json& j, const std::string& where, bool feed_forward) {
+    require_object(j, where,
+                   {"format", "version", "hidden_activation", "output_activation",
+                    "per_node_activation", "nodes", "connections"});
+    const json& format = field(j, where, "format");
+    if (!format.is_string() || format.get<std::string>() != "neatfx.genome")
+        fail(where + ".format", "expected \"neatfx.genome\"");
+    if (get_u32(field(j, where, "version"), where + ".version") != kGenomeFormatVersion)
+        fail(where + ".version", "unsupported version (this build reads 1)");
+
+    neat::Genome g;
+    g.hidden_activation =
+        get_activation(field(j, where, "hidden_activation"), where + ".hidden_activation");
+    g.output_activation =
+        get_activation(field(j, where, "output_activation"), where + ".output_activation");
+    g.per_node_activation =
+        get_bool(field(j, where, "per_node_activation"), where + ".per_node_activation");
+
+    const json& nodes = field(j, where, "nodes");
+    if (!nodes.is_array()) fail(where + ".nodes", "expected an array");
+    if (nodes.size() > kMaxGenomeNodes) fail(where + ".nodes", "too many nodes");
+    for (size_t i = 0; i < nodes.size(); ++i) {
+        const std::string w = where + ".nodes[" + std::to_string(i) + "]";
+        require_object(nodes[i], w, {"id", "kind", "activation"});
+        neat::NodeGene n;
+        n.id = get_u32(field(nodes[i], w, "id"), w + ".id");
+        n.kind = get_kind(field(nodes[i], w, "kind"), w + ".kind");
+        if (nodes[i].contains("activation"))
+            n.activation = get_activation(nodes[i]["activation"], w + ".activation");
+        g.nodes.push_back(n);
+    }
+    const json& conns = field(j, where, "connections");
+    if (!conns.is_array()) fail(where + ".connections", "expected an array");
+    if (conns.size() > kMaxGenomeConnections) fail(where + ".connections", "too many");
+    for (size_t i = 0; i < conns.size(); ++i) {
+        const std::string w = where + ".connections[" + std::to_string(i) + "]";
+        require_object(conns[i], w, {"innovation", "in", "out", "weight", "enabled"});
+        neat::ConnectionGene c;
+        c.innovation = get_u32(field(conns[i], w, "innovation"), w + ".innovation");
+        c.in = get_u32(field(conns[i], w, "in"), w + ".in");
+        c.out = get_u32(field(conns[i], w, "out"), w + ".out");
+        const json& weight = field(conns[i], w, "weight");
+        if (!weight.is_number() || !std::isfinite(weight.get<double>()))
+            fail(w + ".weight", "expected a finite number");
+        c.weight = weight.get<double>();
+        c.enabled = get_bool(field(conns[i], w, "enabled"), w + ".enabled");
+        g.connections.push_back(c);
+    }
+    std::stable_sort(g.nodes.begin(), g.nodes.end(),
+                     [](const auto& a, const auto& b) { return a.id < b.id; });
+    std::stable_sort(g.connections.begin(), g.connections.end(),
+                     [](const auto& a, const auto& b) { return a.innovation < b.innovation; });
+    if (const std::string err = neat::check_genome(g, feed_forward); !err.empty())
+        fail(where, "invalid genome: " + err);
+    return g;
+}
+
+neat::Genome load_genome(const std::filesystem::path& path, bool feed_forward) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw GenomeJsonError(path.string() + ": cannot open");
+    json j;
+    try {
+        j = json::parse(in);
+    } catch (const json::parse_error& e) {
+        throw GenomeJsonError(path.string() + ": not valid JSON: " + e.what());
+    }
+    return genome_from_json(j, path.filename().string(), feed_forward);
+}
+
+void save_genome(const std::filesystem::path& path, const neat::Genome& genome) {
+    const std::filesystem::path tmp = path.string() + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw GenomeJsonError(tmp.string() + ": cannot write");
+        out << genome_to_json(genome).dump(2) << '\n';
+        if (!out.flush()) throw GenomeJsonError(tmp.string() + ": write failed");
+    }
+    std::filesystem::rename(tmp, path);
+}
+
+}  // namespace neatfx::io

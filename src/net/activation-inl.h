@@ -1,0 +1,128 @@
+// Vector form of the activation functions (see net/activation.h for the definitions), per
+// Highway target. Include after hwy/highway.h from a file that may use foreach_target.h.
+//
+// Sin, Cos and Exp come from Highway's contrib/math; tanh (and the sigmoids through it) is a
+// rational approximation written here, 2.5x cheaper than contrib's. Every op here is lane-wise,
+// so one lane of a full vector and a one-lane vector of the same target compute bit-identical
+// results: that is how the scalar form in activation.cpp agrees exactly with this one.
+
+// Per-target include guard (the Highway idiom: the guard toggles once per target).
+#if defined(NEATFX_NET_ACTIVATION_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef NEATFX_NET_ACTIVATION_INL_H_
+#undef NEATFX_NET_ACTIVATION_INL_H_
+#else
+#define NEATFX_NET_ACTIVATION_INL_H_
+#endif
+
+#include "hwy/contrib/math/math-inl.h"
+#include "hwy/highway.h"
+#include "neat/activation.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace neatfx::net::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+/// NaN -> 0, then clamp to [-64, 64] (kInputLimit).
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V SanitizeInput(D d, V x) {
+    x = hn::IfThenElseZero(hn::Eq(x, x), x);
+    return hn::Min(hn::Max(x, hn::Set(d, -64.0f)), hn::Set(d, 64.0f));
+}
+
+/// tanh(x) for x without NaN: the odd rational approximation x P(x^2) / Q(x^2), deg P = 6,
+/// deg Q = 3 (coefficients: our Sanathanan-Koerner least-squares fit of the relative error on
+/// (0, 9.1], scripts/fit_tanh_rational.py; exact-arithmetic error 7e-8, in float at most
+/// 4e-7 absolute), on x clamped to +-9.1 (float tanh is 1 from 9.01 on; the approximation
+/// evaluates to exactly 1 at 9.1 with FMA and without), the result clamped to [-1, 1]
+/// (rounding overshoots by an ulp or two near saturation): bounded, and saturating exactly on
+/// every target. 20 operations and one division, against ~45 for contrib's Tanh
+/// (expm1 + division), whose error bound (4 ulp) is about the same.
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V TanhRational(D d, V x) {
+    const V c = hn::Set(d, 9.1f);  // r(9.1f) == 1 exactly, with FMA and without
+    const V one = hn::Set(d, 1.0f);
+    x = hn::Min(hn::Max(x, hn::Neg(c)), c);
+    const V u = hn::Mul(x, x);
+    V p = hn::MulAdd(u, hn::Set(d, 1.7952518256378321647e-11f),
+                     hn::Set(d, -1.2672383141549607717e-8f));
+    p = hn::MulAdd(u, p, hn::Set(d, 9.2353241880215458535e-6f));
+    p = hn::MulAdd(u, p, hn::Set(d, 0.0029176197470009914136f));
+    p = hn::MulAdd(u, p, hn::Set(d, 0.12916472948685393444f));
+    p = hn::MulAdd(u, p, hn::Set(d, 0.99999997565918688041f));
+    V q = hn::MulAdd(u, hn::Set(d, 0.00022764234672520107639f),
+                     hn::Set(d, 0.023750790844873225461f));
+    q = hn::MulAdd(u, q, hn::Set(d, 0.46249767884388396828f));
+    q = hn::MulAdd(u, q, one);
+    const V t = hn::Div(hn::Mul(x, p), q);
+    return hn::Min(hn::Max(t, hn::Neg(one)), one);
+}
+
+/// Activation `A` applied to an already sanitized vector (|x| <= 64, no NaN).
+template <neat::Activation A, class D, class V = hn::Vec<D>>
+HWY_INLINE V ActivateSanitized(D d, V x) {
+    using neat::Activation;
+    if constexpr (A == Activation::BipolarSigmoid) {
+        return TanhRational(d, hn::Mul(x, hn::Set(d, 0.5f * 4.9f)));  // == 2/(1+e^{-4.9x}) - 1
+    } else if constexpr (A == Activation::Tanh) {
+        return TanhRational(d, x);
+    } else if constexpr (A == Activation::Sine) {
+        return hn::Sin(d, x);
+    } else if constexpr (A == Activation::Cosine) {
+        return hn::Cos(d, x);
+    } else if constexpr (A == Activation::Tangent) {
+        const V t = hn::Div(hn::Sin(d, x), hn::Cos(d, x));  // cos never 0 in float here
+        return hn::Min(hn::Max(t, hn::Set(d, -4.0f)), hn::Set(d, 4.0f));
+    } else if constexpr (A == Activation::Ramp) {
+        return hn::Min(hn::Max(x, hn::Set(d, -1.0f)), hn::Set(d, 1.0f));
+    } else if constexpr (A == Activation::Step) {
+        return hn::IfThenElse(hn::Lt(x, hn::Zero(d)), hn::Set(d, -1.0f), hn::Set(d, 1.0f));
+    } else if constexpr (A == Activation::Gaussian) {
+        // exp(-x^2) for x^2 up to 4096: contrib Exp returns 0 below -104, as it should.
+        const V e = hn::Exp(d, hn::Neg(hn::Mul(x, x)));
+        return hn::Sub(hn::Add(e, e), hn::Set(d, 1.0f));
+    } else if constexpr (A == Activation::Abs) {
+        return hn::Abs(x);
+    } else if constexpr (A == Activation::Identity) {
+        return x;
+    } else {
+        static_assert(A == Activation::Sigmoid);
+        const V t = TanhRational(d, hn::Mul(x, hn::Set(d, 0.5f * 4.9f)));  // 1/(1+e^{-4.9x})
+        return hn::Mul(hn::Add(t, hn::Set(d, 1.0f)), hn::Set(d, 0.5f));
+    }
+}
+
+/// Activation `A` on a raw vector: sanitize, then the function.
+template <neat::Activation A, class D, class V = hn::Vec<D>>
+HWY_INLINE V ActivateT(D d, V x) {
+    if constexpr (A == neat::Activation::Tanh) {
+        // TanhRational's own clamp (+-9.1) subsumes the +-64 one: same result, 2 ops fewer.
+        return TanhRational(d, hn::IfThenElseZero(hn::Eq(x, x), x));
+    } else {
+        return ActivateSanitized<A>(d, SanitizeInput(d, x));
+    }
+}
+
+/// Runtime-selected activation (a switch; hoist it out of hot loops where possible).
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V Activate(D d, neat::Activation a, V x) {
+    using neat::Activation;
+    switch (a) {
+        case Activation::BipolarSigmoid: return ActivateT<Activation::BipolarSigmoid>(d, x);
+        case Activation::Tanh: return ActivateT<Activation::Tanh>(d, x);
+        case Activation::Sine: return ActivateT<Activation::Sine>(d, x);
+        case Activation::Cosine: return ActivateT<Activation::Cosine>(d, x);
+        case Activation::Tangent: return ActivateT<Activation::Tangent>(d, x);
+        case Activation::Ramp: return ActivateT<Activation::Ramp>(d, x);
+        case Activation::Step: return ActivateT<Activation::Step>(d, x);
+        case Activation::Gaussian: return ActivateT<Activation::Gaussian>(d, x);
+        case Activation::Abs: return ActivateT<Activation::Abs>(d, x);
+        case Activation::Identity: return ActivateT<Activation::Identity>(d, x);
+        case Activation::Sigmoid: return ActivateT<Activation::Sigmoid>(d, x);
+    }
+    return hn::Zero(d);
+}
+
+}  // namespace neatfx::net::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // per-target include guard

@@ -1,0 +1,61 @@
+// The activation functions' maths. Every evaluator (graph walk, reference, batched) uses the one
+// definition here, in a scalar form (`activate`) and a vector form (net/activation-inl.h) that
+// agree bit for bit on any one machine, because the scalar form *is* the vector code run on a
+// one-lane vector of the same Highway target (runtime dispatch). `activate_libm` is the same
+// function written with <cmath>; tests use it as the accuracy yardstick (a few ulp).
+//
+// Every function first maps NaN to 0 and clamps its input to [-kInputLimit, kInputLimit], so
+// NaN and infinity never leave an activation and every output is bounded (|out| <= 64).
+// Sin, cos and exp follow Highway's contrib/math (hwy/contrib/math/math-inl.h); tanh is a
+// rational approximation (net/activation-inl.h: ~0.4e-6 from libm, bounded, 2.5x cheaper than
+// contrib's Tanh); tangent is sin/cos clamped to +-kTangentLimit; both sigmoids are written
+// through tanh (2/(1+e^{-kx}) - 1 == tanh(kx/2)): exact maths, and no exp overflow.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+#include "neat/activation.h"
+
+namespace neatfx::net {
+
+inline constexpr float kInputLimit = 64.0f;   ///< inputs are clamped to +-this before any function
+inline constexpr float kTangentLimit = 4.0f;  ///< tangent output clamped to +-this
+inline constexpr float kSigmoidSlope = 4.9f;  ///< NEAT's steepened sigmoid slope (2002 paper)
+
+/// NaN -> 0, then clamp to [-kInputLimit, kInputLimit] (+-Inf and +-1e30 become +-64).
+inline float sanitize_input(float x) {
+    if (!(x == x)) return 0.0f;
+    return std::clamp(x, -kInputLimit, kInputLimit);
+}
+
+/// Applies `a` to one value: the scalar form, bit-identical to the vector form on this machine.
+/// Costs one indirect call plus the one-lane maths (~5-20 ns). Always finite, |result| <= 64.
+float activate(neat::Activation a, float x);
+
+/// Vector form over a span: out[i] = activate(a, in[i]); in and out may be the same span.
+void activate_span(neat::Activation a, std::span<const float> in, std::span<float> out);
+
+/// The same functions written with <cmath> (libm), in float; within a few ulp of `activate`
+/// (absolute 1e-6 for outputs in [-1, 1]). The accuracy yardstick in tests, not used by evaluators.
+inline float activate_libm(neat::Activation a, float x) {
+    using neat::Activation;
+    x = sanitize_input(x);
+    switch (a) {
+        case Activation::BipolarSigmoid: return 2.0f / (1.0f + std::exp(-kSigmoidSlope * x)) - 1.0f;
+        case Activation::Tanh: return std::tanh(x);
+        case Activation::Sine: return std::sin(x);
+        case Activation::Cosine: return std::cos(x);
+        case Activation::Tangent: return std::clamp(std::tan(x), -kTangentLimit, kTangentLimit);
+        case Activation::Ramp: return std::clamp(x, -1.0f, 1.0f);
+        case Activation::Step: return x < 0.0f ? -1.0f : 1.0f;
+        case Activation::Gaussian: return 2.0f * std::exp(-x * x) - 1.0f;
+        case Activation::Abs: return std::fabs(x);
+        case Activation::Identity: return x;
+        case Activation::Sigmoid: return 1.0f / (1.0f + std::exp(-kSigmoidSlope * x));
+    }
+    return 0.0f;
+}
+
+}  // namespace neatfx::net

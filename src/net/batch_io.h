@@ -1,0 +1,18 @@
+// Structure-of-arrays particle columns handed to an evaluator: one float array per input, per
+// output and per state slot of a Program, each at least `count` long.
+#pragma once
+
+#include <span>
+
+namespace neatfx::net {
+
+struct BatchIO {
+    std::span<const float* const> inputs;  ///< Program::num_inputs columns, read only
+    std::span<float* const> outputs;       ///< Program::num_outputs columns, written
+    /// Program::num_state_slots columns, read (previous activation) then overwritten (this one).
+    /// Zero a particle's state when it spawns. Output and state columns must not overlap
+    /// any other column.
+    std::span<float* const> state;
+};
+
+}  // namespace neatfx::net

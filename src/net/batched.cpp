@@ -1,0 +1,128 @@
+// Batched evaluator: block layout, scratch, tail padding and the spreading of blocks over the
+// thread pool. The per-block SIMD kernel is net/batched_simd.cpp.
+#include "net/batched.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace neatfx::net {
+
+void eval_block_dispatch(const Program& p, float* const* cols, size_t lanes);  // batched_simd.cpp
+size_t chunk_lanes_dispatch();                                                 // batched_simd.cpp
+
+namespace {
+
+/// Largest power of two <= x (x >= 1).
+size_t floor_pow2(size_t x) {
+    size_t p = 1;
+    while (p * 2 <= x) p *= 2;
+    return p;
+}
+
+}  // namespace
+
+BatchedNetwork::BatchedNetwork(Program program) : program_(std::move(program)) {
+    chunk_ = std::max<size_t>(chunk_lanes_dispatch(), 64);
+    // One block's columns (inputs, bias, state, computed) within ~96 KiB: mostly L1, the rest
+    // L2 (measured on Zen 5: a little faster than 48 KiB, less per-node loop overhead).
+    const size_t columns = std::max<size_t>(program_.num_values, 1);
+    block_ = std::clamp<size_t>(floor_pow2(std::max<size_t>(96 * 1024 / (4 * columns), 1)), 128,
+                                1024);
+    block_ = std::max(block_, chunk_);
+    block_ -= block_ % chunk_;
+    scratch_.resize(1);
+    make_scratch(scratch_[0]);
+}
+
+void BatchedNetwork::make_scratch(Scratch& s) const {
+    const Program& p = program_;
+    const size_t computed = p.num_values - p.computed_begin();
+    // computed columns | ones | tail inputs | tail state | tail outputs
+    const size_t columns = computed + 1 + p.num_inputs + p.num_state_slots + p.num_outputs;
+    s.data = hwy::AllocateAligned<float>(columns * block_);
+    std::fill(s.data.get(), s.data.get() + columns * block_, 0.0f);
+    std::fill(s.data.get() + computed * block_, s.data.get() + (computed + 1) * block_, 1.0f);
+    s.cols.assign(p.num_values, nullptr);
+}
+
+void BatchedNetwork::run_block(Scratch& s, const BatchIO& io, size_t offset, size_t lanes) const {
+    const Program& p = program_;
+    const size_t B = block_;
+    float* base = s.data.get();
+    const size_t computed = p.num_values - p.computed_begin();
+    float* ones = base + computed * B;
+    float* tail_in = ones + B;
+    float* tail_state = tail_in + p.num_inputs * B;
+    float* tail_out = tail_state + p.num_state_slots * B;
+    const bool full = lanes == B;
+
+    for (size_t c = 0; c < computed; ++c) s.cols[p.computed_begin() + c] = base + c * B;
+    if (p.has_bias) s.cols[p.bias_index()] = ones;
+    if (full) {
+        for (uint32_t i = 0; i < p.num_inputs; ++i)
+            s.cols[i] = const_cast<float*>(io.inputs[i]) + offset;  // read only
+        for (uint32_t k = 0; k < p.num_state_slots; ++k)
+            s.cols[p.state_begin() + k] = io.state[k] + offset;
+        for (uint32_t o = 0; o < p.num_outputs; ++o)
+            s.cols[p.output_index[o]] = io.outputs[o] + offset;
+    } else {  // the last, partial block: copy into zero-padded scratch columns
+        for (uint32_t i = 0; i < p.num_inputs; ++i) {
+            float* col = tail_in + i * B;
+            std::memcpy(col, io.inputs[i] + offset, lanes * sizeof(float));
+            std::fill(col + lanes, col + B, 0.0f);
+            s.cols[i] = col;
+        }
+        for (uint32_t k = 0; k < p.num_state_slots; ++k) {
+            float* col = tail_state + k * B;
+            std::memcpy(col, io.state[k] + offset, lanes * sizeof(float));
+            std::fill(col + lanes, col + B, 0.0f);
+            s.cols[p.state_begin() + k] = col;
+        }
+        for (uint32_t o = 0; o < p.num_outputs; ++o) s.cols[p.output_index[o]] = tail_out + o * B;
+    }
+
+    eval_block_dispatch(p, s.cols.data(), B);
+
+    // New state: the values of the state-source nodes in this activation.
+    for (uint32_t k = 0; k < p.num_state_slots; ++k)
+        std::memcpy(io.state[k] + offset, s.cols[p.state_source[k]], lanes * sizeof(float));
+    if (!full)
+        for (uint32_t o = 0; o < p.num_outputs; ++o)
+            std::memcpy(io.outputs[o] + offset, tail_out + o * B, lanes * sizeof(float));
+}
+
+void BatchedNetwork::evaluate(const BatchIO& io, size_t count, ThreadPool* pool) {
+    if (count == 0) return;
+    const size_t B = block_;
+    const size_t num_blocks = (count + B - 1) / B;
+    const size_t threads = pool ? pool->size() : 1;
+    while (scratch_.size() < threads) {
+        scratch_.emplace_back();
+        make_scratch(scratch_.back());
+    }
+    // A task is a run of consecutive blocks (about 8 tasks per thread): threads then rarely
+    // write neighbouring blocks at the same time, which would bounce the cache lines that
+    // straddle block boundaries in the output and state columns between cores.
+    const size_t per_task = std::max<size_t>(1, num_blocks / (threads * 8));
+    const size_t num_tasks = (num_blocks + per_task - 1) / per_task;
+    auto task = [&](size_t t, size_t thread) {
+        const size_t end = std::min(num_blocks, (t + 1) * per_task);
+        for (size_t b = t * per_task; b < end; ++b) {
+            const size_t offset = b * B;
+            run_block(scratch_[thread], io, offset, std::min(B, count - offset));
+        }
+    };
+    if (pool && num_tasks > 1) {
+        pool->run(num_tasks, task);
+    } else {
+        for (size_t t = 0; t < num_tasks; ++t) task(t, 0);
+    }
+}
+
+void batched_evaluate(const Program& program, const BatchIO& io, size_t count,
+                      ThreadPool* pool) {
+    BatchedNetwork net(program);
+    net.evaluate(io, count, pool);
+}
+
+}  // namespace neatfx::net

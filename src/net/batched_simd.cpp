@@ -1,0 +1,103 @@
+// The batched evaluator's SIMD kernel, compiled once per Highway target (foreach_target.h) and
+// chosen at run time (HWY_DYNAMIC_DISPATCH). One block: for each node in program order, over the
+// block's lanes in chunks of four vectors: sum the node's weighted sources (first product, then
+// one Add(sum, Mul(value, weight)) per edge, in edge order: the reference's operations), apply
+// the activation, store. The activation switch is hoisted out of the lane loop; four independent
+// accumulators give the out-of-order core enough work to hide the polynomial latencies.
+#include <cstddef>
+#include <cstdint>
+
+#include "net/program.h"
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "net/batched_simd.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+
+#include "hwy/highway.h"
+#include "net/activation-inl.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace neatfx::net::HWY_NAMESPACE {
+namespace {
+
+/// One node over `lanes` lanes (a multiple of 4 vectors) with activation A.
+template <neat::Activation A>
+HWY_NOINLINE void NodeLoop(const uint32_t* HWY_RESTRICT src, const float* HWY_RESTRICT w,
+                           uint32_t k, float* const* HWY_RESTRICT cols, float* HWY_RESTRICT out,
+                           size_t lanes) {
+    const hn::ScalableTag<float> d;
+    using V = hn::Vec<decltype(d)>;
+    const size_t N = hn::Lanes(d);
+    for (size_t i = 0; i < lanes; i += 4 * N) {
+        V a0 = hn::Zero(d), a1 = hn::Zero(d), a2 = hn::Zero(d), a3 = hn::Zero(d);
+        if (k > 0) {
+            const float* s = cols[src[0]] + i;
+            const V wv = hn::Set(d, w[0]);
+            a0 = hn::Mul(hn::LoadU(d, s), wv);
+            a1 = hn::Mul(hn::LoadU(d, s + N), wv);
+            a2 = hn::Mul(hn::LoadU(d, s + 2 * N), wv);
+            a3 = hn::Mul(hn::LoadU(d, s + 3 * N), wv);
+        }
+        for (uint32_t e = 1; e < k; ++e) {
+            const float* s = cols[src[e]] + i;
+            const V wv = hn::Set(d, w[e]);
+            a0 = hn::Add(a0, hn::Mul(hn::LoadU(d, s), wv));
+            a1 = hn::Add(a1, hn::Mul(hn::LoadU(d, s + N), wv));
+            a2 = hn::Add(a2, hn::Mul(hn::LoadU(d, s + 2 * N), wv));
+            a3 = hn::Add(a3, hn::Mul(hn::LoadU(d, s + 3 * N), wv));
+        }
+        hn::StoreU(ActivateT<A>(d, a0), d, out + i);
+        hn::StoreU(ActivateT<A>(d, a1), d, out + i + N);
+        hn::StoreU(ActivateT<A>(d, a2), d, out + i + 2 * N);
+        hn::StoreU(ActivateT<A>(d, a3), d, out + i + 3 * N);
+    }
+}
+
+/// Evaluates every node of `p` over one block; cols[dense index] points at the block's lane 0.
+void EvalBlock(const Program& p, float* const* cols, size_t lanes) {
+    using neat::Activation;
+    for (const ProgramNode& node : p.nodes) {
+        const uint32_t* src = p.edge_source.data() + node.first_edge;
+        const float* w = p.edge_weight.data() + node.first_edge;
+        const uint32_t k = node.num_edges;
+        float* out = cols[node.index];
+        switch (node.activation) {
+#define NEATFX_CASE(NAME) \
+    case Activation::NAME: NodeLoop<Activation::NAME>(src, w, k, cols, out, lanes); break;
+            NEATFX_CASE(BipolarSigmoid)
+            NEATFX_CASE(Tanh)
+            NEATFX_CASE(Sine)
+            NEATFX_CASE(Cosine)
+            NEATFX_CASE(Tangent)
+            NEATFX_CASE(Ramp)
+            NEATFX_CASE(Step)
+            NEATFX_CASE(Gaussian)
+            NEATFX_CASE(Abs)
+            NEATFX_CASE(Identity)
+            NEATFX_CASE(Sigmoid)
+#undef NEATFX_CASE
+        }
+    }
+}
+
+/// Lanes per kernel chunk (four vectors): blocks are multiples of this.
+size_t ChunkLanes() { return 4 * hn::Lanes(hn::ScalableTag<float>()); }
+
+}  // namespace
+}  // namespace neatfx::net::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace neatfx::net {
+
+HWY_EXPORT(EvalBlock);
+HWY_EXPORT(ChunkLanes);
+
+/// Dispatching entry points used by net/batched.cpp.
+void eval_block_dispatch(const Program& p, float* const* cols, size_t lanes) {
+    HWY_DYNAMIC_DISPATCH(EvalBlock)(p, cols, lanes);
+}
+size_t chunk_lanes_dispatch() { return HWY_DYNAMIC_DISPATCH(ChunkLanes)(); }
+
+}  // namespace neatfx::net
+#endif  // HWY_ONCE

@@ -1,0 +1,61 @@
+// A small pool of persistent worker threads for data-parallel loops (the batched evaluator runs
+// its blocks on it). The caller's thread takes part as thread 0. Tasks are handed out by an
+// atomic counter, so which thread runs which task varies, and callers must make each task's
+// result independent of that (the evaluator does: every block is independent).
+//
+// The usual fork-join pool (one mutex + condition variable per generation, cf. Highway's
+// hwy/contrib/thread_pool and BS::thread_pool); nothing is allocated per run.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <mutex>
+#include <thread>
+#include <type_traits>
+#include <vector>
+
+namespace neatfx::net {
+
+class ThreadPool {
+public:
+    /// `num_threads` threads in all, the caller included (0 = std::thread::hardware_concurrency).
+    explicit ThreadPool(size_t num_threads = 0);
+    ~ThreadPool();
+    ThreadPool(const ThreadPool&) = delete;
+    ThreadPool& operator=(const ThreadPool&) = delete;
+
+    /// Threads taking part in a run, the caller included (>= 1).
+    size_t size() const { return workers_.size() + 1; }
+
+    /// Calls f(task, thread) once for each task in [0, num_tasks), thread in [0, size()), and
+    /// returns when all are done. Not reentrant: one run at a time per pool.
+    template <class F>
+    void run(size_t num_tasks, F&& f) {
+        auto call = [](void* ctx, size_t task, size_t thread) {
+            (*static_cast<std::remove_reference_t<F>*>(ctx))(task, thread);
+        };
+        run_erased(num_tasks, call, &f);
+    }
+
+private:
+    using TaskFn = void (*)(void*, size_t, size_t);
+    void run_erased(size_t num_tasks, TaskFn fn, void* ctx);
+    void work(size_t thread);
+    void drain(size_t thread);
+
+    std::vector<std::thread> workers_;
+    std::mutex mutex_;
+    std::condition_variable wake_;  ///< workers wait here for a new generation
+    std::condition_variable done_;  ///< the caller waits here for the workers to finish
+    uint64_t generation_ = 0;       ///< bumped per run (guarded by mutex_)
+    size_t busy_ = 0;               ///< workers still in the current run (guarded by mutex_)
+    bool stop_ = false;
+    TaskFn fn_ = nullptr;
+    void* ctx_ = nullptr;
+    size_t num_tasks_ = 0;
+    std::atomic<size_t> next_{0};
+};
+
+}  // namespace neatfx::net

@@ -1,0 +1,12 @@
+add_executable(test_neat
+  test_genome.cpp
+  test_innovation.cpp
+  test_mutation.cpp
+  test_crossover.cpp
+  test_species.cpp
+  test_population.cpp
+)
+target_compile_options(test_neat PRIVATE ${NEATFX_WARNINGS})
+target_include_directories(test_neat PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_neat PRIVATE neatfx_core GTest::gtest_main)
+gtest_discover_tests(test_neat DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,172 @@
+// The batched SIMD evaluator against the reference evaluator: 1,000+ random genomes (every
+// activation, hidden nodes, disabled genes, per-node activations, recurrent edges), several
+// activations in a row (state carried), odd particle counts, 1 and 2 threads; and the result is
+// bit-for-bit independent of the thread count.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "hwy/targets.h"
+#include "net/batched.h"
+#include "net/reference.h"
+#include "random_genome.h"
+
+namespace neatfx::net {
+namespace {
+
+/// Owns the columns of one batch.
+struct Columns {
+    std::vector<std::vector<float>> in, out, state;
+    std::vector<const float*> in_ptr;
+    std::vector<float*> out_ptr, state_ptr;
+
+    Columns(const Program& p, size_t count)
+        : in(p.num_inputs, std::vector<float>(count)),
+          out(p.num_outputs, std::vector<float>(count, -7.0f)),
+          state(p.num_state_slots, std::vector<float>(count, 0.0f)) {
+        for (auto& c : in) in_ptr.push_back(c.data());
+        for (auto& c : out) out_ptr.push_back(c.data());
+        for (auto& c : state) state_ptr.push_back(c.data());
+    }
+    BatchIO io() const { return {in_ptr, out_ptr, state_ptr}; }
+};
+
+/// Uniform inputs in [-3, 3], now and then a hostile value.
+void fill_inputs(Columns& c, Rng& rng) {
+    const float specials[] = {std::numeric_limits<float>::quiet_NaN(),
+                              std::numeric_limits<float>::infinity(),
+                              -std::numeric_limits<float>::infinity(), 1e30f, -1e30f, 0.0f};
+    for (auto& col : c.in)
+        for (auto& x : col)
+            x = rng.chance(0.01) ? specials[rng.below(6)] : static_cast<float>(rng.uniform(-3, 3));
+}
+
+bool close(float batched, float reference) {
+    const float diff = std::fabs(batched - reference);
+    return diff <= 1e-5f || diff <= 1e-4f * std::fabs(reference);
+}
+
+const size_t kCounts[] = {1, 3, 15, 16, 17, 63, 64, 65, 127, 200, 511, 512, 513, 1000, 1537};
+
+/// What the random genomes exercised.
+struct Coverage {
+    int recurrent = 0;       ///< programs with state slots
+    int hidden = 0;          ///< programs with at least one live hidden node
+    size_t compared = 0;     ///< output values compared
+};
+
+/// Runs `genomes` random genomes for `steps` activations each; returns the number of values
+/// that were not exactly equal (all must be within the tolerance).
+size_t check_equivalence(uint64_t seed, int genomes, int steps, Coverage* coverage = nullptr) {
+    Rng rng(seed);
+    ThreadPool pool2(2);
+    size_t inexact = 0;
+    for (int gi = 0; gi < genomes; ++gi) {
+        test::RandomGenomeSpec spec;
+        spec.feed_forward = rng.chance(0.3);
+        const neat::Genome g = test::random_genome(rng, spec);
+        const Program p = compile(g);
+        const size_t count = kCounts[rng.below(std::size(kCounts))];
+        Columns ref(p, count), bat(p, count);
+        BatchedNetwork net(p);
+        ThreadPool* pool = (gi % 2) ? &pool2 : nullptr;
+        if (coverage) {
+            coverage->recurrent += p.num_state_slots > 0 ? 1 : 0;
+            coverage->hidden += p.nodes.size() > p.num_outputs ? 1 : 0;
+            coverage->compared += size_t(steps) * count * p.num_outputs;
+        }
+        for (int step = 0; step < steps; ++step) {
+            fill_inputs(ref, rng);
+            bat.in = ref.in;  // same values, bat's pointers stay valid (same sizes)
+            reference_evaluate(p, ref.io(), count);
+            net.evaluate(bat.io(), count, pool);
+            for (uint32_t o = 0; o < p.num_outputs; ++o)
+                for (size_t i = 0; i < count; ++i) {
+                    const float b = bat.out[o][i], r = ref.out[o][i];
+                    EXPECT_TRUE(std::isfinite(b));
+                    if (!close(b, r)) {
+                        ADD_FAILURE() << "genome " << gi << " step " << step << " output " << o
+                                      << " particle " << i << ": batched " << b
+                                      << " reference " << r;
+                        return inexact + 1;
+                    }
+                    inexact += (b == r) ? 0 : 1;
+                }
+            for (uint32_t k = 0; k < p.num_state_slots; ++k)
+                for (size_t i = 0; i < count; ++i)
+                    if (!close(bat.state[k][i], ref.state[k][i])) {
+                        ADD_FAILURE() << "genome " << gi << " state " << k << " particle " << i;
+                        return inexact + 1;
+                    }
+        }
+    }
+    return inexact;
+}
+
+TEST(Batched, EqualsReferenceOnThousandRandomGenomes) {
+    Coverage cov;
+    const size_t inexact = check_equivalence(2024, 1200, 3, &cov);
+    // Within tolerance is the requirement; the design gives exact equality (same operations).
+    EXPECT_EQ(inexact, 0u);
+    EXPECT_GE(cov.recurrent, 300);
+    EXPECT_GE(cov.hidden, 600);
+    EXPECT_GE(cov.compared, 1000000u);
+    RecordProperty("recurrent_programs", cov.recurrent);
+    RecordProperty("programs_with_hidden_nodes", cov.hidden);
+    RecordProperty("values_compared", std::to_string(cov.compared));
+}
+
+TEST(Batched, EqualsReferenceOnEveryHighwayTarget) {
+    for (int64_t target : hwy::SupportedAndGeneratedTargets()) {
+        hwy::SetSupportedTargetsForTest(target);
+        SCOPED_TRACE(hwy::TargetName(target));
+        EXPECT_EQ(check_equivalence(99 + static_cast<uint64_t>(target % 1000), 150, 2), 0u);
+    }
+    hwy::SetSupportedTargetsForTest(0);
+}
+
+TEST(Batched, ResultIsBitIdenticalForAnyThreadCount) {
+    Rng rng(5);
+    ThreadPool pool2(2), pool3(3), pool7(7);
+    for (int gi = 0; gi < 40; ++gi) {
+        const neat::Genome g = test::random_genome(rng);
+        const Program p = compile(g);
+        const size_t count = 20000 + rng.below(3000);
+        Columns a(p, count), b(p, count), c(p, count), d(p, count);
+        fill_inputs(a, rng);
+        b.in = c.in = d.in = a.in;
+        BatchedNetwork net(p);
+        for (int step = 0; step < 2; ++step) {
+            net.evaluate(a.io(), count, nullptr);
+            net.evaluate(b.io(), count, &pool2);
+            net.evaluate(c.io(), count, &pool3);
+            net.evaluate(d.io(), count, &pool7);
+        }
+        for (uint32_t o = 0; o < p.num_outputs; ++o) {
+            ASSERT_EQ(std::memcmp(a.out[o].data(), b.out[o].data(), count * 4), 0);
+            ASSERT_EQ(std::memcmp(a.out[o].data(), c.out[o].data(), count * 4), 0);
+            ASSERT_EQ(std::memcmp(a.out[o].data(), d.out[o].data(), count * 4), 0);
+        }
+        for (uint32_t k = 0; k < p.num_state_slots; ++k)
+            ASSERT_EQ(std::memcmp(a.state[k].data(), d.state[k].data(), count * 4), 0);
+    }
+}
+
+TEST(Batched, ZeroCountTouchesNothingAndBlockIsChunkMultiple) {
+    Rng rng(11);
+    const Program p = compile(test::random_genome(rng));
+    Columns c(p, 4);
+    BatchedNetwork net(p);
+    net.evaluate(c.io(), 0);
+    for (const auto& col : c.out)
+        for (float x : col) EXPECT_EQ(x, -7.0f);
+    EXPECT_EQ(net.block_lanes() % 64, 0u);
+    EXPECT_GE(net.block_lanes(), 128u);
+    EXPECT_LE(net.block_lanes(), 1024u);
+}
+
+}  // namespace
+}  // namespace neatfx::net
