@@ -16,11 +16,16 @@ build: setup
 run: build
 	@./build/neatfx
 
+# Every test twice: the release build, then clang with ASan + UBSan, which also runs each
+# libFuzzer target for a bounded time (fuzz/, NEATFX_FUZZ_SECONDS, 30 s by default).
 test: build
 	@ctest --test-dir build --output-on-failure -j $(JOBS)
+	@cmake --preset sanitize >/dev/null
+	@cmake --build build-sanitize -j $(JOBS)
+	@ctest --test-dir build-sanitize --output-on-failure -j $(JOBS)
 
 bench: build
 	@./build/neatfx bench net
 
 clean:
-	rm -rf build build-debug build-asan
+	rm -rf build build-debug build-sanitize

@@ -6,6 +6,8 @@ target_link_libraries(neatfx_core PUBLIC hwy::hwy hwy::hwy_contrib Threads::Thre
 
 add_subdirectory(neat)
 add_subdirectory(net)
+add_subdirectory(fx)
 add_subdirectory(io)
 add_subdirectory(experiments)
 add_subdirectory(cli)
+add_subdirectory(capi)

@@ -211,6 +211,7 @@ void register_bench(CLI::App& app) {
             throw CLI::RuntimeError(1);
         }
     });
+    register_bench_sim(*bench);
 }
 
 }  // namespace neatfx::cli

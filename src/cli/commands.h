@@ -12,7 +12,19 @@ void register_xor(CLI::App& app);
 /// Runs the XOR demo with a few runs (what `neatfx` does until the editor exists).
 int run_xor_demo();
 
-/// `neatfx bench ...`: benchmark groups (`bench net`: the network evaluators).
+/// `neatfx bench ...`: benchmark groups (`bench net`: the network evaluators; `bench sim`: the
+/// simulation step).
 void register_bench(CLI::App& app);
+
+/// `neatfx bench sim`: adds the subcommand to the `bench` group (src/cli/cmd_bench_sim.cpp).
+void register_bench_sim(CLI::App& bench);
+
+/// Effect-file subcommands (src/cli/cmd_random.cpp, cmd_mutate.cpp, cmd_cross.cpp,
+/// cmd_validate.cpp, cmd_info.cpp): `neatfx random|mutate|cross|validate|info`.
+void register_random(CLI::App& app);
+void register_mutate(CLI::App& app);
+void register_cross(CLI::App& app);
+void register_validate(CLI::App& app);
+void register_info(CLI::App& app);
 
 }  // namespace neatfx::cli

@@ -11,7 +11,19 @@ int main(int argc, char** argv) {
     app.require_subcommand(0, 1);
     neatfx::cli::register_xor(app);
     neatfx::cli::register_bench(app);
-    CLI11_PARSE(app, argc, argv);
+    neatfx::cli::register_random(app);
+    neatfx::cli::register_mutate(app);
+    neatfx::cli::register_cross(app);
+    neatfx::cli::register_validate(app);
+    neatfx::cli::register_info(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::RuntimeError& e) {
+        return e.get_exit_code();  // a subcommand's own exit code
+    } catch (const CLI::ParseError& e) {
+        // --help and --version exit 0; every usage error exits 2 (CLI11's own codes vary).
+        return app.exit(e) == 0 ? 0 : 2;
+    }
     if (app.get_subcommands().empty()) {
         std::printf("neatfx: the editor is not built yet; running the XOR demo instead "
                     "(see `neatfx --help` for the commands).\n");

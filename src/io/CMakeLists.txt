@@ -1,4 +1,7 @@
 target_sources(neatfx_core PRIVATE
+  atomic_write.cpp
   genome_json.cpp
+  effect_file.cpp
+  effect_ops.cpp
 )
 target_link_libraries(neatfx_core PUBLIC nlohmann_json::nlohmann_json)

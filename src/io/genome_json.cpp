@@ -1,12 +1,17 @@
 // Genome <-> JSON (format in io/genome_json.h), strict validation with field-naming errors.
 #include "io/genome_json.h"
 
+#include "io/atomic_write.h"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace neatfx::io {
 
@@ -77,6 +82,32 @@ NodeKind get_kind(const json& j, const std::string& where) {
     fail(where, "expected one of input, bias, output, hidden");
 }
 
+/// Checks, in file order so errors name the index: unique node ids and innovations, connection
+/// endpoints that exist, nothing feeding an input or bias, no two connections in -> out.
+void check_references(const neat::Genome& g, const std::string& where) {
+    std::unordered_map<neat::NodeId, NodeKind> kinds;
+    for (size_t i = 0; i < g.nodes.size(); ++i)
+        if (!kinds.emplace(g.nodes[i].id, g.nodes[i].kind).second)
+            fail(where + ".nodes[" + std::to_string(i) + "].id",
+                 "duplicate node id " + std::to_string(g.nodes[i].id));
+    std::unordered_set<neat::Innovation> innovations;
+    std::unordered_set<uint64_t> pairs;
+    for (size_t i = 0; i < g.connections.size(); ++i) {
+        const auto& c = g.connections[i];
+        const std::string w = where + ".connections[" + std::to_string(i) + "]";
+        if (!innovations.insert(c.innovation).second)
+            fail(w + ".innovation", "duplicate innovation " + std::to_string(c.innovation));
+        if (!kinds.count(c.in)) fail(w + ".in", "no node with id " + std::to_string(c.in));
+        const auto out = kinds.find(c.out);
+        if (out == kinds.end()) fail(w + ".out", "no node with id " + std::to_string(c.out));
+        if (out->second == NodeKind::Input || out->second == NodeKind::Bias)
+            fail(w + ".out", "a connection cannot feed an input or bias node");
+        if (!pairs.insert((uint64_t{c.in} << 32) | c.out).second)
+            fail(w, "duplicates another connection " + std::to_string(c.in) + " -> " +
+                        std::to_string(c.out));
+    }
+}
+
 }  // namespace
 
 json genome_to_json(const neat::Genome& g) {
@@ -141,15 +172,23 @@ neat::Genome genome_from_json(const json& j, const std::string& where, bool feed
         c.out = get_u32(field(conns[i], w, "out"), w + ".out");
         const json& weight = field(conns[i], w, "weight");
         if (!weight.is_number() || !std::isfinite(weight.get<double>()))
-            fail(w + ".weight", "expected a finite number");
+            fail(w + ".weight", "not a finite number");
         c.weight = weight.get<double>();
+        if (std::abs(c.weight) > kMaxGenomeWeight) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "%g is out of range [-1e6, 1e6]", c.weight);
+            fail(w + ".weight", buf);
+        }
         c.enabled = get_bool(field(conns[i], w, "enabled"), w + ".enabled");
         g.connections.push_back(c);
     }
+    check_references(g, where);
     std::stable_sort(g.nodes.begin(), g.nodes.end(),
                      [](const auto& a, const auto& b) { return a.id < b.id; });
     std::stable_sort(g.connections.begin(), g.connections.end(),
                      [](const auto& a, const auto& b) { return a.innovation < b.innovation; });
+    if (feed_forward && neat::has_cycle(g))
+        fail(where + ".connections", "the connections form a cycle (this genome must be feed-forward)");
     if (const std::string err = neat::check_genome(g, feed_forward); !err.empty())
         fail(where, "invalid genome: " + err);
     return g;
@@ -168,14 +207,9 @@ neat::Genome load_genome(const std::filesystem::path& path, bool feed_forward) {
 }
 
 void save_genome(const std::filesystem::path& path, const neat::Genome& genome) {
-    const std::filesystem::path tmp = path.string() + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw GenomeJsonError(tmp.string() + ": cannot write");
-        out << genome_to_json(genome).dump(2) << '\n';
-        if (!out.flush()) throw GenomeJsonError(tmp.string() + ": write failed");
-    }
-    std::filesystem::rename(tmp, path);
+    if (std::string err = write_file_atomic(path, genome_to_json(genome).dump(2) + "\n");
+        !err.empty())
+        throw GenomeJsonError(err);
 }
 
 }  // namespace neatfx::io

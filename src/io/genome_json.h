@@ -31,11 +31,13 @@ struct GenomeJsonError : std::runtime_error {
 inline constexpr int kGenomeFormatVersion = 1;
 inline constexpr size_t kMaxGenomeNodes = 100000;         ///< refuse larger genomes
 inline constexpr size_t kMaxGenomeConnections = 1000000;  ///< refuse larger genomes
+inline constexpr double kMaxGenomeWeight = 1e6;  ///< |weight| above this is refused (mutation clamps to 8)
 
 /// The JSON object for a genome (the format above).
 nlohmann::json genome_to_json(const neat::Genome& genome);
 
-/// Parses and validates; `where` prefixes error messages. feed_forward: also refuse cycles.
+/// Parses and validates; `where` prefixes error messages, which name the field in file order
+/// ("genome.connections[3].out: no node with id 99"). feed_forward: also refuse cycles.
 neat::Genome genome_from_json(const nlohmann::json& j, const std::string& where = "genome",
                               bool feed_forward = false);
 

@@ -61,8 +61,9 @@ TEST(GenomeJson, ErrorsNameTheField) {
     j["colour"] = 3;
     EXPECT_NE(error_of(j).find("genome.colour: unknown field"), std::string::npos);
     j = good;
-    j["connections"][1]["out"] = 99;  // no such node: check_genome refuses it
-    EXPECT_NE(error_of(j).find("invalid genome"), std::string::npos);
+    j["connections"][1]["out"] = 99;  // no such node
+    EXPECT_NE(error_of(j).find("genome.connections[1].out: no node with id 99"), std::string::npos)
+        << error_of(j);
     j = good;
     j["connections"][0]["in"] = -1;
     EXPECT_NE(error_of(j).find("genome.connections[0].in"), std::string::npos);

@@ -1,0 +1,60 @@
+// Shared by `neatfx bench sim` (src/cli/cmd_bench_sim.cpp) and bench/bench_sim.cpp: the effect
+// each simulation benchmark runs. Header-only, outside the core library.
+//
+// The bench genomes (bench/genomes) have the generic layout, Px Py Pz Dc + bias -> Vx Vy Vz R G B.
+// Generic, trail and beam use them as they are (beam reads Dt where generic reads Dc); plane
+// drops the Py input and the Vy output with their connections (Px Pz Dc -> Vx Vz R G B).
+// Steady state at N elements: max = N owners (plane N/4 quads, beam N/8 beams of 8 points),
+// lives of 8-12 s, an emission rate 2% above the replacement rate so the cap holds, prefilled.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+
+#include "fx/effect.h"
+#include "neat/genome.h"
+
+namespace neatfx::cli {
+
+/// The bench genome fitted to class `cls` (see the file comment).
+inline neat::Genome fit_bench_genome(neat::Genome g, fx::EffectClass cls) {
+    if (cls != fx::EffectClass::Plane) return g;
+    auto nth = [&](neat::NodeKind kind, int n) {
+        for (const auto& node : g.nodes)
+            if (node.kind == kind && n-- == 0) return node.id;
+        return neat::NodeId(~0u);
+    };
+    const neat::NodeId py = nth(neat::NodeKind::Input, 1), vy = nth(neat::NodeKind::Output, 1);
+    std::erase_if(g.nodes, [&](const neat::NodeGene& n) { return n.id == py || n.id == vy; });
+    std::erase_if(g.connections, [&](const neat::ConnectionGene& c) {
+        return c.in == py || c.out == py || c.in == vy || c.out == vy;
+    });
+    return g;
+}
+
+/// An effect of class `cls` with genome `g` (fitted) that holds `elements` network lanes at
+/// steady state.
+inline fx::Effect bench_effect(fx::EffectClass cls, const neat::Genome& g, size_t elements) {
+    fx::Effect e;
+    e.cls = cls;
+    e.settings = fx::default_settings(cls);
+    fx::EffectSettings& s = e.settings;
+    s.shape = fx::Shape::Sphere;
+    s.shape_size = {1.0f, 1.0f, 1.0f};
+    s.ttl_min = 8.0f;
+    s.ttl_max = 12.0f;
+    size_t owners = elements;
+    if (cls == fx::EffectClass::Plane) owners = elements / 4;
+    if (cls == fx::EffectClass::Beam) {
+        s.control_points = 8;
+        owners = elements / 8;
+        s.beams_per_system = static_cast<uint32_t>(std::max<size_t>(owners, 1));
+    }
+    s.max_particles = static_cast<uint32_t>(std::max<size_t>(owners, 1));
+    s.emission_rate = static_cast<float>(1.02 * static_cast<double>(owners) / 10.0);
+    s.trail_length = 8;
+    e.genome = fit_bench_genome(g, cls);
+    return e;
+}
+
+}  // namespace neatfx::cli

@@ -1,0 +1,288 @@
+// System lifecycle: construction, stepping, emission, death and compaction, prefill, position,
+// and step_systems. The per-chunk network pass is fx/system_update.cpp; read-back and hashing
+// are fx/system_readback.cpp.
+#include "fx/system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include "fx/shapes.h"
+#include "fx/system_scratch.h"
+
+namespace neatfx::fx {
+
+System::System(const Effect& effect, uint64_t seed, Vec3 position)
+    : effect_(effect), position_(position), rng_(seed) {
+    if (std::string err = check_effect(effect_); !err.empty()) throw std::invalid_argument(err);
+    layout_ = effect_layout(effect_);
+    nets_.push_back(std::make_unique<net::BatchedNetwork>(
+        net::compile(effect_.genome, layout_.io_names())));
+    allocate();
+    restart(seed);
+}
+
+System::System(System&&) noexcept = default;
+System& System::operator=(System&&) noexcept = default;
+System::~System() = default;
+
+const net::Program& System::program() const { return nets_.front()->program(); }
+
+void System::allocate() {
+    const EffectSettings& s = effect_.settings;
+    switch (effect_.cls) {
+        case EffectClass::Generic:
+        case EffectClass::Trail: per_owner_ = 1; capacity_ = s.max_particles; break;
+        case EffectClass::Beam: per_owner_ = s.control_points; capacity_ = s.beams_per_system; break;
+        case EffectClass::Plane: per_owner_ = 4; capacity_ = s.max_particles; break;
+    }
+    const size_t elements = capacity_ * per_owner_;
+    for (auto& c : cols_) c.assign(elements, 0.0f);
+    state_.assign(program().num_state_slots, AlignedVector<float>(elements, 0.0f));
+    age_.assign(capacity_, 0.0f);
+    ttl_.assign(capacity_, 0.0f);
+    // Chunks hold whole owners and about one network block of elements, a multiple of 16 owners
+    // (and so of 16 elements): with cache-aligned columns no two chunks share a cache line.
+    chunk_owners_ = std::max<size_t>(16, nets_.front()->block_lanes() / per_owner_ / 16 * 16);
+    dead_.assign((capacity_ + chunk_owners_ - 1) / chunk_owners_, 0);
+    dead_list_.assign(capacity_, 0);
+    if (effect_.cls == EffectClass::Trail) {
+        for (auto& c : trail_) c.assign(capacity_ * s.trail_length, 0.0f);
+        trail_row_step_.assign(s.trail_length, 0);
+        trail_birth_.assign(capacity_, 0);
+        trail_life_ = static_cast<float>(s.trail_length *
+                                         std::max<double>(s.trail_interval, kFixedStep));
+    }
+    ensure_threads(1);
+}
+
+void System::ensure_threads(size_t threads) {
+    while (nets_.size() < threads)
+        nets_.push_back(std::make_unique<net::BatchedNetwork>(program()));
+    const size_t lanes = chunk_owners_ * per_owner_;
+    while (scratch_.size() < threads) {
+        auto s = std::make_unique<ThreadScratch>();
+        for (auto& c : s->cols) c.assign(lanes, 0.0f);
+        s->state.assign(state_.size(), nullptr);
+        scratch_.push_back(std::move(s));
+    }
+}
+
+void System::restart(uint64_t seed) {
+    rng_.reseed(seed);
+    count_ = 0;
+    time_ = 0.0;
+    steps_ = 0;
+    accumulator_ = 0.0;
+    emit_accumulator_ = 0.0;
+    next_burst_ = 0.0;
+    trail_head_ = 0;
+    trail_drops_ = 0;
+    trail_clock_ = 0.0;
+    trail_drop_now_ = false;
+    std::fill(trail_row_step_.begin(), trail_row_step_.end(), 0u);
+    if (effect_.cls == EffectClass::Beam) spawn(capacity_);
+}
+
+void System::step(double dt, net::ThreadPool* pool) {
+    if (!(dt > 0.0)) return;  // also NaN
+    accumulator_ += std::min(dt, kFixedStep * (kMaxStepsPerCall + 1));
+    // The small slack makes 144 frames of 1/144 s exactly 120 steps of 1/60 s.
+    constexpr double kSlack = 1e-9;
+    int steps = 0;
+    while (accumulator_ >= kFixedStep - kSlack && steps < kMaxStepsPerCall) {
+        step_fixed(pool);
+        accumulator_ -= kFixedStep;
+        ++steps;
+    }
+    accumulator_ = std::clamp(accumulator_, 0.0, kFixedStep);
+}
+
+void System::step_fixed(net::ThreadPool* pool) {
+    emit();
+    if (effect_.cls == EffectClass::Trail) {
+        // One system-wide drop clock; the slack absorbs float drift; at most one drop a step.
+        const double interval = effect_.settings.trail_interval;
+        trail_clock_ += kFixedStep;
+        trail_drop_now_ = trail_clock_ >= interval - 1e-6;
+        if (trail_drop_now_) {
+            trail_clock_ = std::min(trail_clock_ - interval, interval);
+            trail_row_step_[trail_head_] = static_cast<uint32_t>(steps_);
+        }
+    }
+    const size_t num_chunks = (count_ + chunk_owners_ - 1) / chunk_owners_;
+    if (num_chunks > 0) {
+        const size_t threads = pool && num_chunks > 1 ? pool->size() : 1;
+        ensure_threads(threads);
+        if (threads > 1) {
+            // Runs of neighbouring chunks per task (about 4 tasks a thread): few task hand-outs,
+            // and each thread streams through contiguous memory.
+            const size_t per_task = std::max<size_t>(1, num_chunks / (4 * threads));
+            const size_t tasks = (num_chunks + per_task - 1) / per_task;
+            pool->run(tasks, [&](size_t task, size_t thread) {
+                const size_t end = std::min(num_chunks, (task + 1) * per_task);
+                for (size_t c = task * per_task; c < end; ++c) update_chunk(c, thread);
+            });
+        } else {
+            for (size_t c = 0; c < num_chunks; ++c) update_chunk(c, 0);
+        }
+        resolve_deaths(num_chunks);
+    }
+    if (trail_drop_now_) {
+        trail_head_ = (trail_head_ + 1) % effect_.settings.trail_length;
+        ++trail_drops_;
+        trail_drop_now_ = false;
+    }
+    ++steps_;
+    time_ = static_cast<double>(steps_) * kFixedStep;
+}
+
+void System::emit() {
+    if (effect_.cls == EffectClass::Beam) return;
+    const EffectSettings& s = effect_.settings;
+    size_t want = 0;
+    if (s.burst_count > 0 && time_ >= next_burst_ - 1e-9) {
+        want += s.burst_count;
+        next_burst_ = s.burst_interval > 0.0f ? next_burst_ + s.burst_interval : std::numeric_limits<double>::infinity();
+    }
+    emit_accumulator_ += static_cast<double>(s.emission_rate) * kFixedStep;
+    const double whole = std::floor(emit_accumulator_ + 1e-9);
+    emit_accumulator_ = std::max(0.0, emit_accumulator_ - whole);
+    want += static_cast<size_t>(whole);
+    spawn(std::min(want, capacity_ - count_));  // beyond the cap is dropped, not banked
+}
+
+void System::spawn(size_t n) {
+    for (size_t i = 0; i < n; ++i) init_owner(count_++);
+}
+
+void System::init_owner(size_t o) {
+    const EffectSettings& s = effect_.settings;
+    const size_t E = per_owner_, e0 = o * E;
+    age_[o] = 0.0f;
+    ttl_[o] = static_cast<float>(rng_.uniform(s.ttl_min, s.ttl_max));
+    const float rnd = static_cast<float>(rng_.uniform(-1.0, 1.0));
+    for (size_t e = e0; e < e0 + E; ++e) {
+        for (Col c : {Vx, Vy, Vz, R, G, B}) cols_[c][e] = 0.0f;
+        cols_[Size][e] = s.particle_size;
+        cols_[Alpha][e] = 1.0f;
+        cols_[Rnd][e] = rnd;
+        for (auto& st : state_) st[e] = 0.0f;
+    }
+    auto put = [&](size_t e, Vec3 p) {
+        cols_[Px][e] = p.x;
+        cols_[Py][e] = p.y;
+        cols_[Pz][e] = p.z;
+    };
+    switch (effect_.cls) {
+        case EffectClass::Generic:
+        case EffectClass::Trail:
+            put(e0, sample_shape(s.shape, s.shape_size, rng_));
+            if (effect_.cls == EffectClass::Trail) {
+                trail_birth_[o] = trail_drops_;
+            }
+            break;
+        case EffectClass::Beam:
+            // Control points evenly along system -> target, each jittered by the shape.
+            for (size_t k = 0; k < E; ++k) {
+                const float t = static_cast<float>(k) / static_cast<float>(E - 1);
+                const Vec3 on_line = s.beam_target * t;
+                const bool pinned = s.beam_pin_ends && (k == 0 || k == E - 1);
+                const Vec3 jitter = sample_shape(s.shape, s.shape_size, rng_);
+                put(e0 + k, pinned ? on_line : on_line + jitter);
+            }
+            break;
+        case EffectClass::Plane: {
+            // A square of side quad_size in the xz plane around a spawn point; counter-clockwise
+            // seen from +y. Every corner rises at the fixed y velocity.
+            const Vec3 c = sample_shape(s.shape, s.shape_size, rng_);
+            const float h = 0.5f * s.quad_size;
+            const float dx[4] = {-h, -h, +h, +h}, dz[4] = {-h, +h, +h, -h};
+            for (size_t k = 0; k < 4; ++k) {
+                put(e0 + k, {c.x + dx[k], c.y, c.z + dz[k]});
+                cols_[Vy][e0 + k] = s.rise_speed;
+            }
+            break;
+        }
+    }
+}
+
+void System::resolve_deaths(size_t num_chunks) {
+    const size_t C = chunk_owners_;
+    if (effect_.cls == EffectClass::Beam) {  // beams respawn in place, in index order
+        for (size_t c = 0; c < num_chunks; ++c)
+            for (uint32_t k = 0; k < dead_[c]; ++k) init_owner(dead_list_[c * C + k]);
+        return;
+    }
+    // Swap-with-last, the dead in descending index order: every owner above the one removed is
+    // alive by then, so the last owner moved into the hole is always a live one. O(dead).
+    for (size_t c = num_chunks; c-- > 0;)
+        for (uint32_t k = dead_[c]; k-- > 0;) {
+            const size_t o = dead_list_[c * C + k];
+            --count_;
+            if (o != count_) move_owner(count_, o);
+        }
+}
+
+void System::move_owner(size_t from, size_t to) {
+    const size_t E = per_owner_;
+    for (auto& c : cols_) std::memcpy(&c[to * E], &c[from * E], E * sizeof(float));
+    for (auto& c : state_) std::memcpy(&c[to * E], &c[from * E], E * sizeof(float));
+    age_[to] = age_[from];
+    ttl_[to] = ttl_[from];
+    if (effect_.cls == EffectClass::Trail) {
+        const size_t L = effect_.settings.trail_length;
+        for (auto& c : trail_)
+            for (size_t r = 0; r < L; ++r) c[r * capacity_ + to] = c[r * capacity_ + from];
+        trail_birth_[to] = trail_birth_[from];
+    }
+}
+
+void System::prefill() {
+    const EffectSettings& s = effect_.settings;
+    if (effect_.cls == EffectClass::Beam) {
+        for (size_t o = 0; o < count_; ++o)
+            age_[o] = static_cast<float>(rng_.uniform() * ttl_[o]);
+        return;
+    }
+    const double mean_ttl = 0.5 * (static_cast<double>(s.ttl_min) + s.ttl_max);
+    const size_t target = std::min<size_t>(
+        capacity_, static_cast<size_t>(std::llround(static_cast<double>(s.emission_rate) * mean_ttl)));
+    while (count_ < target) {
+        const size_t o = count_++;
+        init_owner(o);
+        age_[o] = static_cast<float>(rng_.uniform() * ttl_[o]);
+    }
+}
+
+void System::set_position(Vec3 p, bool carry_particles) {
+    const Vec3 d = p - position_;
+    position_ = p;
+    if (carry_particles) return;
+    const size_t n = element_count();
+    for (size_t e = 0; e < n; ++e) {
+        cols_[Px][e] -= d.x;
+        cols_[Py][e] -= d.y;
+        cols_[Pz][e] -= d.z;
+    }
+    if (effect_.cls == EffectClass::Trail) {
+        for (size_t r = 0; r < effect_.settings.trail_length; ++r)
+            for (size_t o = 0; o < count_; ++o) {
+                trail_[TX][r * capacity_ + o] -= d.x;
+                trail_[TY][r * capacity_ + o] -= d.y;
+                trail_[TZ][r * capacity_ + o] -= d.z;
+            }
+    }
+}
+
+void step_systems(std::span<System* const> systems, double dt, net::ThreadPool* pool) {
+    if (pool && pool->size() > 1 && systems.size() >= pool->size()) {
+        pool->run(systems.size(), [&](size_t i, size_t) { systems[i]->step(dt, nullptr); });
+        return;
+    }
+    for (System* s : systems) s->step(dt, pool);
+}
+
+}  // namespace neatfx::fx

@@ -1,0 +1,209 @@
+// A running effect: a System is one instance of an Effect at a position, with its particles in
+// structure-of-arrays float columns, its own seeded generator and its compiled network. One
+// simulation code for the editor, the CLI renderer and the game runtime.
+//
+// Elements and owners. The network runs once per *element* per internal step: a particle
+// (generic, trail), a Bezier control point (beam) or a quad corner (plane). Elements belong to
+// *owners*, the things that are born and die: particles, beams (control_points elements each)
+// and quads (4 corners each). Owner o's elements are [o*E, o*E + E), E = elements_per_owner().
+// Per-element columns: position, velocity, colour, size, alpha, random constant, network state.
+// Per-owner columns: age and time to live (trail: the ring buffer of trail points).
+//
+// Space. Positions are stored in *system space*, relative to position(): exactly what the
+// network reads (paper III-B). World position = position() + stored position. set_position
+// moves the system; by default the particles stay where they are in the world.
+//
+// One internal step (kFixedStep, 1/60 s), in this order:
+//   1. emission: bursts and rate (fractions accumulate), capped by max_particles;
+//   2. one batched network evaluation over every element, in chunks spread over the pool:
+//      inputs from the current state; velocity = max_speed * f(o), colour = (f(o) + 1) / 2 with
+//      f = tanh (NaN -> 0 first, so NaN never enters the state); then P += S * V * T, age += T;
+//      trail particles drop a trail point every trail_interval (one clock for the system);
+//   3. death: owners with age >= ttl are removed by swap-with-last compaction (the dead in
+//      descending index order, O(deaths), deterministic); beams respawn in place instead.
+// The chunks (whole owners, about one network block each) run on the pool; each pool thread has
+// its own BatchedNetwork of the same Program (an evaluator is not reentrant) and evaluates its
+// chunk right before bounding and integrating it, while the chunk's columns are in L1.
+// step(dt) accumulates frame time and runs whole internal steps, so 30 fps and 144 fps give the
+// same motion. Nothing allocates in steady state: every column is sized for the class's capacity
+// at construction. The result is bit-identical for any thread count and for the same seed.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "fx/aligned.h"
+#include "fx/effect.h"
+#include "fx/layout.h"
+#include "fx/vec3.h"
+#include "neat/random.h"
+#include "net/batched.h"
+#include "net/thread_pool.h"
+
+namespace neatfx::fx {
+
+/// The internal simulation step, seconds (the T of P_t = P_{t-1} + S*V*T).
+inline constexpr double kFixedStep = 1.0 / 60.0;
+/// step(dt) runs at most this many internal steps per call; longer stalls drop the excess.
+inline constexpr int kMaxStepsPerCall = 15;
+
+/// Read-only spans over the live elements' columns (length element_count()), system space.
+struct ElementView {
+    std::span<const float> px, py, pz;  ///< position relative to the system, units
+    std::span<const float> vx, vy, vz;  ///< velocity of the last step, units/s (before S)
+    std::span<const float> r, g, b;     ///< colour, each 0..1
+    std::span<const float> size;        ///< particle_size, or driven by the Size output
+    std::span<const float> alpha;       ///< 1, or driven by the A output, 0..1
+    std::span<const float> random;      ///< the owner's random constant, -1..1
+};
+
+/// One trail point, as the renderer draws it.
+struct TrailPoint {
+    Vec3 position;        ///< system space
+    float r, g, b;        ///< the colour its particle had when it was dropped
+    float size;           ///< shrinks linearly to 0 over its life
+    float alpha;          ///< fades linearly to 0 over its life
+    float age;            ///< seconds since it was dropped
+};
+
+class System {
+public:
+    /// An instance of `effect` at `position` with its generator seeded by `seed`; allocates every
+    /// column for the class capacity. Beams are born at once. Throws std::invalid_argument with
+    /// check_effect's message if the effect cannot run.
+    System(const Effect& effect, uint64_t seed, Vec3 position = {});
+    System(System&&) noexcept;
+    System& operator=(System&&) noexcept;
+    ~System();
+
+    /// Advances by `dt` seconds of frame time (usually 1/30..1/144): runs the whole internal
+    /// steps that fit (at most kMaxStepsPerCall); the rest waits for the next call. dt <= 0 or
+    /// NaN does nothing. With a pool, one system's elements are split across its threads.
+    void step(double dt, net::ThreadPool* pool = nullptr);
+
+    /// Runs exactly one internal step of kFixedStep seconds.
+    void step_fixed(net::ThreadPool* pool = nullptr);
+
+    /// Fills the system to its steady-state count, min(max, rate * mean ttl) owners, with ages
+    /// uniform over their lives and positions from the generation shape (as if it had run for a
+    /// while, without simulating it); beams get random ages. For benches and editor previews.
+    void prefill();
+
+    /// Back to time 0 with no particles (beams reborn), the generator reseeded with `seed`.
+    void restart(uint64_t seed);
+
+    /// Moves the system to `p` (world units). carry_particles = false keeps live particles at
+    /// their world positions (their system-space positions shift by the move); true moves them
+    /// with the system.
+    void set_position(Vec3 p, bool carry_particles = false);
+    Vec3 position() const { return position_; }
+
+    const Effect& effect() const { return effect_; }
+    EffectClass effect_class() const { return effect_.cls; }
+    const EffectSettings& settings() const { return effect_.settings; }
+    const NetworkLayout& layout() const { return layout_; }
+    const net::Program& program() const;
+
+    double time() const { return time_; }                 ///< seconds since start (steps * T)
+    uint64_t steps() const { return steps_; }              ///< internal steps run
+    double pending_time() const { return accumulator_; }  ///< frame time not yet stepped, s
+
+    size_t count() const { return count_; }  ///< live owners: particles, beams or quads
+    size_t capacity() const { return capacity_; }  ///< most owners at once
+    size_t elements_per_owner() const { return per_owner_; }  ///< 1, control_points or 4
+    size_t element_count() const { return count_ * per_owner_; }  ///< network lanes now
+
+    /// Spans over the live elements (see ElementView). Valid until the next step.
+    ElementView elements() const;
+    std::span<const float> ages() const { return {age_.data(), count_}; }  ///< per owner, s
+    std::span<const float> ttls() const { return {ttl_.data(), count_}; }  ///< per owner, s
+
+    /// Beam: control point k of beam `beam` (system space).
+    Vec3 control_point(size_t beam, size_t k) const;
+    /// Beam: the point at t in [0, 1] of the beam's Bezier curve over its control points.
+    Vec3 beam_point(size_t beam, float t) const;
+    /// Beam: the target, system space (= settings().beam_target).
+    Vec3 beam_target() const { return effect_.settings.beam_target; }
+
+    /// Plane: corner c (0..3, counter-clockwise seen from +y) of quad `quad`, system space.
+    Vec3 corner(size_t quad, size_t c) const;
+
+    /// Trail: the number of live trail points behind `particle` (0..trail_length).
+    size_t trail_count(size_t particle) const;
+    /// Trail: trail point k of `particle`, k = 0 the newest, k < trail_count(particle).
+    TrailPoint trail_point(size_t particle, size_t k) const;
+    /// Trail: seconds a trail point lives (trail_length * max(trail_interval, kFixedStep)).
+    float trail_life() const { return trail_life_; }
+
+    /// 64-bit FNV-1a over the whole simulation state (live columns, trails, time, generator):
+    /// equal states hash equal. For determinism tests.
+    uint64_t state_hash() const;
+
+private:
+    enum Col : int { Px, Py, Pz, Vx, Vy, Vz, R, G, B, Size, Alpha, Rnd, kCols };
+
+    struct ThreadScratch;
+    void allocate();
+    void ensure_threads(size_t threads);
+    void emit();
+    void spawn(size_t count_to_add);
+    void init_owner(size_t o);
+    void update_chunk(size_t chunk, size_t thread);
+    void resolve_deaths(size_t num_chunks);
+    void move_owner(size_t from, size_t to);
+    float* col(Col c) { return cols_[c].data(); }
+    const float* col(Col c) const { return cols_[c].data(); }
+
+    Effect effect_;
+    NetworkLayout layout_;
+    Vec3 position_;
+    Rng rng_;
+
+    size_t per_owner_ = 1;
+    size_t capacity_ = 0;      ///< owners
+    size_t count_ = 0;         ///< live owners
+    size_t chunk_owners_ = 1;  ///< owners per update chunk
+    double time_ = 0.0;
+    uint64_t steps_ = 0;
+    double accumulator_ = 0.0;
+    double emit_accumulator_ = 0.0;
+    double next_burst_ = 0.0;
+    float trail_life_ = 0.0f;
+
+    std::array<AlignedVector<float>, kCols> cols_;  ///< per element
+    std::vector<AlignedVector<float>> state_;     ///< per element, one per network state slot
+    AlignedVector<float> age_, ttl_;              ///< per owner
+    std::vector<uint32_t> dead_;                  ///< per chunk: owners that died this step
+    std::vector<uint32_t> dead_list_;  ///< per owner slot: chunk c lists its dead from c*C on
+
+    // Trail ring buffer, shared clock: every trail_interval (a system-wide clock) all particles
+    // drop a point into ring row `trail_head_`, so a drop is a sequential copy of the columns
+    // into one row, not a scattered write per particle. Row r holds particle o's point at
+    // r * capacity + o; particle o's points are the rows written since its birth (at most L).
+    enum TrailCol : int { TX, TY, TZ, TR, TG, TB, TSize, TAlpha, kTrailCols };
+    std::array<AlignedVector<float>, kTrailCols> trail_;  ///< per row and owner
+    std::vector<uint32_t> trail_row_step_;  ///< per row: internal step of its drop
+    std::vector<uint64_t> trail_birth_;     ///< per owner: trail_drops_ when it was born
+    size_t trail_head_ = 0;                 ///< next row to write
+    uint64_t trail_drops_ = 0;              ///< drops so far (rows written)
+    double trail_clock_ = 0.0;              ///< seconds since the last drop
+    bool trail_drop_now_ = false;           ///< this step drops (decided before the pass)
+
+    std::vector<std::unique_ptr<net::BatchedNetwork>> nets_;  ///< one per pool thread
+    std::vector<std::unique_ptr<ThreadScratch>> scratch_;     ///< one per pool thread
+};
+
+/// Steps several systems by `dt` (the editor's nine): spread over the pool one system per task
+/// when there are at least as many systems as threads, else one after another, each split across
+/// the pool. Same result as stepping each alone, for any thread count.
+void step_systems(std::span<System* const> systems, double dt, net::ThreadPool* pool = nullptr);
+
+/// The point at t in [0, 1] of the Bezier curve with these control points (de Casteljau;
+/// at most 64 points). Empty span: the origin.
+Vec3 bezier_point(std::span<const Vec3> control, float t);
+
+}  // namespace neatfx::fx

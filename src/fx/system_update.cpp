@@ -1,0 +1,142 @@
+// The per-chunk pass of one internal step: network inputs, one batched evaluation, bounded
+// outputs, integration (P += S*V*T), ages, trail drops. Chunks hold whole owners and are
+// independent, so any thread may run any chunk with the same result. The column loops are the
+// SIMD kernels of fx/kernels.h (f = tanh); the plane's centre distance is a plain loop
+// (built with -fno-math-errno so its sqrt vectorises).
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+#include "fx/system.h"
+#include "fx/kernels.h"
+#include "fx/system_scratch.h"
+
+namespace neatfx::fx {
+
+void System::update_chunk(size_t chunk, size_t thread) {
+    const EffectSettings& s = effect_.settings;
+    const EffectClass cls = effect_.cls;
+    const size_t E = per_owner_;
+    const size_t o0 = chunk * chunk_owners_, o1 = std::min(count_, o0 + chunk_owners_);
+    const size_t e0 = o0 * E, n = (o1 - o0) * E;
+    ThreadScratch& sc = *scratch_[thread];
+
+    float* __restrict px = col(Px) + e0;
+    float* __restrict py = col(Py) + e0;
+    float* __restrict pz = col(Pz) + e0;
+    float* __restrict vx = col(Vx) + e0;
+    float* __restrict vy = col(Vy) + e0;
+    float* __restrict vz = col(Vz) + e0;
+    float* __restrict cr = col(R) + e0;
+    float* __restrict cg = col(G) + e0;
+    float* __restrict cb = col(B) + e0;
+    float* __restrict dist = sc.cols[0].data();
+
+    // --- inputs: positions are read in place; the distance input is computed ---
+    if (cls == EffectClass::Plane) {
+        for (size_t q = 0; q < n; q += 4) {  // Dc: distance to the quad's centre (same y)
+            const float cx = ((px[q] + px[q + 1]) + (px[q + 2] + px[q + 3])) * 0.25f;
+            const float cz = ((pz[q] + pz[q + 1]) + (pz[q + 2] + pz[q + 3])) * 0.25f;
+            for (size_t k = q; k < q + 4; ++k) {
+                const float dx = px[k] - cx, dz = pz[k] - cz;
+                dist[k] = std::sqrt(dx * dx + dz * dz);
+            }
+        }
+    } else {  // Dc: distance to the system centre; beam Dt: distance to the target
+        const Vec3 t = cls == EffectClass::Beam ? s.beam_target : Vec3{};
+        kernels::distance3(px, py, pz, t.x, t.y, t.z, dist, n);
+    }
+    std::array<const float*, 8> in{};
+    size_t ni = 0;
+    in[ni++] = px;
+    if (cls != EffectClass::Plane) in[ni++] = py;
+    in[ni++] = pz;
+    in[ni++] = dist;
+    if (s.input_age) {  // extras in layout order: Age, Rnd, T
+        float* a = sc.cols[1].data();
+        for (size_t i = 0; i < n; ++i) a[i] = age_[o0 + i / E] / ttl_[o0 + i / E];
+        in[ni++] = a;
+    }
+    if (s.input_random) in[ni++] = col(Rnd) + e0;
+    if (s.input_time) {
+        float* t = sc.cols[2].data();
+        std::fill(t, t + n, static_cast<float>(time_));
+        in[ni++] = t;
+    }
+
+    std::array<float*, 8> out{};
+    size_t no = 0;
+    out[no++] = vx;
+    if (cls != EffectClass::Plane) out[no++] = vy;
+    out[no++] = vz;
+    out[no++] = cr;
+    out[no++] = cg;
+    out[no++] = cb;
+    if (s.output_size) out[no++] = col(Size) + e0;
+    if (s.output_alpha) out[no++] = col(Alpha) + e0;
+    for (size_t k = 0; k < state_.size(); ++k) sc.state[k] = state_[k].data() + e0;
+
+    const net::BatchIO io{std::span<const float* const>(in.data(), ni),
+                          std::span<float* const>(out.data(), no),
+                          std::span<float* const>(sc.state.data(), sc.state.size())};
+    nets_[thread]->evaluate(io, n, nullptr);
+
+    // --- bounded outputs and P += S*V*T ---
+    const float st = static_cast<float>(static_cast<double>(s.speed_scale) * kFixedStep);
+    kernels::velocity(vx, px, s.max_speed, st, n);
+    kernels::velocity(vz, pz, s.max_speed, st, n);
+    if (cls == EffectClass::Plane) {
+        // The fixed y velocity: every corner adds the same float to the same y, so the four
+        // corners of a quad keep exactly equal y (coplanar) for ever.
+        const float dy = st * s.rise_speed;
+        for (size_t i = 0; i < n; ++i) py[i] += dy;
+    } else {
+        kernels::velocity(vy, py, s.max_speed, st, n);
+    }
+    kernels::unit(cr, n);
+    kernels::unit(cg, n);
+    kernels::unit(cb, n);
+    if (s.output_size) kernels::size(col(Size) + e0, s.particle_size, n);
+    if (s.output_alpha) kernels::unit(col(Alpha) + e0, n);
+    if (cls == EffectClass::Beam && s.beam_pin_ends) {
+        for (size_t b = 0; b < n; b += E) {
+            const size_t last = b + E - 1;
+            px[b] = py[b] = pz[b] = vx[b] = vy[b] = vz[b] = 0.0f;
+            px[last] = s.beam_target.x;
+            py[last] = s.beam_target.y;
+            pz[last] = s.beam_target.z;
+            vx[last] = vy[last] = vz[last] = 0.0f;
+        }
+    }
+
+    // --- ages; the chunk's dead owners are listed in index order for resolve_deaths ---
+    const float T = static_cast<float>(kFixedStep);
+    const size_t dead = kernels::age(age_.data() + o0, ttl_.data() + o0, T, o1 - o0);
+    dead_[chunk] = static_cast<uint32_t>(dead);
+    if (dead > 0) {
+        uint32_t* list = dead_list_.data() + o0;
+        size_t k = 0;
+        for (size_t o = o0; o < o1; ++o)
+            if (age_[o] >= ttl_[o]) list[k++] = static_cast<uint32_t>(o);
+    }
+
+    // --- trail drop: the chunk's columns (after this step's move) into the ring's head row ---
+    // Before the death pass, so a particle dying now leaves its last point in a row nobody reads.
+    if (trail_drop_now_) {
+        const size_t row = trail_head_ * capacity_ + o0;
+        const size_t bytes = n * sizeof(float);
+        std::memcpy(trail_[TX].data() + row, px, bytes);
+        std::memcpy(trail_[TY].data() + row, py, bytes);
+        std::memcpy(trail_[TZ].data() + row, pz, bytes);
+        std::memcpy(trail_[TR].data() + row, cr, bytes);
+        std::memcpy(trail_[TG].data() + row, cg, bytes);
+        std::memcpy(trail_[TB].data() + row, cb, bytes);
+        std::memcpy(trail_[TAlpha].data() + row, col(Alpha) + e0, bytes);
+        const float* sz = col(Size) + e0;
+        float* tsz = trail_[TSize].data() + row;
+        for (size_t i = 0; i < n; ++i) tsz[i] = sz[i] * s.trail_size;
+    }
+}
+
+}  // namespace neatfx::fx

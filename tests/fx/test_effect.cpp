@@ -1,0 +1,182 @@
+// Settings (ranges, validation naming the field, clamping, names), the network layout of each
+// class (the paper's inputs and outputs, plus the options), and random effects.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "fx/effect.h"
+#include "fx/layout.h"
+#include "fx/settings.h"
+#include "net/program.h"
+
+namespace neatfx::fx {
+namespace {
+
+using Names = std::vector<std::string>;
+
+TEST(Settings, DefaultsAreValidForEveryClass) {
+    for (int c = 0; c < kEffectClassCount; ++c)
+        EXPECT_EQ(validate_settings(default_settings(static_cast<EffectClass>(c))), "");
+}
+
+TEST(Settings, DefaultsAreThePapersBehaviour) {
+    const EffectSettings s;
+    EXPECT_FALSE(s.input_age || s.input_random || s.input_time || s.output_size || s.output_alpha);
+    EXPECT_FALSE(s.beam_pin_ends);
+    EXPECT_EQ(s.blend, BlendMode::Additive);
+    EXPECT_GE(s.control_points, 4u);
+    EXPECT_LE(s.control_points, 8u);
+}
+
+TEST(Settings, ValidationNamesTheField) {
+    EffectSettings s;
+    s.ttl_min = -1.0f;
+    EXPECT_EQ(validate_settings(s).rfind("ttl_min:", 0), 0u) << validate_settings(s);
+    s = {};
+    s.ttl_min = 3.0f;
+    s.ttl_max = 2.0f;
+    EXPECT_EQ(validate_settings(s).rfind("ttl_max:", 0), 0u);
+    s = {};
+    s.shape_size.y = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_EQ(validate_settings(s).rfind("shape_size.y:", 0), 0u);
+    s = {};
+    s.max_particles = 0;
+    EXPECT_EQ(validate_settings(s).rfind("max_particles:", 0), 0u);
+    s = {};
+    s.control_points = 1;
+    EXPECT_EQ(validate_settings(s).rfind("control_points:", 0), 0u);
+    s = {};
+    s.beam_target.z = 1e9f;
+    EXPECT_EQ(validate_settings(s).rfind("beam_target.z:", 0), 0u);
+    s = {};
+    s.max_particles = 4000000;
+    s.trail_length = 256;
+    EXPECT_EQ(validate_settings(s).rfind("trail_length:", 0), 0u);
+    s = {};
+    s.emission_rate = std::numeric_limits<float>::infinity();
+    EXPECT_EQ(validate_settings(s).rfind("emission_rate:", 0), 0u);
+}
+
+TEST(Settings, ClampPullsEverythingIntoRange) {
+    EffectSettings s;
+    s.ttl_min = 5.0f;
+    s.ttl_max = 1.0f;
+    s.max_speed = -3.0f;
+    s.speed_scale = std::numeric_limits<float>::quiet_NaN();
+    s.max_particles = 0;
+    s.control_points = 1000;
+    s.trail_length = 256;
+    s.shape_size.x = 1e9f;
+    const EffectSettings c = clamp_settings(s);
+    EXPECT_EQ(validate_settings(c), "");
+    EXPECT_EQ(c.ttl_max, 5.0f);
+    EXPECT_EQ(c.max_speed, 0.0f);
+    EXPECT_EQ(c.speed_scale, EffectSettings{}.speed_scale);
+    EXPECT_EQ(c.max_particles, 1u);
+    EXPECT_EQ(c.control_points, 32u);
+    EXPECT_EQ(c.shape_size.x, 1000.0f);
+}
+
+TEST(Settings, NamesRoundTrip) {
+    std::set<std::string_view> seen;
+    for (int i = 0; i < kEffectClassCount; ++i) {
+        const auto c = static_cast<EffectClass>(i);
+        EXPECT_EQ(class_from_name(class_name(c)), c);
+        seen.insert(class_name(c));
+    }
+    for (int i = 0; i < kShapeCount; ++i) {
+        const auto s = static_cast<Shape>(i);
+        EXPECT_EQ(shape_from_name(shape_name(s)), s);
+        seen.insert(shape_name(s));
+    }
+    for (int i = 0; i < kBlendModeCount; ++i) {
+        const auto b = static_cast<BlendMode>(i);
+        EXPECT_EQ(blend_from_name(blend_name(b)), b);
+    }
+    EXPECT_EQ(seen.size(), size_t(kEffectClassCount + kShapeCount));
+    EXPECT_EQ(class_from_name("Generic"), std::nullopt);
+    EXPECT_EQ(shape_from_name(""), std::nullopt);
+    EXPECT_EQ(shape_name(Shape::SphereSurface), "sphere_surface");
+}
+
+TEST(Layout, EachClassHasThePapersInputsAndOutputs) {
+    const EffectSettings s;
+    const NetworkLayout g = network_layout(EffectClass::Generic, s);
+    EXPECT_EQ(g.inputs, (Names{"Px", "Py", "Pz", "Dc"}));
+    EXPECT_EQ(g.outputs, (Names{"Vx", "Vy", "Vz", "R", "G", "B"}));
+    const NetworkLayout t = network_layout(EffectClass::Trail, s);
+    EXPECT_EQ(t.inputs, g.inputs);
+    EXPECT_EQ(t.outputs, g.outputs);
+    const NetworkLayout b = network_layout(EffectClass::Beam, s);
+    EXPECT_EQ(b.inputs, (Names{"Px", "Py", "Pz", "Dt"}));
+    EXPECT_EQ(b.outputs, (Names{"Vx", "Vy", "Vz", "R", "G", "B"}));
+    const NetworkLayout p = network_layout(EffectClass::Plane, s);
+    EXPECT_EQ(p.inputs, (Names{"Px", "Pz", "Dc"}));
+    EXPECT_EQ(p.outputs, (Names{"Vx", "Vz", "R", "G", "B"}));
+    const neat::MinimalLayout m = p.minimal();
+    EXPECT_EQ(m.num_inputs, 3);
+    EXPECT_EQ(m.num_outputs, 5);
+    EXPECT_TRUE(m.bias);
+}
+
+TEST(Layout, OptionsAppendExtrasInFixedOrder) {
+    EffectSettings s;
+    s.input_age = s.input_random = s.input_time = true;
+    s.output_size = s.output_alpha = true;
+    const NetworkLayout l = network_layout(EffectClass::Plane, s);
+    EXPECT_EQ(l.inputs, (Names{"Px", "Pz", "Dc", "Age", "Rnd", "T"}));
+    EXPECT_EQ(l.outputs, (Names{"Vx", "Vz", "R", "G", "B", "Size", "A"}));
+    EXPECT_EQ(l.input_age, 3);
+    EXPECT_EQ(l.input_random, 4);
+    EXPECT_EQ(l.input_time, 5);
+    EXPECT_EQ(l.output_size, 5);
+    EXPECT_EQ(l.output_alpha, 6);
+    s.input_age = false;
+    const NetworkLayout l2 = network_layout(EffectClass::Generic, s);
+    EXPECT_EQ(l2.inputs, (Names{"Px", "Py", "Pz", "Dc", "Rnd", "T"}));
+    EXPECT_EQ(l2.input_age, -1);
+    EXPECT_EQ(l2.input_random, 4);
+}
+
+TEST(Effect, RandomEffectFitsItsLayoutAndCompilesWithTheNames) {
+    Rng rng(7);
+    for (int c = 0; c < kEffectClassCount; ++c) {
+        const auto cls = static_cast<EffectClass>(c);
+        const Effect e = random_effect(cls, rng);
+        EXPECT_EQ(check_effect(e), "");
+        EXPECT_EQ(e.genome.output_activation, neat::Activation::Identity);
+        EXPECT_EQ(e.genome.num_hidden(), 0);
+        const NetworkLayout l = effect_layout(e);
+        const net::Program p = net::compile(e.genome, l.io_names());
+        EXPECT_EQ(p.input_names, l.inputs);
+        EXPECT_EQ(p.output_names, l.outputs);
+        EXPECT_EQ(e.genome.num_enabled_connections(), (e.genome.num_inputs() + 1) * e.genome.num_outputs());
+    }
+}
+
+TEST(Effect, RandomHiddenActivationComesFromThePapersSet) {
+    Rng rng(11);
+    std::set<neat::Activation> seen;
+    for (int i = 0; i < 300; ++i) seen.insert(random_effect(EffectClass::Generic, rng).genome.hidden_activation);
+    EXPECT_EQ(seen, std::set<neat::Activation>(neat::kPaperActivations.begin(), neat::kPaperActivations.end()));
+    EXPECT_EQ(random_effect(EffectClass::Beam, rng, neat::Activation::Sine).genome.hidden_activation,
+              neat::Activation::Sine);
+}
+
+TEST(Effect, CheckRejectsAGenomeOfAnotherLayout) {
+    Rng rng(3);
+    Effect e = random_effect(EffectClass::Generic, rng);
+    e.cls = EffectClass::Plane;
+    EXPECT_EQ(check_effect(e).rfind("genome:", 0), 0u) << check_effect(e);
+    e = random_effect(EffectClass::Generic, rng);
+    e.settings.output_alpha = true;
+    EXPECT_NE(check_effect(e).find("outputs"), std::string::npos) << check_effect(e);
+    e = random_effect(EffectClass::Generic, rng);
+    e.settings.max_speed = -1.0f;
+    EXPECT_EQ(check_effect(e).rfind("settings.max_speed:", 0), 0u) << check_effect(e);
+}
+
+}  // namespace
+}  // namespace neatfx::fx
