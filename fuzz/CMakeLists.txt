@@ -19,3 +19,5 @@ endfunction()
 
 neatfx_fuzzer(fuzz_genome_json genome_json)
 neatfx_fuzzer(fuzz_effect_file effect_file)
+neatfx_fuzzer(fuzz_session_file session_file)
+target_link_libraries(fuzz_session_file PRIVATE neatfx_iec)

@@ -1,0 +1,37 @@
+// libFuzzer target: the session-file loader must refuse any byte sequence with SessionFileError,
+// never crash, hang or allocate without bound. What it accepts must round-trip exactly (text ->
+// session -> text gives the same text) and must survive the editor's actions.
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+
+#include "fx/effect.h"
+#include "iec/session.h"
+#include "iec/session_file.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    using namespace neatfx::iec;
+    const std::string_view text(reinterpret_cast<const char*>(data), size);
+    std::string once;
+    try {
+        once = session_to_text(session_from_text(text));
+    } catch (const SessionFileError&) {
+        return 0;
+    }
+    Session s = session_from_text(once);
+    if (session_to_text(s) != once) std::abort();  // the round trip must be exact
+    // Accepted sessions stay valid under every action.
+    s.select(0);
+    s.toggle_select(8);
+    (void)s.new_generation();
+    (void)s.undo();
+    (void)s.redo();
+    (void)s.go_to(0);
+    (void)s.reset();
+    for (const auto& c : s.candidates())
+        if (!neatfx::fx::check_effect(c.effect).empty()) std::abort();
+    if (!Session().restore(s.state()).empty()) std::abort();
+    return 0;
+}

@@ -1,0 +1,9 @@
+# The interactive-evolution session (no GUI): what the editor (app/) drives. Not part of the
+# game runtime core (DESIGN.md), so a library of its own over neatfx_core.
+add_library(neatfx_iec STATIC
+  session.cpp
+  session_restore.cpp
+  session_file.cpp
+)
+target_compile_options(neatfx_iec PRIVATE ${NEATFX_WARNINGS})
+target_link_libraries(neatfx_iec PUBLIC neatfx_core)

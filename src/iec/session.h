@@ -1,0 +1,238 @@
+// An interactive-evolution session (NEAT Particles paper, section III-E, Fig. 4): nine candidate
+// effects on screen, the designer selects one or more, "new generation" breeds nine offspring
+// from them, "reset" replaces all nine with random minimal ones. No GUI: the editor (app/)
+// redraws from this state every frame and turns clicks and keys into the action methods below.
+//
+// The session owns everything: class and settings for new candidates, evolution settings, ONE
+// innovation history (so the same structural mutation within one generation gets the same
+// marking in every offspring), the generation tree, the undo/redo stacks and the RNG. Every
+// random choice comes from the session's seeded Rng, so the same seed and the same actions give
+// the same session, byte for byte once saved (iec/session_file.h).
+//
+// Generation tree. Every generation is a node holding its nine candidates (io::EffectFile, with
+// lineage ids), the selection currently made in it, the slots of its parent generation it was
+// bred from, and its parent's index. new_generation appends a child of the *current* node, so
+// after go_to(k) or undo the next new_generation branches: the lineage is a tree, not a line.
+// reset and load_effect_as_seed append a new *root* (parent -1): their candidates have no
+// genetic parents. Nodes are never removed: nothing the designer made is lost.
+//
+// Undo/redo are navigation stacks over that tree (like a browser's back/forward): every action
+// that changes the current generation (new_generation, reset, go_to, load_effect_as_seed)
+// pushes the generation it left onto the undo stack and clears the redo stack; undo returns to
+// that generation (with its selection, which is stored in the node) and pushes the one it left
+// onto redo; redo goes forward again. The innovation history is never rewound: markings keep
+// counting, so a branch never reuses a number another branch holds.
+//
+// Actions return "" on success or a message for the designer ("select a candidate first");
+// they never throw for misuse. Autosave is the caller's job: revision() grows with every
+// change, dirty() says whether anything changed since mark_saved().
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fx/settings.h"
+#include "io/effect_file.h"
+#include "neat/innovation.h"
+#include "neat/mutation.h"
+#include "neat/random.h"
+
+namespace neatfx::iec {
+
+inline constexpr int kCandidates = 9;            ///< candidates per generation (a 3x3 grid)
+inline constexpr size_t kMaxGenerations = 10000;   ///< nodes in one session's tree (a long day is ~300)
+inline constexpr size_t kMaxUndo = 10000;          ///< undo (and redo) entries; the oldest drop off
+inline constexpr size_t kMaxSourceBytes = 4096;    ///< Generation::source text
+
+/// The NEAT mutation rates the editor starts with: the 2002 paper's weight mutation, structural
+/// rates raised for nine offspring (add node 0.1, add connection 0.15, so about one offspring in
+/// four complexifies), and a small chance (0.05) of a new hidden activation function.
+neat::MutationSettings default_iec_mutation();
+
+/// How offspring are made. Edited by the editor's evolution panel; checked by set_evolution.
+struct EvolutionSettings {
+    /// Base rates and powers (feed_forward is ignored: session effects are always feed-forward;
+    /// allowed_activations also restricts the hidden activation of reset's random candidates).
+    neat::MutationSettings mutation = default_iec_mutation();
+    /// Multiplies weight_mutate_prob, weight_perturb_power and the structural and toggle rates
+    /// (rates capped at 1), as io::mutate_effect does. 0 = offspring are clones; usual 0.5-3.
+    double strength = 1.0;
+    /// Refine mode: weights only (every weight perturbed by a small gaussian step, no new nodes
+    /// or connections, no toggles, activation unchanged), to fine-tune an almost-right candidate.
+    bool refine = false;
+    /// Std-dev of refine mode's weight step (times strength); usual 0.01-0.2.
+    double refine_power = 0.05;
+    /// Put the (first selected) parent unchanged into slot 0 of the new generation, so a good
+    /// candidate is never lost.
+    bool keep_parent = true;
+};
+
+/// "" if every field is in range, else "evolution.FIELD: what is wrong" (file field names):
+/// probabilities in [0, 1], weight_perturb_power and refine_power in [0, 100], weight_limit in
+/// (0, 1000], weight_replace_range in [0, 1000], add_connection_tries in [1, 1000], strength in
+/// [0, 100], allowed_activations known and without duplicates.
+std::string validate_evolution(const EvolutionSettings& e);
+
+/// How a generation came to be.
+enum class Origin : uint8_t {
+    Random,     ///< reset (or the session's first generation): nine random minimal effects
+    Offspring,  ///< new_generation: bred from `bred_from` slots of the parent generation
+    Seed,       ///< load_effect_as_seed: an opened effect in slot 0 and eight mutants of it
+};
+
+/// Stable lower-case names ("random", "offspring", "seed") and their inverse.
+std::string_view origin_name(Origin o);
+std::optional<Origin> origin_from_name(std::string_view name);
+
+/// One node of the generation tree.
+struct Generation {
+    int parent = -1;             ///< index of the generation bred from; -1 for a root (Random, Seed)
+    Origin origin = Origin::Random;
+    std::vector<int> bred_from;  ///< Offspring: the parent's slots selected, in selection order
+    std::array<io::EffectFile, kCandidates> candidates;
+    std::vector<int> selection;  ///< slots selected in this generation now, in click order
+    std::string source;          ///< Seed: the opened effect's name or file; else ""
+};
+
+/// Everything a session is; what the session file stores. Session::restore checks it.
+struct SessionState {
+    fx::EffectClass cls = fx::EffectClass::Generic;  ///< class of reset's new candidates
+    fx::EffectSettings settings;                     ///< settings of new candidates and offspring
+    EvolutionSettings evolution;
+    neat::InnovationHistory history;  ///< one per session, never rewound
+    std::vector<Generation> generations;  ///< the tree; a parent always precedes its children
+    int current = 0;                  ///< index of the generation on screen
+    std::vector<int> undo, redo;      ///< generation indices; the back is the next to pop
+    Rng rng;                          ///< the session generator (its state words are saved)
+};
+
+/// What the editor prints under a candidate (paper Fig. 4): "tanh · sphere · Px Py Pz Dc".
+struct Caption {
+    std::string activation;  ///< the genome's hidden activation ("bipolar_sigmoid", "sine", ...)
+    std::string shape;       ///< the generation shape ("sphere", "ring", ...)
+    std::string inputs;      ///< the network inputs, space-separated ("Px Py Pz Dc")
+    std::string structure;   ///< size of the network ("2 hidden, 33 connections")
+    /// One line: activation · shape · inputs.
+    std::string text() const;
+};
+
+/// A row of the history panel.
+struct HistoryEntry {
+    int index = 0;       ///< generation index (go_to's argument)
+    int parent = -1;     ///< parent index, -1 for a root
+    int depth = 0;       ///< steps from its root (0 for a root)
+    std::string label;   ///< "Gen 7 (from 6)", "Gen 0 (random)", "Gen 3 (opened fire)", ...
+    bool current = false;
+};
+
+class Session {
+public:
+    /// A session whose first generation (index 0, not undoable) is nine random minimal
+    /// candidates of class `cls` with default_settings(cls); all randomness comes from `seed`.
+    explicit Session(uint64_t seed = 1, fx::EffectClass cls = fx::EffectClass::Generic);
+
+    // --- selection (in the current generation) --------------------------------------------
+    /// Selects slot `slot` (0..8): alone, or added to the selection when `additive` (ctrl/shift).
+    std::string select(int slot, bool additive = false);
+    /// Adds slot to the selection, or removes it if selected.
+    std::string toggle_select(int slot);
+    /// Nothing selected.
+    void clear_selection();
+
+    // --- generations ------------------------------------------------------------------------
+    /// Nine offspring of the selected candidates, as a new child of the current generation
+    /// (which becomes current, with an empty selection). One parent: NEAT mutation. Several:
+    /// each offspring is the NEAT crossover of a random pair of distinct parents (equal fitness,
+    /// so genes of both come through), then mutated. keep_parent puts the first selected
+    /// parent, unchanged, in slot 0. refine mode mutates weights only. Offspring take the
+    /// session settings (except the layout options, which stay their parent's).
+    /// "select a candidate first" when nothing is selected.
+    std::string new_generation();
+    /// Nine new random minimal candidates of class cls() and settings(), as a new root.
+    std::string reset();
+    /// Makes generation `index` current (any past one; new_generation from there branches).
+    std::string go_to(int index);
+    /// Back to the generation before the last change of generation (with its selection).
+    std::string undo();
+    /// Forward again after undo.
+    std::string redo();
+    /// Open effect: a new root whose slot 0 is `file` (given a lineage id if it has none) and
+    /// slots 1-8 eight offspring of it; class and settings become the file's. `source` names
+    /// it in the history ("" = the file's metadata name). Refuses an invalid effect.
+    std::string load_effect_as_seed(const io::EffectFile& file, const std::string& source = "");
+    /// load_effect_as_seed of io::load_effect(path); the load error is returned, never thrown.
+    std::string open_effect(const std::filesystem::path& path);
+    /// Save effect: candidate `slot` of the current generation to `path` (atomic), with
+    /// `name` as its metadata name when not empty. Returns the io error message on failure.
+    std::string save_candidate(int slot, const std::filesystem::path& path,
+                               const std::string& name = "") const;
+
+    // --- settings -------------------------------------------------------------------------
+    /// The class for the next reset (the current candidates keep theirs).
+    std::string set_class(fx::EffectClass cls);
+    /// New settings (checked by fx::validate_settings). They apply at once to the current nine
+    /// candidates (except the layout options input_*/output_*, which each candidate keeps, since
+    /// its genome was evolved with them), and to every later offspring and reset; layout
+    /// options take effect at the next reset.
+    std::string set_settings(const fx::EffectSettings& settings);
+    /// New evolution settings (checked by validate_evolution), used by later new_generation.
+    std::string set_evolution(const EvolutionSettings& evolution);
+
+    // --- what the UI draws ------------------------------------------------------------------
+    std::span<const io::EffectFile, kCandidates> candidates() const;
+    const io::EffectFile& candidate(int slot) const;  ///< slot 0..8 (clamped)
+    Caption caption(int slot) const;
+    std::span<const int> selection() const;  ///< slots in click order
+    bool is_selected(int slot) const;
+    int current() const { return state_.current; }
+    int generation_count() const { return static_cast<int>(state_.generations.size()); }
+    const Generation& generation(int index) const;  ///< index clamped to the tree
+    std::vector<HistoryEntry> history_list() const;  ///< every generation, in index order
+    std::vector<int> children(int index) const;       ///< child indices, ascending
+    std::string label(int index) const;
+    bool can_undo() const { return !state_.undo.empty(); }
+    bool can_redo() const { return !state_.redo.empty(); }
+    fx::EffectClass cls() const { return state_.cls; }
+    const fx::EffectSettings& settings() const { return state_.settings; }
+    const EvolutionSettings& evolution() const { return state_.evolution; }
+    const neat::InnovationHistory& innovations() const { return state_.history; }
+
+    /// The mutation settings new_generation uses now (strength and refine applied).
+    neat::MutationSettings effective_mutation() const;
+
+    // --- persistence --------------------------------------------------------------------------
+    /// Everything, with the RNG state; what save_session writes.
+    const SessionState& state() const { return state_; }
+    /// Replaces the whole session by `state` after checking it (indices in range, parents
+    /// before children, valid effects, one layout per generation, innovation counters above
+    /// every gene, ...). Returns "" or "field.path: what is wrong"; on error nothing changes.
+    std::string restore(SessionState state);
+
+    /// Grows by one with every change of state (actions, settings); starts at 0.
+    uint64_t revision() const { return revision_; }
+    /// True if the state changed since mark_saved() (or since construction / restore).
+    bool dirty() const { return revision_ != saved_revision_; }
+    void mark_saved() { saved_revision_ = revision_; }
+
+private:
+    std::array<io::EffectFile, kCandidates> random_candidates();
+    std::array<io::EffectFile, kCandidates> breed(std::span<const io::EffectFile> parents,
+                                                  bool keep_first);
+    void mutate_offspring(neat::Genome& genome);
+    void push_generation(Generation g);
+    void move_to(int index);  ///< current = index, pushing the old one onto undo, clearing redo
+    Generation& cur() { return state_.generations[static_cast<size_t>(state_.current)]; }
+    const Generation& cur() const { return state_.generations[static_cast<size_t>(state_.current)]; }
+    void changed() { ++revision_; }
+
+    SessionState state_;
+    uint64_t revision_ = 0, saved_revision_ = 0;
+};
+
+}  // namespace neatfx::iec

@@ -1,0 +1,416 @@
+// The session file: JSON <-> Session with strict, field-naming validation (iec/session_file.h).
+#include "iec/session_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <initializer_list>
+#include <tuple>
+#include <utility>
+
+#include "fx/effect.h"
+#include "fx/layout.h"
+#include "io/atomic_write.h"
+#include "io/genome_json.h"
+#include "neat/activation.h"
+
+namespace neatfx::iec {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kFormatName = "neatfx.session";
+constexpr size_t kMaxJsonDepth = 32;             ///< the format needs about 9
+constexpr size_t kMaxHistoryEntries = 1u << 20;  ///< per map of this generation's markings
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+    throw SessionFileError(where + ": " + what);
+}
+
+std::string at(const std::string& where, size_t i) { return where + "[" + std::to_string(i) + "]"; }
+std::string dot(const std::string& where, const char* key) { return where.empty() ? key : where + "." + key; }
+
+/// An object with exactly these keys (top level: "x-" keys ignored).
+void require_keys(const json& j, const std::string& where, std::initializer_list<const char*> keys,
+                  bool allow_x = false) {
+    if (!j.is_object()) fail(where.empty() ? "file" : where, "expected an object");
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        if (allow_x && it.key().rfind("x-", 0) == 0) continue;
+        if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return it.key() == k; }))
+            fail(dot(where, it.key().c_str()), "unknown field");
+    }
+    for (const char* k : keys)
+        if (!j.contains(k)) fail(dot(where, k), "missing");
+}
+
+int64_t get_int(const json& j, const std::string& where, int64_t lo, int64_t hi) {
+    if (!j.is_number_integer()) fail(where, "expected an integer");
+    if (j.is_number_unsigned() && j.get<uint64_t>() > static_cast<uint64_t>(hi))
+        fail(where, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    const int64_t v = j.get<int64_t>();
+    if (v < lo || v > hi)
+        fail(where, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+}
+
+uint64_t get_u64(const json& j, const std::string& where) {
+    if (!j.is_number_unsigned()) fail(where, "expected a non-negative integer");
+    return j.get<uint64_t>();
+}
+
+double get_double(const json& j, const std::string& where) {
+    if (!j.is_number()) fail(where, "expected a number");
+    const double d = j.get<double>();
+    if (!std::isfinite(d)) fail(where, "not a finite number");
+    return d;
+}
+
+bool get_bool(const json& j, const std::string& where) {
+    if (!j.is_boolean()) fail(where, "expected true or false");
+    return j.get<bool>();
+}
+
+std::string get_string(const json& j, const std::string& where, size_t max_bytes) {
+    if (!j.is_string()) fail(where, "expected a string");
+    const auto& s = j.get_ref<const std::string&>();
+    if (s.size() > max_bytes) fail(where, "longer than " + std::to_string(max_bytes) + " bytes");
+    return s;
+}
+
+const json& get_array(const json& j, const std::string& where, size_t max_size) {
+    if (!j.is_array()) fail(where, "expected an array");
+    if (j.size() > max_size) fail(where, "more than " + std::to_string(max_size) + " entries");
+    return j;
+}
+
+std::vector<int> get_ints(const json& j, const std::string& where, size_t max_size, int64_t lo, int64_t hi) {
+    std::vector<int> out;
+    const json& a = get_array(j, where, max_size);
+    for (size_t i = 0; i < a.size(); ++i) out.push_back(static_cast<int>(get_int(a[i], at(where, i), lo, hi)));
+    return out;
+}
+
+// --- evolution settings ---------------------------------------------------------------------
+
+using M = neat::MutationSettings;
+struct MutField { const char* name; double M::*member; };
+constexpr MutField kMutFields[] = {
+    {"weight_mutate_prob", &M::weight_mutate_prob},     {"weight_perturb_prob", &M::weight_perturb_prob},
+    {"weight_perturb_power", &M::weight_perturb_power}, {"weight_replace_range", &M::weight_replace_range},
+    {"weight_limit", &M::weight_limit},                 {"add_connection_prob", &M::add_connection_prob},
+    {"add_node_prob", &M::add_node_prob},               {"toggle_enable_prob", &M::toggle_enable_prob},
+    {"activation_change_prob", &M::activation_change_prob},
+    {"node_activation_prob", &M::node_activation_prob},
+};
+
+json evolution_to_json(const EvolutionSettings& e) {
+    json j = json::object();
+    for (const auto& f : kMutFields) j[f.name] = e.mutation.*f.member;
+    j["add_connection_tries"] = e.mutation.add_connection_tries;
+    json acts = json::array();
+    for (const auto a : e.mutation.allowed_activations) acts.push_back(std::string(neat::activation_name(a)));
+    j["allowed_activations"] = std::move(acts);
+    j["strength"] = e.strength;
+    j["refine"] = e.refine;
+    j["refine_power"] = e.refine_power;
+    j["keep_parent"] = e.keep_parent;
+    return j;
+}
+
+EvolutionSettings evolution_from_json(const json& j) {
+    const std::string w = "evolution";
+    require_keys(j, w, {"weight_mutate_prob", "weight_perturb_prob", "weight_perturb_power",
+                        "weight_replace_range", "weight_limit", "add_connection_prob", "add_node_prob",
+                        "toggle_enable_prob", "activation_change_prob", "node_activation_prob",
+                        "add_connection_tries", "allowed_activations", "strength", "refine",
+                        "refine_power", "keep_parent"});
+    EvolutionSettings e;
+    for (const auto& f : kMutFields) e.mutation.*f.member = get_double(j[f.name], dot(w, f.name));
+    e.mutation.add_connection_tries =
+        static_cast<int>(get_int(j["add_connection_tries"], dot(w, "add_connection_tries"), 1, 1000));
+    const std::string wa = dot(w, "allowed_activations");
+    const json& acts = get_array(j["allowed_activations"], wa, neat::kActivationCount);
+    e.mutation.allowed_activations.clear();
+    for (size_t i = 0; i < acts.size(); ++i) {
+        const auto a = neat::activation_from_name(get_string(acts[i], at(wa, i), 64));
+        if (!a) fail(at(wa, i), "unknown activation \"" + acts[i].get<std::string>() + "\"");
+        e.mutation.allowed_activations.push_back(*a);
+    }
+    e.strength = get_double(j["strength"], dot(w, "strength"));
+    e.refine = get_bool(j["refine"], dot(w, "refine"));
+    e.refine_power = get_double(j["refine_power"], dot(w, "refine_power"));
+    e.keep_parent = get_bool(j["keep_parent"], dot(w, "keep_parent"));
+    return e;
+}
+
+// --- class and settings: through the effect file's own reader -----------------------------------
+
+json settings_to_json(fx::EffectClass cls, const fx::EffectSettings& s) {
+    io::EffectFile f;
+    f.effect.cls = cls;
+    f.effect.settings = s;
+    return io::effect_to_json(f)["settings"];
+}
+
+/// Reads class and settings by wrapping them in an effect object (with a placeholder minimal
+/// genome of their layout) for io::effect_from_json, so the rules and messages are the effect
+/// file's ("settings.ttl_max: ...").
+std::pair<fx::EffectClass, fx::EffectSettings> class_settings_from_json(const json& cls_j, const json& s_j) {
+    if (!cls_j.is_string()) fail("class", "expected a class name (generic, beam, plane, trail)");
+    const auto cls = fx::class_from_name(cls_j.get_ref<const std::string&>());
+    if (!cls) fail("class", "unknown class \"" + get_string(cls_j, "class", 64) + "\" (generic, beam, plane, trail)");
+    if (!s_j.is_object()) fail("settings", "expected an object");
+    fx::Effect probe;
+    probe.cls = *cls;
+    probe.settings = fx::default_settings(*cls);
+    for (auto [name, flag] : {std::pair{"input_age", &fx::EffectSettings::input_age},
+                              std::pair{"input_random", &fx::EffectSettings::input_random},
+                              std::pair{"input_time", &fx::EffectSettings::input_time},
+                              std::pair{"output_size", &fx::EffectSettings::output_size},
+                              std::pair{"output_alpha", &fx::EffectSettings::output_alpha}})
+        if (s_j.contains(name) && s_j[name].is_boolean()) probe.settings.*flag = s_j[name].get<bool>();
+    const fx::NetworkLayout layout = fx::effect_layout(probe);
+    Rng rng(0);
+    const neat::Genome placeholder = neat::minimal_genome(layout.minimal(), neat::Activation::Tanh,
+                                                          neat::Activation::Identity, 0.0, rng);
+    const json wrapped = {{"format", {{"name", "neatfx.effect"}, {"version", io::kEffectFormatVersion}}},
+                          {"class", cls_j},
+                          {"settings", s_j},
+                          {"network", {{"inputs", layout.inputs}, {"outputs", layout.outputs}}},
+                          {"genome", io::genome_to_json(placeholder)}};
+    try {
+        const io::EffectFile f = io::effect_from_json(wrapped);
+        return {f.effect.cls, f.effect.settings};
+    } catch (const io::EffectFileError& e) {
+        throw SessionFileError(e.what());
+    }
+}
+
+// --- innovation history and rng -------------------------------------------------------------------
+
+json history_to_json(const neat::InnovationHistory& h) {
+    json conns = json::array(), splits = json::array();
+    for (const auto& [pair, inno] : h.connections) conns.push_back({pair.first, pair.second, inno});
+    for (const auto& [split, m] : h.splits) splits.push_back({split, m.node, m.in_to_new, m.new_to_out});
+    return {{"next_node_id", h.next_node_id}, {"next_innovation", h.next_innovation},
+            {"generation", h.generation}, {"connections", std::move(conns)}, {"splits", std::move(splits)}};
+}
+
+std::vector<uint32_t> get_u32s(const json& j, const std::string& where, size_t count) {
+    if (!j.is_array() || j.size() != count) fail(where, "expected an array of " + std::to_string(count) + " integers");
+    std::vector<uint32_t> out;
+    for (size_t i = 0; i < count; ++i) out.push_back(static_cast<uint32_t>(get_int(j[i], at(where, i), 0, UINT32_MAX)));
+    return out;
+}
+
+neat::InnovationHistory history_from_json(const json& j) {
+    const std::string w = "history";
+    require_keys(j, w, {"next_node_id", "next_innovation", "generation", "connections", "splits"});
+    neat::InnovationHistory h;
+    h.next_node_id = static_cast<neat::NodeId>(get_int(j["next_node_id"], dot(w, "next_node_id"), 0, UINT32_MAX));
+    h.next_innovation = static_cast<neat::Innovation>(get_int(j["next_innovation"], dot(w, "next_innovation"), 0, UINT32_MAX));
+    h.generation = get_u64(j["generation"], dot(w, "generation"));
+    const std::string wc = dot(w, "connections"), ws = dot(w, "splits");
+    const json& conns = get_array(j["connections"], wc, kMaxHistoryEntries);
+    for (size_t i = 0; i < conns.size(); ++i) {
+        const auto v = get_u32s(conns[i], at(wc, i), 3);
+        if (!h.connections.emplace(std::pair{v[0], v[1]}, v[2]).second) fail(at(wc, i), "pair listed twice");
+    }
+    const json& splits = get_array(j["splits"], ws, kMaxHistoryEntries);
+    for (size_t i = 0; i < splits.size(); ++i) {
+        const auto v = get_u32s(splits[i], at(ws, i), 4);
+        if (!h.splits.emplace(v[0], neat::SplitMarking{v[1], v[2], v[3]}).second) fail(at(ws, i), "split listed twice");
+    }
+    return h;
+}
+
+json rng_to_json(const Rng& rng) {
+    json a = json::array();
+    for (const uint64_t word : rng.s) {
+        char buf[17];
+        std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(word));
+        a.push_back(buf);
+    }
+    return a;
+}
+
+Rng rng_from_json(const json& j) {
+    if (!j.is_array() || j.size() != 4) fail("rng", "expected an array of 4 strings of 16 hex digits");
+    Rng rng;
+    for (size_t i = 0; i < 4; ++i) {
+        const std::string s = get_string(j[i], at("rng", i), 16);
+        uint64_t v = 0;
+        if (s.size() != 16) fail(at("rng", i), "expected 16 hex digits");
+        for (const char c : s) {
+            const int d = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
+            if (d < 0) fail(at("rng", i), "expected 16 lower-case hex digits");
+            v = v << 4 | static_cast<uint64_t>(d);
+        }
+        rng.s[i] = v;
+    }
+    return rng;
+}
+
+// --- generations ------------------------------------------------------------------------------
+
+json generation_to_json(const Generation& g) {
+    json j = json::object();  // assignments, not an initializer list, which would copy the effects
+    j["parent"] = g.parent;
+    j["origin"] = std::string(origin_name(g.origin));
+    j["bred_from"] = g.bred_from;
+    j["selection"] = g.selection;
+    j["source"] = g.source;
+    json& cands = j["candidates"] = json::array();
+    for (const auto& c : g.candidates) cands.push_back(io::effect_to_json(c));
+    return j;
+}
+
+Generation generation_from_json(const json& j, const std::string& w, size_t count) {
+    require_keys(j, w, {"parent", "origin", "bred_from", "selection", "source", "candidates"});
+    Generation g;
+    g.parent = static_cast<int>(get_int(j["parent"], dot(w, "parent"), -1, static_cast<int64_t>(count)));
+    const auto origin = origin_from_name(get_string(j["origin"], dot(w, "origin"), 64));
+    if (!origin) fail(dot(w, "origin"), "expected random, offspring or seed");
+    g.origin = *origin;
+    g.bred_from = get_ints(j["bred_from"], dot(w, "bred_from"), kCandidates, 0, kCandidates - 1);
+    g.selection = get_ints(j["selection"], dot(w, "selection"), kCandidates, 0, kCandidates - 1);
+    g.source = get_string(j["source"], dot(w, "source"), kMaxSourceBytes);
+    const std::string wc = dot(w, "candidates");
+    const json& cands = j["candidates"];
+    if (!cands.is_array() || cands.size() != kCandidates) fail(wc, "expected an array of 9 effects");
+    for (size_t k = 0; k < cands.size(); ++k) {
+        try {
+            g.candidates[k] = io::effect_from_json(cands[k]);
+        } catch (const io::EffectFileError& e) {
+            fail(at(wc, k), e.what());
+        }
+    }
+    return g;
+}
+
+/// The deepest nesting of [ and { in `text` (outside strings); stops counting past `limit`.
+size_t nesting_depth(std::string_view text, size_t limit) {
+    size_t depth = 0, deepest = 0;
+    bool in_string = false, escaped = false;
+    for (const char c : text) {
+        if (in_string) {
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            deepest = std::max(deepest, ++depth);
+            if (deepest > limit) return deepest;
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
+}  // namespace
+
+json session_to_json(const Session& session) {
+    const SessionState& s = session.state();
+    json j = {{"format", {{"name", kFormatName}, {"version", kSessionFormatVersion}}},
+              {"class", std::string(fx::class_name(s.cls))},
+              {"settings", settings_to_json(s.cls, s.settings)},
+              {"evolution", evolution_to_json(s.evolution)},
+              {"history", history_to_json(s.history)},
+              {"rng", rng_to_json(s.rng)},
+              {"current", s.current},
+              {"undo", s.undo},
+              {"redo", s.redo}};
+    json& gens = j["generations"] = json::array();
+    for (const auto& g : s.generations) gens.push_back(generation_to_json(g));
+    return j;
+}
+
+Session session_from_json(const json& j) {
+    if (!j.is_object()) fail("file", "expected a JSON object");
+    const auto fmt = j.find("format");
+    if (fmt == j.end()) fail("format", "missing");
+    require_keys(*fmt, "format", {"name", "version"});
+    if (!(*fmt)["name"].is_string() || (*fmt)["name"].get_ref<const std::string&>() != kFormatName)
+        fail("format.name", "expected \"neatfx.session\" (is this a session file?)");
+    const int64_t version = get_int((*fmt)["version"], "format.version", 1, INT64_MAX);
+    if (version > kSessionFormatVersion)
+        fail("format.version", "file is format version " + std::to_string(version) +
+                                   "; this build reads up to " + std::to_string(kSessionFormatVersion));
+    require_keys(j, "", {"format", "class", "settings", "evolution", "history", "rng", "generations",
+                         "current", "undo", "redo"}, /*allow_x=*/true);
+    SessionState st;
+    std::tie(st.cls, st.settings) = class_settings_from_json(j["class"], j["settings"]);
+    st.evolution = evolution_from_json(j["evolution"]);
+    st.history = history_from_json(j["history"]);
+    st.rng = rng_from_json(j["rng"]);
+    const json& gens = get_array(j["generations"], "generations", kMaxGenerations);
+    if (gens.empty()) fail("generations", "a session holds at least one generation");
+    const auto n = static_cast<int64_t>(gens.size());
+    for (size_t i = 0; i < gens.size(); ++i)
+        st.generations.push_back(generation_from_json(gens[i], at("generations", i), gens.size()));
+    st.current = static_cast<int>(get_int(j["current"], "current", 0, std::max<int64_t>(0, n - 1)));
+    st.undo = get_ints(j["undo"], "undo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
+    st.redo = get_ints(j["redo"], "redo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
+    Session session;
+    if (std::string err = session.restore(std::move(st)); !err.empty()) throw SessionFileError(err);
+    return session;
+}
+
+std::string session_to_text(const Session& session) {
+    return session_to_json(session).dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
+Session session_from_text(std::string_view text) {
+    if (text.size() > kMaxSessionFileBytes)
+        fail("file", std::to_string(text.size()) + " bytes is larger than the limit of " +
+                         std::to_string(kMaxSessionFileBytes));
+    if (nesting_depth(text, kMaxJsonDepth) > kMaxJsonDepth)
+        fail("file", "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    json j;
+    try {
+        j = json::parse(text);
+    } catch (const json::exception& e) {
+        fail("file", std::string("not valid JSON (truncated?): ") + e.what());
+    }
+    return session_from_json(j);
+}
+
+void save_session(const std::filesystem::path& path, const Session& session) {
+    const std::string text = session_to_text(session);
+    if (text.size() > kMaxSessionFileBytes)
+        throw SessionFileError(path.string() + ": the session is " + std::to_string(text.size() >> 20) +
+                               " MiB, over the " + std::to_string(kMaxSessionFileBytes >> 20) +
+                               " MiB a session file may hold; save the effect and open it in a new session");
+    if (std::string err = io::write_file_atomic(path, text); !err.empty())
+        throw SessionFileError(err);
+}
+
+Session load_session(const std::filesystem::path& path) {
+    const std::string name = path.string();
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status)) throw SessionFileError(name + ": cannot open (no such file)");
+    if (!std::filesystem::is_regular_file(status)) throw SessionFileError(name + ": not a regular file");
+    const uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec) throw SessionFileError(name + ": cannot read its size (" + ec.message() + ")");
+    if (size > kMaxSessionFileBytes)
+        throw SessionFileError(name + ": " + std::to_string(size) + " bytes is larger than the limit of " +
+                               std::to_string(kMaxSessionFileBytes) + " bytes for a session file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SessionFileError(name + ": cannot open");
+    std::string text(static_cast<size_t>(size) + 1, '\0');  // one byte more: did it grow?
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<size_t>(in.gcount()));
+    if (in.bad()) throw SessionFileError(name + ": read failed");
+    try {
+        return session_from_text(text);
+    } catch (const SessionFileError& e) {
+        throw SessionFileError(name + ": " + e.what());
+    }
+}
+
+}  // namespace neatfx::iec

@@ -1,0 +1,71 @@
+// The session file: a whole iec::Session (iec/session.h) as versioned, strictly validated JSON,
+// so the editor can autosave after every action and reopen exactly where it was, after a crash
+// or kill -9 too. Version 1, written compact (one line) with keys in sorted order:
+//
+//   { "format":     {"name": "neatfx.session", "version": 1},
+//     "class":      "beam",                        // class of reset's candidates
+//     "settings":   { as the effect file's "settings" (io/effect_file.h), every field },
+//     "evolution":  { "strength": 1, "refine": false, "refine_power": 0.05, "keep_parent": true,
+//                     "weight_mutate_prob": 0.8, ..., "allowed_activations": ["tanh", ...] },
+//     "history":    { "next_node_id": 12, "next_innovation": 34, "generation": 5,
+//                     "connections": [[in, out, innovation], ...],        // this generation's
+//                     "splits": [[split, node, in_to_new, new_to_out], ...] },
+//     "rng":        ["16 hex digits" x 4],         // xoshiro256** state words
+//     "generations": [ { "parent": -1, "origin": "random" | "offspring" | "seed",
+//                        "bred_from": [slots], "selection": [slots], "source": "",
+//                        "candidates": [ nine effect-file objects (io::effect_to_json) ] } ],
+//     "current": 3, "undo": [0, 1, 2], "redo": [] }
+//
+// Rules (the loader): every field is required and unknown fields are refused (keys beginning
+// "x-" at the top level are ignored); candidates load through io::effect_from_json (so older
+// effect versions migrate); then Session::restore checks the whole (indices, the tree, the
+// innovation counters). Errors name the field ("generations[2].candidates[4].genome.nodes[3]
+// .id: ..."). A newer version, a wrong "format.name", text over kMaxSessionFileBytes or nested
+// deeper than 32 levels are refused before anything else.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "iec/session.h"
+
+namespace neatfx::iec {
+
+/// Thrown for a bad session file or a failed save; what() = "field.path: reason" (the file
+/// functions prefix the path).
+struct SessionFileError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+inline constexpr int kSessionFormatVersion = 1;
+inline constexpr size_t kMaxSessionFileBytes = size_t{256} << 20;  ///< bytes (~40 KB per generation of small genomes)
+
+/// The JSON object for `session` (format above).
+nlohmann::json session_to_json(const Session& session);
+
+/// Parses and validates; throws SessionFileError naming the field. The session is clean
+/// (dirty() false).
+Session session_from_json(const nlohmann::json& j);
+
+/// Compact JSON, sorted keys, trailing newline: the same session gives the same bytes.
+std::string session_to_text(const Session& session);
+
+/// Refuses text over kMaxSessionFileBytes or nested too deep before parsing, then parses and
+/// validates. Throws SessionFileError.
+Session session_from_text(std::string_view text);
+
+/// Writes atomically (temporary file, fsync, rename): a crash leaves the old file or the new
+/// one. Throws SessionFileError naming the path (also when the text would exceed
+/// kMaxSessionFileBytes, which load_session could not read back; the old file stays). The
+/// caller marks the session saved.
+void save_session(const std::filesystem::path& path, const Session& session);
+
+/// Reads (size checked first) and validates. Throws SessionFileError beginning with the path.
+Session load_session(const std::filesystem::path& path);
+
+}  // namespace neatfx::iec

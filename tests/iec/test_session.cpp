@@ -1,0 +1,459 @@
+// The interactive-evolution session (iec/session.h): new generation, reset, selection, undo,
+// redo, branching, seeding from a file, settings, refine mode, determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+#include "iec/session.h"
+#include "iec/session_file.h"
+#include "io/effect_ops.h"
+#include "session_test_util.h"
+
+namespace neatfx::iec {
+namespace {
+
+using testing::hidden_ids;
+using testing::innovations;
+
+void expect_minimal(const io::EffectFile& f, fx::EffectClass cls) {
+    EXPECT_EQ(fx::check_effect(f.effect), "");
+    EXPECT_EQ(f.effect.cls, cls);
+    EXPECT_EQ(f.effect.genome.num_hidden(), 0);
+    const auto layout = fx::effect_layout(f.effect).minimal();
+    EXPECT_EQ(static_cast<int>(f.effect.genome.connections.size()), layout.num_connections());
+    EXPECT_EQ(f.effect.genome.num_enabled_connections(), layout.num_connections());
+    EXPECT_TRUE(f.lineage.parents.empty());
+    EXPECT_EQ(f.lineage.generation, 0u);
+    EXPECT_EQ(f.lineage.id.size(), 16u);
+}
+
+EvolutionSettings with_add_node_always(const Session& s) {
+    EvolutionSettings e = s.evolution();
+    e.mutation.add_node_prob = 1.0;
+    e.mutation.activation_change_prob = 0.0;
+    return e;
+}
+
+TEST(Session, StartsWithNineRandomMinimalCandidatesOfItsClass) {
+    const Session s(11, fx::EffectClass::Trail);
+    ASSERT_EQ(s.generation_count(), 1);
+    EXPECT_EQ(s.current(), 0);
+    EXPECT_FALSE(s.can_undo());
+    EXPECT_FALSE(s.can_redo());
+    EXPECT_FALSE(s.dirty());
+    std::set<std::string> ids;
+    for (const auto& c : s.candidates()) {
+        expect_minimal(c, fx::EffectClass::Trail);
+        ids.insert(c.lineage.id);
+    }
+    EXPECT_EQ(ids.size(), 9u);
+    EXPECT_EQ(s.label(0), "Gen 0 (random)");
+}
+
+TEST(Session, NewGenerationWithNothingSelectedIsRefusedWithAMessage) {
+    Session s(1);
+    EXPECT_EQ(s.new_generation(), "select a candidate first");
+    EXPECT_EQ(s.generation_count(), 1);
+    EXPECT_EQ(s.revision(), 0u);
+}
+
+TEST(Session, NewGenerationGivesNineValidOffspringOfTheSelectedParent) {
+    Session s(2);
+    ASSERT_EQ(s.select(4), "");
+    const io::EffectFile parent = s.candidate(4);
+    ASSERT_EQ(s.new_generation(), "");
+    ASSERT_EQ(s.generation_count(), 2);
+    EXPECT_EQ(s.current(), 1);
+    EXPECT_EQ(s.generation(1).parent, 0);
+    EXPECT_EQ(s.generation(1).origin, Origin::Offspring);
+    EXPECT_EQ(s.generation(1).bred_from, std::vector<int>{4});
+    EXPECT_TRUE(s.selection().empty());
+    EXPECT_EQ(s.label(1), "Gen 1 (from 0)");
+    for (int k = 1; k < kCandidates; ++k) {
+        const io::EffectFile& c = s.candidate(k);
+        EXPECT_EQ(fx::check_effect(c.effect), "") << k;
+        EXPECT_FALSE(neat::has_cycle(c.effect.genome));
+        EXPECT_EQ(c.effect.cls, parent.effect.cls);
+        EXPECT_EQ(c.lineage.parents, std::vector<std::string>{parent.lineage.id});
+        EXPECT_EQ(c.lineage.generation, 1u);
+        EXPECT_NE(neat::genome_hash(c.effect.genome), neat::genome_hash(parent.effect.genome)) << k;
+    }
+}
+
+TEST(Session, KeepParentOnPutsTheParentUnchangedInSlotZero) {
+    Session s(3);
+    ASSERT_TRUE(s.evolution().keep_parent);  // the default
+    s.select(6);
+    const io::EffectFile parent = s.candidate(6);
+    s.new_generation();
+    EXPECT_EQ(io::effect_to_json(s.candidate(0)), io::effect_to_json(parent));
+}
+
+TEST(Session, KeepParentOffMakesAllNineOffspring) {
+    Session s(3);
+    EvolutionSettings e = s.evolution();
+    e.keep_parent = false;
+    ASSERT_EQ(s.set_evolution(e), "");
+    s.select(6);
+    const io::EffectFile parent = s.candidate(6);
+    s.new_generation();
+    for (const auto& c : s.candidates()) {
+        EXPECT_NE(c.lineage.id, parent.lineage.id);
+        EXPECT_EQ(c.lineage.parents, std::vector<std::string>{parent.lineage.id});
+        EXPECT_NE(neat::genome_hash(c.effect.genome), neat::genome_hash(parent.effect.genome));
+    }
+}
+
+TEST(Session, OffspringSplittingTheSameConnectionShareTheNodeIdAndInnovations) {
+    Session s(4);
+    ASSERT_EQ(s.set_evolution(with_add_node_always(s)), "");
+    s.select(0);
+    const neat::Genome parent = s.candidate(0).effect.genome;
+    s.new_generation();
+    std::map<neat::Innovation, std::array<uint32_t, 3>> by_split;  // split -> node, in->new, new->out
+    std::set<neat::NodeId> nodes;
+    for (int k = 1; k < kCandidates; ++k) {
+        const neat::Genome& g = s.candidate(k).effect.genome;
+        const auto hidden = hidden_ids(g);
+        ASSERT_EQ(hidden.size(), 1u) << k;  // add node with probability 1 on a minimal parent
+        const neat::NodeId h = *hidden.begin();
+        neat::Innovation split = 0, a = 0, b = 0;
+        for (const auto& c : g.connections) {
+            if (!c.enabled) split = c.innovation;
+            if (c.out == h) a = c.innovation;
+            if (c.in == h) b = c.innovation;
+        }
+        const auto [it, fresh] = by_split.try_emplace(split, std::array<uint32_t, 3>{h, a, b});
+        EXPECT_EQ(it->second, (std::array<uint32_t, 3>{h, a, b})) << "offspring " << k;
+        if (fresh) {
+            EXPECT_TRUE(nodes.insert(h).second) << "two splits got one node id";
+        }
+        EXPECT_GE(h, static_cast<neat::NodeId>(parent.nodes.size()));
+    }
+    EXPECT_LT(by_split.size(), 8u) << "no two offspring split the same connection with this seed";
+}
+
+TEST(Session, AllNineSplittingTheOnlyConnectionGetTheSameMarkingsAndTheNextGenerationNewOnes) {
+    Session s(5);
+    ASSERT_EQ(s.set_evolution(with_add_node_always(s)), "");
+    ASSERT_EQ(s.load_effect_as_seed(testing::one_connection_effect(fx::EffectClass::Generic, 9)), "");
+    std::set<neat::NodeId> nodes;
+    std::set<std::set<neat::Innovation>> genes;
+    for (int k = 1; k < kCandidates; ++k) {
+        nodes.insert(*hidden_ids(s.candidate(k).effect.genome).begin());
+        genes.insert(innovations(s.candidate(k).effect.genome));
+    }
+    EXPECT_EQ(nodes.size(), 1u);
+    EXPECT_EQ(genes.size(), 1u);
+    // The same split in the next generation is a new mutation with new markings.
+    s.select(0);  // the seed, kept unchanged
+    s.new_generation();
+    const neat::NodeId next = *hidden_ids(s.candidate(1).effect.genome).begin();
+    EXPECT_GT(next, *nodes.begin());
+    EXPECT_EQ(hidden_ids(s.candidate(8).effect.genome), std::set<neat::NodeId>{next});
+}
+
+TEST(Session, SeveralSelectedParentsAreCrossedSoOffspringHoldGenesOfBoth) {
+    Session s(6);
+    s.set_evolution(with_add_node_always(s));
+    s.select(0);
+    s.new_generation();
+    int a = -1, b = -1;  // two offspring with different hidden nodes
+    for (int k = 1; k < kCandidates && b < 0; ++k)
+        for (int m = k + 1; m < kCandidates && b < 0; ++m)
+            if (hidden_ids(s.candidate(k).effect.genome) != hidden_ids(s.candidate(m).effect.genome)) a = k, b = m;
+    ASSERT_GE(b, 0);
+    const neat::NodeId ha = *hidden_ids(s.candidate(a).effect.genome).begin();
+    const neat::NodeId hb = *hidden_ids(s.candidate(b).effect.genome).begin();
+    const std::string ida = s.candidate(a).lineage.id, idb = s.candidate(b).lineage.id;
+    s.set_evolution(EvolutionSettings{});  // default rates: crossover, then ordinary mutation
+    s.select(a);
+    s.select(b, /*additive=*/true);
+    ASSERT_EQ(s.new_generation(), "");
+    EXPECT_EQ(s.label(2), "Gen 2 (from 1, 2 parents)");
+    EXPECT_EQ(s.candidate(0).lineage.id, ida);  // the first selected parent is kept
+    for (int k = 1; k < kCandidates; ++k) {
+        const auto& c = s.candidate(k);
+        const auto hidden = hidden_ids(c.effect.genome);
+        EXPECT_TRUE(hidden.count(ha) && hidden.count(hb)) << "offspring " << k;
+        EXPECT_EQ(std::set<std::string>(c.lineage.parents.begin(), c.lineage.parents.end()),
+                  (std::set<std::string>{ida, idb}));
+        EXPECT_EQ(c.lineage.generation, 2u);
+        EXPECT_EQ(fx::check_effect(c.effect), "");
+        EXPECT_FALSE(neat::has_cycle(c.effect.genome));
+    }
+}
+
+TEST(Session, ResetGivesNineFreshMinimalCandidatesOfTheChosenClassAsANewRoot) {
+    Session s(7);
+    s.select(1);
+    s.new_generation();
+    std::set<std::string> before;
+    for (const auto& c : s.candidates()) before.insert(c.lineage.id);
+    ASSERT_EQ(s.set_class(fx::EffectClass::Plane), "");
+    EXPECT_EQ(s.candidate(0).effect.cls, fx::EffectClass::Generic);  // until the reset
+    ASSERT_EQ(s.reset(), "");
+    EXPECT_EQ(s.current(), 2);
+    EXPECT_EQ(s.generation(2).parent, -1);
+    EXPECT_EQ(s.generation(2).origin, Origin::Random);
+    EXPECT_EQ(s.label(2), "Gen 2 (random)");
+    for (const auto& c : s.candidates()) {
+        expect_minimal(c, fx::EffectClass::Plane);
+        EXPECT_FALSE(before.count(c.lineage.id));
+    }
+    ASSERT_EQ(s.undo(), "");  // reset is undoable
+    EXPECT_EQ(s.current(), 1);
+}
+
+TEST(Session, ResetDrawsHiddenActivationsFromTheAllowedSet) {
+    Session s(8);
+    EvolutionSettings e = s.evolution();
+    e.mutation.allowed_activations = {neat::Activation::Gaussian, neat::Activation::Abs};
+    ASSERT_EQ(s.set_evolution(e), "");
+    s.reset();
+    for (const auto& c : s.candidates()) {
+        const auto act = c.effect.genome.hidden_activation;
+        EXPECT_TRUE(act == neat::Activation::Gaussian || act == neat::Activation::Abs);
+    }
+}
+
+TEST(Session, UndoReturnsToThePreviousGenerationWithItsSelectionAndRedoRestores) {
+    Session s(9);
+    s.select(2);
+    s.new_generation();  // gen 1
+    s.select(5);
+    s.toggle_select(6);
+    const auto gen1 = io::effect_to_json(s.candidate(3));
+    s.new_generation();  // gen 2
+    s.select(8);
+    ASSERT_EQ(s.undo(), "");
+    EXPECT_EQ(s.current(), 1);
+    EXPECT_EQ(std::vector<int>(s.selection().begin(), s.selection().end()), (std::vector<int>{5, 6}));
+    EXPECT_EQ(io::effect_to_json(s.candidate(3)), gen1);
+    ASSERT_EQ(s.undo(), "");
+    EXPECT_EQ(s.current(), 0);
+    EXPECT_EQ(std::vector<int>(s.selection().begin(), s.selection().end()), std::vector<int>{2});
+    EXPECT_FALSE(s.can_undo());
+    EXPECT_EQ(s.undo(), "nothing to undo");
+    ASSERT_EQ(s.redo(), "");
+    ASSERT_EQ(s.redo(), "");
+    EXPECT_EQ(s.current(), 2);
+    EXPECT_EQ(std::vector<int>(s.selection().begin(), s.selection().end()), std::vector<int>{8});
+    EXPECT_FALSE(s.can_redo());
+    EXPECT_EQ(s.redo(), "nothing to redo");
+    // A new generation after undo clears redo but loses nothing: the tree branches.
+    s.undo();
+    s.new_generation();
+    EXPECT_FALSE(s.can_redo());
+    EXPECT_EQ(s.children(1), (std::vector<int>{2, 3}));
+}
+
+TEST(Session, GoToAnEarlierGenerationThenNewGenerationBranchesTheTree) {
+    Session s(10);
+    s.select(0);
+    s.new_generation();  // 1
+    s.select(0);
+    s.new_generation();  // 2
+    ASSERT_EQ(s.go_to(0), "");
+    EXPECT_EQ(s.current(), 0);
+    s.select(4);
+    ASSERT_EQ(s.new_generation(), "");
+    EXPECT_EQ(s.current(), 3);
+    EXPECT_EQ(s.generation(3).parent, 0);
+    EXPECT_EQ(s.children(0), (std::vector<int>{1, 3}));
+    EXPECT_EQ(s.children(1), std::vector<int>{2});
+    const auto list = s.history_list();
+    ASSERT_EQ(list.size(), 4u);
+    EXPECT_EQ(list[2].depth, 2);
+    EXPECT_EQ(list[3].depth, 1);
+    EXPECT_EQ(list[3].label, "Gen 3 (from 0)");
+    EXPECT_TRUE(list[3].current);
+    EXPECT_FALSE(list[2].current);
+    s.undo();
+    EXPECT_EQ(s.current(), 0);
+    s.undo();  // back to where go_to left
+    EXPECT_EQ(s.current(), 2);
+    EXPECT_NE(s.go_to(4), "");
+    EXPECT_NE(s.go_to(-1), "");
+}
+
+TEST(Session, RefineModeChangesWeightsOnlyInSmallSteps) {
+    Session s(12);
+    s.select(0);
+    s.set_evolution(with_add_node_always(s));
+    s.new_generation();  // a parent with a hidden node
+    EvolutionSettings e = with_add_node_always(s);
+    e.mutation.add_connection_prob = 1.0;
+    e.mutation.activation_change_prob = 1.0;
+    e.mutation.toggle_enable_prob = 1.0;
+    e.refine = true;  // overrides every structural rate
+    ASSERT_EQ(s.set_evolution(e), "");
+    s.select(3);
+    const neat::Genome parent = s.candidate(3).effect.genome;
+    s.new_generation();
+    for (int k = 1; k < kCandidates; ++k) {
+        const neat::Genome& g = s.candidate(k).effect.genome;
+        ASSERT_EQ(g.nodes.size(), parent.nodes.size());
+        ASSERT_EQ(g.connections.size(), parent.connections.size());
+        EXPECT_EQ(g.hidden_activation, parent.hidden_activation);
+        double largest = 0.0;
+        for (size_t i = 0; i < g.connections.size(); ++i) {
+            const auto &c = g.connections[i], &p = parent.connections[i];
+            EXPECT_EQ(c.innovation, p.innovation);
+            EXPECT_EQ(c.in, p.in);
+            EXPECT_EQ(c.out, p.out);
+            EXPECT_EQ(c.enabled, p.enabled);
+            largest = std::max(largest, std::abs(c.weight - p.weight));
+        }
+        EXPECT_GT(largest, 0.0) << k;
+        EXPECT_LT(largest, 0.4) << k;  // refine_power 0.05: eight standard deviations
+    }
+}
+
+TEST(Session, StrengthZeroGivesClonesOfTheParent) {
+    Session s(13);
+    EvolutionSettings e = s.evolution();
+    e.strength = 0.0;
+    s.set_evolution(e);
+    s.select(2);
+    const uint64_t parent = neat::genome_hash(s.candidate(2).effect.genome);
+    s.new_generation();
+    for (const auto& c : s.candidates()) EXPECT_EQ(neat::genome_hash(c.effect.genome), parent);
+}
+
+TEST(Session, SettingsApplyToTheCurrentCandidatesAndOffspringAndLayoutOptionsAtTheNextReset) {
+    Session s(14);
+    fx::EffectSettings st = s.settings();
+    st.ttl_min = 0.5f;
+    st.shape = fx::Shape::Ring;
+    st.input_age = true;
+    ASSERT_EQ(s.set_settings(st), "");
+    for (const auto& c : s.candidates()) {
+        EXPECT_EQ(c.effect.settings.ttl_min, 0.5f);
+        EXPECT_EQ(c.effect.settings.shape, fx::Shape::Ring);
+        EXPECT_FALSE(c.effect.settings.input_age);  // its genome was made without the input
+        EXPECT_EQ(fx::check_effect(c.effect), "");
+    }
+    EXPECT_EQ(s.caption(0).shape, "ring");
+    s.select(0);
+    s.new_generation();
+    EXPECT_EQ(s.candidate(5).effect.settings.shape, fx::Shape::Ring);
+    EXPECT_FALSE(s.candidate(5).effect.settings.input_age);
+    s.reset();
+    EXPECT_TRUE(s.candidate(5).effect.settings.input_age);
+    EXPECT_EQ(s.candidate(5).effect.genome.num_inputs(), 5);
+    EXPECT_EQ(s.caption(5).inputs, "Px Py Pz Dc Age");
+}
+
+TEST(Session, MisuseReturnsAMessageAndChangesNothing) {
+    Session s(15);
+    EXPECT_NE(s.select(9), "");
+    EXPECT_NE(s.select(-1), "");
+    EXPECT_NE(s.toggle_select(9), "");
+    EXPECT_NE(s.go_to(3), "");
+    fx::EffectSettings st = s.settings();
+    st.ttl_max = -1.0f;
+    EXPECT_EQ(s.set_settings(st).rfind("settings.ttl", 0), 0u) << s.set_settings(st);
+    EvolutionSettings e = s.evolution();
+    e.mutation.add_node_prob = 2.0;
+    EXPECT_EQ(s.set_evolution(e), "evolution.add_node_prob: must be a probability in [0, 1]");
+    e = {};
+    e.strength = std::nan("");
+    EXPECT_NE(s.set_evolution(e), "");
+    EXPECT_NE(s.set_class(static_cast<fx::EffectClass>(9)), "");
+    EXPECT_NE(s.save_candidate(12, "/tmp/x.neatfx"), "");
+    EXPECT_NE(s.open_effect("/nonexistent/dir/none.neatfx"), "");
+    EXPECT_EQ(s.revision(), 0u);
+    EXPECT_EQ(s.generation_count(), 1);
+}
+
+TEST(Session, OpenEffectSeedsARootWithTheFileAndEightOffspring) {
+    const auto dir = testing::temp_dir("open");
+    Session other(16, fx::EffectClass::Beam);
+    io::EffectFile file = io::mutate_effect(other.candidate(0), 3, 8.0);
+    for (int r = 0; r < 6; ++r) file = io::mutate_effect(file, 100 + static_cast<uint64_t>(r), 8.0);
+    file.metadata.name = "fire";
+    file.effect.settings.emission_rate = 77.0f;
+    io::save_effect(dir / "fire.neatfx", file);
+
+    Session s(17, fx::EffectClass::Generic);
+    ASSERT_EQ(s.open_effect(dir / "fire.neatfx"), "");
+    EXPECT_EQ(s.current(), 1);
+    EXPECT_EQ(s.generation(1).origin, Origin::Seed);
+    EXPECT_EQ(s.generation(1).parent, -1);
+    EXPECT_EQ(s.label(1), "Gen 1 (opened fire.neatfx)");
+    EXPECT_EQ(s.cls(), fx::EffectClass::Beam);
+    EXPECT_EQ(s.settings().emission_rate, 77.0f);
+    EXPECT_EQ(io::effect_to_json(s.candidate(0)), io::effect_to_json(file));
+    uint32_t max_node = 0;
+    for (const auto& n : file.effect.genome.nodes) max_node = std::max(max_node, n.id);
+    EXPECT_GT(s.innovations().next_node_id, max_node);
+    for (int k = 1; k < kCandidates; ++k) {
+        EXPECT_EQ(s.candidate(k).lineage.parents, std::vector<std::string>{file.lineage.id});
+        EXPECT_EQ(fx::check_effect(s.candidate(k).effect), "");
+        for (const auto& n : s.candidate(k).effect.genome.nodes)
+            if (file.effect.genome.node_index(n.id) < 0) {
+                EXPECT_GT(n.id, max_node);
+            }
+    }
+    // A bad effect is refused with a message.
+    io::EffectFile bad = file;
+    bad.effect.genome.connections[0].out = 999;
+    EXPECT_EQ(s.load_effect_as_seed(bad).rfind("cannot open this effect: ", 0), 0u);
+    EXPECT_EQ(s.generation_count(), 2);
+    // Save effect writes the chosen candidate.
+    ASSERT_EQ(s.save_candidate(4, dir / "out.neatfx", "my beam"), "");
+    const io::EffectFile saved = io::load_effect(dir / "out.neatfx");
+    EXPECT_EQ(saved.metadata.name, "my beam");
+    EXPECT_EQ(saved.lineage.id, s.candidate(4).lineage.id);
+    EXPECT_NE(s.save_candidate(4, dir / "no" / "such" / "dir.neatfx"), "");
+    std::filesystem::remove_all(dir);
+}
+
+TEST(Session, CaptionsNameTheActivationShapeAndInputs) {
+    const Session s(18, fx::EffectClass::Plane);
+    const Caption c = s.caption(2);
+    EXPECT_EQ(c.activation, neat::activation_name(s.candidate(2).effect.genome.hidden_activation));
+    EXPECT_EQ(c.shape, "sphere");
+    EXPECT_EQ(c.inputs, "Px Pz Dc");
+    EXPECT_EQ(c.structure, "0 hidden, 20 connections");
+    EXPECT_EQ(c.text(), c.activation + " | sphere | Px Pz Dc");
+}
+
+TEST(Session, EveryChangeBumpsTheRevisionAndMarkSavedClearsDirty) {
+    Session s(19);
+    EXPECT_FALSE(s.dirty());
+    s.select(1);
+    EXPECT_TRUE(s.dirty());
+    const uint64_t r = s.revision();
+    s.mark_saved();
+    EXPECT_FALSE(s.dirty());
+    s.new_generation();
+    EXPECT_GT(s.revision(), r);
+    EXPECT_TRUE(s.dirty());
+    s.mark_saved();
+    s.clear_selection();  // nothing selected: no change
+    s.go_to(s.current());
+    EXPECT_FALSE(s.dirty());
+    s.select(2);
+    s.mark_saved();
+    s.select(2);  // already the selection: no change
+    EXPECT_FALSE(s.dirty());
+}
+
+TEST(Session, TheSameSeedAndActionsGiveTheSameSessionAndAnotherSeedAnother) {
+    Session a(20), b(20), c(21);
+    testing::run_script(a);
+    testing::run_script(b);
+    testing::run_script(c);
+    EXPECT_EQ(session_to_text(a), session_to_text(b));
+    EXPECT_NE(session_to_text(a), session_to_text(c));
+    EXPECT_EQ(a.generation_count(), 6);
+    EXPECT_EQ(a.current(), 5);
+}
+
+}  // namespace
+}  // namespace neatfx::iec

@@ -1,0 +1,256 @@
+// The session file (iec/session_file.h): exact round trips, determinism across save and load,
+// strict refusal of bad files with the field named, and the fuzzer's seed corpus.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "iec/session_file.h"
+#include "session_test_util.h"
+
+namespace neatfx::iec {
+namespace {
+
+using nlohmann::json;
+
+std::string read_text(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void write_text(const std::filesystem::path& p, const std::string& text) {
+    std::ofstream(p, std::ios::binary) << text;
+}
+
+/// The error message session_from_json gives for `j`, or "" if it loads.
+std::string error_of(const json& j) {
+    try {
+        (void)session_from_json(j);
+    } catch (const SessionFileError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+std::string error_of_text(const std::string& text) {
+    try {
+        (void)session_from_text(text);
+    } catch (const SessionFileError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+/// A session that went through every kind of action, with its innovation maps non-empty.
+Session scripted_session(uint64_t seed) {
+    Session s(seed);
+    testing::run_script(s);
+    EvolutionSettings e = s.evolution();
+    e.refine = false;
+    e.mutation.add_node_prob = 1.0;
+    e.mutation.allowed_activations = {neat::Activation::Sine, neat::Activation::Tanh};
+    s.set_evolution(e);
+    s.new_generation();  // from the selected slot 2: this generation's splits are recorded
+    s.select(1);
+    return s;
+}
+
+/// The next steps both copies of a session take in the determinism test.
+void continue_evolution(Session& s) {
+    s.select(4);
+    s.toggle_select(7);
+    s.new_generation();
+    s.select(0);
+    s.new_generation();
+    s.reset();
+    s.select(3);
+    s.new_generation();
+}
+
+TEST(SessionFile, SaveThenLoadGivesTheSameStateAndReSavingTheSameBytes) {
+    const auto dir = testing::temp_dir("roundtrip");
+    const Session s = scripted_session(30);
+    ASSERT_FALSE(s.innovations().splits.empty());
+    save_session(dir / "a.session", s);
+    const Session loaded = load_session(dir / "a.session");
+    EXPECT_FALSE(loaded.dirty());
+    EXPECT_EQ(loaded.current(), s.current());
+    EXPECT_EQ(loaded.generation_count(), s.generation_count());
+    EXPECT_EQ(loaded.can_undo(), s.can_undo());
+    EXPECT_EQ(loaded.can_redo(), s.can_redo());
+    EXPECT_EQ(loaded.state().undo, s.state().undo);
+    EXPECT_EQ(loaded.state().redo, s.state().redo);
+    EXPECT_EQ(loaded.innovations().splits.size(), s.innovations().splits.size());
+    EXPECT_EQ(loaded.innovations().next_innovation, s.innovations().next_innovation);
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(loaded.state().rng.s[i], s.state().rng.s[i]);
+    EXPECT_EQ(std::vector<int>(loaded.selection().begin(), loaded.selection().end()), std::vector<int>{1});
+    EXPECT_EQ(loaded.evolution().mutation.allowed_activations, s.evolution().mutation.allowed_activations);
+    save_session(dir / "b.session", loaded);
+    EXPECT_EQ(read_text(dir / "a.session"), read_text(dir / "b.session"));
+    std::filesystem::remove_all(dir);
+}
+
+TEST(SessionFile, ContinuingFromTheSavedAndTheLiveSessionGivesTheSameGenerations) {
+    Session live = scripted_session(31);
+    Session loaded = session_from_text(session_to_text(live));
+    continue_evolution(live);
+    continue_evolution(loaded);
+    EXPECT_EQ(session_to_text(live), session_to_text(loaded));
+    EXPECT_EQ(io::effect_to_json(live.candidate(6)), io::effect_to_json(loaded.candidate(6)));
+}
+
+TEST(SessionFile, TheTextNamesItsFormatAndIsOneLine) {
+    const std::string text = session_to_text(Session(32));
+    const json j = json::parse(text);
+    EXPECT_EQ(j["format"]["name"], "neatfx.session");
+    EXPECT_EQ(j["format"]["version"], kSessionFormatVersion);
+    EXPECT_EQ(j["generations"].size(), 1u);
+    EXPECT_EQ(j["generations"][0]["candidates"].size(), 9u);
+    EXPECT_EQ(text.find('\n'), text.size() - 1);
+}
+
+TEST(SessionFile, TruncatedTextIsRefused) {
+    const std::string text = session_to_text(scripted_session(33));
+    for (const size_t cut : {size_t{0}, size_t{1}, text.size() / 3, text.size() - 3}) {
+        const std::string err = error_of_text(text.substr(0, cut));
+        EXPECT_EQ(err.rfind("file: not valid JSON", 0), 0u) << cut << ": " << err;
+    }
+}
+
+TEST(SessionFile, ANewerVersionAndAnotherKindOfFileAreRefused) {
+    json j = session_to_json(Session(34));
+    json newer = j;
+    newer["format"]["version"] = kSessionFormatVersion + 1;
+    EXPECT_EQ(error_of(newer).rfind("format.version: file is format version 2", 0), 0u) << error_of(newer);
+    json effect = io::effect_to_json(Session(34).candidate(0));
+    EXPECT_EQ(error_of(effect).rfind("format.name: expected \"neatfx.session\"", 0), 0u) << error_of(effect);
+    EXPECT_EQ(error_of(json::array()), "file: expected a JSON object");
+    EXPECT_EQ(error_of_text("\"neatfx.session\""), "file: expected a JSON object");
+}
+
+TEST(SessionFile, BadFieldsAreRefusedWithTheFieldNamed) {
+    const json good = session_to_json(scripted_session(35));
+    ASSERT_EQ(error_of(good), "");
+    struct Case {
+        const char* expect;  // the message begins with this
+        void (*edit)(json&);
+    };
+    const Case cases[] = {
+        {"class: unknown class \"smoke\"", [](json& j) { j["class"] = "smoke"; }},
+        {"settings.ttl_min: ", [](json& j) { j["settings"]["ttl_min"] = -3; }},
+        {"settings.colour: unknown field", [](json& j) { j["settings"]["colour"] = 1; }},
+        {"evolution.add_node_prob: missing", [](json& j) { j["evolution"].erase("add_node_prob"); }},
+        {"evolution.strength: expected a number", [](json& j) { j["evolution"]["strength"] = "x"; }},
+        {"evolution.weight_perturb_prob: must be a probability", [](json& j) { j["evolution"]["weight_perturb_prob"] = 1.5; }},
+        {"evolution.allowed_activations[0]: unknown activation", [](json& j) { j["evolution"]["allowed_activations"] = {"warp"}; }},
+        {"history.next_node_id: ", [](json& j) { j["history"]["next_node_id"] = 3; }},
+        {"history.splits[0]: expected an array of 4", [](json& j) { j["history"]["splits"][0] = {1, 2}; }},
+        {"rng[2]: expected 16", [](json& j) { j["rng"][2] = "12"; }},
+        {"rng: the all-zero state", [](json& j) { j["rng"] = {"0000000000000000", "0000000000000000", "0000000000000000", "0000000000000000"}; }},
+        {"generations: a session holds at least one", [](json& j) { j["generations"] = json::array(); }},
+        {"generations[0].candidates: expected an array of 9", [](json& j) { j["generations"][0]["candidates"].erase(0); }},
+        {"generations[1].candidates[3]: genome.connections[0].weight", [](json& j) { j["generations"][1]["candidates"][3]["genome"]["connections"][0]["weight"] = "heavy"; }},
+        {"generations[1].candidates[3]: network.inputs", [](json& j) { j["generations"][1]["candidates"][3]["class"] = "plane"; }},
+        {"generations[1].candidates[3]: class or network layout differs", [](json& j) { j["generations"][1]["candidates"][3]["class"] = "trail"; }},
+        {"generations[2].parent: 5 is not -1 or an earlier", [](json& j) { j["generations"][2]["parent"] = 5; }},
+        {"generations[1].parent: offspring have a parent", [](json& j) { j["generations"][1]["parent"] = -1; }},
+        {"generations[1].origin: expected random", [](json& j) { j["generations"][1]["origin"] = "magic"; }},
+        {"generations[1].selection[0]: expected an integer in [0, 8]", [](json& j) { j["generations"][1]["selection"] = {9}; }},
+        {"generations[1].selection[1]: slot 2 twice", [](json& j) { j["generations"][1]["selection"] = {2, 2}; }},
+        {"generations[0].colour: unknown field", [](json& j) { j["generations"][0]["colour"] = 1; }},
+        {"current: expected an integer in [0, ", [](json& j) { j["current"] = 99; }},
+        {"undo[0]: expected an integer", [](json& j) { j["undo"] = {-4}; }},
+        {"redo: expected an array", [](json& j) { j["redo"] = 3; }},
+        {"lineage: unknown field", [](json& j) { j["lineage"] = 1; }},
+        {"format: missing", [](json& j) { j.erase("format"); }},
+    };
+    for (const Case& c : cases) {
+        json j = good;
+        c.edit(j);
+        const std::string err = error_of(j);
+        EXPECT_EQ(err.rfind(c.expect, 0), 0u) << "expected \"" << c.expect << "\", got \"" << err << "\"";
+    }
+    json x = good;
+    x["x-editor"] = {{"window", 3}};  // top-level x- keys are ignored
+    EXPECT_EQ(error_of(x), "");
+}
+
+TEST(SessionFile, DeepNestingAndMissingOrOddPathsAreRefused) {
+    EXPECT_EQ(error_of_text(std::string(100000, '[')), "file: JSON nested deeper than 32 levels");
+    const auto dir = testing::temp_dir("paths");
+    try {
+        (void)load_session(dir / "none.session");
+        ADD_FAILURE();
+    } catch (const SessionFileError& e) {
+        EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos);
+    }
+    EXPECT_THROW((void)load_session(dir), SessionFileError);
+    write_text(dir / "bad.session", "{\"format\": {\"name\": \"neatfx.session\", \"version\": 1}");
+    try {
+        (void)load_session(dir / "bad.session");
+        ADD_FAILURE();
+    } catch (const SessionFileError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind((dir / "bad.session").string() + ": file: not valid JSON", 0), 0u);
+    }
+    EXPECT_THROW(save_session(dir / "no" / "such" / "x.session", Session(1)), SessionFileError);
+    std::filesystem::remove_all(dir);
+}
+
+TEST(SessionFile, AnOddSourceNameIsCleanedSoTheSessionStillSavesAndLoads) {
+    Session s(37);
+    const io::EffectFile f = s.candidate(3);
+    ASSERT_EQ(s.load_effect_as_seed(f, "bad\xff\xfe\tname \xc3\xa9" + std::string(5000, 'x')), "");
+    const std::string label = s.label(1);
+    EXPECT_EQ(label.rfind("Gen 1 (opened bad???name \xc3\xa9xxx", 0), 0u) << label;
+    EXPECT_LE(s.generation(1).source.size(), kMaxSourceBytes);
+    const std::string text = session_to_text(s);
+    EXPECT_EQ(session_to_text(session_from_text(text)), text);
+}
+
+TEST(SessionFile, RestoreRefusesAnInconsistentStateAndKeepsTheOldOne) {
+    Session s(36);
+    SessionState st = scripted_session(36).state();
+    st.generations[1].bred_from.clear();
+    EXPECT_EQ(s.restore(st), "generations[1].bred_from: empty");
+    st = scripted_session(36).state();
+    st.generations[2].candidates[4].effect.genome.nodes[0].id = 1u << 30;
+    EXPECT_NE(s.restore(st), "");
+    EXPECT_EQ(s.generation_count(), 1);
+    EXPECT_EQ(s.restore(scripted_session(36).state()), "");
+    EXPECT_EQ(s.generation_count(), scripted_session(36).generation_count());
+}
+
+/// The fuzzer's seed corpus (fuzz/corpus/session_file/): two small sessions. Run with
+/// NEATFX_WRITE_SESSION_CORPUS=DIR to (re)write them there.
+TEST(SessionFile, SeedCorpusSessionsRoundTripAndTheCommittedOnesLoad) {
+    Session fresh(40, fx::EffectClass::Generic);
+    fresh.select(4);
+    Session plane(41, fx::EffectClass::Plane);
+    plane.select(2);
+    plane.toggle_select(5);
+    plane.new_generation();
+    plane.undo();
+    for (const Session* s : {&fresh, &plane}) {
+        const std::string text = session_to_text(*s);
+        EXPECT_LT(text.size(), 65536u);  // the fuzzer's -max_len
+        EXPECT_EQ(session_to_text(session_from_text(text)), text);
+    }
+    if (const char* out = std::getenv("NEATFX_WRITE_SESSION_CORPUS")) {
+        write_text(std::filesystem::path(out) / "generic_fresh.session", session_to_text(fresh));
+        write_text(std::filesystem::path(out) / "plane_crossed.session", session_to_text(plane));
+    }
+    const std::filesystem::path corpus = std::filesystem::path(NEATFX_SOURCE_DIR) / "fuzz/corpus/session_file";
+    for (const char* name : {"generic_fresh.session", "plane_crossed.session"}) {
+        ASSERT_TRUE(std::filesystem::exists(corpus / name)) << name;
+        EXPECT_NO_THROW((void)load_session(corpus / name)) << name;
+    }
+}
+
+}  // namespace
+}  // namespace neatfx::iec
