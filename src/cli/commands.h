@@ -27,4 +27,15 @@ void register_cross(CLI::App& app);
 void register_validate(CLI::App& app);
 void register_info(CLI::App& app);
 
+/// Rendering subcommands, headless through EGL (src/cli/cmd_render.cpp, cmd_flipbook.cpp,
+/// cmd_grid.cpp): `neatfx render|flipbook|grid`.
+void register_render(CLI::App& app);
+void register_flipbook(CLI::App& app);
+void register_grid(CLI::App& app);
+
+/// What `neatfx` with no subcommand does when the editor cannot open (no display): renders
+/// the nine random generic candidates of a fresh seed to candidates.png beside the executable
+/// (build/candidates.png) and says where. Returns the exit code.
+int run_default_grid();
+
 }  // namespace neatfx::cli

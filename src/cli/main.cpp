@@ -1,5 +1,5 @@
 // neatfx: evolve particle effects. With no subcommand this opens the editor; until the editor
-// exists it runs the XOR demo and says so.
+// exists it renders the nine candidates headless to a PNG and says so.
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
     neatfx::cli::register_cross(app);
     neatfx::cli::register_validate(app);
     neatfx::cli::register_info(app);
+    neatfx::cli::register_render(app);
+    neatfx::cli::register_flipbook(app);
+    neatfx::cli::register_grid(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::RuntimeError& e) {
@@ -25,9 +28,9 @@ int main(int argc, char** argv) {
         return app.exit(e) == 0 ? 0 : 2;
     }
     if (app.get_subcommands().empty()) {
-        std::printf("neatfx: the editor is not built yet; running the XOR demo instead "
-                    "(see `neatfx --help` for the commands).\n");
-        return neatfx::cli::run_xor_demo();
+        std::printf("neatfx: the editor is not built yet: rendering the nine candidates headless "
+                    "to build/candidates.png\n");
+        return neatfx::cli::run_default_grid();
     }
     return 0;
 }

@@ -1,0 +1,112 @@
+// `neatfx flipbook FILE.neatfx -o SHEET.png --grid 8x8 --cell 128 [--loop] [--fps F]`: a sprite
+// sheet game engines read as is (frames left to right, then top to bottom; transparent
+// background, straight alpha, colour bled into transparent pixels) and SHEET.json beside it.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include "cli/commands.h"
+#include "cli/render_cli_util.h"
+#include "render/exports.h"
+
+namespace neatfx::cli {
+
+namespace {
+
+struct FlipbookCliOptions {
+    std::string input, out;
+    std::string grid = "8x8";
+    int cell = 128;
+    double fps = 30.0;
+    double warmup = 3.0;
+    bool loop = false;
+    std::string camera;
+    uint64_t seed = 1;
+    std::string blend;
+    bool trail_ribbon = false;
+};
+
+constexpr const char* kCmd = "flipbook";
+
+int fail(const std::string& message) {
+    std::fprintf(stderr, "neatfx flipbook: %s\n", message.c_str());
+    return 1;
+}
+
+int run_flipbook(const FlipbookCliOptions& o) {
+    const auto started = std::chrono::steady_clock::now();
+    const std::filesystem::path out(o.out);
+    if (out.extension() != ".png") return fail(o.out + ": the sheet must be a .png");
+    int columns = 0, rows = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(o.grid.c_str(), "%d%c%d%c", &columns, &x, &rows, &extra) != 3 || x != 'x') {
+        return fail("--grid \"" + o.grid + "\": expected CxR, e.g. 8x8");
+    }
+    render::FlipbookOptions fb;
+    fb.columns = columns;
+    fb.rows = rows;
+    fb.cell = o.cell;
+    fb.fps = o.fps;
+    fb.warmup = o.warmup;
+    fb.loop = o.loop;
+    render::FrameOptions fo;
+    fo.seed = o.seed;
+    if (!o.camera.empty()) {
+        fo.camera = parse_camera(o.camera);
+        if (!fo.camera) return fail("--camera \"" + o.camera + "\": expected yaw,pitch,dist (dist > 0)");
+    }
+    if (!o.blend.empty()) fo.style.blend = fx::blend_from_name(o.blend);
+    fo.style.trail_ribbon = o.trail_ribbon;
+    fo.style.texture_dir = std::filesystem::path(o.input).parent_path();
+    if (const std::string bad = check_output_path(out); !bad.empty()) return fail(bad);
+
+    auto file = load_for_render(kCmd, o.input);
+    if (!file) return 1;
+    auto gl = start_gl(kCmd);
+    if (!gl) return 1;
+    std::string error;
+    std::optional<render::Flipbook> book;
+    {
+        ProgressBar bar("flipbook");
+        book = render::render_flipbook(file->effect, fo, fb, gl->renderer,
+                                       [&](int d, int t) { bar.update(d, t); }, &error);
+    }
+    if (!book) return fail(error);
+    print_warnings(kCmd, gl->renderer);
+    if (const std::string e = render::write_png(out, book->sheet); !e.empty()) return fail(e);
+    std::filesystem::path json_path = out;
+    json_path.replace_extension(".json");
+    {
+        std::ofstream json(json_path);
+        json << render::flipbook_json(*book, out.filename().string()).dump(2) << '\n';
+        if (!json) return fail(json_path.string() + ": cannot write the sidecar");
+    }
+    std::printf("wrote %s (%dx%d frames of %dpx, %d frames at %g fps = %.2f s%s) and %s (%.2f s)\n",
+                o.out.c_str(), columns, rows, o.cell, book->frames, o.fps, book->duration,
+                o.loop ? ", looping" : "", json_path.string().c_str(), seconds_since(started));
+    return 0;
+}
+
+}  // namespace
+
+void register_flipbook(CLI::App& app) {
+    auto o = std::make_shared<FlipbookCliOptions>();
+    auto* cmd = app.add_subcommand("flipbook", "Render an effect to a sprite-sheet flipbook (PNG + JSON sidecar)");
+    cmd->add_option("file", o->input, "Effect file (.neatfx)")->required();
+    cmd->add_option("-o,--output", o->out, "Sheet image (.png); SHEET.json is written beside it")->required();
+    cmd->add_option("--grid", o->grid, "Columns x rows, e.g. 8x8")->capture_default_str();
+    cmd->add_option("--cell", o->cell, "Cell side, pixels")->capture_default_str();
+    cmd->add_option("--fps", o->fps, "Frames per second")->capture_default_str();
+    cmd->add_option("--warmup", o->warmup, "Seconds simulated before frame 0")->capture_default_str();
+    cmd->add_flag("--loop", o->loop, "Cross-fade so the last frame leads back into the first");
+    cmd->add_option("--camera", o->camera, "Orbit camera yaw,pitch,dist (default: auto-framed)");
+    cmd->add_option("--seed", o->seed, "Simulation seed")->capture_default_str();
+    cmd->add_option("--blend", o->blend, "Override the effect's blend mode")
+        ->check(CLI::IsMember({"additive", "alpha"}));
+    cmd->add_flag("--trail-ribbon", o->trail_ribbon, "Draw trails as connected ribbons");
+    cmd->callback([o] { throw CLI::RuntimeError(run_flipbook(*o)); });
+}
+
+}  // namespace neatfx::cli

@@ -1,0 +1,136 @@
+// `neatfx render FILE.neatfx -o OUT.png|OUT.gif`: one frame after a warm-up as a PNG, or an
+// animated GIF of --frames frames at --fps, rendered headless (EGL, no display needed).
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "cli/render_cli_util.h"
+#include "render/gif.h"
+#include "render/image.h"
+#include "render/offscreen.h"
+
+namespace neatfx::cli {
+
+namespace {
+
+struct RenderOptions {
+    std::string input, out;
+    std::optional<int> frames;
+    double fps = 30.0;
+    std::string size = "512x512";
+    double warmup = 3.0;
+    std::string camera;
+    std::string background = "#05050a";
+    uint64_t seed = 1;
+    std::string blend;
+    bool ground_grid = false;
+    bool trail_ribbon = false;
+};
+
+constexpr const char* kCmd = "render";
+
+int fail(const std::string& message) {
+    std::fprintf(stderr, "neatfx render: %s\n", message.c_str());
+    return 1;
+}
+
+int run_render(const RenderOptions& o) {
+    const auto started = std::chrono::steady_clock::now();
+    const std::filesystem::path out(o.out);
+    const std::string ext = out.extension().string();
+    const bool gif = ext == ".gif" || ext == ".GIF";
+    if (!gif && ext != ".png" && ext != ".PNG") return fail(o.out + ": the output must end in .png or .gif");
+    const int frames = o.frames.value_or(gif ? 60 : 1);
+    if (!gif && frames != 1) return fail("a PNG holds one frame; write a .gif for --frames > 1");
+    if (frames < 1 || frames > 10000) return fail("--frames must be 1..10000");
+    if (!(o.fps > 0.0) || o.fps > (gif ? render::kMaxGifFps : 1000.0)) {
+        return fail("--fps must be in (0, 50] for a GIF");
+    }
+    if (!(o.warmup >= 0.0) || o.warmup > 3600.0) return fail("--warmup must be 0..3600 seconds");
+    const auto size = parse_size(o.size);
+    if (!size) return fail("--size \"" + o.size + "\": expected WxH, each side 1..8192 pixels");
+    if (gif && double(size->first) * size->second * 4.0 * frames > 2.0 * (1u << 30)) {
+        return fail("the GIF's frames would need more than 2 GiB; use fewer frames or a smaller size");
+    }
+    render::FrameOptions fo;
+    fo.width = size->first;
+    fo.height = size->second;
+    fo.seed = o.seed;
+    if (!o.camera.empty()) {
+        fo.camera = parse_camera(o.camera);
+        if (!fo.camera) return fail("--camera \"" + o.camera + "\": expected yaw,pitch,dist (dist > 0)");
+    }
+    const auto bg = parse_colour(o.background);
+    if (!bg) return fail("--background \"" + o.background + "\": expected #RRGGBB");
+    fo.background = *bg;
+    if (!o.blend.empty()) fo.style.blend = fx::blend_from_name(o.blend);
+    fo.style.ground_grid = o.ground_grid;
+    fo.style.trail_ribbon = o.trail_ribbon;
+    fo.style.texture_dir = std::filesystem::path(o.input).parent_path();
+    if (const std::string bad = check_output_path(out); !bad.empty()) return fail(bad);
+
+    auto file = load_for_render(kCmd, o.input);
+    if (!file) return 1;
+    auto gl = start_gl(kCmd);
+    if (!gl) return 1;
+    std::string error;
+    auto view = render::OffscreenEffect::create(file->effect, fo, gl->renderer, &error);
+    if (!view) return fail(o.input + ": " + error);
+
+    if (!gif) {
+        const render::Image image = view->frame_at(o.warmup);
+        print_warnings(kCmd, gl->renderer);
+        if (const std::string e = render::write_png(out, image); !e.empty()) return fail(e);
+        std::printf("wrote %s (%dx%d, t = %.2f s, seed %llu, %.2f s)\n", o.out.c_str(), fo.width,
+                    fo.height, o.warmup, static_cast<unsigned long long>(o.seed),
+                    seconds_since(started));
+        return 0;
+    }
+    std::vector<render::Image> images;
+    images.reserve(size_t(frames));
+    {
+        ProgressBar bar("rendering");
+        for (int k = 0; k < frames; ++k) {
+            images.push_back(view->frame_at(o.warmup + k / o.fps));
+            bar.update(k + 1, frames);
+        }
+    }
+    print_warnings(kCmd, gl->renderer);
+    {
+        ProgressBar bar("encoding ");
+        const std::string e = render::write_gif(out, images, o.fps,
+                                                [&](int d, int t) { bar.update(d, t); });
+        if (!e.empty()) return fail(e);
+    }
+    std::printf("wrote %s (%dx%d, %d frames at %g fps, seed %llu, %.2f s)\n", o.out.c_str(),
+                fo.width, fo.height, frames, o.fps, static_cast<unsigned long long>(o.seed),
+                seconds_since(started));
+    return 0;
+}
+
+}  // namespace
+
+void register_render(CLI::App& app) {
+    auto o = std::make_shared<RenderOptions>();
+    auto* cmd = app.add_subcommand("render", "Render an effect headless to a PNG (one frame) or an animated GIF");
+    cmd->add_option("file", o->input, "Effect file (.neatfx)")->required();
+    cmd->add_option("-o,--output", o->out, "Output image: .png (one frame) or .gif (animation)")->required();
+    cmd->add_option("--frames", o->frames, "GIF frames (default 60; PNG: 1)");
+    cmd->add_option("--fps", o->fps, "Frames per second of the animation (GIF: at most 50)")->capture_default_str();
+    cmd->add_option("--size", o->size, "Image size WxH, pixels")->capture_default_str();
+    cmd->add_option("--warmup", o->warmup, "Seconds simulated before the (first) frame")->capture_default_str();
+    cmd->add_option("--camera", o->camera, "Orbit camera yaw,pitch,dist (degrees, degrees, units; default: auto-framed)");
+    cmd->add_option("--background", o->background, "Background colour #RRGGBB")->capture_default_str();
+    cmd->add_option("--seed", o->seed, "Simulation seed (same file + seed = same pixels)")->capture_default_str();
+    cmd->add_option("--blend", o->blend, "Override the effect's blend mode")
+        ->check(CLI::IsMember({"additive", "alpha"}));
+    cmd->add_flag("--ground-grid", o->ground_grid, "Draw a ground grid under the system");
+    cmd->add_flag("--trail-ribbon", o->trail_ribbon, "Draw trails as connected ribbons");
+    cmd->callback([o] { throw CLI::RuntimeError(run_render(*o)); });
+}
+
+}  // namespace neatfx::cli

@@ -1,0 +1,115 @@
+#include "cli/render_cli_util.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <system_error>
+
+#include <unistd.h>
+
+#include "render/render_target.h"
+
+namespace neatfx::cli {
+
+std::optional<GlSetup> start_gl(const char* cmd) {
+    std::string error;
+    auto context = render::create_headless_context(&error);
+    if (!context) {
+        std::fprintf(stderr, "neatfx %s: %s\n", cmd, error.c_str());
+        return std::nullopt;
+    }
+    auto renderer = render::Renderer::create(&error);
+    if (!renderer) {
+        std::fprintf(stderr, "neatfx %s: renderer: %s\n", cmd, error.c_str());
+        return std::nullopt;
+    }
+    return GlSetup{std::move(*context), std::move(*renderer)};
+}
+
+std::optional<std::pair<int, int>> parse_size(const std::string& text) {
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X')) {
+        return std::nullopt;
+    }
+    if (w < 1 || h < 1 || w > render::kMaxTargetSide || h > render::kMaxTargetSide) {
+        return std::nullopt;
+    }
+    return std::pair{w, h};
+}
+
+std::optional<render::CameraPose> parse_camera(const std::string& text) {
+    float yaw = 0, pitch = 0, dist = 0;
+    char extra = 0;
+    if (std::sscanf(text.c_str(), "%f,%f,%f%c", &yaw, &pitch, &dist, &extra) != 3) return std::nullopt;
+    if (!std::isfinite(yaw) || !std::isfinite(pitch) || !(dist > 0.0f) || dist > 1e5f) {
+        return std::nullopt;
+    }
+    return render::CameraPose{yaw, pitch, dist};
+}
+
+std::optional<glm::vec4> parse_colour(const std::string& text) {
+    std::string s = !text.empty() && text[0] == '#' ? text.substr(1) : text;
+    if (s.size() != 6 && s.size() != 8) return std::nullopt;
+    for (char c : s) {
+        if (!std::isxdigit(static_cast<unsigned char>(c))) return std::nullopt;
+    }
+    const unsigned long v = std::strtoul(s.c_str(), nullptr, 16);
+    if (s.size() == 6) {
+        return glm::vec4(float((v >> 16) & 255) / 255.0f, float((v >> 8) & 255) / 255.0f,
+                         float(v & 255) / 255.0f, 1.0f);
+    }
+    return glm::vec4(float((v >> 24) & 255) / 255.0f, float((v >> 16) & 255) / 255.0f,
+                     float((v >> 8) & 255) / 255.0f, float(v & 255) / 255.0f);
+}
+
+std::optional<io::EffectFile> load_for_render(const char* cmd, const std::string& path) {
+    try {
+        return io::load_effect(path);
+    } catch (const io::EffectFileError& e) {
+        std::fprintf(stderr, "neatfx %s: %s\n", cmd, e.what());
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "neatfx %s: %s: %s\n", cmd, path.c_str(), e.what());
+    }
+    return std::nullopt;
+}
+
+std::string check_output_path(const std::filesystem::path& out) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(out, ec)) return out.string() + ": is a folder";
+    const std::filesystem::path dir = out.has_parent_path() ? out.parent_path() : ".";
+    if (!std::filesystem::is_directory(dir, ec)) {
+        return out.string() + ": folder " + dir.string() + " does not exist";
+    }
+    if (::access(dir.c_str(), W_OK) != 0) return out.string() + ": folder is not writable";
+    return {};
+}
+
+void print_warnings(const char* cmd, render::Renderer& renderer) {
+    for (const std::string& w : renderer.take_warnings()) {
+        std::fprintf(stderr, "neatfx %s: warning: %s\n", cmd, w.c_str());
+    }
+}
+
+ProgressBar::ProgressBar(std::string label)
+    : label_(std::move(label)), active_(::isatty(::fileno(stderr)) != 0) {}
+
+ProgressBar::~ProgressBar() {
+    if (drawn_) std::fputc('\n', stderr);
+}
+
+void ProgressBar::update(int done, int total) {
+    if (!active_ || total <= 0) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (done < total && drawn_ && now - last_ < std::chrono::milliseconds(50)) return;
+    last_ = now;
+    drawn_ = true;
+    constexpr int kWidth = 30;
+    const int filled = int(int64_t(done) * kWidth / total);
+    std::fprintf(stderr, "\r%s [%.*s%*s] %d/%d", label_.c_str(), filled,
+                 "##############################", kWidth - filled, "", done, total);
+    std::fflush(stderr);
+}
+
+}  // namespace neatfx::cli

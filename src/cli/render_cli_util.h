@@ -1,0 +1,67 @@
+// Helpers shared by the rendering subcommands (render, flipbook, grid): option parsing, the
+// headless GL start-up, loading the effect, and a terminal progress bar. Every failure prints
+// "neatfx CMD: what went wrong" to stderr and the caller returns a non-zero exit code.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include <glm/glm.hpp>
+
+#include "io/effect_file.h"
+#include "render/gl_context.h"
+#include "render/offscreen.h"
+#include "render/renderer.h"
+
+namespace neatfx::cli {
+
+/// The headless context and a renderer on it (the context first, so it is destroyed last).
+struct GlSetup {
+    render::HeadlessContext context;
+    render::Renderer renderer;
+};
+
+/// Starts headless GL; on failure prints "neatfx CMD: headless OpenGL: ..." and returns nullopt.
+std::optional<GlSetup> start_gl(const char* cmd);
+
+/// "WxH" (e.g. 512x512) with each side 1..render::kMaxTargetSide, else nullopt.
+std::optional<std::pair<int, int>> parse_size(const std::string& text);
+/// "yaw,pitch,dist" in degrees, degrees, units (dist > 0), else nullopt.
+std::optional<render::CameraPose> parse_camera(const std::string& text);
+/// "#RRGGBB" or "RRGGBB" (optionally "#RRGGBBAA"), else nullopt; channels 0..1.
+std::optional<glm::vec4> parse_colour(const std::string& text);
+
+/// Loads an effect file; on failure prints the loader's message and returns nullopt.
+std::optional<io::EffectFile> load_for_render(const char* cmd, const std::string& path);
+
+/// "" if `out` can be created (its folder exists and is a folder), else a message, so a long
+/// render fails before it starts rather than after.
+std::string check_output_path(const std::filesystem::path& out);
+
+/// Prints the renderer's warnings (e.g. a texture that fell back to the glow) to stderr.
+void print_warnings(const char* cmd, render::Renderer& renderer);
+
+/// A one-line progress bar on stderr, drawn only when stderr is a terminal.
+class ProgressBar {
+public:
+    explicit ProgressBar(std::string label);
+    ~ProgressBar();
+    /// Redraws for `done` of `total` (at most about 20 times a second).
+    void update(int done, int total);
+
+private:
+    std::string label_;
+    bool active_;
+    bool drawn_ = false;
+    std::chrono::steady_clock::time_point last_{};
+};
+
+/// Seconds since `start`.
+inline double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace neatfx::cli

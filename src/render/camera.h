@@ -1,0 +1,26 @@
+// The orbit camera: it circles a target point (the system) at a yaw, pitch and distance, with
+// a vertical field of view. World space is y-up, right-handed, in the effect's units.
+#pragma once
+
+#include <glm/glm.hpp>
+
+namespace neatfx::render {
+
+struct OrbitCamera {
+    float yaw_deg = 30.0f;    ///< degrees around +y, 0 = looking from +z towards -z
+    float pitch_deg = 20.0f;  ///< degrees above the xz plane, clamped to +-89
+    float distance = 10.0f;   ///< units from the target, > 0
+    float fov_deg = 45.0f;    ///< vertical field of view, degrees, 1..170
+    glm::vec3 target{0.0f};   ///< the point looked at, world units
+    float near_plane = 0.05f;  ///< units
+    float far_plane = 1000.0f;  ///< units
+
+    /// The camera position, world units.
+    glm::vec3 eye() const;
+    /// World -> view matrix (glm::lookAt from eye() to target, +y up).
+    glm::mat4 view() const;
+    /// View -> clip matrix for an aspect ratio width / height.
+    glm::mat4 projection(float aspect) const;
+};
+
+}  // namespace neatfx::render

@@ -1,0 +1,71 @@
+// CPU-side geometry for the renderer (no GL here): billboard instances and the world-space
+// triangles of beam ribbons, plane quads, trail ribbons and the ground grid, built from a
+// fx::System's read-only views each frame.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "fx/system.h"
+
+namespace neatfx::render {
+
+/// One billboard: position in system space (units), straight colour 0..1, alpha 0..1, width.
+struct BillboardInstance {
+    float x, y, z;
+    float r, g, b, a;
+    float size;  ///< units
+};
+
+/// One mesh vertex: world position (units), straight colour and alpha, texture coordinate.
+struct MeshVertex {
+    float x, y, z;
+    float r, g, b, a;
+    float u, v;
+};
+
+/// A point on a ribbon's centre line.
+struct RibbonPoint {
+    glm::vec3 position;  ///< world units
+    glm::vec4 colour;    ///< rgb 0..1, alpha 0..1
+    float width;         ///< units
+};
+
+/// Appends a ribbon through `points` (>= 2) as triangles facing the eye around the tangent:
+/// at each point the edge offset is +-width/2 along normalize(cross(tangent, eye - point)).
+/// u runs 0..1 along the ribbon, or stays 0.5 when `cross_section` (a radial texture then
+/// gives a soft line); v is 0..1 across.
+void append_ribbon(std::vector<MeshVertex>& out, std::span<const RibbonPoint> points,
+                   const glm::vec3& eye, bool cross_section);
+
+/// Generic and trail particles (and, when `with_trail_points`, a trail system's trail points
+/// first, oldest first per particle, sized trail_size * particle_size by fx) as billboards.
+void build_billboards(const fx::System& system, bool with_trail_points,
+                      std::vector<BillboardInstance>& out);
+
+/// Stable back-to-front sort of billboards by their view depth (for alpha blending).
+void sort_back_to_front(std::vector<BillboardInstance>& billboards, const glm::vec3& origin,
+                        const glm::vec3& eye);
+
+/// Each beam as a ribbon of `segments` pieces, width `width` (units), colour Bernstein-blended
+/// from the control points, alpha eased to 0 over the last 6% at each end (soft tips).
+void build_beams(const fx::System& system, const glm::vec3& eye, int segments, float width,
+                 bool cross_section, std::vector<MeshVertex>& out);
+
+/// Each plane quad as two triangles (corners 0 1 2, 0 2 3), uv (0,0) (1,0) (1,1) (0,1), per-corner
+/// colour and alpha; back to front by centre depth when `sort`.
+void build_planes(const fx::System& system, const glm::vec3& eye, bool sort,
+                  std::vector<MeshVertex>& out);
+
+/// Each trail particle's head and trail points as one ribbon (width = point size).
+void build_trail_ribbons(const fx::System& system, const glm::vec3& eye,
+                         std::vector<MeshVertex>& out);
+
+/// Ground grid lines (pairs of vertices for GL_LINES) on the plane y = centre.y, centred on
+/// `centre`, 2*half_lines+1 lines each way `spacing` units apart, fading towards the border.
+void build_grid(const glm::vec3& centre, float spacing, int half_lines, const glm::vec4& colour,
+                std::vector<MeshVertex>& out);
+
+}  // namespace neatfx::render

@@ -1,0 +1,33 @@
+// Animated GIF export (giflib 5). One global 256-colour palette for the whole animation, made by
+// median cut over a 6-bit-per-channel histogram of every frame (so the palette follows the
+// effect's own gradients: many entries where the glow fades, few where nothing is), then an
+// 8x8 ordered (Bayer) dither, which unlike error diffusion does not shimmer from frame to frame.
+// The animation loops forever (NETSCAPE2.0); frame delays are whole centiseconds spread so that
+// the mean rate matches the fps.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "render/image.h"
+
+namespace neatfx::render {
+
+/// Highest fps a GIF plays reliably (browsers slow delays under 2 centiseconds down).
+inline constexpr double kMaxGifFps = 50.0;
+
+/// The palette (r, g, b per entry, at most `colours` entries, 2..256) that median cut finds
+/// for these frames' opaque colours (alpha is ignored).
+std::vector<uint8_t> median_cut_palette(std::span<const Image> frames, int colours = 256);
+
+/// Writes the frames (all the same size, at least one) as a looping GIF at `fps` (0 < fps <=
+/// kMaxGifFps). `progress(done, total)` is called after each frame is encoded. Returns "" or
+/// a message naming the path; a failed write removes the partial file.
+std::string write_gif(const std::filesystem::path& path, std::span<const Image> frames,
+                      double fps, const std::function<void(int, int)>& progress = {});
+
+}  // namespace neatfx::render

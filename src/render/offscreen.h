@@ -1,0 +1,91 @@
+// One effect rendered offscreen frame by frame: a System, a RenderTarget and the camera, on a
+// shared Renderer. What the CLI's render/flipbook/grid commands and the golden tests use, so a
+// GIF frame, a flipbook cell and a PNG at the same time are the same picture.
+//
+// Time. Frame time t (seconds since the system started) means the state after
+// steps_for_time(t) = round(t / fx::kFixedStep) internal steps, whatever the frame rate, so any
+// two outputs asked for the same t see the same state. Asking for an earlier time than the
+// current one rebuilds the system from its seed (deterministic).
+//
+// Framing. Without an explicit camera the view is auto-framed once, from a probe run of the
+// same effect and seed to kFramingTime seconds: the target is the centre of the box between the
+// 2nd and 98th percentiles of the elements on each axis, at the nearest distance from which the
+// whole box projects into 90% of the view. The framing depends on neither the
+// warm-up nor the frame times asked for. An explicit pose orbits the system (beam: the middle
+// of system and target).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "fx/effect.h"
+#include "fx/system.h"
+#include "render/camera.h"
+#include "render/image.h"
+#include "render/render_target.h"
+#include "render/renderer.h"
+
+namespace neatfx::render {
+
+/// Simulation seconds the auto-framing probe runs.
+inline constexpr double kFramingTime = 3.0;
+
+/// An explicit orbit pose (the CLI's --camera yaw,pitch,dist).
+struct CameraPose {
+    float yaw_deg = 30.0f;    ///< degrees
+    float pitch_deg = 20.0f;  ///< degrees
+    float distance = 10.0f;   ///< units
+};
+
+struct FrameOptions {
+    int width = 512;   ///< pixels
+    int height = 512;  ///< pixels
+    int samples = 4;   ///< MSAA samples (0 = none)
+    uint64_t seed = 1;  ///< the System's seed
+    std::optional<CameraPose> camera;  ///< nullopt: auto-framed (yaw 30, pitch 20)
+    float fov_deg = 45.0f;             ///< vertical field of view, degrees
+    glm::vec4 background{0.02f, 0.02f, 0.035f, 1.0f};  ///< rgb 0..1, alpha (0 = transparent)
+    RenderStyle style;
+};
+
+/// Internal steps for frame time `seconds` (negative or NaN: 0).
+uint64_t steps_for_time(double seconds);
+
+class OffscreenEffect {
+public:
+    /// Builds the system and the target (needs a current context; `renderer` must outlive
+    /// this). nullopt with *error when the effect cannot run or the target cannot be made.
+    static std::optional<OffscreenEffect> create(const fx::Effect& effect,
+                                                 const FrameOptions& options, Renderer& renderer,
+                                                 std::string* error = nullptr);
+
+    /// Advances (or rebuilds and advances) the system to frame time `seconds`.
+    void advance_to(double seconds);
+    /// advance_to(seconds), draws and reads back: RGBA8, top row first, premultiplied colour
+    /// over the background (for a transparent background: premultiplied, see unpremultiply).
+    Image frame_at(double seconds);
+
+    const fx::System& system() const { return *system_; }
+    const OrbitCamera& camera() const { return camera_; }
+    const FrameOptions& options() const { return options_; }
+
+private:
+    OffscreenEffect(const fx::Effect& effect, const FrameOptions& options, Renderer& renderer,
+                    RenderTarget target);
+
+    fx::Effect effect_;
+    FrameOptions options_;
+    Renderer* renderer_;
+    RenderTarget target_;
+    std::optional<fx::System> system_;
+    OrbitCamera camera_;
+};
+
+/// The auto-framed camera for `effect` with `seed` for a view of aspect width / height (see
+/// the header comment).
+OrbitCamera auto_frame(const fx::Effect& effect, uint64_t seed, float fov_deg, float aspect = 1.0f);
+
+}  // namespace neatfx::render

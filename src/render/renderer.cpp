@@ -1,0 +1,216 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <system_error>
+#include <utility>
+
+#include <epoxy/gl.h>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/geometry.h"
+
+namespace neatfx::render {
+
+struct Renderer::Gl {
+    ShaderProgram billboard, mesh;
+    GLuint billboard_vao = 0, quad_vbo = 0, instance_vbo = 0;
+    GLuint mesh_vao = 0, mesh_vbo = 0;
+    std::vector<BillboardInstance> billboards;  // reused every frame
+    std::vector<MeshVertex> vertices;
+
+    ~Gl() {
+        const GLuint buffers[] = {quad_vbo, instance_vbo, mesh_vbo};
+        glDeleteBuffers(3, buffers);
+        const GLuint arrays[] = {billboard_vao, mesh_vao};
+        glDeleteVertexArrays(2, arrays);
+    }
+};
+
+namespace {
+
+void float_attrib(GLuint index, int size, size_t stride, size_t offset, bool instanced) {
+    glEnableVertexAttribArray(index);
+    glVertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, GLsizei(stride),
+                          reinterpret_cast<const void*>(offset));
+    glVertexAttribDivisor(index, instanced ? 1 : 0);
+}
+
+void set_blend(fx::BlendMode mode) {
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    if (mode == fx::BlendMode::Additive) {
+        glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+    } else {
+        glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    }
+}
+
+void set_common_uniforms(const ShaderProgram& p, const glm::mat4& view, const glm::mat4& proj,
+                         float intensity, bool textured) {
+    glUseProgram(p.id());
+    glUniformMatrix4fv(p.uniform("u_view"), 1, GL_FALSE, glm::value_ptr(view));
+    glUniformMatrix4fv(p.uniform("u_proj"), 1, GL_FALSE, glm::value_ptr(proj));
+    glUniform1f(p.uniform("u_intensity"), intensity);
+    glUniform1i(p.uniform("u_textured"), textured ? 1 : 0);
+    glUniform1i(p.uniform("u_texture"), 0);
+}
+
+}  // namespace
+
+std::optional<Renderer> Renderer::create(std::string* error) {
+    if (epoxy_gl_version() < 33) {
+        if (error != nullptr) *error = "the renderer needs a current OpenGL 3.3 core context";
+        return std::nullopt;
+    }
+    Renderer r;
+    r.gl_ = std::make_unique<Gl>();
+    Gl& g = *r.gl_;
+    g.billboard = ShaderProgram::build(kBillboardVertexShader, kParticleFragmentShader, error);
+    if (!g.billboard.valid()) return std::nullopt;
+    g.mesh = ShaderProgram::build(kMeshVertexShader, kParticleFragmentShader, error);
+    if (!g.mesh.valid()) return std::nullopt;
+
+    // Billboards: a static unit quad (two triangles) plus the per-instance buffer.
+    static constexpr float kQuad[] = {-0.5f, -0.5f, 0.5f, -0.5f, 0.5f,  0.5f,
+                                      -0.5f, -0.5f, 0.5f, 0.5f,  -0.5f, 0.5f};
+    glGenVertexArrays(1, &g.billboard_vao);
+    glBindVertexArray(g.billboard_vao);
+    glGenBuffers(1, &g.quad_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, g.quad_vbo);
+    glBufferData(GL_ARRAY_BUFFER, sizeof kQuad, kQuad, GL_STATIC_DRAW);
+    float_attrib(0, 2, 2 * sizeof(float), 0, false);
+    glGenBuffers(1, &g.instance_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, g.instance_vbo);
+    constexpr size_t kStride = sizeof(BillboardInstance);
+    float_attrib(1, 3, kStride, offsetof(BillboardInstance, x), true);
+    float_attrib(2, 4, kStride, offsetof(BillboardInstance, r), true);
+    float_attrib(3, 1, kStride, offsetof(BillboardInstance, size), true);
+
+    glGenVertexArrays(1, &g.mesh_vao);
+    glBindVertexArray(g.mesh_vao);
+    glGenBuffers(1, &g.mesh_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, g.mesh_vbo);
+    constexpr size_t kMesh = sizeof(MeshVertex);
+    float_attrib(0, 3, kMesh, offsetof(MeshVertex, x), false);
+    float_attrib(1, 4, kMesh, offsetof(MeshVertex, r), false);
+    float_attrib(2, 2, kMesh, offsetof(MeshVertex, u), false);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    if (glGetError() != GL_NO_ERROR) {
+        if (error != nullptr) *error = "OpenGL error while creating the renderer's buffers";
+        return std::nullopt;
+    }
+    return r;
+}
+
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+Renderer::~Renderer() = default;
+
+void Renderer::clear(const glm::vec4& background) const {
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDepthMask(GL_FALSE);
+    glClearColor(background.r * background.a, background.g * background.a,
+                 background.b * background.a, background.a);  // premultiplied
+    glClear(GL_COLOR_BUFFER_BIT);
+}
+
+const Renderer::TextureEntry& Renderer::texture_for(const fx::System& system,
+                                                    const RenderStyle& style) {
+    const std::string& name = system.settings().texture;
+    std::string key;
+    if (!name.empty()) {
+        std::filesystem::path p(name);
+        if (p.is_relative() && !style.texture_dir.empty()) p = style.texture_dir / p;
+        key = p.lexically_normal().string();
+    }
+    auto it = textures_.find(key);
+    if (it != textures_.end()) return it->second;
+    std::string warning;
+    TextureEntry entry;
+    entry.texture = Texture(load_texture_image(key, &warning));
+    entry.builtin = key.empty() || !warning.empty();
+    if (!warning.empty()) warnings_.push_back(warning);
+    return textures_.emplace(key, std::move(entry)).first->second;
+}
+
+void Renderer::draw(const fx::System& system, const OrbitCamera& camera, const RenderStyle& style,
+                    int width, int height) {
+    draw_calls_ = 0;
+    Gl& g = *gl_;
+    const glm::mat4 view = camera.view();
+    const glm::mat4 proj = camera.projection(height > 0 ? float(width) / float(height) : 1.0f);
+    const glm::vec3 eye = camera.eye();
+    const fx::Vec3 sp = system.position();
+    const glm::vec3 origin(sp.x, sp.y, sp.z);
+    const fx::BlendMode blend = style.blend.value_or(system.settings().blend);
+    const bool sort = blend == fx::BlendMode::Alpha;
+    const float intensity = std::clamp(style.intensity, 0.0f, 16.0f);
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glDisable(GL_CULL_FACE);  // planes show both faces
+
+    auto draw_mesh = [&](GLenum mode, bool textured) {
+        if (g.vertices.empty()) return;
+        set_common_uniforms(g.mesh, view, proj, intensity, textured);
+        glBindVertexArray(g.mesh_vao);
+        glBindBuffer(GL_ARRAY_BUFFER, g.mesh_vbo);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(g.vertices.size() * sizeof(MeshVertex)),
+                     g.vertices.data(), GL_STREAM_DRAW);
+        glDrawArrays(mode, 0, GLsizei(g.vertices.size()));
+        ++draw_calls_;
+    };
+
+    if (style.ground_grid) {
+        g.vertices.clear();
+        build_grid(origin, style.grid_spacing, style.grid_half_lines, style.grid_colour,
+                   g.vertices);
+        set_blend(fx::BlendMode::Alpha);
+        draw_mesh(GL_LINES, false);
+    }
+
+    const TextureEntry& tex = texture_for(system, style);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, tex.texture.id());
+    set_blend(blend);
+
+    g.vertices.clear();
+    switch (system.effect_class()) {
+        case fx::EffectClass::Beam: {
+            const float w =
+                style.beam_width > 0.0f ? style.beam_width : system.settings().particle_size * 2.0f;
+            build_beams(system, eye, style.beam_segments, w, tex.builtin, g.vertices);
+            break;
+        }
+        case fx::EffectClass::Plane: build_planes(system, eye, sort, g.vertices); break;
+        case fx::EffectClass::Trail:
+            if (style.trail_ribbon) build_trail_ribbons(system, eye, g.vertices);
+            break;
+        case fx::EffectClass::Generic: break;
+    }
+    draw_mesh(GL_TRIANGLES, true);
+
+    const bool trail_points = !style.trail_ribbon;
+    build_billboards(system, trail_points, g.billboards);
+    if (sort) sort_back_to_front(g.billboards, origin, eye);
+    if (!g.billboards.empty()) {
+        set_common_uniforms(g.billboard, view, proj, intensity, true);
+        glUniform3f(g.billboard.uniform("u_origin"), origin.x, origin.y, origin.z);
+        glBindVertexArray(g.billboard_vao);
+        glBindBuffer(GL_ARRAY_BUFFER, g.instance_vbo);
+        glBufferData(GL_ARRAY_BUFFER,
+                     GLsizeiptr(g.billboards.size() * sizeof(BillboardInstance)),
+                     g.billboards.data(), GL_STREAM_DRAW);
+        glDrawArraysInstanced(GL_TRIANGLES, 0, 6, GLsizei(g.billboards.size()));
+        ++draw_calls_;
+    }
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glUseProgram(0);
+}
+
+std::vector<std::string> Renderer::take_warnings() { return std::exchange(warnings_, {}); }
+
+}  // namespace neatfx::render

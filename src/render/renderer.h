@@ -1,0 +1,97 @@
+// Draws a running fx::System into the current framebuffer with OpenGL 3.3 core, the way the
+// paper renders (III-D): generic and trail particles are textured billboards facing the camera;
+// beam and plane geometry is textured but not billboarded.
+//
+//   billboards  instanced camera-facing quads, per instance position, colour, size, alpha;
+//               one draw call per system (a trail system's trail points and heads together).
+//   beams       each beam's Bezier curve tessellated into `beam_segments` pieces, drawn as a
+//               ribbon facing the camera around the curve's tangent; colour (and alpha)
+//               Bernstein-blended from the control points' colours like the curve itself.
+//   planes      each quad from its four corners, per-corner colour, the texture, both faces.
+//   trails      trail points as smaller fading billboards, or (trail_ribbon) one connected
+//               ribbon per particle through its trail.
+//
+// Blending: premultiplied colour throughout (shaders output rgb*a, a; textures are stored
+// premultiplied), so neither mode gives dark halos. Additive: ONE, ONE for colour and alpha
+// (glow; alpha is the clamped sum of coverage). Alpha: ONE, ONE_MINUS_SRC_ALPHA for both, with
+// billboards and quads sorted back to front (stable sort). Either way the target's premultiplied
+// colour never exceeds its alpha, so a transparent target converts to straight alpha without
+// loss and, composited over black, gives back the opaque render. No depth buffer is used or
+// written; the draw order is stable (grid, meshes, trail points, particles, each in element
+// order unless sorted for alpha).
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "fx/system.h"
+#include "render/camera.h"
+#include "render/shaders.h"
+#include "render/texture.h"
+
+namespace neatfx::render {
+
+/// How to draw (beyond what the effect's settings say).
+struct RenderStyle {
+    std::optional<fx::BlendMode> blend;  ///< overrides settings().blend when set
+    int beam_segments = 64;      ///< tessellation of each beam curve, 1..4096 segments
+    float beam_width = 0.0f;     ///< ribbon width, units; <= 0: settings().particle_size * 2
+    bool trail_ribbon = false;   ///< trails as connected ribbons instead of billboards
+    float intensity = 1.0f;      ///< multiplies every alpha (additive: brightness), 0..16
+    bool ground_grid = false;    ///< lines on the xz plane at the system's y
+    float grid_spacing = 1.0f;   ///< units between grid lines
+    int grid_half_lines = 8;     ///< lines on each side of the centre, 0..1000
+    glm::vec4 grid_colour{0.5f, 0.55f, 0.6f, 0.35f};  ///< rgb 0..1, alpha 0..1
+    /// Folder the effect's texture path is relative to (the effect file's folder).
+    std::filesystem::path texture_dir;
+};
+
+class Renderer {
+public:
+    /// Compiles the shaders and makes the buffers; needs a current GL 3.3 core context (which
+    /// must outlive the Renderer). nullopt with *error on failure.
+    static std::optional<Renderer> create(std::string* error = nullptr);
+
+    Renderer(Renderer&&) noexcept;
+    Renderer& operator=(Renderer&&) noexcept;
+    ~Renderer();
+
+    /// Clears the bound framebuffer to `background` (rgb 0..1 and alpha 0..1; alpha 0 for a
+    /// transparent export) and sets the blend state.
+    void clear(const glm::vec4& background) const;
+
+    /// Draws `system` seen by `camera` into the bound framebuffer, whose aspect ratio is
+    /// width / height (pixels; the viewport is the caller's). Texture problems are reported
+    /// through warnings(), never thrown.
+    void draw(const fx::System& system, const OrbitCamera& camera, const RenderStyle& style,
+              int width, int height);
+
+    /// Warnings since the last call (e.g. a missing texture that fell back to the glow), each
+    /// texture's once; the list is emptied.
+    std::vector<std::string> take_warnings();
+
+    /// Draw calls issued by the last draw() (for tests: billboards are one call per system).
+    int last_draw_calls() const { return draw_calls_; }
+
+private:
+    Renderer() = default;
+    struct Gl;
+    struct TextureEntry {
+        Texture texture;
+        bool builtin = false;  ///< the procedural glow (fallback included)
+    };
+    const TextureEntry& texture_for(const fx::System& system, const RenderStyle& style);
+
+    std::unique_ptr<Gl> gl_;
+    std::map<std::string, TextureEntry> textures_;  ///< by resolved path; "" = the glow
+    std::vector<std::string> warnings_;
+    int draw_calls_ = 0;
+};
+
+}  // namespace neatfx::render

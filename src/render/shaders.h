@@ -1,0 +1,43 @@
+// The renderer's GLSL 3.30 core shaders, embedded as strings (their one home), and a small
+// compiled-program wrapper. Two programs:
+//   billboard: instanced camera-facing quads (generic and trail particles, trail points);
+//   mesh:      world-space triangles with per-vertex colour and uv (beam ribbons, plane quads,
+//              trail ribbons) and lines (the ground grid, untextured).
+// Both output premultiplied colour: rgb * alpha, alpha. Textures are stored premultiplied too.
+#pragma once
+
+#include <string>
+
+namespace neatfx::render {
+
+/// Billboard vertex shader. Per vertex: a_corner (-0.5..0.5 quad corner). Per instance: i_pos
+/// (system space, units), i_colour (rgb 0..1, alpha 0..1), i_size (width, units).
+extern const char* const kBillboardVertexShader;
+/// Mesh vertex shader. Per vertex: a_pos (world units), a_colour (rgb, alpha), a_uv.
+extern const char* const kMeshVertexShader;
+/// Shared fragment shader: texture (premultiplied) * colour * alpha * intensity.
+extern const char* const kParticleFragmentShader;
+
+/// A linked GL program; move-only; deletes the program when destroyed. Needs a current context.
+class ShaderProgram {
+public:
+    ShaderProgram() = default;
+    ShaderProgram(ShaderProgram&& other) noexcept;
+    ShaderProgram& operator=(ShaderProgram&& other) noexcept;
+    ShaderProgram(const ShaderProgram&) = delete;
+    ShaderProgram& operator=(const ShaderProgram&) = delete;
+    ~ShaderProgram();
+
+    /// Compiles and links; on failure returns an empty program with the GL info log in *error.
+    static ShaderProgram build(const char* vertex, const char* fragment, std::string* error);
+
+    bool valid() const { return id_ != 0; }
+    unsigned id() const { return id_; }
+    /// glGetUniformLocation, -1 when the uniform does not exist or was optimised out.
+    int uniform(const char* name) const;
+
+private:
+    unsigned id_ = 0;
+};
+
+}  // namespace neatfx::render

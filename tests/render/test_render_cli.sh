@@ -1,0 +1,75 @@
+#!/bin/sh
+# neatfx render / flipbook / grid as a user runs them (headless EGL, no display): outputs exist
+# and have the promised shape, same file + seed give the same bytes, and every failure is a
+# message with exit code 1 (2 for usage errors), never a crash. Usage: test_render_cli.sh NEATFX DIR
+set -u
+neatfx=$1
+dir=$2
+rm -rf "$dir" && mkdir -p "$dir" || exit 1
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+expect() {
+    want=$1; shift
+    "$@" >"$dir/out" 2>&1
+    got=$?
+    [ "$got" = "$want" ] || { fail "$* exited $got, expected $want"; cat "$dir/out"; }
+}
+contains() { grep -qF -- "$1" "$dir/out" || { fail "output lacks '$1'"; cat "$dir/out"; }; }
+# is_png FILE W H: FILE is a PNG of W x H pixels (bytes 16..23 of the IHDR).
+is_png() {
+    head -c 8 "$1" | od -An -tx1 | tr -d ' \n' | grep -q '^89504e470d0a1a0a$' || { fail "$1 is not a PNG"; return; }
+    size=$(od -An -tu1 -j16 -N8 "$1" | awk '{print $3*256+$4 "x" $7*256+$8}')
+    [ "$size" = "$2x$3" ] || fail "$1 is $size, expected $2x$3"
+}
+
+expect 0 "$neatfx" random --class generic --seed 7 -o "$dir/fx.neatfx"
+expect 0 "$neatfx" render "$dir/fx.neatfx" -o "$dir/a.png" --size 96x64 --warmup 1 --seed 3
+contains "wrote $dir/a.png"
+is_png "$dir/a.png" 96 64
+expect 0 "$neatfx" render "$dir/fx.neatfx" -o "$dir/b.png" --size 96x64 --warmup 1 --seed 3
+cmp -s "$dir/a.png" "$dir/b.png" || fail "render is not deterministic for the same file and seed"
+expect 0 "$neatfx" render "$dir/fx.neatfx" -o "$dir/c.png" --size 64x64 --camera 45,30,6 \
+    --background '#203040' --ground-grid --blend alpha
+is_png "$dir/c.png" 64 64
+
+expect 0 "$neatfx" render "$dir/fx.neatfx" -o "$dir/anim.gif" --frames 5 --fps 25 --size 48x48
+contains "5 frames at 25 fps"
+head -c 6 "$dir/anim.gif" | grep -q GIF89a || fail "anim.gif is not a GIF89a"
+
+expect 0 "$neatfx" flipbook "$dir/fx.neatfx" -o "$dir/sheet.png" --grid 4x2 --cell 32 --fps 12 --loop
+is_png "$dir/sheet.png" 128 64
+[ -f "$dir/sheet.json" ] || fail "flipbook wrote no sheet.json"
+grep -q '"frames": 8' "$dir/sheet.json" || fail "sheet.json lacks the frame count"
+grep -q '"columns": 4' "$dir/sheet.json" || fail "sheet.json lacks the grid"
+
+expect 0 "$neatfx" grid --class plane --seed 4 -o "$dir/grid.png" --cell 64
+contains "9 plane candidates, seed 4"
+[ -s "$dir/grid.png" ] || fail "grid wrote nothing"
+
+# Failures: clear messages, non-zero exits, no crash.
+expect 1 "$neatfx" render "$dir/missing.neatfx" -o "$dir/x.png"
+contains "missing.neatfx"
+echo '{ not json' >"$dir/bad.neatfx"
+expect 1 "$neatfx" render "$dir/bad.neatfx" -o "$dir/x.png"
+contains "bad.neatfx"
+expect 1 "$neatfx" render "$dir/fx.neatfx" -o "$dir/x.png" --size 0x10
+contains "--size"
+expect 1 "$neatfx" render "$dir/fx.neatfx" -o "$dir/x.png" --size huge
+expect 1 "$neatfx" render "$dir/fx.neatfx" -o "$dir/no/such/folder/x.png"
+contains "does not exist"
+expect 1 "$neatfx" render "$dir/fx.neatfx" -o "$dir/x.bmp"
+expect 1 "$neatfx" render "$dir/fx.neatfx" -o "$dir/x.png" --frames 3
+expect 1 "$neatfx" render "$dir/fx.neatfx" -o "$dir/x.gif" --fps 100
+expect 1 "$neatfx" render "$dir/fx.neatfx" -o "$dir/x.png" --camera 1,2
+expect 1 "$neatfx" render "$dir/fx.neatfx" -o "$dir/x.png" --background red
+expect 1 "$neatfx" flipbook "$dir/fx.neatfx" -o "$dir/s.png" --grid 0x4
+expect 1 "$neatfx" flipbook "$dir/fx.neatfx" -o "$dir/s.png" --cell 100000
+expect 2 "$neatfx" grid --class nonsense -o "$dir/g.png"
+expect 1 "$neatfx" grid --class beam -o "$dir"
+# No EGL vendor at all (glvnd pointed at nothing): a message, not a crash.
+expect 1 env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json "$neatfx" render "$dir/fx.neatfx" -o "$dir/x.png"
+contains "headless OpenGL"
+[ -e "$dir/x.png" ] && fail "a failed render left x.png behind"
+
+[ "$failures" = 0 ] && echo "cli_render: all passed"
+[ "$failures" = 0 ]
