@@ -1,14 +1,25 @@
-// neatfx: evolve particle effects. With no subcommand this opens the editor; until the editor
-// exists it renders the nine candidates headless to a PNG and says so.
+// neatfx: evolve particle effects. With no subcommand this opens the editor (src/app/); without
+// a display it renders the nine candidates headless to a PNG and says so.
 #include <cstdio>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "app/app.h"
 #include "cli/commands.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"neatfx: evolve particle effects with NEAT (NEAT Particles, Hastings et al. 2007)"};
     app.require_subcommand(0, 1);
+    // The editor's options (no subcommand); documented in README.md, "The editor".
+    neatfx::app::AppOptions editor;
+    std::string session, capture;
+    uint64_t seed = 0;
+    app.add_option("--session", session, "the editor's session file (default: "
+                   + neatfx::app::default_session_path().string() + "); reopened where it was");
+    app.add_option("--seed", seed, "seed of a new session (default: from the OS)");
+    app.add_option("--test-capture", capture, "tests: write DIR/state.json, a PNG per F12 and at exit");
+    app.add_option("--frames", editor.frames, "tests: quit the editor after N frames")->check(CLI::NonNegativeNumber);
     neatfx::cli::register_xor(app);
     neatfx::cli::register_bench(app);
     neatfx::cli::register_random(app);
@@ -28,8 +39,11 @@ int main(int argc, char** argv) {
         return app.exit(e) == 0 ? 0 : 2;
     }
     if (app.get_subcommands().empty()) {
-        std::printf("neatfx: the editor is not built yet: rendering the nine candidates headless "
-                    "to build/candidates.png\n");
+        editor.session = session;
+        editor.test_capture = capture;
+        if (app.count("--seed") > 0) editor.seed = seed;
+        if (neatfx::app::display_available()) return neatfx::app::run_editor(editor);
+        std::printf("neatfx: no display: rendering the nine candidates headless to build/candidates.png\n");
         return neatfx::cli::run_default_grid();
     }
     return 0;

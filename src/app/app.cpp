@@ -1,0 +1,502 @@
+/// The editor's window, main loop, session persistence and test hooks (app.h).
+#include "app/app.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <system_error>
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include "app/style.h"
+#include "iec/session_file.h"
+
+namespace neatfx::app {
+
+namespace {
+
+std::filesystem::path data_home() {
+    if (const char* x = std::getenv("XDG_DATA_HOME"); x != nullptr && *x == '/') return x;
+    if (const char* h = std::getenv("HOME"); h != nullptr && *h != '\0') return std::filesystem::path(h) / ".local/share";
+    return {};
+}
+
+/// Seconds two presses may be apart (and pixels) to make a double click.
+constexpr double kDoubleClickTime = 0.45;
+constexpr float kDoubleClickDistance = 8.0f;
+/// The candidates' brightness (RenderStyle::intensity): a little above 1 so that small
+/// additive particles read as glowing at cell size.
+constexpr float kDefaultGlow = 1.6f;
+
+}  // namespace
+
+std::filesystem::path default_session_path() {
+    const auto home = data_home();
+    if (home.empty()) return "neatfx-session.json";
+    return home / "neatfx" / "session.json";
+}
+
+std::filesystem::path default_effects_dir() {
+    const auto home = data_home();
+    if (home.empty()) return "effects";
+    return home / "neatfx" / "effects";
+}
+
+bool display_available() {
+    const char* x = std::getenv("DISPLAY");
+    const char* w = std::getenv("WAYLAND_DISPLAY");
+    if ((x == nullptr || *x == '\0') && (w == nullptr || *w == '\0')) return false;
+    if (glfwInit() != GLFW_TRUE) return false;
+    glfwTerminate();
+    return true;
+}
+
+/// GLFW callbacks around ImGui's own. ImGui 1.86 samples key state once per frame, so a press
+/// and release inside one frame (xdotool, a fast typist, a slow frame) would be lost: the key
+/// callback forwards presses at once and holds back the release of a key pressed during the same
+/// frame until after the next ImGui::NewFrame. Presses are also queued for the editor's
+/// shortcuts, and mouse presses (with their times, for double clicks) for the grid.
+struct AppCallbacks {
+    static App* of(GLFWwindow* w) { return static_cast<App*>(glfwGetWindowUserPointer(w)); }
+    static void key(GLFWwindow* w, int key, int scancode, int action, int mods) {
+        App* app = of(w);
+        if (action == GLFW_PRESS || action == GLFW_REPEAT) app->key_queue_.push_back({key, mods});
+        if (action == GLFW_PRESS) app->pressed_this_frame_.push_back(key);
+        if (action == GLFW_RELEASE &&
+            std::find(app->pressed_this_frame_.begin(), app->pressed_this_frame_.end(), key) != app->pressed_this_frame_.end()) {
+            app->deferred_releases_.push_back({key, scancode, mods});
+            return;
+        }
+        ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+    }
+    /// Delivers the held-back releases (call before glfwPollEvents, after the frame).
+    static void flush(App& app) {
+        auto releases = std::move(app.deferred_releases_);
+        app.deferred_releases_.clear();
+        app.pressed_this_frame_.clear();
+        for (const auto& r : releases) ImGui_ImplGlfw_KeyCallback(app.window_, r[0], r[1], GLFW_RELEASE, r[2]);
+    }
+    static void character(GLFWwindow* w, unsigned c) { of(w)->char_queue_.push_back(c); }
+    static void mouse(GLFWwindow* w, int button, int action, int mods) {
+        if (action != GLFW_PRESS) return;
+        App* app = of(w);
+        double x = 0, y = 0;
+        glfwGetCursorPos(w, &x, &y);
+        App::Click c;
+        c.x = static_cast<float>(x);
+        c.y = static_cast<float>(y);
+        c.button = button;
+        c.ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+        c.shift = (mods & GLFW_MOD_SHIFT) != 0;
+        const double now = glfwGetTime();
+        c.double_click = button == 0 && now - app->last_press_time_ < kDoubleClickTime &&
+                         std::abs(c.x - app->last_press_x_) < kDoubleClickDistance &&
+                         std::abs(c.y - app->last_press_y_) < kDoubleClickDistance;
+        if (button == 0) {
+            // A third press starts a new pair.
+            app->last_press_time_ = c.double_click ? -1.0 : now;
+            app->last_press_x_ = c.x;
+            app->last_press_y_ = c.y;
+        }
+        app->click_queue_.push_back(c);
+    }
+};
+
+App::App(AppOptions o) : options(std::move(o)) { style.intensity = kDefaultGlow; }
+
+App::~App() {
+    renderer.reset();
+    candidates = Candidates(pool);  // the GL objects go while the context is current
+    zoom_target = GlTarget();
+    if (imgui_ready_) {
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+    if (window_ != nullptr) glfwDestroyWindow(window_);
+    glfwTerminate();
+}
+
+bool App::start(std::string* err) {
+    load_or_create_session();
+    glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "neatfx: GLFW error %d: %s\n", code, text); });
+    if (glfwInit() != GLFW_TRUE) {
+        *err = "cannot initialise GLFW (no display?)";
+        return false;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    window_ = glfwCreateWindow(options.width, options.height, "neatfx", nullptr, nullptr);
+    if (window_ == nullptr) {
+        *err = "cannot open a window with an OpenGL 3.3 core context";
+        return false;
+    }
+    glfwSetWindowUserPointer(window_, this);
+    glfwMakeContextCurrent(window_);
+    glfwSwapInterval(1);
+    std::string rerr;
+    renderer = render::Renderer::create(&rerr);
+    if (!renderer) {
+        *err = "renderer: " + rerr;
+        return false;
+    }
+    // Char and mouse: ours first, ImGui's backend chains to them. Keys: ours after, forwarding.
+    glfwSetCharCallback(window_, &AppCallbacks::character);
+    glfwSetMouseButtonCallback(window_, &AppCallbacks::mouse);
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // the layout is fixed; write nothing into the working folder
+    apply_style();
+    ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    glfwSetKeyCallback(window_, &AppCallbacks::key);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    imgui_ready_ = true;
+    set_title();
+    return true;
+}
+
+void App::load_or_create_session() {
+    session_path = options.session.empty() ? default_session_path() : options.session;
+    std::error_code ec;
+    if (session_path.has_parent_path()) std::filesystem::create_directories(session_path.parent_path(), ec);
+    if (std::filesystem::exists(session_path, ec)) {
+        try {
+            session = iec::load_session(session_path);
+            info("Reopened " + session_path.string());
+            return;
+        } catch (const std::exception& e) {
+            // Never overwrite what the designer had: keep the bad file beside it.
+            std::filesystem::path kept = session_path;
+            kept += ".bad";
+            for (int k = 1; std::filesystem::exists(kept, ec) && k < 1000; ++k) {
+                kept = session_path;
+                kept += ".bad" + std::to_string(k);
+            }
+            std::filesystem::rename(session_path, kept, ec);
+            error(std::string(e.what()) + " (kept as " + kept.filename().string() + "; started a new session)");
+        }
+    }
+    const uint64_t seed = options.seed ? *options.seed : (uint64_t{std::random_device{}()} << 32) ^ std::random_device{}();
+    session = iec::Session(seed, fx::EffectClass::Generic);
+    try {
+        iec::save_session(session_path, session);
+        session.mark_saved();
+    } catch (const std::exception& e) {
+        error(e.what());
+    }
+}
+
+void App::autosave() {
+    if (!session.dirty()) return;
+    const double now = glfwGetTime();
+    if (now - last_save_failure_ < 2.0) return;  // retry a failing disk every two seconds
+    try {
+        iec::save_session(session_path, session);
+        session.mark_saved();
+    } catch (const std::exception& e) {
+        last_save_failure_ = now;
+        error(std::string("autosave failed: ") + e.what());
+    }
+}
+
+void App::set_title() {
+    std::string t = "neatfx - " + session_path.filename().string() + " - " + session.label(session.current());
+    if (t != title_) {
+        title_ = t;
+        glfwSetWindowTitle(window_, t.c_str());
+    }
+}
+
+void App::sync_candidates() {
+    if (session.revision() == synced_revision_ && session.current() == synced_current_) return;
+    synced_revision_ = session.revision();
+    synced_current_ = session.current();
+    const std::string before = candidates[zoom_slot].key;
+    candidates.sync(session);
+    if (candidates[zoom_slot].key != before) zoom_camera = zoom_home();
+}
+
+// --- actions ---------------------------------------------------------------------------------
+
+void App::info(const std::string& text) { status = {text, false, (window_ ? glfwGetTime() : 0.0) + 4.0}; }
+void App::error(const std::string& text) { status = {text, true, (window_ ? glfwGetTime() : 0.0) + 8.0}; }
+void App::report(const std::string& result, const std::string& ok) {
+    if (!result.empty()) error(result);
+    else if (!ok.empty()) info(ok);
+}
+
+void App::select(int slot, bool additive) {
+    if (additive) report(session.toggle_select(slot));
+    else report(session.select(slot, false));
+}
+
+void App::new_generation() {
+    const size_t parents = session.selection().size();
+    report(session.new_generation(), parents > 1 ? "New generation: crossover of " + std::to_string(parents) + " parents"
+                                                 : "New generation from the selected candidate");
+}
+void App::reset() { report(session.reset(), "Reset: nine new random candidates"); }
+void App::undo() { report(session.can_undo() ? session.undo() : "nothing to undo"); }
+void App::redo() { report(session.can_redo() ? session.redo() : "nothing to redo"); }
+void App::go_to(int generation) { report(session.go_to(generation), "Back at " + session.label(generation) + " (a new generation branches)"); }
+
+void App::zoom(int slot) {
+    zoom_slot = std::clamp(slot, 0, iec::kCandidates - 1);
+    zoom_camera = zoom_home();
+    mode = Mode::Zoom;
+}
+
+render::OrbitCamera App::zoom_home() const {
+    // The cell's framing, pulled back when the zoom view is narrower than a cell, so that what
+    // filled the cell's width still fits.
+    render::OrbitCamera cam = candidates[zoom_slot].home;
+    const float aspect = effect_rect.h > 0 ? effect_rect.w / effect_rect.h : 1.0f;
+    cam.distance *= std::max(1.0f, kCellAspect / std::max(aspect, 0.1f));
+    return cam;
+}
+void App::unzoom() { mode = Mode::Grid; }
+
+void App::restart_all() { candidates.restart(); }
+
+int App::target_slot() const {
+    if (mode == Mode::Zoom) return zoom_slot;
+    const auto sel = session.selection();
+    return sel.empty() ? -1 : sel.front();
+}
+
+void App::save_effect(const std::filesystem::path& path, const std::string& name) {
+    const int slot = target_slot();
+    if (slot < 0) return error("select a candidate to save");
+    std::error_code ec;
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+    report(session.save_candidate(slot, path, name), "Saved " + path.string());
+}
+
+void App::open_effect(const std::filesystem::path& path) {
+    report(session.open_effect(path), "Opened " + path.filename().string() + " as the seed of a new generation");
+    if (mode == Mode::Zoom) zoom_slot = 0;
+}
+
+// --- the frame ---------------------------------------------------------------------------------
+
+void App::handle_keys() {
+    ImGuiIO& io = ImGui::GetIO();
+    auto keys = std::move(key_queue_);
+    auto chars = std::move(char_queue_);
+    key_queue_.clear();
+    char_queue_.clear();
+    for (unsigned c : chars) {
+        if (c == '?' && !io.WantTextInput) show_help = !show_help;
+    }
+    for (auto [key, mods] : keys) {
+        if (key == GLFW_KEY_F12) {
+            capture_requested_ = true;
+            continue;
+        }
+        if (key == GLFW_KEY_F1) {
+            show_help = !show_help;
+            continue;
+        }
+        if (io.WantTextInput) continue;  // typing in a field
+        const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+        const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+        if (ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) {
+            continue;  // a dialog has the keyboard (its own Esc / Enter handling)
+        }
+        if (ctrl) {
+            if (key == GLFW_KEY_Z && !shift) undo();
+            else if (key == GLFW_KEY_Y || (key == GLFW_KEY_Z && shift)) redo();
+            else if (key == GLFW_KEY_S) toolbar.RequestSave(*this);
+            else if (key == GLFW_KEY_O) toolbar.RequestOpen(*this);
+            else if (key == GLFW_KEY_E) toolbar.RequestExport(*this);
+            continue;
+        }
+        switch (key) {
+            case GLFW_KEY_N: new_generation(); break;
+            case GLFW_KEY_R: reset(); break;
+            case GLFW_KEY_Z:
+            case GLFW_KEY_ENTER:
+            case GLFW_KEY_KP_ENTER:
+                if (mode == Mode::Grid) zoom(target_slot() < 0 ? 0 : target_slot());
+                break;
+            case GLFW_KEY_ESCAPE:
+                if (show_help) show_help = false;
+                else unzoom();
+                break;
+            case GLFW_KEY_SPACE: paused = !paused; break;
+            case GLFW_KEY_PERIOD: step_once = true; break;
+            default: break;
+        }
+    }
+}
+
+void App::frame_ui() {
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(vp->WorkPos);
+    ImGui::SetNextWindowSize(vp->WorkSize);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
+    ImGui::Begin("##editor", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollWithMouse);
+    ImGui::PopStyleVar(2);
+    toolbar.Draw(*this);
+
+    const float side = std::clamp(vp->WorkSize.x * 0.27f, 280.0f, 380.0f);
+    const float status_h = ImGui::GetFrameHeightWithSpacing();
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    ImGui::BeginChild("##stage", ImVec2(avail.x - side - ImGui::GetStyle().ItemSpacing.x, avail.y - status_h), false,
+                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+    if (mode == Mode::Grid) main_screen.Draw(*this);
+    else zoom_view.Draw(*this);
+    ImGui::EndChild();
+    ImGui::SameLine();
+    ImGui::BeginChild("##side", ImVec2(0, avail.y - status_h), false, ImGuiWindowFlags_AlwaysUseWindowPadding);
+    if (ImGui::BeginTabBar("##tabs")) {
+        if (ImGui::BeginTabItem("Effect")) {
+            settings_panel.Draw(*this);
+            ImGui::EndTabItem();
+        }
+        if (ImGui::BeginTabItem("Evolution")) {
+            settings_panel.DrawEvolution(*this);
+            ImGui::EndTabItem();
+        }
+        if (ImGui::BeginTabItem("History")) {
+            history_panel.Draw(*this);
+            ImGui::EndTabItem();
+        }
+        ImGui::EndTabBar();
+    }
+    ImGui::EndChild();
+
+    // Status bar.
+    const double now = glfwGetTime();
+    if (!status.text.empty() && now < status.until) {
+        ImGui::TextColored(status.error ? kColourError : kColourInfo, "%s", status.text.c_str());
+    } else {
+        ImGui::TextDisabled("%s  |  %zu particles  |  %.0f fps  |  F1 help", session.label(session.current()).c_str(),
+                            candidates.particle_count(), fps);
+    }
+    toolbar.DrawDialogs(*this);
+    help_overlay.Draw(*this);
+    ImGui::End();
+    handle_keys();
+    clicks.clear();
+}
+
+void App::present_progress(const std::string& label, int done, int total) {
+    AppCallbacks::flush(*this);
+    glfwPollEvents();
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.5f),
+                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(420, 0));
+    ImGui::Begin("Exporting", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextUnformatted(label.c_str());
+    const float f = total > 0 ? static_cast<float>(done) / static_cast<float>(total) : 0.0f;
+    char overlay[64];
+    std::snprintf(overlay, sizeof overlay, "%d / %d", done, total);
+    ImGui::ProgressBar(f, ImVec2(-1, 0), overlay);
+    ImGui::End();
+    ImGui::Render();
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    glViewport(0, 0, w, h);
+    glClearColor(0.06f, 0.06f, 0.08f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    glfwSwapBuffers(window_);
+}
+
+int App::run() {
+    double last = glfwGetTime();
+    while (!glfwWindowShouldClose(window_)) {
+        AppCallbacks::flush(*this);
+        glfwPollEvents();
+        click_queue_.swap(clicks);
+        click_queue_.clear();
+        if (pending_export) {
+            const ExportJob job = *pending_export;
+            pending_export.reset();
+            const char* what = job.kind == ExportKind::Png ? "PNG" : job.kind == ExportKind::Gif ? "GIF" : "flipbook";
+            const std::string label = std::string("Exporting ") + what + " to " + job.path;
+            const std::string r = run_export(*this, job, [&](int done, int total) { present_progress(label, done, total); });
+            report(r, "Exported " + job.path);
+            last = glfwGetTime();
+            continue;
+        }
+        const double now = glfwGetTime();
+        const double dt = std::min(now - last, 0.1);
+        last = now;
+        ++fps_frames_;
+        if (now - fps_since_ >= 0.5) {
+            fps = fps_frames_ / (now - fps_since_);
+            fps_frames_ = 0;
+            fps_since_ = now;
+        }
+
+        sync_candidates();
+        if (!paused) {
+            candidates.step(dt * playback_speed);
+        } else if (step_once) {
+            candidates.step_fixed();
+        }
+        step_once = false;
+
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        frame_ui();
+        ImGui::Render();
+        int w = 0, h = 0;
+        glfwGetFramebufferSize(window_, &w, &h);
+        glViewport(0, 0, w, h);
+        glClearColor(0.06f, 0.06f, 0.08f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+        ++frame;
+        const bool last_frame = (options.frames > 0 && frame >= static_cast<uint64_t>(options.frames)) ||
+                                glfwWindowShouldClose(window_);
+        if (!options.test_capture.empty()) {
+            if (capture_requested_) {
+                char name[32];
+                std::snprintf(name, sizeof name, "capture-%03d", ++capture_count_);
+                capture(name);
+            }
+            if (last_frame) capture("exit");
+        }
+        capture_requested_ = false;
+        glfwSwapBuffers(window_);
+        autosave();
+        set_title();
+        if (!options.test_capture.empty()) write_test_state();
+        if (last_frame) break;
+    }
+    autosave();
+    return 0;
+}
+
+int run_editor(const AppOptions& options) {
+    App app(options);
+    std::string err;
+    if (!app.start(&err)) {
+        std::fprintf(stderr, "neatfx: the editor cannot start: %s\n", err.c_str());
+        return 1;
+    }
+    return app.run();
+}
+
+}  // namespace neatfx::app

@@ -1,0 +1,186 @@
+// The editor (issue 7, paper §III-E and Fig. 4): a GLFW window with Dear ImGui over an
+// iec::Session and the renderer. Dear ImGui style: App owns every piece of state (the session,
+// the nine live candidates, view and playback state, dialogs); each panel is a struct with a
+// Draw(App&) that redraws the UI from that state every frame and turns clicks and keys into the
+// action methods below. Every action that changes the session is autosaved at the end of the
+// frame (iec::save_session, atomic), so `neatfx --session FILE` reopens exactly where it was,
+// after kill -9 too.
+//
+// Test hooks (tests/app/test_editor.sh): --test-capture DIR makes the app write DIR/state.json
+// (mode, generation, selection, panel rectangles in window pixels) whenever it changes and a PNG
+// of its own framebuffer, DIR/capture-NNN.png with a .json beside it, each time F12 is pressed
+// and DIR/exit.png on exit; --frames N quits after N frames.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "app/candidates.h"
+#include "app/history_panel.h"
+#include "app/main_screen.h"
+#include "app/settings_panel.h"
+#include "app/toolbar.h"
+#include "app/zoom_view.h"
+#include "iec/session.h"
+#include "net/thread_pool.h"
+#include "render/renderer.h"
+
+struct GLFWwindow;
+
+namespace neatfx::app {
+
+struct AppOptions {
+    std::filesystem::path session;      ///< session file; empty = default_session_path()
+    std::filesystem::path test_capture;  ///< --test-capture DIR; empty = off
+    int frames = 0;                      ///< --frames N: quit after N frames; 0 = never
+    std::optional<uint64_t> seed;        ///< seed of a new session; default from the OS
+    int width = 1280, height = 800;      ///< initial window size, pixels
+};
+
+/// $XDG_DATA_HOME/neatfx/session.json, else ~/.local/share/neatfx/session.json, else
+/// ./neatfx-session.json.
+std::filesystem::path default_session_path();
+/// The folder Save/Open/Export default to: $XDG_DATA_HOME/neatfx/effects (as above).
+std::filesystem::path default_effects_dir();
+
+/// True when $DISPLAY or $WAYLAND_DISPLAY is set and GLFW can initialise (it is terminated again).
+bool display_available();
+
+/// Opens the editor window and runs it until closed; the exit code (0, or 1 when no window or
+/// GL 3.3 context could be made, with the reason on stderr).
+int run_editor(const AppOptions& options);
+
+enum class Mode { Grid, Zoom };
+
+/// A transient line in the status bar.
+struct StatusMessage {
+    std::string text;
+    bool error = false;
+    double until = 0.0;  ///< glfwGetTime() after which it fades
+};
+
+/// Where panels were drawn this frame, window pixels (for --test-capture's state.json).
+struct Rect {
+    float x = 0, y = 0, w = 0, h = 0;
+};
+
+class App {
+public:
+    explicit App(AppOptions options);
+    ~App();
+    App(const App&) = delete;
+    App& operator=(const App&) = delete;
+
+    /// Window, GL, ImGui, session; false with *error when something cannot start.
+    bool start(std::string* error);
+    /// The main loop; returns the exit code.
+    int run();
+
+    // --- actions (each reports through the status bar; the session autosaves) -------------
+    void select(int slot, bool additive);
+    void new_generation();
+    void reset();
+    void undo();
+    void redo();
+    void go_to(int generation);
+    void zoom(int slot);
+    /// The zoom view's "reset view" pose for the zoomed candidate.
+    render::OrbitCamera zoom_home() const;
+    void unzoom();
+    void restart_all();
+    void save_effect(const std::filesystem::path& path, const std::string& name);
+    void open_effect(const std::filesystem::path& path);
+    /// Shows `result` (an iec action's "" or message) as an error, or `ok` when it is empty.
+    void report(const std::string& result, const std::string& ok = "");
+    void info(const std::string& text);
+    void error(const std::string& text);
+    /// The slot Save/Export act on: the zoomed one in zoom mode, else the first selected; -1.
+    int target_slot() const;
+    /// Draws one frame holding only a progress bar (between frames, during an export).
+    void present_progress(const std::string& label, int done, int total);
+
+    /// A mouse press on the window this frame (GLFW callback queue: presses shorter than a
+    /// frame are never lost, and a double click is detected by press times, not frames).
+    struct Click {
+        float x = 0, y = 0;  ///< window pixels (ImGui coordinates)
+        int button = 0;
+        bool ctrl = false, shift = false;
+        bool double_click = false;
+    };
+    std::vector<Click> clicks;  ///< this frame's; a panel that handles one clears it
+
+    // --- state (read and written by the panels) --------------------------------------------
+    AppOptions options;
+    std::filesystem::path session_path;
+    iec::Session session;
+    net::ThreadPool pool;
+    Candidates candidates{pool};
+    std::optional<render::Renderer> renderer;
+
+    Mode mode = Mode::Grid;
+    int zoom_slot = 0;
+    render::OrbitCamera zoom_camera;  ///< the zoom view's own camera (starts at the cell's)
+    GlTarget zoom_target;
+
+    bool paused = false;
+    bool step_once = false;
+    float playback_speed = 1.0f;
+    glm::vec4 background{0.02f, 0.02f, 0.035f, 1.0f};
+    render::RenderStyle style;  ///< how candidates are drawn (view only: glow, ground grid)
+    bool show_help = false;
+    StatusMessage status;
+    double fps = 0.0;
+    uint64_t frame = 0;
+
+    Rect cell_rects[iec::kCandidates];  ///< the grid's cells this frame (image and caption)
+    Rect cell_image_rects[iec::kCandidates];  ///< the live effect part of each cell
+    Rect effect_rect, graph_rect;       ///< the zoom view's effect and network this frame
+
+    Toolbar toolbar;
+    MainScreen main_screen;
+    ZoomView zoom_view;
+    SettingsPanel settings_panel;
+    HistoryPanel history_panel;
+    HelpOverlay help_overlay;
+    std::optional<ExportJob> pending_export;  ///< run between frames (run_export)
+
+private:
+    void frame_ui();
+    void handle_keys();
+    void autosave();
+    void load_or_create_session();
+    void write_test_state();
+    void capture(const std::string& name);
+    void set_title();
+    void sync_candidates();
+    friend struct AppCallbacks;
+
+    GLFWwindow* window_ = nullptr;
+    bool imgui_ready_ = false;
+    uint64_t synced_revision_ = ~uint64_t{0};
+    int synced_current_ = -1;
+    double last_save_failure_ = -1e9;
+    int capture_count_ = 0;
+    int fps_frames_ = 0;
+    double fps_since_ = 0.0;
+    std::string last_state_;
+    std::string title_;
+    /// Key presses (GLFW key, mods) and typed characters since the last frame.
+    std::vector<std::pair<int, int>> key_queue_;
+    std::vector<unsigned> char_queue_;
+    std::vector<Click> click_queue_;
+    std::vector<int> pressed_this_frame_;               ///< keys pressed since the last NewFrame
+    std::vector<std::array<int, 3>> deferred_releases_;  ///< key, scancode, mods
+    double last_press_time_ = -1.0;
+    float last_press_x_ = -1e9f, last_press_y_ = -1e9f;
+    bool capture_requested_ = false;
+};
+
+}  // namespace neatfx::app

@@ -1,0 +1,68 @@
+// The nine live candidates on screen: for each slot of the session's current generation a
+// running fx::System, its own orbit camera (auto-framed when the candidate appears, then moved
+// by the designer in zoom mode) and the texture it is rendered into. Rebuilt only for the slots
+// whose effect changed (a new generation, undo, a settings edit), all nine stepped together
+// every frame through fx::step_systems on one ThreadPool.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "app/gl_target.h"
+#include "fx/system.h"
+#include "iec/session.h"
+#include "net/thread_pool.h"
+#include "render/camera.h"
+#include "render/renderer.h"
+
+namespace neatfx::app {
+
+/// The seed every candidate's System runs with, so a candidate looks the same each time.
+inline constexpr uint64_t kCandidateSeed = 1;
+/// Simulated seconds a rebuilt candidate is run ahead, so it appears already flowing.
+inline constexpr double kWarmupSeconds = 1.0;
+/// Width / height the auto-framing plans for (a grid cell is about this shape).
+inline constexpr float kCellAspect = 1.5f;
+
+struct CandidateView {
+    std::optional<fx::System> system;  ///< empty when the effect cannot run (error says why)
+    std::string error;
+    std::string key;                   ///< the effect's JSON text: rebuilt when it changes
+    render::OrbitCamera home;          ///< the auto-framed pose ("reset view")
+    render::OrbitCamera camera;        ///< what is drawn with
+    GlTarget target;                   ///< its cell's texture
+};
+
+class Candidates {
+public:
+    explicit Candidates(net::ThreadPool& pool) : pool_(&pool) {}
+
+    /// Rebuilds the slots whose effect differs from `session`'s current candidates (the nine in
+    /// parallel on the pool: construct, warm up, auto-frame). Returns how many were rebuilt.
+    int sync(const iec::Session& session);
+    /// Steps every live system by `dt` seconds of frame time (one step_systems call).
+    void step(double dt);
+    /// One internal step of each system (the Step button).
+    void step_fixed();
+    /// Every system back to time 0 (same seed).
+    void restart();
+    /// Renders slot `slot` into its texture at `width` x `height` pixels over `background`;
+    /// returns the texture name (0 if none). The camera passed overrides the slot's own.
+    unsigned render(int slot, int width, int height, const glm::vec4& background,
+                    const render::RenderStyle& style, render::Renderer& renderer, GlTarget* into = nullptr,
+                    const render::OrbitCamera* camera = nullptr);
+
+    CandidateView& operator[](int slot) { return views_[static_cast<size_t>(slot)]; }
+    const CandidateView& operator[](int slot) const { return views_[static_cast<size_t>(slot)]; }
+    /// Total live particles (owners) over the nine.
+    size_t particle_count() const;
+
+private:
+    net::ThreadPool* pool_;
+    std::array<CandidateView, iec::kCandidates> views_;
+};
+
+}  // namespace neatfx::app

@@ -1,0 +1,166 @@
+/// Layered layout of a NEAT genome: longest-path depth, rows spread evenly (network_graph.h).
+#include "app/network_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+namespace neatfx::app {
+
+namespace {
+
+/// Longest-path depth of every hidden node (inputs and bias 0); a cycle is cut by the
+/// "visiting" mark, so any genome terminates.
+void compute_depths(const neat::Genome& genome, const std::unordered_map<neat::NodeId, int>& index,
+                    std::vector<int>& depth) {
+    const size_t n = genome.nodes.size();
+    std::vector<std::vector<int>> sources(n);
+    for (const auto& c : genome.connections) {
+        auto in = index.find(c.in), out = index.find(c.out);
+        if (in == index.end() || out == index.end()) continue;
+        sources[static_cast<size_t>(out->second)].push_back(in->second);
+    }
+    enum : char { kNew, kVisiting, kDone };
+    std::vector<char> mark(n, kNew);
+    depth.assign(n, 0);
+    // Iterative DFS so that a deep chain of hidden nodes cannot overflow the stack.
+    for (size_t root = 0; root < n; ++root) {
+        if (mark[root] != kNew) continue;
+        std::vector<std::pair<int, size_t>> stack{{static_cast<int>(root), 0}};
+        mark[root] = kVisiting;
+        while (!stack.empty()) {
+            auto& [node, next] = stack.back();
+            const auto& src = sources[static_cast<size_t>(node)];
+            if (next < src.size()) {
+                const int s = src[next++];
+                if (mark[static_cast<size_t>(s)] == kNew) {
+                    mark[static_cast<size_t>(s)] = kVisiting;
+                    stack.push_back({s, 0});
+                }
+                continue;
+            }
+            const auto kind = genome.nodes[static_cast<size_t>(node)].kind;
+            int d = 0;
+            if (kind == neat::NodeKind::Hidden || kind == neat::NodeKind::Output) {
+                for (int s : src) {
+                    if (mark[static_cast<size_t>(s)] == kDone) d = std::max(d, depth[static_cast<size_t>(s)] + 1);
+                }
+            }
+            depth[static_cast<size_t>(node)] = d;
+            mark[static_cast<size_t>(node)] = kDone;
+            stack.pop_back();
+        }
+    }
+}
+
+/// Spreads `count` nodes of one row over (0, 1): centres of equal slots.
+float slot_x(int k, int count) { return (static_cast<float>(k) + 0.5f) / static_cast<float>(std::max(count, 1)); }
+
+}  // namespace
+
+GraphLayout layout_network(const neat::Genome& genome, const fx::NetworkLayout& layout) {
+    GraphLayout g;
+    std::unordered_map<neat::NodeId, int> index;
+    for (size_t i = 0; i < genome.nodes.size(); ++i) index[genome.nodes[i].id] = static_cast<int>(i);
+    std::vector<int> depth;
+    compute_depths(genome, index, depth);
+
+    // Rows: inputs + bias (0), hidden depths 1..H, outputs (H + 1).
+    int max_hidden = 0;
+    for (size_t i = 0; i < genome.nodes.size(); ++i) {
+        if (genome.nodes[i].kind == neat::NodeKind::Hidden) max_hidden = std::max(max_hidden, std::max(depth[i], 1));
+    }
+    g.rows = max_hidden + 2;
+    const int out_row = g.rows - 1;
+
+    std::vector<int> top, bottom;
+    std::vector<std::vector<int>> hidden(static_cast<size_t>(g.rows));
+    for (size_t i = 0; i < genome.nodes.size(); ++i) {
+        switch (genome.nodes[i].kind) {
+            case neat::NodeKind::Input:
+            case neat::NodeKind::Bias: top.push_back(static_cast<int>(i)); break;
+            case neat::NodeKind::Output: bottom.push_back(static_cast<int>(i)); break;
+            case neat::NodeKind::Hidden:
+                hidden[static_cast<size_t>(std::clamp(depth[i], 1, max_hidden))].push_back(static_cast<int>(i));
+                break;
+        }
+    }
+    // Node order in `nodes` (and so the stable drawing order): top row, bottom row, hidden rows.
+    std::vector<int> remap(genome.nodes.size(), -1);
+    int in_k = 0, out_k = 0;
+    auto place = [&](int gi, int row, int k, int count) {
+        const auto& ng = genome.nodes[static_cast<size_t>(gi)];
+        GraphNode node;
+        node.id = ng.id;
+        node.kind = ng.kind;
+        node.depth = row;
+        node.x = slot_x(k, count);
+        node.y = g.rows > 1 ? static_cast<float>(row) / static_cast<float>(out_row) : 0.0f;
+        switch (ng.kind) {
+            case neat::NodeKind::Input:
+                node.label = in_k < static_cast<int>(layout.inputs.size()) ? layout.inputs[static_cast<size_t>(in_k)]
+                                                                           : "in" + std::to_string(in_k);
+                ++in_k;
+                break;
+            case neat::NodeKind::Bias: node.label = "bias"; break;
+            case neat::NodeKind::Output:
+                node.label = out_k < static_cast<int>(layout.outputs.size()) ? layout.outputs[static_cast<size_t>(out_k)]
+                                                                             : "out" + std::to_string(out_k);
+                ++out_k;
+                break;
+            case neat::NodeKind::Hidden: node.label = "h" + std::to_string(ng.id); break;
+        }
+        remap[static_cast<size_t>(gi)] = static_cast<int>(g.nodes.size());
+        g.nodes.push_back(std::move(node));
+    };
+    for (size_t k = 0; k < top.size(); ++k) place(top[k], 0, static_cast<int>(k), static_cast<int>(top.size()));
+    for (size_t k = 0; k < bottom.size(); ++k) place(bottom[k], out_row, static_cast<int>(k), static_cast<int>(bottom.size()));
+    for (int row = 1; row <= max_hidden; ++row) {
+        auto& r = hidden[static_cast<size_t>(row)];
+        std::sort(r.begin(), r.end(), [&](int a, int b) {
+            return genome.nodes[static_cast<size_t>(a)].id < genome.nodes[static_cast<size_t>(b)].id;
+        });
+        for (size_t k = 0; k < r.size(); ++k) place(r[k], row, static_cast<int>(k), static_cast<int>(r.size()));
+    }
+
+    for (const auto& c : genome.connections) {
+        auto in = index.find(c.in), out = index.find(c.out);
+        if (in == index.end() || out == index.end()) continue;
+        GraphEdge e;
+        e.from = remap[static_cast<size_t>(in->second)];
+        e.to = remap[static_cast<size_t>(out->second)];
+        e.weight = c.weight;
+        e.enabled = c.enabled;
+        e.innovation = c.innovation;
+        if (c.enabled && std::isfinite(c.weight)) g.max_abs_weight = std::max(g.max_abs_weight, std::abs(c.weight));
+        g.edges.push_back(e);
+    }
+    return g;
+}
+
+int edge_near(const GraphLayout& g, float px, float py, float radius, float width, float height,
+              bool include_disabled) {
+    int best = -1;
+    float best_d2 = radius * radius;
+    for (size_t i = 0; i < g.edges.size(); ++i) {
+        const auto& e = g.edges[i];
+        if (!e.enabled && !include_disabled) continue;
+        const auto& a = g.nodes[static_cast<size_t>(e.from)];
+        const auto& b = g.nodes[static_cast<size_t>(e.to)];
+        const float ax = a.x * width, ay = a.y * height, bx = b.x * width, by = b.y * height;
+        const float dx = bx - ax, dy = by - ay;
+        const float len2 = dx * dx + dy * dy;
+        float t = len2 > 0.0f ? ((px - ax) * dx + (py - ay) * dy) / len2 : 0.0f;
+        t = std::clamp(t, 0.0f, 1.0f);
+        const float qx = ax + t * dx - px, qy = ay + t * dy - py;
+        const float d2 = qx * qx + qy * qy;
+        if (d2 <= best_d2) {
+            best_d2 = d2;
+            best = static_cast<int>(i);
+        }
+    }
+    return best;
+}
+
+}  // namespace neatfx::app

@@ -1,0 +1,93 @@
+/// --test-capture: the editor's own framebuffer as PNG and its state as JSON (app.h), so the
+/// real-window test can check what real input events did without guessing at pixels.
+#include <cstdio>
+#include <fstream>
+#include <system_error>
+
+#include <nlohmann/json.hpp>
+
+#include "app/app.h"
+#include "render/image.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+namespace neatfx::app {
+
+namespace {
+
+nlohmann::json rect_json(const Rect& r) { return {r.x, r.y, r.w, r.h}; }
+
+/// Writes `text` to `path` through a temporary file and a rename, so a reader never sees half.
+void write_atomically(const std::filesystem::path& path, const std::string& text) {
+    std::filesystem::path tmp = path;
+    tmp += ".tmp";
+    {
+        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+        f << text;
+        if (!f) return;
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+}
+
+}  // namespace
+
+/// The state a test checks: mode, generation, selection and where things were drawn.
+static nlohmann::json test_state(const App& app) {
+    nlohmann::json j;
+    j["mode"] = app.mode == Mode::Zoom ? "zoom" : "grid";
+    j["zoom_slot"] = app.zoom_slot;
+    j["current"] = app.session.current();
+    j["generations"] = app.session.generation_count();
+    j["selection"] = std::vector<int>(app.session.selection().begin(), app.session.selection().end());
+    j["help"] = app.show_help;
+    j["paused"] = app.paused;
+    nlohmann::json cells = nlohmann::json::array();
+    for (const Rect& r : app.cell_rects) cells.push_back(rect_json(r));
+    j["cells"] = cells;
+    nlohmann::json images = nlohmann::json::array();
+    for (const Rect& r : app.cell_image_rects) images.push_back(rect_json(r));
+    j["cell_images"] = images;
+    j["effect_view"] = rect_json(app.effect_rect);
+    j["graph"] = rect_json(app.graph_rect);
+    nlohmann::json live = nlohmann::json::array();
+    for (int s = 0; s < iec::kCandidates; ++s) live.push_back(app.candidates[s].system ? app.candidates[s].system->count() : 0);
+    j["particles"] = live;
+    j["status"] = app.status.text;
+    return j;
+}
+
+void App::write_test_state() {
+    std::error_code ec;
+    std::filesystem::create_directories(options.test_capture, ec);
+    nlohmann::json j = test_state(*this);
+    const std::string text = j.dump();
+    if (text == last_state_ && frame % 30 != 0) return;  // rewritten on change (and now and then)
+    last_state_ = text;
+    j["frame"] = frame;
+    write_atomically(options.test_capture / "state.json", j.dump() + "\n");
+}
+
+void App::capture(const std::string& name) {
+    std::error_code ec;
+    std::filesystem::create_directories(options.test_capture, ec);
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    const render::Image img = read_window_pixels(w, h);
+    nlohmann::json j = test_state(*this);
+    j["frame"] = frame;
+    j["width"] = w;
+    j["height"] = h;
+    write_atomically(options.test_capture / (name + ".json"), j.dump() + "\n");
+    // The PNG last, through a rename: a test that sees it sees its JSON too.
+    const auto tmp = options.test_capture / (name + ".png.tmp");
+    const std::string err = render::write_png(tmp, img);
+    if (!err.empty()) {
+        std::fprintf(stderr, "neatfx: --test-capture: %s\n", err.c_str());
+        return;
+    }
+    std::filesystem::rename(tmp, options.test_capture / (name + ".png"), ec);
+}
+
+}  // namespace neatfx::app

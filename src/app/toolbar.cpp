@@ -1,0 +1,220 @@
+/// The toolbar, its dialogs and the help overlay (toolbar.h).
+#include "app/toolbar.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <imgui.h>
+
+#include "app/app.h"
+#include "app/style.h"
+
+namespace neatfx::app {
+
+namespace {
+
+bool button(const char* label, const char* tip, bool enabled = true) {
+    ImGui::BeginDisabled(!enabled);
+    const bool pressed = ImGui::Button(label);
+    ImGui::EndDisabled();
+    if (tip != nullptr && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", tip);
+    ImGui::SameLine();
+    return pressed;
+}
+
+void separator() {
+    ImGui::TextDisabled("|");
+    ImGui::SameLine();
+}
+
+std::string candidate_file_name(const App& app, int slot, const char* ext) {
+    const auto& f = app.session.candidate(slot);
+    std::string base = f.metadata.name.empty() ? "effect-" + (f.lineage.id.empty() ? std::to_string(slot + 1) : f.lineage.id)
+                                               : f.metadata.name;
+    for (char& c : base) {
+        if (c == '/' || c == '\\' || c == ' ') c = '_';
+    }
+    return (default_effects_dir() / (base + ext)).string();
+}
+
+/// Enter in a path field, or the button: true when the dialog should act.
+bool path_field(const char* label, char* buf, size_t size) {
+    ImGui::SetNextItemWidth(520.0f);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    return ImGui::InputText(label, buf, size, ImGuiInputTextFlags_EnterReturnsTrue);
+}
+
+}  // namespace
+
+void Toolbar::RequestSave(App& app) {
+    const int slot = app.target_slot();
+    if (slot < 0) return app.error("select a candidate to save (click it), or zoom into one");
+    std::snprintf(save_path, sizeof save_path, "%s", candidate_file_name(app, slot, ".neatfx").c_str());
+    open_save = true;
+}
+
+void Toolbar::RequestOpen(App& app) {
+    if (open_path[0] == '\0') std::snprintf(open_path, sizeof open_path, "%s/", default_effects_dir().string().c_str());
+    (void)app;
+    open_open = true;
+}
+
+void Toolbar::RequestExport(App& app) {
+    const int slot = app.target_slot();
+    if (slot < 0) return app.error("select a candidate to export (click it), or zoom into one");
+    const char* ext = export_kind == 0 ? ".png" : export_kind == 1 ? ".gif" : "-flipbook.png";
+    std::snprintf(export_path, sizeof export_path, "%s", candidate_file_name(app, slot, ext).c_str());
+    open_export = true;
+}
+
+void Toolbar::Draw(App& app) {
+    if (button("New generation (N)", "nine offspring of the selected candidate(s): mutation, or crossover of several",
+               !app.session.selection().empty())) {
+        app.new_generation();
+    }
+    if (button("Reset (R)", "nine new random candidates of the chosen class")) app.reset();
+    separator();
+    if (button("Undo", "Ctrl+Z: back to the generation before", app.session.can_undo())) app.undo();
+    if (button("Redo", "Ctrl+Y", app.session.can_redo())) app.redo();
+    separator();
+    if (button("Save", "Ctrl+S: the selected candidate to a .neatfx file", app.target_slot() >= 0)) RequestSave(app);
+    if (button("Open", "Ctrl+O: seed a new generation from a .neatfx file")) RequestOpen(app);
+    if (button("Export", "Ctrl+E: the selected candidate as PNG, GIF or flipbook", app.target_slot() >= 0)) RequestExport(app);
+    separator();
+    if (button(app.paused ? "Play (Space)" : "Pause (Space)", nullptr)) app.paused = !app.paused;
+    if (button("Step", "one simulation step (.)", app.paused)) app.step_once = true;
+    if (button("Restart", "every candidate back to time 0")) app.restart_all();
+    ImGui::SetNextItemWidth(110.0f);
+    ImGui::SliderFloat("##speed", &app.playback_speed, 0.1f, 3.0f, "speed %.1fx");
+    ImGui::SameLine();
+    separator();
+    const bool zoomed = app.mode == Mode::Zoom;
+    if (button(zoomed ? "Grid (Esc)" : "Zoom (Z)", "one candidate large, with its network")) {
+        if (zoomed) app.unzoom();
+        else app.zoom(app.target_slot() < 0 ? 0 : app.target_slot());
+    }
+    if (button("?", "keys (F1)")) app.show_help = !app.show_help;
+    ImGui::NewLine();
+    ImGui::Separator();
+}
+
+void Toolbar::DrawDialogs(App& app) {
+    if (open_save) ImGui::OpenPopup("Save effect");
+    if (open_open) ImGui::OpenPopup("Open effect");
+    if (open_export) ImGui::OpenPopup("Export");
+    open_save = open_open = open_export = false;
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings;
+
+    if (ImGui::BeginPopupModal("Save effect", nullptr, flags)) {
+        ImGui::Text("Candidate %d to a .neatfx effect file (the folder is created):", app.target_slot() + 1);
+        bool go = path_field("Path", save_path, sizeof save_path);
+        ImGui::SetNextItemWidth(520.0f);
+        ImGui::InputTextWithHint("Name", "stored in the file's metadata", save_name, sizeof save_name);
+        go |= ImGui::Button("Save");
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+        if (go) {
+            app.save_effect(save_path, save_name);
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+    if (ImGui::BeginPopupModal("Open effect", nullptr, flags)) {
+        ImGui::TextUnformatted("A .neatfx file seeds a new generation: it in slot 1 and eight mutants.");
+        bool go = path_field("Path", open_path, sizeof open_path);
+        go |= ImGui::Button("Open");
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+        if (go) {
+            app.open_effect(open_path);
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+    if (ImGui::BeginPopupModal("Export", nullptr, flags)) {
+        const int slot = app.target_slot();
+        ImGui::Text("Candidate %d, rendered offscreen:", slot + 1);
+        const int before = export_kind;
+        ImGui::RadioButton("PNG", &export_kind, 0);
+        ImGui::SameLine();
+        ImGui::RadioButton("GIF", &export_kind, 1);
+        ImGui::SameLine();
+        ImGui::RadioButton("Flipbook (8x8 sprite sheet + .json)", &export_kind, 2);
+        if (export_kind != before && slot >= 0) {
+            const char* ext = export_kind == 0 ? ".png" : export_kind == 1 ? ".gif" : "-flipbook.png";
+            std::snprintf(export_path, sizeof export_path, "%s", candidate_file_name(app, slot, ext).c_str());
+        }
+        bool go = path_field("Path", export_path, sizeof export_path);
+        ImGui::SetNextItemWidth(160.0f);
+        ImGui::SliderInt(export_kind == 2 ? "Cell size" : "Size", &export_size, 64, export_kind == 2 ? 256 : 1024);
+        if (export_kind == 1) {
+            ImGui::SetNextItemWidth(160.0f);
+            ImGui::SliderInt("Frames", &export_frames, 2, 240);
+            ImGui::SetNextItemWidth(160.0f);
+            ImGui::SliderFloat("Fps", &export_fps, 5.0f, 50.0f, "%.0f");
+        }
+        go |= ImGui::Button("Export");
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+        if (go && slot >= 0) {
+            ExportJob job;
+            // The extension wins: a path ending in .gif is a GIF, anything else a PNG (the
+            // flipbook's sheet is a PNG too).
+            const std::string ext = std::filesystem::path(export_path).extension().string();
+            job.kind = ext == ".gif" || ext == ".GIF" ? ExportKind::Gif
+                       : export_kind == 2             ? ExportKind::Flipbook
+                                                      : ExportKind::Png;
+            job.slot = slot;
+            job.path = export_path;
+            job.size = export_size;
+            job.frames = export_frames;
+            job.fps = export_fps;
+            app.pending_export = job;
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+}
+
+void HelpOverlay::Draw(App& app) {
+    if (!app.show_help) return;
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.5f),
+                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowBgAlpha(0.94f);
+    if (!ImGui::Begin("Keys", &app.show_help, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                                                  ImGuiWindowFlags_NoCollapse)) {
+        ImGui::End();
+        return;
+    }
+    static const char* const rows[][2] = {
+        {"click", "select a candidate"},
+        {"ctrl/shift-click", "add or remove a parent (crossover)"},
+        {"double-click, Z, Enter", "zoom into the selected candidate"},
+        {"Esc", "back to the nine"},
+        {"N", "new generation from the selection"},
+        {"R", "reset: nine new random candidates"},
+        {"Ctrl+Z / Ctrl+Y", "undo / redo (over generations)"},
+        {"Ctrl+S / Ctrl+O", "save the selected effect / open an effect as a seed"},
+        {"Ctrl+E", "export PNG, GIF or flipbook"},
+        {"Space / .", "pause or play / one step"},
+        {"zoom: drag, wheel", "orbit, zoom (double-click resets the view)"},
+        {"F1 or ?", "this help"},
+    };
+    if (ImGui::BeginTable("##keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+        for (const auto& r : rows) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextColored(kColourAccent, "%s", r[0]);
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(r[1]);
+        }
+        ImGui::EndTable();
+    }
+    ImGui::Spacing();
+    ImGui::TextDisabled("Session: %s (saved after every action)", app.session_path.string().c_str());
+    ImGui::End();
+}
+
+}  // namespace neatfx::app

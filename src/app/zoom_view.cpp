@@ -1,0 +1,187 @@
+/// Zoom mode: one candidate large with an orbit camera, and its network (zoom_view.h).
+#include "app/zoom_view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <string>
+
+#include <imgui.h>
+
+#include "app/app.h"
+#include "app/network_graph.h"
+#include "app/style.h"
+#include "neat/activation.h"
+
+namespace neatfx::app {
+
+namespace {
+
+ImU32 rgba(int r, int g, int b, float a) { return IM_COL32(r, g, b, static_cast<int>(std::clamp(a, 0.0f, 1.0f) * 255.0f)); }
+
+/// Fill colour of a node: inputs cool blue, bias grey, hidden violet; outputs by what they
+/// drive (velocity teal, R red, G green, B blue, the rest amber).
+ImU32 node_colour(const GraphNode& n) {
+    switch (n.kind) {
+        case neat::NodeKind::Input: return rgba(70, 130, 230, 1.0f);
+        case neat::NodeKind::Bias: return rgba(140, 140, 150, 1.0f);
+        case neat::NodeKind::Hidden: return rgba(170, 110, 230, 1.0f);
+        case neat::NodeKind::Output: break;
+    }
+    if (n.label == "R") return rgba(235, 70, 70, 1.0f);
+    if (n.label == "G") return rgba(70, 210, 90, 1.0f);
+    if (n.label == "B") return rgba(80, 120, 255, 1.0f);
+    if (!n.label.empty() && n.label[0] == 'V') return rgba(60, 200, 200, 1.0f);
+    return rgba(235, 170, 60, 1.0f);
+}
+
+}  // namespace
+
+void DrawNetwork(App& app, int slot, float w, float h, bool show_disabled) {
+    const fx::Effect& effect = app.session.candidate(slot).effect;
+    const GraphLayout g = layout_network(effect.genome, fx::effect_layout(effect));
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    const ImVec2 p1(p0.x + w, p0.y + h);
+    app.graph_rect = {p0.x, p0.y, w, h};
+    ImGui::InvisibleButton("##network", ImVec2(std::max(w, 1.0f), std::max(h, 1.0f)));
+    const bool hovered = ImGui::IsItemHovered();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddRectFilled(p0, p1, rgba(16, 17, 23, 1.0f), 6.0f);
+    dl->PushClipRect(p0, p1, true);
+
+    const float line = ImGui::GetTextLineHeight();
+    const std::string act = "hidden activation: " + std::string(neat::activation_name(effect.genome.hidden_activation)) +
+                            (effect.genome.per_node_activation ? " (per node)" : "");
+    ImGui::PushFont(bold_font());
+    dl->AddText(ImVec2(p0.x + 10, p0.y + 8), ImGui::GetColorU32(kColourActivation), act.c_str());
+    ImGui::PopFont();
+    const std::string sizes = std::to_string(effect.genome.num_hidden()) + " hidden, " +
+                              std::to_string(effect.genome.num_enabled_connections()) + " of " +
+                              std::to_string(effect.genome.connections.size()) + " connections enabled";
+    dl->AddText(ImVec2(p0.x + 10, p0.y + 10 + line), ImGui::GetColorU32(kColourCaption), sizes.c_str());
+
+    const float radius = std::clamp(std::min(w, h) * 0.028f, 7.0f, 15.0f);
+    const float mx = radius + 24.0f;
+    const float top = p0.y + 2.5f * line + 28.0f + radius;       // room for the header and input labels
+    const float bottom = p1.y - line - 14.0f - radius;            // room for output labels
+    const float iw = std::max(w - 2 * mx, 1.0f), ih = std::max(bottom - top, 1.0f);
+    auto pos = [&](const GraphNode& n) { return ImVec2(p0.x + mx + n.x * iw, top + n.y * ih); };
+
+    const ImVec2 mouse = ImGui::GetMousePos();
+    const int hot = hovered ? edge_near(g, mouse.x - (p0.x + mx), mouse.y - top, 6.0f, iw, ih, show_disabled) : -1;
+
+    // Edges: disabled first (faint), then enabled weakest to strongest, the hovered one last.
+    std::vector<int> order(g.edges.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        const auto& ea = g.edges[static_cast<size_t>(a)];
+        const auto& eb = g.edges[static_cast<size_t>(b)];
+        if (ea.enabled != eb.enabled) return !ea.enabled;
+        return std::abs(ea.weight) < std::abs(eb.weight);
+    });
+    const double wmax = std::max(g.max_abs_weight, 1e-6);
+    for (int i : order) {
+        const GraphEdge& e = g.edges[static_cast<size_t>(i)];
+        if (!e.enabled && !show_disabled) continue;
+        const ImVec2 a = pos(g.nodes[static_cast<size_t>(e.from)]), b = pos(g.nodes[static_cast<size_t>(e.to)]);
+        const float m = static_cast<float>(std::min(std::abs(e.weight) / wmax, 1.0));
+        ImU32 c;
+        float thick;
+        if (!e.enabled) {
+            c = rgba(150, 150, 160, 0.18f);
+            thick = 1.0f;
+        } else {
+            c = e.weight >= 0 ? rgba(255, 165, 60, 0.35f + 0.6f * m) : rgba(80, 160, 255, 0.35f + 0.6f * m);
+            thick = 1.0f + 4.5f * m;
+        }
+        if (i == hot) {
+            c = rgba(255, 255, 255, 1.0f);
+            thick += 1.5f;
+        }
+        dl->AddLine(a, b, c, thick);
+    }
+
+    // Nodes and labels: inputs labelled above, outputs below, hidden beside.
+    for (const GraphNode& n : g.nodes) {
+        const ImVec2 c = pos(n);
+        dl->AddCircleFilled(c, radius + 2.0f, rgba(10, 10, 14, 1.0f));
+        dl->AddCircleFilled(c, radius, node_colour(n));
+        dl->AddCircle(c, radius, rgba(255, 255, 255, 0.35f), 0, 1.2f);
+        const ImVec2 ts = ImGui::CalcTextSize(n.label.c_str());
+        ImVec2 t;
+        if (n.kind == neat::NodeKind::Output) t = ImVec2(c.x - ts.x * 0.5f, c.y + radius + 4.0f);
+        else if (n.kind == neat::NodeKind::Hidden) t = ImVec2(c.x + radius + 4.0f, c.y - ts.y * 0.5f);
+        else t = ImVec2(c.x - ts.x * 0.5f, c.y - radius - 4.0f - ts.y);
+        dl->AddText(t, rgba(225, 228, 235, n.kind == neat::NodeKind::Hidden ? 0.6f : 1.0f), n.label.c_str());
+    }
+    dl->PopClipRect();
+
+    if (hot >= 0) {
+        const GraphEdge& e = g.edges[static_cast<size_t>(hot)];
+        ImGui::SetTooltip("%s -> %s\nweight %+.3f%s\ninnovation %u", g.nodes[static_cast<size_t>(e.from)].label.c_str(),
+                          g.nodes[static_cast<size_t>(e.to)].label.c_str(), e.weight, e.enabled ? "" : "  (disabled)",
+                          static_cast<unsigned>(e.innovation));
+    } else if (hovered) {
+        for (const GraphNode& n : g.nodes) {
+            const ImVec2 c = pos(n);
+            if (std::hypot(mouse.x - c.x, mouse.y - c.y) <= radius + 2.0f) {
+                const char* kind = n.kind == neat::NodeKind::Input ? "input" : n.kind == neat::NodeKind::Bias ? "bias"
+                                   : n.kind == neat::NodeKind::Output ? "output" : "hidden";
+                ImGui::SetTooltip("%s (%s node %u, depth %d)", n.label.c_str(), kind, static_cast<unsigned>(n.id), n.depth);
+                break;
+            }
+        }
+    }
+}
+
+void ZoomView::Draw(App& app) {
+    const int slot = app.zoom_slot;
+    const iec::Caption cap = app.session.caption(slot);
+    if (ImGui::Button("< Back (Esc)")) app.unzoom();
+    ImGui::SameLine();
+    if (ImGui::Button("Reset view")) app.zoom_camera = app.zoom_home();
+    ImGui::SameLine();
+    const bool selected = app.session.is_selected(slot);
+    if (ImGui::Button(selected ? "Deselect" : "Select as parent")) app.select(slot, true);
+    ImGui::SameLine();
+    ImGui::Checkbox("Disabled connections", &show_disabled);
+    ImGui::SameLine();
+    ImGui::TextDisabled("  candidate %d  |  %s  |  %s", slot + 1, cap.shape.c_str(), cap.inputs.c_str());
+
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const float gap = 8.0f;
+    const float effect_w = std::floor((avail.x - gap) * 0.58f);
+    const float net_w = avail.x - gap - effect_w;
+
+    // The effect, large: drag orbits, the wheel zooms.
+    const ImVec2 e0 = ImGui::GetCursorScreenPos();
+    app.effect_rect = {e0.x, e0.y, effect_w, avail.y};
+    ImGui::InvisibleButton("##effect", ImVec2(std::max(effect_w, 1.0f), std::max(avail.y, 1.0f)));
+    render::OrbitCamera& cam = app.zoom_camera;
+    if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 1.0f)) {
+        const ImVec2 d = ImGui::GetIO().MouseDelta;
+        cam.yaw_deg -= d.x * 0.4f;
+        cam.pitch_deg = std::clamp(cam.pitch_deg + d.y * 0.4f, -89.0f, 89.0f);
+    }
+    if (ImGui::IsItemHovered() && ImGui::GetIO().MouseWheel != 0.0f) {
+        cam.distance = std::clamp(cam.distance * std::pow(0.88f, ImGui::GetIO().MouseWheel), 0.2f, 500.0f);
+    }
+    if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) cam = app.zoom_home();
+    const unsigned tex = app.candidates.render(slot, static_cast<int>(effect_w), static_cast<int>(avail.y), app.background,
+                                               app.style, *app.renderer, &app.zoom_target, &cam);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 e1(e0.x + effect_w, e0.y + avail.y);
+    if (tex != 0) {
+        dl->AddImageRounded(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(tex)), e0, e1, ImVec2(0, 1), ImVec2(1, 0),
+                            IM_COL32_WHITE, 6.0f);
+    }
+    if (selected) dl->AddRect(e0, e1, ImGui::GetColorU32(kColourAccent), 6.0f, 0, 2.5f);
+    dl->AddText(ImVec2(e0.x + 10, e1.y - ImGui::GetTextLineHeight() - 8), IM_COL32(255, 255, 255, 110),
+                "drag: orbit   wheel: zoom   double-click: reset view");
+
+    ImGui::SameLine(0.0f, gap);
+    DrawNetwork(app, slot, net_w, avail.y, show_disabled);
+}
+
+}  // namespace neatfx::app

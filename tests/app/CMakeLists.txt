@@ -1,0 +1,19 @@
+# The editor (src/app/): the pure network-graph layout, and the real window under Xvfb driven by
+# xdotool (tests/app/test_editor.sh; skipped, exit 77, when Xvfb, xdotool or jq is missing).
+add_executable(test_app test_network_graph.cpp)
+target_compile_options(test_app PRIVATE ${NEATFX_WARNINGS})
+target_link_libraries(test_app PRIVATE neatfx_app_core GTest::gtest_main)
+gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60)
+
+# Pixel statistics of the editor's screenshots.
+add_executable(image_regions image_regions.cpp)
+target_compile_options(image_regions PRIVATE ${NEATFX_WARNINGS})
+target_link_libraries(image_regions PRIVATE neatfx_render)
+
+add_test(NAME app_editor_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_editor.sh $<TARGET_FILE:neatfx>
+                 $<TARGET_FILE:image_regions> ${CMAKE_CURRENT_BINARY_DIR}/editor)
+# Under ASan, LeakSanitizer's tracer crashes (signal 11) when a process that held a Mesa GLX
+# context exits normally; the test kills the editor with SIGKILL anyway, but stays safe.
+set_tests_properties(app_editor_xvfb PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")

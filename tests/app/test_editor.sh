@@ -1,0 +1,176 @@
+#!/usr/bin/env bash
+# The editor as a real window under Xvfb, driven by real X input events (xdotool), checked by the
+# session file it autosaved and by its own screenshots (--test-capture, src/app/app.h).
+#
+#   test_editor.sh NEATFX IMAGE_REGIONS WORKDIR
+#
+# Steps: open a fresh session; click candidate 2; N; double-click candidate 5 (zoom); F12;
+# Esc; Ctrl+Z. Check: the session file holds 2 generations, the current one is generation 0 with
+# candidate 2 selected, generation 1 bred from it; the grid capture shows nine lit cells; the
+# zoom capture shows the network (lit, several node colours). Then kill -9 the editor, reopen the
+# session (the same state, on screen too), press N there (a branch from generation 0), kill -9
+# again and reopen once more: three generations, the new one a second child of generation 0.
+# Every wait is on a condition (state.json, the session file, a capture appearing), with
+# generous timeouts for a loaded machine.
+set -euo pipefail
+
+NEATFX=$1
+REGIONS=$2
+WORK=$3
+rm -rf "$WORK"
+mkdir -p "$WORK"
+SESSION=$WORK/session.json
+CAP=$WORK/cap
+TIMEOUT=${NEATFX_TEST_TIMEOUT:-90}
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+for tool in Xvfb xdotool jq; do
+  command -v "$tool" >/dev/null || { echo "SKIP: $tool is not installed (scripts/setup installs it)"; exit 77; }
+done
+note() { echo "-- $*"; }
+
+# A free display number: no lock file and no socket.
+DISP=
+for n in $(seq 91 160); do
+  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then DISP=$n; break; fi
+done
+[ -n "$DISP" ] || fail "no free X display number"
+
+XVFB_PID=
+APP_PID=
+cleanup() {
+  if [ -n "$APP_PID" ]; then kill -9 "$APP_PID" 2>/dev/null || true; fi
+  if [ -n "$XVFB_PID" ]; then kill "$XVFB_PID" 2>/dev/null || true; wait "$XVFB_PID" 2>/dev/null || true; fi
+}
+trap cleanup EXIT
+
+Xvfb ":$DISP" -screen 0 1280x800x24 -nolisten tcp >"$WORK/xvfb.log" 2>&1 &
+XVFB_PID=$!
+export DISPLAY=":$DISP"
+for _ in $(seq 1 100); do
+  xdotool getmouselocation >/dev/null 2>&1 && break
+  kill -0 "$XVFB_PID" 2>/dev/null || fail "Xvfb did not start: $(cat "$WORK/xvfb.log")"
+  sleep 0.1
+done
+xdotool getmouselocation >/dev/null 2>&1 || fail "Xvfb :$DISP does not answer"
+
+# wait_for DESCRIPTION COMMAND...: retries COMMAND until it succeeds or TIMEOUT seconds pass.
+wait_for() {
+  local what=$1; shift
+  local end=$((SECONDS + TIMEOUT))
+  until "$@" >/dev/null 2>&1; do
+    [ "$SECONDS" -lt "$end" ] || fail "timed out waiting for: $what"
+    if [ -n "$APP_PID" ] && ! kill -0 "$APP_PID" 2>/dev/null; then fail "the editor exited while waiting for: $what"; fi
+    sleep 0.2
+  done
+}
+state_is() { jq -e "$1" "$CAP/state.json"; }   # a jq condition on the live state
+session_is() { jq -e "$1" "$SESSION"; }        # a jq condition on the autosaved session
+
+start_editor() {  # start_editor CAPTURE_DIR
+  CAP=$1
+  "$NEATFX" --session "$SESSION" --seed 11 --test-capture "$CAP" >>"$WORK/editor.log" 2>&1 &
+  APP_PID=$!
+  wait_for "the editor's window" xdotool search --name '^neatfx'
+  WID=$(xdotool search --name '^neatfx' | head -1)
+  wait_for "the first frames" state_is '.frame >= 3'
+  xdotool mousemove --window "$WID" 640 400
+  xdotool windowfocus "$WID" 2>/dev/null || true   # no window manager: focus it ourselves
+}
+kill_editor() {
+  kill -9 "$APP_PID"
+  wait "$APP_PID" 2>/dev/null || true
+  APP_PID=
+}
+# The centre of candidate SLOT's picture, from the layout the editor reports.
+cell_xy() { jq -r ".cell_images[$1] | \"\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)\"" "$CAP/state.json"; }
+# capture NAME: press F12 and wait for the next capture-NNN.png; prints its path without .png.
+capture() {
+  local n; n=$(find "$CAP" -name 'capture-*.png' | wc -l)
+  local next; next=$(printf '%s/capture-%03d' "$CAP" $((n + 1)))
+  xdotool key F12
+  wait_for "capture $next.png" test -s "$next.png"
+  cp "$next.png" "$WORK/$1.png"
+  cp "$next.json" "$WORK/$1.json"
+  echo "$next"
+}
+rect_args() {  # rect_args JSON JQ_PATH_TO_LIST_OF_RECTS
+  jq -r "$2 | map(\"\(.[0]|floor),\(.[1]|floor),\(.[2]|floor),\(.[3]|floor)\") | join(\" \")" "$1"
+}
+check_nine_cells() {  # check_nine_cells CAPTURE (no .png)
+  # shellcheck disable=SC2046
+  local out; out=$("$REGIONS" "$1.png" $(rect_args "$1.json" '.cell_images'))
+  echo "$out" | sed 's/^/   cell: /'
+  local lit; lit=$(echo "$out" | awk '$2 > 0.002 { n++ } END { print n + 0 }')
+  [ "$lit" -eq 9 ] || fail "$1.png: $lit of 9 cells show an effect"
+}
+
+# --- 1. a fresh session: click, N, double-click (zoom), Esc, Ctrl+Z -----------------------------
+note "editor on :$DISP, session $SESSION"
+start_editor "$WORK/cap1"
+wait_for "the session file" session_is '.generations | length == 1'
+wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
+GRID=$(capture grid)
+check_nine_cells "$GRID"
+
+read -r X Y < <(cell_xy 1)
+note "click candidate 2 at $X,$Y"
+xdotool mousemove --window "$WID" "$X" "$Y" click 1
+wait_for "candidate 2 selected" state_is '.selection == [1]'
+
+note "N: new generation"
+xdotool key n
+wait_for "generation 1" state_is '.generations == 2 and .current == 1'
+wait_for "generation 1 saved" session_is '.current == 1 and (.generations | length) == 2'
+session_is '.generations[0].selection == [1] and .generations[1].parent == 0 and .generations[1].bred_from == [1]' \
+  >/dev/null || fail "generation 1 is not bred from candidate 2: $(jq -c '.generations | map({parent, bred_from, selection})' "$SESSION")"
+
+read -r X Y < <(cell_xy 4)
+note "double-click candidate 5 at $X,$Y"
+for _ in 1 2 3; do   # a double click the loaded machine split too far apart is tried again
+  xdotool mousemove --window "$WID" "$X" "$Y" click --repeat 2 --delay 90 1
+  for _ in $(seq 1 50); do state_is '.mode == "zoom"' >/dev/null 2>&1 && break; sleep 0.2; done
+  state_is '.mode == "zoom"' >/dev/null 2>&1 && break
+done
+wait_for "zoom mode on candidate 5" state_is '.mode == "zoom" and .zoom_slot == 4'
+sleep 0.5   # let the zoom view render a few frames at its size
+ZOOM=$(capture zoom)
+ZOOM_OUT=$("$REGIONS" "$ZOOM.png" $(rect_args "$ZOOM.json" '[.graph, .effect_view]'))
+echo "$ZOOM_OUT" | sed 's/^/   zoom: /'
+echo "$ZOOM_OUT" | sed -n 1p | awk '{ exit !($2 > 0.02 && $4 >= 5) }' \
+  || fail "$ZOOM.png: the network drawing is missing (graph: $(echo "$ZOOM_OUT" | sed -n 1p))"
+echo "$ZOOM_OUT" | sed -n 2p | awk '{ exit !($2 > 0.002) }' || fail "$ZOOM.png: the zoomed effect is empty"
+
+note "Esc: back to the grid"
+xdotool key Escape
+wait_for "grid mode" state_is '.mode == "grid"'
+
+note "Ctrl+Z: undo the new generation"
+xdotool key ctrl+z
+wait_for "back at generation 0" state_is '.current == 0 and .selection == [1]'
+wait_for "undo saved" session_is '.current == 0'
+session_is '(.generations | length) == 2 and .generations[0].selection == [1] and .redo == [1]' >/dev/null \
+  || fail "session after undo: $(jq -c '{current, undo, redo, sel: [.generations[].selection]}' "$SESSION")"
+
+# --- 2. kill -9 mid-session, reopen: the state is there ---------------------------------------
+note "kill -9, reopen"
+kill_editor
+jq -e '.current == 0 and (.generations | length) == 2' "$SESSION" >/dev/null || fail "the session file after kill -9"
+start_editor "$WORK/cap2"
+state_is '.current == 0 and .generations == 2 and .selection == [1]' >/dev/null \
+  || fail "reopened in another state: $(jq -c '{current, generations, selection}' "$CAP/state.json")"
+wait_for "nine live candidates after reopening" state_is '[.particles[] | select(. > 0)] | length == 9'
+REOPENED=$(capture reopened)
+check_nine_cells "$REOPENED"
+
+note "N from generation 0 (a branch), kill -9 at once after the autosave"
+xdotool key n
+wait_for "the branch saved" session_is '(.generations | length) == 3 and .current == 2'
+kill_editor
+session_is '.generations[2].parent == 0 and .generations[2].bred_from == [1] and .generations[1].parent == 0' >/dev/null \
+  || fail "the branch: $(jq -c '.generations | map({parent, bred_from})' "$SESSION")"
+
+start_editor "$WORK/cap3"
+state_is '.current == 2 and .generations == 3' >/dev/null || fail "reopened after the branch: $(cat "$CAP/state.json")"
+kill_editor
+note "ok: screenshots in $WORK (grid.png, zoom.png, reopened.png)"
