@@ -106,10 +106,10 @@ GraphLayout layout_network(const neat::Genome& genome, const fx::NetworkLayout& 
             case neat::NodeKind::Bias: node.label = "bias"; break;
             case neat::NodeKind::Output:
                 node.label = out_k < static_cast<int>(layout.outputs.size()) ? layout.outputs[static_cast<size_t>(out_k)]
-                                                                             : "out" + std::to_string(out_k);
+                                                                             : std::string("out").append(std::to_string(out_k));
                 ++out_k;
                 break;
-            case neat::NodeKind::Hidden: node.label = "h" + std::to_string(ng.id); break;
+            case neat::NodeKind::Hidden: node.label = std::string("h").append(std::to_string(ng.id)); break;
         }
         remap[static_cast<size_t>(gi)] = static_cast<int>(g.nodes.size());
         g.nodes.push_back(std::move(node));

@@ -48,7 +48,7 @@ struct EffectSettings {
     float max_speed = 2.0f;    ///< units/s: velocity = max_speed * tanh(network output). 0..1000
 
     // --- look (renderer) ---
-    float particle_size = 0.15f;  ///< billboard width, units (beam: ribbon width). 0..100
+    float particle_size = 0.3f;   ///< billboard width, units (beam: ribbon width). 0..100
     BlendMode blend = BlendMode::Additive;
     std::string texture;          ///< image path relative to the effect file; "" = built-in disc
 

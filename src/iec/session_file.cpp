@@ -12,6 +12,7 @@
 #include "fx/effect.h"
 #include "fx/layout.h"
 #include "io/atomic_write.h"
+#include "io/bounded_read.h"
 #include "io/genome_json.h"
 #include "neat/activation.h"
 
@@ -290,27 +291,6 @@ Generation generation_from_json(const json& j, const std::string& w, size_t coun
     return g;
 }
 
-/// The deepest nesting of [ and { in `text` (outside strings); stops counting past `limit`.
-size_t nesting_depth(std::string_view text, size_t limit) {
-    size_t depth = 0, deepest = 0;
-    bool in_string = false, escaped = false;
-    for (const char c : text) {
-        if (in_string) {
-            if (escaped) escaped = false;
-            else if (c == '\\') escaped = true;
-            else if (c == '"') in_string = false;
-        } else if (c == '"') {
-            in_string = true;
-        } else if (c == '[' || c == '{') {
-            deepest = std::max(deepest, ++depth);
-            if (deepest > limit) return deepest;
-        } else if ((c == ']' || c == '}') && depth > 0) {
-            --depth;
-        }
-    }
-    return deepest;
-}
-
 }  // namespace
 
 json session_to_json(const Session& session) {
@@ -368,7 +348,7 @@ Session session_from_text(std::string_view text) {
     if (text.size() > kMaxSessionFileBytes)
         fail("file", std::to_string(text.size()) + " bytes is larger than the limit of " +
                          std::to_string(kMaxSessionFileBytes));
-    if (nesting_depth(text, kMaxJsonDepth) > kMaxJsonDepth)
+    if (io::json_nesting_depth(text, kMaxJsonDepth) > kMaxJsonDepth)
         fail("file", "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     json j;
     try {
@@ -390,26 +370,13 @@ void save_session(const std::filesystem::path& path, const Session& session) {
 }
 
 Session load_session(const std::filesystem::path& path) {
-    const std::string name = path.string();
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(status)) throw SessionFileError(name + ": cannot open (no such file)");
-    if (!std::filesystem::is_regular_file(status)) throw SessionFileError(name + ": not a regular file");
-    const uintmax_t size = std::filesystem::file_size(path, ec);
-    if (ec) throw SessionFileError(name + ": cannot read its size (" + ec.message() + ")");
-    if (size > kMaxSessionFileBytes)
-        throw SessionFileError(name + ": " + std::to_string(size) + " bytes is larger than the limit of " +
-                               std::to_string(kMaxSessionFileBytes) + " bytes for a session file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SessionFileError(name + ": cannot open");
-    std::string text(static_cast<size_t>(size) + 1, '\0');  // one byte more: did it grow?
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-    text.resize(static_cast<size_t>(in.gcount()));
-    if (in.bad()) throw SessionFileError(name + ": read failed");
+    std::string text;
+    if (std::string err = io::read_file_bounded(path, kMaxSessionFileBytes, "a session file", text); !err.empty())
+        throw SessionFileError(err);
     try {
         return session_from_text(text);
     } catch (const SessionFileError& e) {
-        throw SessionFileError(name + ": " + e.what());
+        throw SessionFileError(path.string() + ": " + e.what());
     }
 }
 

@@ -1,5 +1,6 @@
 target_sources(neatfx_core PRIVATE
   atomic_write.cpp
+  bounded_read.cpp
   genome_json.cpp
   effect_file.cpp
   effect_ops.cpp

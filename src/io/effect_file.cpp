@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "io/atomic_write.h"
+#include "io/bounded_read.h"
 #include "io/genome_json.h"
 
 namespace neatfx::io {
@@ -259,27 +260,6 @@ int format_version(const json& j) {
     return static_cast<int>(v);
 }
 
-/// The deepest nesting of [ and { in `text` (outside strings); stops counting past `limit`.
-size_t nesting_depth(std::string_view text, size_t limit) {
-    size_t depth = 0, deepest = 0;
-    bool in_string = false, escaped = false;
-    for (const char c : text) {
-        if (in_string) {
-            if (escaped) escaped = false;
-            else if (c == '\\') escaped = true;
-            else if (c == '"') in_string = false;
-        } else if (c == '"') {
-            in_string = true;
-        } else if (c == '[' || c == '{') {
-            deepest = std::max(deepest, ++depth);
-            if (deepest > limit) return deepest;
-        } else if ((c == ']' || c == '}') && depth > 0) {
-            --depth;
-        }
-    }
-    return deepest;
-}
-
 EffectFile from_current(const json& j) {
     require_object(j, "", {"format", "class", "settings", "network", "genome", "lineage", "metadata"},
                    /*allow_x=*/true);
@@ -387,7 +367,7 @@ EffectFile effect_from_text(std::string_view text) {
     if (text.size() > kMaxEffectFileBytes)
         fail("file", std::to_string(text.size()) + " bytes is larger than the limit of " +
                          std::to_string(kMaxEffectFileBytes));
-    if (nesting_depth(text, kMaxJsonDepth) > kMaxJsonDepth)
+    if (json_nesting_depth(text, kMaxJsonDepth) > kMaxJsonDepth)
         fail("file", "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     json j;
     try {
@@ -411,27 +391,13 @@ EffectFile effect_from_text(std::string_view text) {
 }
 
 EffectFile load_effect(const std::filesystem::path& path) {
-    const std::string name = path.string();
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(status)) throw EffectFileError(name + ": cannot open (no such file)");
-    if (!std::filesystem::is_regular_file(status)) throw EffectFileError(name + ": not a regular file");
-    const uintmax_t size = std::filesystem::file_size(path, ec);
-    if (ec) throw EffectFileError(name + ": cannot read its size (" + ec.message() + ")");
-    if (size > kMaxEffectFileBytes)
-        throw EffectFileError(name + ": " + std::to_string(size) + " bytes is larger than the limit of " +
-                              std::to_string(kMaxEffectFileBytes) + " bytes for an effect file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw EffectFileError(name + ": cannot open");
-    // Read at most one byte past the limit, in case the file grew since it was measured.
-    std::string text(static_cast<size_t>(size) + 1, '\0');
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-    text.resize(static_cast<size_t>(in.gcount()));
-    if (in.bad()) throw EffectFileError(name + ": read failed");
+    std::string text;
+    if (std::string err = read_file_bounded(path, kMaxEffectFileBytes, "an effect file", text); !err.empty())
+        throw EffectFileError(err);
     try {
         return effect_from_text(text);
     } catch (const EffectFileError& e) {
-        throw EffectFileError(name + ": " + e.what());
+        throw EffectFileError(path.string() + ": " + e.what());
     }
 }
 

@@ -62,7 +62,7 @@ TEST(NetworkGraph, HiddenNodesSitBetweenByDepth) {
     ASSERT_TRUE(neat::mutate_add_node(e.genome, history, rng));
     const GraphLayout g = layout_network(e.genome, layout);
     EXPECT_EQ(g.rows, 4);  // inputs, depth 1, depth 2, outputs
-    const GraphNode* h1 = find(g, "h" + std::to_string(first));
+    const GraphNode* h1 = find(g, std::string("h").append(std::to_string(first)));
     ASSERT_NE(h1, nullptr);
     const GraphNode* h2 = nullptr;
     for (const auto& n : g.nodes) {
