@@ -77,10 +77,4 @@ void register_xor(CLI::App& app) {
     cmd->callback([opts] { throw CLI::RuntimeError(run_xor_command(*opts)); });
 }
 
-int run_xor_demo() {
-    XorOptions o;
-    o.runs = 10;
-    return run_xor_command(o);
-}
-
 }  // namespace neatfx::cli

@@ -9,9 +9,6 @@ namespace neatfx::cli {
 /// `neatfx xor`: the 2002 XOR experiment, proof that neat/ is real NEAT.
 void register_xor(CLI::App& app);
 
-/// Runs the XOR demo with a few runs (what `neatfx` does until the editor exists).
-int run_xor_demo();
-
 /// `neatfx bench ...`: benchmark groups (`bench net`: the network evaluators; `bench sim`: the
 /// simulation step).
 void register_bench(CLI::App& app);
