@@ -297,12 +297,7 @@ nfx_result nfx_system_set_target(nfx_system* sys, float dx, float dy, float dz) 
     if (sys == nullptr) return NFX_ERROR_ARGUMENT;
     for (const float v : {dx, dy, dz})
         if (!std::isfinite(v) || std::fabs(v) > 1000.0f) return NFX_ERROR_ARGUMENT;
-    // fx::System has no setter for the beam target yet; it reads settings().beam_target afresh
-    // every step (no cached copy), and the system object itself is not const, so writing the
-    // field through the accessor is well-defined. Replace with System::set_beam_target when fx
-    // gains one.
-    auto& settings = const_cast<fx::EffectSettings&>(sys->system.settings());
-    settings.beam_target = {dx, dy, dz};
+    sys->system.set_beam_target({dx, dy, dz});
     return NFX_OK;
 }
 

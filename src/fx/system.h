@@ -128,6 +128,9 @@ public:
     Vec3 beam_point(size_t beam, float t) const;
     /// Beam: the target, system space (= settings().beam_target).
     Vec3 beam_target() const { return effect_.settings.beam_target; }
+    /// Beam: moves the target (offset from the system, units, each within +-1000; a game aims
+    /// it at an enemy). Read afresh every step, so beams bend towards it from the next step.
+    void set_beam_target(Vec3 offset) { effect_.settings.beam_target = offset; }
 
     /// Plane: corner c (0..3, counter-clockwise seen from +y) of quad `quad`, system space.
     Vec3 corner(size_t quad, size_t c) const;
