@@ -410,6 +410,11 @@ void App::present_progress(const std::string& label, int done, int total) {
     std::snprintf(overlay, sizeof overlay, "%d / %d", done, total);
     ImGui::ProgressBar(f, ImVec2(-1, 0), overlay);
     ImGui::End();
+    draw_imgui_frame();
+    glfwSwapBuffers(window_);
+}
+
+void App::draw_imgui_frame() {
     ImGui::Render();
     int w = 0, h = 0;
     glfwGetFramebufferSize(window_, &w, &h);
@@ -417,7 +422,6 @@ void App::present_progress(const std::string& label, int done, int total) {
     glClearColor(0.06f, 0.06f, 0.08f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    glfwSwapBuffers(window_);
 }
 
 int App::run() {
@@ -459,13 +463,7 @@ int App::run() {
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
         frame_ui();
-        ImGui::Render();
-        int w = 0, h = 0;
-        glfwGetFramebufferSize(window_, &w, &h);
-        glViewport(0, 0, w, h);
-        glClearColor(0.06f, 0.06f, 0.08f, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        draw_imgui_frame();
 
         ++frame;
         const bool last_frame = (options.frames > 0 && frame >= static_cast<uint64_t>(options.frames)) ||

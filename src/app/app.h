@@ -153,6 +153,8 @@ public:
 
 private:
     void frame_ui();
+    /// Renders this frame's ImGui draw data over the window's cleared framebuffer (no swap).
+    void draw_imgui_frame();
     void handle_keys();
     void autosave();
     void load_or_create_session();
