@@ -23,7 +23,14 @@ SESSION=$WORK/session.json
 CAP=$WORK/cap
 TIMEOUT=${NEATFX_TEST_TIMEOUT:-90}
 
-fail() { echo "FAIL: $*" >&2; exit 1; }
+# On failure, what the editor and Xvfb printed comes with the message: CI shows only this output.
+fail() {
+  echo "FAIL: $*" >&2
+  for log in "$WORK/editor.log" "$WORK/xvfb.log"; do
+    if [ -s "$log" ]; then echo "--- last lines of $log:" >&2; tail -n 40 "$log" >&2; fi
+  done
+  exit 1
+}
 for tool in Xvfb xdotool jq; do
   command -v "$tool" >/dev/null || { echo "SKIP: $tool is not installed (scripts/setup installs it)"; exit 77; }
 done
@@ -60,18 +67,48 @@ wait_for() {
   local end=$((SECONDS + TIMEOUT))
   until "$@" >/dev/null 2>&1; do
     [ "$SECONDS" -lt "$end" ] || fail "timed out waiting for: $what"
-    if [ -n "$APP_PID" ] && ! kill -0 "$APP_PID" 2>/dev/null; then fail "the editor exited while waiting for: $what"; fi
+    if [ -n "$APP_PID" ] && ! kill -0 "$APP_PID" 2>/dev/null; then
+      local rc=0; wait "$APP_PID" 2>/dev/null || rc=$?
+      APP_PID=
+      fail "the editor exited (status $rc) while waiting for: $what"
+    fi
     sleep 0.2
   done
 }
 state_is() { jq -e "$1" "$CAP/state.json"; }   # a jq condition on the live state
 session_is() { jq -e "$1" "$SESSION"; }        # a jq condition on the autosaved session
 
+# A sanitizer's report in the editor's log: always a failure, never retried.
+sanitizer_report() { grep -E -m1 'ERROR: (Address|Leak)Sanitizer|runtime error:|SUMMARY: (Address|Undefined)' "$WORK/editor.log"; }
+# window_opens: 0 once the editor's window is mapped, 1 if the editor exits first.
+window_opens() {
+  local end=$((SECONDS + TIMEOUT))
+  until xdotool search --name '^neatfx' >/dev/null 2>&1; do
+    [ "$SECONDS" -lt "$end" ] || fail "timed out waiting for: the editor's window"
+    if ! kill -0 "$APP_PID" 2>/dev/null; then
+      START_RC=0; wait "$APP_PID" 2>/dev/null || START_RC=$?
+      APP_PID=
+      return 1
+    fi
+    sleep 0.2
+  done
+}
 start_editor() {  # start_editor CAPTURE_DIR
   CAP=$1
-  "$NEATFX" --session "$SESSION" --seed 11 --test-capture "$CAP" >>"$WORK/editor.log" 2>&1 &
-  APP_PID=$!
-  wait_for "the editor's window" xdotool search --name '^neatfx'
+  # An editor that exits before its window opens, with no sanitizer report, is started again
+  # (at most three tries, each one reported with the editor's log): the CI machine once lost the
+  # sanitizer build's editor there, with no output to say why. Anything later is not retried.
+  local try
+  for try in 1 2 3; do
+    echo "--- start $try" >>"$WORK/editor.log"
+    "$NEATFX" --session "$SESSION" --seed 11 --test-capture "$CAP" >>"$WORK/editor.log" 2>&1 &
+    APP_PID=$!
+    window_opens && break
+    sanitizer_report >/dev/null && fail "the editor failed a sanitizer check before its window opened"
+    [ "$try" -lt 3 ] || fail "the editor exited (status $START_RC) before its window opened, three times"
+    echo "WARN: the editor exited (status $START_RC) before its window opened (try $try); its log:" >&2
+    sed -n '/^--- start '"$try"'$/,$p' "$WORK/editor.log" | tail -n 40 >&2
+  done
   WID=$(xdotool search --name '^neatfx' | head -1)
   wait_for "the first frames" state_is '.frame >= 3'
   xdotool mousemove --window "$WID" 640 400
