@@ -188,7 +188,7 @@ void App::load_or_create_session() {
     const uint64_t seed = options.seed ? *options.seed : (uint64_t{std::random_device{}()} << 32) ^ std::random_device{}();
     session = iec::Session(seed, fx::EffectClass::Generic);
     try {
-        iec::save_session(session_path, session);
+        iec::save_session(session_path, session, save_cache_);
         session.mark_saved();
     } catch (const std::exception& e) {
         error(e.what());
@@ -200,7 +200,7 @@ void App::autosave() {
     const double now = glfwGetTime();
     if (now - last_save_failure_ < 2.0) return;  // retry a failing disk every two seconds
     try {
-        iec::save_session(session_path, session);
+        iec::save_session(session_path, session, save_cache_);
         session.mark_saved();
     } catch (const std::exception& e) {
         last_save_failure_ = now;

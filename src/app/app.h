@@ -3,7 +3,7 @@
 // the nine live candidates, view and playback state, dialogs); each panel is a struct with a
 // Draw(App&) that redraws the UI from that state every frame and turns clicks and keys into the
 // action methods below. Every action that changes the session is autosaved at the end of the
-// frame (iec::save_session, atomic), so `neatfx --session FILE` reopens exactly where it was,
+// frame (iec::save_session through a SessionTextCache, atomic), so `neatfx --session FILE` reopens exactly where it was,
 // after kill -9 too.
 //
 // Test hooks (tests/app/test_editor.sh): --test-capture DIR makes the app write DIR/state.json
@@ -29,6 +29,7 @@
 #include "app/toolbar.h"
 #include "app/zoom_view.h"
 #include "iec/session.h"
+#include "iec/session_file.h"
 #include "net/thread_pool.h"
 #include "render/renderer.h"
 
@@ -169,6 +170,7 @@ private:
     uint64_t synced_revision_ = ~uint64_t{0};
     int synced_current_ = -1;
     double last_save_failure_ = -1e9;
+    iec::SessionTextCache save_cache_;  ///< autosave re-serializes only what changed
     int capture_count_ = 0;
     int fps_frames_ = 0;
     double fps_since_ = 0.0;

@@ -22,6 +22,8 @@ struct Effect {
     EffectClass cls = EffectClass::Generic;
     EffectSettings settings;
     neat::Genome genome;  ///< inputs/outputs as network_layout(cls, settings)
+
+    friend bool operator==(const Effect&, const Effect&) = default;
 };
 
 /// Minimal genome weights of random effects are uniform in +-this (NEAT's usual start).

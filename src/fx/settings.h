@@ -73,6 +73,8 @@ struct EffectSettings {
     bool input_time = false;    ///< input "T": seconds since the system started
     bool output_size = false;   ///< output "Size": size = particle_size * (1 + f(o)), 0..2x
     bool output_alpha = false;  ///< output "A": alpha = (1 + f(o)) / 2 (else alpha is 1)
+
+    friend bool operator==(const EffectSettings&, const EffectSettings&) = default;
 };
 
 /// Largest number of trail points one system may hold (max_particles * trail_length).

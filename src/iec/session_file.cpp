@@ -256,16 +256,23 @@ Rng rng_from_json(const json& j) {
 
 // --- generations ------------------------------------------------------------------------------
 
-json generation_to_json(const Generation& g) {
-    json j = json::object();  // assignments, not an initializer list, which would copy the effects
+/// A generation's object with "candidates" null: the caller fills it in (session_to_json) or
+/// splices in cached text (SessionTextCache).
+json generation_head_json(const Generation& g) {
+    json j = json::object();
     j["parent"] = g.parent;
     j["origin"] = std::string(origin_name(g.origin));
     j["bred_from"] = g.bred_from;
     j["selection"] = g.selection;
     j["source"] = g.source;
-    json& cands = j["candidates"] = json::array();
-    for (const auto& c : g.candidates) cands.push_back(io::effect_to_json(c));
+    j["candidates"] = nullptr;
     return j;
+}
+
+json candidates_to_json(const std::array<io::EffectFile, kCandidates>& candidates) {
+    json cands = json::array();
+    for (const auto& c : candidates) cands.push_back(io::effect_to_json(c));
+    return cands;
 }
 
 Generation generation_from_json(const json& j, const std::string& w, size_t count) {
@@ -291,21 +298,49 @@ Generation generation_from_json(const json& j, const std::string& w, size_t coun
     return g;
 }
 
+/// The session's object with "generations" null (see generation_head_json).
+json session_head_json(const SessionState& s) {
+    return {{"format", {{"name", kFormatName}, {"version", kSessionFormatVersion}}},
+            {"class", std::string(fx::class_name(s.cls))},
+            {"settings", settings_to_json(s.cls, s.settings)},
+            {"evolution", evolution_to_json(s.evolution)},
+            {"history", history_to_json(s.history)},
+            {"rng", rng_to_json(s.rng)},
+            {"current", s.current},
+            {"undo", s.undo},
+            {"redo", s.redo},
+            {"generations", nullptr}};
+}
+
+std::string dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
+
+/// Appends `object` as dump() writes it (compact, keys in the object's sorted order), with the
+/// text `fill(out)` appends in place of the value of key `hole`.
+template <class Fill>
+void append_object_with_hole(std::string& out, const json& object, const char* hole, Fill&& fill) {
+    out += '{';
+    bool first = true;
+    for (const auto& [key, value] : object.items()) {
+        if (!first) out += ',';
+        first = false;
+        out += dump(json(key));
+        out += ':';
+        if (key == hole) fill(out);
+        else out += dump(value);
+    }
+    out += '}';
+}
+
 }  // namespace
 
 json session_to_json(const Session& session) {
     const SessionState& s = session.state();
-    json j = {{"format", {{"name", kFormatName}, {"version", kSessionFormatVersion}}},
-              {"class", std::string(fx::class_name(s.cls))},
-              {"settings", settings_to_json(s.cls, s.settings)},
-              {"evolution", evolution_to_json(s.evolution)},
-              {"history", history_to_json(s.history)},
-              {"rng", rng_to_json(s.rng)},
-              {"current", s.current},
-              {"undo", s.undo},
-              {"redo", s.redo}};
+    json j = session_head_json(s);
     json& gens = j["generations"] = json::array();
-    for (const auto& g : s.generations) gens.push_back(generation_to_json(g));
+    for (const auto& g : s.generations) {
+        json& gj = gens.emplace_back(generation_head_json(g));
+        gj["candidates"] = candidates_to_json(g.candidates);
+    }
     return j;
 }
 
@@ -340,8 +375,40 @@ Session session_from_json(const json& j) {
     return session;
 }
 
-std::string session_to_text(const Session& session) {
-    return session_to_json(session).dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+std::string session_to_text(const Session& session) { return dump(session_to_json(session)) + "\n"; }
+
+std::string SessionTextCache::text(const Session& session) {
+    const SessionState& s = session.state();
+    entries_.resize(s.generations.size());
+    reused_ = 0;
+    // Redo what changed: a generation whose candidates differ from the cached copy (a restore
+    // can replace them all) and always the current one, the only one edits touch, so even a
+    // change that compares equal (0.0 becoming -0.0) is written as it is.
+    for (size_t i = 0; i < s.generations.size(); ++i) {
+        const Generation& g = s.generations[i];
+        Entry& e = entries_[i];
+        if (!e.text.empty() && static_cast<int>(i) != s.current && e.candidates == g.candidates) {
+            ++reused_;
+            continue;
+        }
+        e.candidates = g.candidates;
+        e.text = dump(candidates_to_json(g.candidates));
+    }
+    size_t bytes = 4096;
+    for (const Entry& e : entries_) bytes += e.text.size() + 256;
+    std::string out;
+    out.reserve(bytes);
+    append_object_with_hole(out, session_head_json(s), "generations", [&](std::string& o) {
+        o += '[';
+        for (size_t i = 0; i < s.generations.size(); ++i) {
+            if (i > 0) o += ',';
+            append_object_with_hole(o, generation_head_json(s.generations[i]), "candidates",
+                                    [&](std::string& oc) { oc += entries_[i].text; });
+        }
+        o += ']';
+    });
+    out += '\n';
+    return out;
 }
 
 Session session_from_text(std::string_view text) {
@@ -360,7 +427,12 @@ Session session_from_text(std::string_view text) {
 }
 
 void save_session(const std::filesystem::path& path, const Session& session) {
-    const std::string text = session_to_text(session);
+    SessionTextCache cache;
+    save_session(path, session, cache);
+}
+
+void save_session(const std::filesystem::path& path, const Session& session, SessionTextCache& cache) {
+    const std::string text = cache.text(session);
     if (text.size() > kMaxSessionFileBytes)
         throw SessionFileError(path.string() + ": the session is " + std::to_string(text.size() >> 20) +
                                " MiB, over the " + std::to_string(kMaxSessionFileBytes >> 20) +

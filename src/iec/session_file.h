@@ -24,11 +24,13 @@
 // deeper than 32 levels are refused before anything else.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -59,11 +61,33 @@ std::string session_to_text(const Session& session);
 /// validates. Throws SessionFileError.
 Session session_from_text(std::string_view text);
 
+/// Autosave's serializer: text(s) is session_to_text(s), byte for byte, but each generation's
+/// candidates are turned into JSON once and reused while they compare equal to the copy kept
+/// here (the current generation, which settings edits change, is always redone). At 300
+/// generations a save costs ~1/200 of session_to_text (bench/bench_session.cpp). Any session may
+/// pass through one cache (it compares); the editor keeps one for its autosave.
+class SessionTextCache {
+public:
+    std::string text(const Session& session);
+    /// Generations the last text() took from the cache (tests; the rest were serialized).
+    size_t reused() const { return reused_; }
+
+private:
+    struct Entry {
+        std::array<io::EffectFile, kCandidates> candidates;  ///< as they were serialized
+        std::string text;                                    ///< their JSON array, compact
+    };
+    std::vector<Entry> entries_;  ///< by generation index
+    size_t reused_ = 0;
+};
+
 /// Writes atomically (temporary file, fsync, rename): a crash leaves the old file or the new
 /// one. Throws SessionFileError naming the path (also when the text would exceed
 /// kMaxSessionFileBytes, which load_session could not read back; the old file stays). The
 /// caller marks the session saved.
 void save_session(const std::filesystem::path& path, const Session& session);
+/// The same through `cache` (the editor's autosave keeps one per session file).
+void save_session(const std::filesystem::path& path, const Session& session, SessionTextCache& cache);
 
 /// Reads (size checked first) and validates. Throws SessionFileError beginning with the path.
 Session load_session(const std::filesystem::path& path);

@@ -49,18 +49,24 @@ inline constexpr size_t kMaxParents = 64;                 ///< lineage parents p
 
 struct EffectMetadata {
     std::string name, author, notes;  ///< free UTF-8 text, each at most kMaxMetadataBytes
+
+    friend bool operator==(const EffectMetadata&, const EffectMetadata&) = default;
 };
 
 struct EffectLineage {
     std::string id;                    ///< this effect's id ("" = none; new_effect_id makes one)
     std::vector<std::string> parents;  ///< ids of the effects it was bred from (0, 1 or 2)
     uint64_t generation = 0;           ///< 0 for a random effect, max(parents) + 1 for offspring
+
+    friend bool operator==(const EffectLineage&, const EffectLineage&) = default;
 };
 
 struct EffectFile {
     fx::Effect effect;
     EffectMetadata metadata;
     EffectLineage lineage;
+
+    friend bool operator==(const EffectFile&, const EffectFile&) = default;
 };
 
 /// The JSON object for `file` (format version kEffectFormatVersion), keys in a stable order.

@@ -25,6 +25,8 @@ struct NodeGene {
     NodeKind kind = NodeKind::Hidden;
     /// Used for hidden nodes only when per-node activation is on; otherwise the genome's.
     Activation activation = Activation::Tanh;
+
+    friend bool operator==(const NodeGene&, const NodeGene&) = default;
 };
 
 struct ConnectionGene {
@@ -33,6 +35,8 @@ struct ConnectionGene {
     NodeId out = 0;
     double weight = 0.0;
     bool enabled = true;
+
+    friend bool operator==(const ConnectionGene&, const ConnectionGene&) = default;
 };
 
 struct Genome {
@@ -61,6 +65,9 @@ struct Genome {
     /// Inserts keeping the sort orders.
     void add_node(const NodeGene& node);
     void add_connection(const ConnectionGene& gene);
+
+    /// Gene for gene, in order (weights compared as doubles).
+    friend bool operator==(const Genome&, const Genome&) = default;
 };
 
 /// Ids of the minimal genome's nodes: inputs 0..n_in-1, bias n_in (if any), then the outputs.

@@ -2,6 +2,7 @@
 // strict refusal of bad files with the field named, and the fuzzer's seed corpus.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -103,6 +104,101 @@ TEST(SessionFile, ContinuingFromTheSavedAndTheLiveSessionGivesTheSameGenerations
     continue_evolution(loaded);
     EXPECT_EQ(session_to_text(live), session_to_text(loaded));
     EXPECT_EQ(io::effect_to_json(live.candidate(6)), io::effect_to_json(loaded.candidate(6)));
+}
+
+// --- SessionTextCache: the autosave's incremental text ------------------------------------------
+
+/// The particle size saved for generation `g`'s first candidate, read back from `text`.
+double saved_particle_size(const std::string& text, size_t g) {
+    return json::parse(text)["generations"][g]["candidates"][0]["settings"]["particle_size"].get<double>();
+}
+
+TEST(SessionFile, CachedTextIsTheSameBytesAsTheWholeTextAfterEveryKindOfAction) {
+    Session s(40);
+    SessionTextCache cache;
+    int step = 0;
+    auto check = [&] {
+        ++step;
+        EXPECT_EQ(cache.text(s), session_to_text(s)) << "after step " << step;
+    };
+    check();
+    s.select(3);
+    check();
+    s.new_generation();
+    check();
+    s.select(0);
+    s.toggle_select(5);
+    s.new_generation();  // crossover
+    check();
+    fx::EffectSettings st = s.settings();
+    st.particle_size = 0.7f;
+    ASSERT_EQ(s.set_settings(st), "");  // edits the current generation's candidates
+    check();
+    ASSERT_EQ(s.go_to(0), "");
+    st.ttl_max = 4.0f;
+    ASSERT_EQ(s.set_settings(st), "");  // edits generation 0, no longer current afterwards
+    check();
+    ASSERT_EQ(s.go_to(2), "");
+    check();
+    s.undo();
+    check();
+    s.redo();
+    check();
+    ASSERT_EQ(s.set_class(fx::EffectClass::Trail), "");
+    s.reset();
+    check();
+    ASSERT_EQ(s.load_effect_as_seed(testing::one_connection_effect(fx::EffectClass::Generic, 9)), "");
+    check();
+    // Another session through the same cache: nothing of the first may leak into its text.
+    s = scripted_session(41);
+    check();
+    s = Session(42);
+    check();
+}
+
+TEST(SessionFile, CachedTextReusesTheGenerationsThatDidNotChangeAndRedoesTheCurrentOne) {
+    Session s(43);
+    for (int g = 0; g < 4; ++g) {
+        s.select(g);
+        s.new_generation();
+    }
+    ASSERT_EQ(s.generation_count(), 5);
+    SessionTextCache cache;
+    (void)cache.text(s);
+    EXPECT_EQ(cache.reused(), 0u);
+    s.select(2);  // a click: only the selection changed
+    EXPECT_EQ(cache.text(s), session_to_text(s));
+    EXPECT_EQ(cache.reused(), 4u);  // all but the current one
+
+    ASSERT_EQ(s.go_to(1), "");
+    fx::EffectSettings st = s.settings();
+    st.particle_size = 2.5f;
+    ASSERT_EQ(s.set_settings(st), "");
+    std::string text = cache.text(s);
+    EXPECT_EQ(cache.reused(), 4u);
+    EXPECT_DOUBLE_EQ(saved_particle_size(text, 1), 2.5);
+    EXPECT_EQ(text, session_to_text(s));
+
+    // 0.0 and -0.0 compare equal; the current generation is written as it is all the same.
+    st.particle_size = 0.0f;
+    ASSERT_EQ(s.set_settings(st), "");
+    (void)cache.text(s);
+    st.particle_size = -0.0f;
+    ASSERT_EQ(s.set_settings(st), "");
+    text = cache.text(s);
+    EXPECT_EQ(text, session_to_text(s));
+    EXPECT_TRUE(std::signbit(saved_particle_size(text, 1)));
+}
+
+TEST(SessionFile, SavingThroughACacheWritesTheWholeText) {
+    const auto dir = testing::temp_dir("cached_save");
+    Session s = scripted_session(44);
+    SessionTextCache cache;
+    save_session(dir / "a.session", s, cache);
+    s.select(5);
+    save_session(dir / "a.session", s, cache);
+    EXPECT_EQ(read_text(dir / "a.session"), session_to_text(s));
+    std::filesystem::remove_all(dir);
 }
 
 TEST(SessionFile, TheTextNamesItsFormatAndIsOneLine) {
