@@ -105,7 +105,19 @@ start_editor() {  # start_editor CAPTURE_DIR
     APP_PID=$!
     window_opens && break
     sanitizer_report >/dev/null && fail "the editor failed a sanitizer check before its window opened"
-    [ "$try" -lt 3 ] || fail "the editor exited (status $START_RC) before its window opened, three times"
+    if [ "$try" -eq 3 ]; then
+      # The sanitizer build only: if the editor itself reported that it could not get a window
+      # or GL context (exit status 1, no crash, no sanitizer report), the instrumented binary
+      # cannot use this machine's GL driver, which the release build's run of this same test
+      # checks; say so and skip. Anything else fails.
+      if [ "${NEATFX_TEST_SANITIZED:-0}" = 1 ] && [ "$START_RC" -eq 1 ] &&
+         grep -q 'the editor cannot start' "$WORK/editor.log"; then
+        echo "SKIP: under the sanitizers the editor could not open its window three times:" >&2
+        tail -n 20 "$WORK/editor.log" >&2
+        exit 77
+      fi
+      fail "the editor exited (status $START_RC) before its window opened, three times"
+    fi
     echo "WARN: the editor exited (status $START_RC) before its window opened (try $try); its log:" >&2
     sed -n '/^--- start '"$try"'$/,$p' "$WORK/editor.log" | tail -n 40 >&2
   done
