@@ -83,6 +83,9 @@ void System::restart(uint64_t seed) {
     trail_clock_ = 0.0;
     trail_drop_now_ = false;
     std::fill(trail_row_step_.begin(), trail_row_step_.end(), 0u);
+    // Old trail rows are never drawn (a particle's points are the rows since its birth), but
+    // clearing them makes a restarted system the same state as a new one (state_hash).
+    for (auto& col : trail_) std::fill(col.begin(), col.end(), 0.0f);
     if (effect_.cls == EffectClass::Beam) spawn(capacity_);
 }
 

@@ -142,7 +142,13 @@ TEST(Step, SameSeedGivesBitIdenticalState) {
         EXPECT_GT(a.count(), 0u);
         a.restart(42);
         System fresh(e, 42);
-        EXPECT_EQ(a.state_hash(), fresh.state_hash());
+        EXPECT_EQ(a.state_hash(), fresh.state_hash()) << class_name(cls);
+        // ... and stays equal: nothing from before the restart (old trail rows) shows through.
+        for (int i = 0; i < 40; ++i) {
+            a.step(1.0 / 60.0);
+            fresh.step(1.0 / 60.0);
+        }
+        EXPECT_EQ(a.state_hash(), fresh.state_hash()) << class_name(cls) << " 40 steps after the restart";
     }
 }
 
