@@ -130,16 +130,38 @@ void build_planes(const fx::System& system, const glm::vec3& eye, bool sort,
         std::stable_sort(order.begin(), order.end(),
                          [&](size_t a, size_t b) { return depth[a] > depth[b]; });
     }
-    static constexpr float kU[4] = {0, 1, 1, 0}, kV[4] = {0, 0, 1, 1};
     for (size_t q : order) {
-        MeshVertex v[4];
+        std::array<glm::vec3, 4> corners;
+        std::array<glm::vec4, 4> colours;
         for (size_t k = 0; k < 4; ++k) {
             const size_t i = q * 4 + k;
-            v[k] = vertex(origin + to_glm(system.corner(q, k)),
-                          {e.r[i], e.g[i], e.b[i], e.alpha[i]}, kU[k], kV[k]);
+            corners[k] = origin + to_glm(system.corner(q, k));
+            colours[k] = {e.r[i], e.g[i], e.b[i], e.alpha[i]};
         }
+        const std::array<MeshVertex, 4> v = plane_quad(corners, colours);
         out.insert(out.end(), {v[0], v[1], v[2], v[0], v[2], v[3]});
     }
+}
+
+std::array<MeshVertex, 4> plane_quad(const std::array<glm::vec3, 4>& p,
+                                     const std::array<glm::vec4, 4>& c) {
+    static constexpr float kU[4] = {0, 1, 1, 0}, kV[4] = {0, 0, 1, 1};
+    std::array<MeshVertex, 4> v;
+    for (size_t k = 0; k < 4; ++k) v[k] = vertex(p[k], c[k], kU[k], kV[k]);
+    // The diagonals p0 + s (p2 - p0) and p1 + t (p3 - p1) cross where both meet (coplanar).
+    const glm::vec3 e = p[2] - p[0], f = p[3] - p[1], g = p[1] - p[0];
+    const glm::vec3 n = glm::cross(e, f);
+    const float nn = glm::dot(n, n);
+    if (!(nn > 1e-12f * glm::dot(e, e) * glm::dot(f, f))) return v;  // parallel diagonals (or NaN)
+    const float s = glm::dot(glm::cross(g, f), n) / nn;
+    const float t = glm::dot(glm::cross(g, e), n) / nn;
+    constexpr float kEdge = 1e-3f;  // the crossing must lie inside both diagonals
+    if (!(s > kEdge && s < 1.0f - kEdge && t > kEdge && t < 1.0f - kEdge)) return v;
+    v[0].q = 1.0f / (1.0f - s);
+    v[2].q = 1.0f / s;
+    v[1].q = 1.0f / (1.0f - t);
+    v[3].q = 1.0f / t;
+    return v;
 }
 
 void build_trail_ribbons(const fx::System& system, const glm::vec3& eye,

@@ -3,6 +3,7 @@
 // fx::System's read-only views each frame.
 #pragma once
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -19,11 +20,13 @@ struct BillboardInstance {
     float size;  ///< units
 };
 
-/// One mesh vertex: world position (units), straight colour and alpha, texture coordinate.
+/// One mesh vertex: world position (units), straight colour and alpha, texture coordinate, and
+/// the projective weight q the shaders interpolate uv and colour with (1 but on plane quads).
 struct MeshVertex {
     float x, y, z;
     float r, g, b, a;
     float u, v;
+    float q = 1.0f;
 };
 
 /// A point on a ribbon's centre line.
@@ -54,8 +57,16 @@ void sort_back_to_front(std::vector<BillboardInstance>& billboards, const glm::v
 void build_beams(const fx::System& system, const glm::vec3& eye, int segments, float width,
                  bool cross_section, std::vector<MeshVertex>& out);
 
-/// Each plane quad as two triangles (corners 0 1 2, 0 2 3), uv (0,0) (1,0) (1,1) (0,1), per-corner
-/// colour and alpha; back to front by centre depth when `sort`.
+/// The four vertices of one plane quad (corners in order around it, coplanar), uv (0,0) (1,0)
+/// (1,1) (0,1). A convex quad gets projective weights (Heckbert's quad mapping): q = 1/(1-s) at
+/// a corner whose diagonal meets the other at fraction s from it, so texture and colour map
+/// smoothly across both triangles instead of creasing along the diagonal (uv (0.5, 0.5) lies
+/// where the diagonals cross). A concave, crossed or degenerate quad keeps q = 1.
+std::array<MeshVertex, 4> plane_quad(const std::array<glm::vec3, 4>& corners,
+                                     const std::array<glm::vec4, 4>& colours);
+
+/// Each plane quad (plane_quad) as two triangles, corners 0 1 2 and 0 2 3; back to front by
+/// centre depth when `sort`.
 void build_planes(const fx::System& system, const glm::vec3& eye, bool sort,
                   std::vector<MeshVertex>& out);
 

@@ -95,6 +95,7 @@ std::optional<Renderer> Renderer::create(std::string* error) {
     float_attrib(0, 3, kMesh, offsetof(MeshVertex, x), false);
     float_attrib(1, 4, kMesh, offsetof(MeshVertex, r), false);
     float_attrib(2, 2, kMesh, offsetof(MeshVertex, u), false);
+    float_attrib(3, 1, kMesh, offsetof(MeshVertex, q), false);
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     if (glGetError() != GL_NO_ERROR) {

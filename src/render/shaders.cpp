@@ -16,7 +16,7 @@ layout(location = 3) in float i_size;
 uniform mat4 u_view;
 uniform mat4 u_proj;
 uniform vec3 u_origin;
-out vec2 v_uv;
+out vec3 v_uvq;
 out vec4 v_colour;
 void main() {
     // The camera's right and up axes are the first two rows of the view matrix's rotation.
@@ -24,7 +24,7 @@ void main() {
     vec3 up = vec3(u_view[0][1], u_view[1][1], u_view[2][1]);
     vec3 world = u_origin + i_pos + (right * a_corner.x + up * a_corner.y) * i_size;
     gl_Position = u_proj * u_view * vec4(world, 1.0);
-    v_uv = a_corner + 0.5;
+    v_uvq = vec3(a_corner + 0.5, 1.0);
     v_colour = i_colour;
 }
 )glsl";
@@ -34,29 +34,32 @@ const char* const kMeshVertexShader = R"glsl(
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec4 a_colour;
 layout(location = 2) in vec2 a_uv;
+layout(location = 3) in float a_q;
 uniform mat4 u_view;
 uniform mat4 u_proj;
-out vec2 v_uv;
+out vec3 v_uvq;
 out vec4 v_colour;
 void main() {
     gl_Position = u_proj * u_view * vec4(a_pos, 1.0);
-    v_uv = a_uv;
-    v_colour = a_colour;
+    v_uvq = vec3(a_uv * a_q, a_q);
+    v_colour = a_colour * a_q;
 }
 )glsl";
 
 const char* const kParticleFragmentShader = R"glsl(
 #version 330 core
-in vec2 v_uv;
-in vec4 v_colour;
+in vec3 v_uvq;     // (u, v) * q and q: projective interpolation (q is 1 but on plane quads)
+in vec4 v_colour;  // colour * q
 uniform sampler2D u_texture;
 uniform bool u_textured;
 uniform float u_intensity;
 out vec4 o_colour;
 void main() {
-    vec4 t = u_textured ? texture(u_texture, v_uv) : vec4(1.0);  // premultiplied
-    float a = v_colour.a * u_intensity;
-    o_colour = vec4(t.rgb * v_colour.rgb * a, t.a * min(a, 1.0));
+    vec2 uv = v_uvq.xy / v_uvq.z;
+    vec4 colour = v_colour / v_uvq.z;
+    vec4 t = u_textured ? texture(u_texture, uv) : vec4(1.0);  // premultiplied
+    float a = colour.a * u_intensity;
+    o_colour = vec4(t.rgb * colour.rgb * a, t.a * min(a, 1.0));
 }
 )glsl";
 

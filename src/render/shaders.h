@@ -13,9 +13,11 @@ namespace neatfx::render {
 /// Billboard vertex shader. Per vertex: a_corner (-0.5..0.5 quad corner). Per instance: i_pos
 /// (system space, units), i_colour (rgb 0..1, alpha 0..1), i_size (width, units).
 extern const char* const kBillboardVertexShader;
-/// Mesh vertex shader. Per vertex: a_pos (world units), a_colour (rgb, alpha), a_uv.
+/// Mesh vertex shader. Per vertex: a_pos (world units), a_colour (rgb, alpha), a_uv and a_q, the
+/// projective weight (1, or per plane-quad corner: render/geometry.h, plane_quad).
 extern const char* const kMeshVertexShader;
-/// Shared fragment shader: texture (premultiplied) * colour * alpha * intensity.
+/// Shared fragment shader: texture (premultiplied) * colour * alpha * intensity, with uv and
+/// colour divided by the interpolated q.
 extern const char* const kParticleFragmentShader;
 
 /// A linked GL program; move-only; deletes the program when destroyed. Needs a current context.

@@ -7,6 +7,7 @@ pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 add_executable(test_render
   test_render_golden.cpp
   test_render_exports.cpp
+  test_geometry.cpp
 )
 target_compile_options(test_render PRIVATE ${NEATFX_WARNINGS})
 target_compile_definitions(test_render PRIVATE NEATFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
