@@ -195,17 +195,24 @@ void App::load_or_create_session() {
     }
 }
 
-void App::autosave() {
-    if (!session.dirty()) return;
+void App::autosave(bool at_exit) {
     const double now = glfwGetTime();
-    if (now - last_save_failure_ < 2.0) return;  // retry a failing disk every two seconds
-    try {
-        iec::save_session(session_path, session, save_cache_);
-        session.mark_saved();
-    } catch (const std::exception& e) {
+    if (std::string e = save_writer_.take_error(); !e.empty()) {
         last_save_failure_ = now;
-        error(std::string("autosave failed: ") + e.what());
+        save_retry_ = true;  // what failed was marked saved when it was queued
+        error("autosave failed: " + e);
     }
+    if (!session.dirty() && !save_retry_) return;
+    if (!at_exit && now - last_save_failure_ < 2.0) return;  // retry a failing disk every two seconds
+    std::string text = save_cache_.text(session);
+    if (std::string e = iec::session_size_error(session_path, text.size()); !e.empty()) {
+        last_save_failure_ = now;
+        error("autosave failed: " + e);
+        return;
+    }
+    save_writer_.save(session_path, std::move(text));
+    session.mark_saved();
+    save_retry_ = false;
 }
 
 void App::set_title() {
@@ -483,7 +490,12 @@ int App::run() {
         if (!options.test_capture.empty()) write_test_state();
         if (last_frame) break;
     }
-    autosave();
+    autosave(/*at_exit=*/true);
+    save_writer_.flush();
+    if (std::string e = save_writer_.take_error(); !e.empty()) {
+        std::fprintf(stderr, "neatfx: the session could not be saved: %s\n", e.c_str());
+        return 1;
+    }
     return 0;
 }
 

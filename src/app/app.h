@@ -3,8 +3,9 @@
 // the nine live candidates, view and playback state, dialogs); each panel is a struct with a
 // Draw(App&) that redraws the UI from that state every frame and turns clicks and keys into the
 // action methods below. Every action that changes the session is autosaved at the end of the
-// frame (iec::save_session through a SessionTextCache, atomic), so `neatfx --session FILE` reopens exactly where it was,
-// after kill -9 too.
+// frame (serialized through a SessionTextCache, written atomically by an AutosaveWriter thread,
+// so the frame never waits for the disk), and `neatfx --session FILE` reopens exactly where it
+// was, after kill -9 too.
 //
 // Test hooks (tests/app/test_editor.sh): --test-capture DIR makes the app write DIR/state.json
 // (mode, generation, selection, panel rectangles in window pixels) whenever it changes and a PNG
@@ -28,6 +29,7 @@
 #include "app/settings_panel.h"
 #include "app/toolbar.h"
 #include "app/zoom_view.h"
+#include "iec/autosave.h"
 #include "iec/session.h"
 #include "iec/session_file.h"
 #include "net/thread_pool.h"
@@ -157,7 +159,9 @@ private:
     /// Renders this frame's ImGui draw data over the window's cleared framebuffer (no swap).
     void draw_imgui_frame();
     void handle_keys();
-    void autosave();
+    /// Queues the session for the background writer when it changed (or the last write failed,
+    /// every two seconds; at exit at once).
+    void autosave(bool at_exit = false);
     void load_or_create_session();
     void write_test_state();
     void capture(const std::string& name);
@@ -171,6 +175,8 @@ private:
     int synced_current_ = -1;
     double last_save_failure_ = -1e9;
     iec::SessionTextCache save_cache_;  ///< autosave re-serializes only what changed
+    iec::AutosaveWriter save_writer_;   ///< and writes on a worker thread
+    bool save_retry_ = false;           ///< the last queued write failed
     int capture_count_ = 0;
     int fps_frames_ = 0;
     double fps_since_ = 0.0;

@@ -4,6 +4,7 @@ add_library(neatfx_iec STATIC
   session.cpp
   session_restore.cpp
   session_file.cpp
+  autosave.cpp
 )
 target_compile_options(neatfx_iec PRIVATE ${NEATFX_WARNINGS})
 target_link_libraries(neatfx_iec PUBLIC neatfx_core)

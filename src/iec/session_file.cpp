@@ -431,12 +431,16 @@ void save_session(const std::filesystem::path& path, const Session& session) {
     save_session(path, session, cache);
 }
 
+std::string session_size_error(const std::filesystem::path& path, size_t bytes) {
+    if (bytes <= kMaxSessionFileBytes) return "";
+    return path.string() + ": the session is " + std::to_string(bytes >> 20) + " MiB, over the " +
+           std::to_string(kMaxSessionFileBytes >> 20) +
+           " MiB a session file may hold; save the effect and open it in a new session";
+}
+
 void save_session(const std::filesystem::path& path, const Session& session, SessionTextCache& cache) {
     const std::string text = cache.text(session);
-    if (text.size() > kMaxSessionFileBytes)
-        throw SessionFileError(path.string() + ": the session is " + std::to_string(text.size() >> 20) +
-                               " MiB, over the " + std::to_string(kMaxSessionFileBytes >> 20) +
-                               " MiB a session file may hold; save the effect and open it in a new session");
+    if (std::string err = session_size_error(path, text.size()); !err.empty()) throw SessionFileError(err);
     if (std::string err = io::write_file_atomic(path, text); !err.empty())
         throw SessionFileError(err);
 }

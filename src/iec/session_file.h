@@ -81,6 +81,10 @@ private:
     size_t reused_ = 0;
 };
 
+/// "" when session text of `bytes` bytes can be saved to `path`, else the message naming it
+/// (over kMaxSessionFileBytes, which load_session could not read back).
+std::string session_size_error(const std::filesystem::path& path, size_t bytes);
+
 /// Writes atomically (temporary file, fsync, rename): a crash leaves the old file or the new
 /// one. Throws SessionFileError naming the path (also when the text would exceed
 /// kMaxSessionFileBytes, which load_session could not read back; the old file stays). The

@@ -1,6 +1,7 @@
 add_executable(test_iec
   test_session.cpp
   test_session_file.cpp
+  test_autosave.cpp
 )
 target_compile_options(test_iec PRIVATE ${NEATFX_WARNINGS})
 target_compile_definitions(test_iec PRIVATE NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
