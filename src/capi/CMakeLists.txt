@@ -35,7 +35,7 @@ target_compile_definitions(neatfx_c_shared PRIVATE NFX_BUILDING INTERFACE NFX_SH
 target_link_libraries(neatfx_c_shared PRIVATE neatfx_core)
 target_link_options(neatfx_c_shared PRIVATE
   "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/neatfx.map")
-if(NOT NEATFX_SANITIZE AND NOT NEATFX_FUZZ)
+if(NOT NEATFX_SANITIZE AND NOT NEATFX_FUZZ AND NOT NEATFX_TSAN)
   # Every symbol resolved at link time (sanitizer runtimes are resolved by the executable).
   target_link_options(neatfx_c_shared PRIVATE "LINKER:--no-undefined")
 endif()
