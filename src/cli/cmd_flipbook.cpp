@@ -22,18 +22,12 @@ struct FlipbookCliOptions {
     double fps = 30.0;
     double warmup = 3.0;
     bool loop = false;
-    std::string camera;
-    uint64_t seed = 1;
-    std::string blend;
-    bool trail_ribbon = false;
+    ViewCliOptions view;
 };
 
 constexpr const char* kCmd = "flipbook";
 
-int fail(const std::string& message) {
-    std::fprintf(stderr, "neatfx flipbook: %s\n", message.c_str());
-    return 1;
-}
+int fail(const std::string& message) { return fail_with(kCmd, message); }
 
 int run_flipbook(const FlipbookCliOptions& o) {
     const auto started = std::chrono::steady_clock::now();
@@ -52,14 +46,7 @@ int run_flipbook(const FlipbookCliOptions& o) {
     fb.warmup = o.warmup;
     fb.loop = o.loop;
     render::FrameOptions fo;
-    fo.seed = o.seed;
-    if (!o.camera.empty()) {
-        fo.camera = parse_camera(o.camera);
-        if (!fo.camera) return fail("--camera \"" + o.camera + "\": expected yaw,pitch,dist (dist > 0)");
-    }
-    if (!o.blend.empty()) fo.style.blend = fx::blend_from_name(o.blend);
-    fo.style.trail_ribbon = o.trail_ribbon;
-    fo.style.texture_dir = std::filesystem::path(o.input).parent_path();
+    if (const std::string bad = apply_view_options(o.view, o.input, fo); !bad.empty()) return fail(bad);
     if (const std::string bad = check_output_path(out); !bad.empty()) return fail(bad);
 
     auto file = load_for_render(kCmd, o.input);
@@ -101,11 +88,7 @@ void register_flipbook(CLI::App& app) {
     cmd->add_option("--fps", o->fps, "Frames per second")->capture_default_str();
     cmd->add_option("--warmup", o->warmup, "Seconds simulated before frame 0")->capture_default_str();
     cmd->add_flag("--loop", o->loop, "Cross-fade so the last frame leads back into the first");
-    cmd->add_option("--camera", o->camera, "Orbit camera yaw,pitch,dist (default: auto-framed)");
-    cmd->add_option("--seed", o->seed, "Simulation seed")->capture_default_str();
-    cmd->add_option("--blend", o->blend, "Override the effect's blend mode")
-        ->check(CLI::IsMember({"additive", "alpha"}));
-    cmd->add_flag("--trail-ribbon", o->trail_ribbon, "Draw trails as connected ribbons");
+    add_view_options(*cmd, o->view);
     cmd->callback([o] { throw CLI::RuntimeError(run_flipbook(*o)); });
 }
 

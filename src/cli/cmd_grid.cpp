@@ -30,10 +30,7 @@ struct GridOptions {
 
 constexpr const char* kCmd = "grid";
 
-int fail(const std::string& message) {
-    std::fprintf(stderr, "neatfx grid: %s\n", message.c_str());
-    return 1;
-}
+int fail(const std::string& message) { return fail_with(kCmd, message); }
 
 int run_grid(const GridOptions& o) {
     const auto started = std::chrono::steady_clock::now();

@@ -23,20 +23,14 @@ struct RenderOptions {
     double fps = 30.0;
     std::string size = "512x512";
     double warmup = 3.0;
-    std::string camera;
     std::string background = "#05050a";
-    uint64_t seed = 1;
-    std::string blend;
     bool ground_grid = false;
-    bool trail_ribbon = false;
+    ViewCliOptions view;
 };
 
 constexpr const char* kCmd = "render";
 
-int fail(const std::string& message) {
-    std::fprintf(stderr, "neatfx render: %s\n", message.c_str());
-    return 1;
-}
+int fail(const std::string& message) { return fail_with(kCmd, message); }
 
 int run_render(const RenderOptions& o) {
     const auto started = std::chrono::steady_clock::now();
@@ -59,18 +53,11 @@ int run_render(const RenderOptions& o) {
     render::FrameOptions fo;
     fo.width = size->first;
     fo.height = size->second;
-    fo.seed = o.seed;
-    if (!o.camera.empty()) {
-        fo.camera = parse_camera(o.camera);
-        if (!fo.camera) return fail("--camera \"" + o.camera + "\": expected yaw,pitch,dist (dist > 0)");
-    }
+    if (const std::string bad = apply_view_options(o.view, o.input, fo); !bad.empty()) return fail(bad);
     const auto bg = parse_colour(o.background);
     if (!bg) return fail("--background \"" + o.background + "\": expected #RRGGBB");
     fo.background = *bg;
-    if (!o.blend.empty()) fo.style.blend = fx::blend_from_name(o.blend);
     fo.style.ground_grid = o.ground_grid;
-    fo.style.trail_ribbon = o.trail_ribbon;
-    fo.style.texture_dir = std::filesystem::path(o.input).parent_path();
     if (const std::string bad = check_output_path(out); !bad.empty()) return fail(bad);
 
     auto file = load_for_render(kCmd, o.input);
@@ -86,7 +73,7 @@ int run_render(const RenderOptions& o) {
         print_warnings(kCmd, gl->renderer);
         if (const std::string e = render::write_png(out, image); !e.empty()) return fail(e);
         std::printf("wrote %s (%dx%d, t = %.2f s, seed %llu, %.2f s)\n", o.out.c_str(), fo.width,
-                    fo.height, o.warmup, static_cast<unsigned long long>(o.seed),
+                    fo.height, o.warmup, static_cast<unsigned long long>(o.view.seed),
                     seconds_since(started));
         return 0;
     }
@@ -107,7 +94,7 @@ int run_render(const RenderOptions& o) {
         if (!e.empty()) return fail(e);
     }
     std::printf("wrote %s (%dx%d, %d frames at %g fps, seed %llu, %.2f s)\n", o.out.c_str(),
-                fo.width, fo.height, frames, o.fps, static_cast<unsigned long long>(o.seed),
+                fo.width, fo.height, frames, o.fps, static_cast<unsigned long long>(o.view.seed),
                 seconds_since(started));
     return 0;
 }
@@ -123,13 +110,9 @@ void register_render(CLI::App& app) {
     cmd->add_option("--fps", o->fps, "Frames per second of the animation (GIF: at most 50)")->capture_default_str();
     cmd->add_option("--size", o->size, "Image size WxH, pixels")->capture_default_str();
     cmd->add_option("--warmup", o->warmup, "Seconds simulated before the (first) frame")->capture_default_str();
-    cmd->add_option("--camera", o->camera, "Orbit camera yaw,pitch,dist (degrees, degrees, units; default: auto-framed)");
+    add_view_options(*cmd, o->view);
     cmd->add_option("--background", o->background, "Background colour #RRGGBB")->capture_default_str();
-    cmd->add_option("--seed", o->seed, "Simulation seed (same file + seed = same pixels)")->capture_default_str();
-    cmd->add_option("--blend", o->blend, "Override the effect's blend mode")
-        ->check(CLI::IsMember({"additive", "alpha"}));
     cmd->add_flag("--ground-grid", o->ground_grid, "Draw a ground grid under the system");
-    cmd->add_flag("--trail-ribbon", o->trail_ribbon, "Draw trails as connected ribbons");
     cmd->callback([o] { throw CLI::RuntimeError(run_render(*o)); });
 }
 

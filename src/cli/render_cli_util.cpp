@@ -75,6 +75,30 @@ std::optional<io::EffectFile> load_for_render(const char* cmd, const std::string
     return std::nullopt;
 }
 
+void add_view_options(CLI::App& cmd, ViewCliOptions& o) {
+    cmd.add_option("--camera", o.camera, "Orbit camera yaw,pitch,dist (degrees, degrees, units; default: auto-framed)");
+    cmd.add_option("--seed", o.seed, "Simulation seed (same file + seed = same pixels)")->capture_default_str();
+    cmd.add_option("--blend", o.blend, "Override the effect's blend mode")->check(CLI::IsMember({"additive", "alpha"}));
+    cmd.add_flag("--trail-ribbon", o.trail_ribbon, "Draw trails as connected ribbons");
+}
+
+std::string apply_view_options(const ViewCliOptions& o, const std::string& input, render::FrameOptions& fo) {
+    fo.seed = o.seed;
+    if (!o.camera.empty()) {
+        fo.camera = parse_camera(o.camera);
+        if (!fo.camera) return "--camera \"" + o.camera + "\": expected yaw,pitch,dist (dist > 0)";
+    }
+    if (!o.blend.empty()) fo.style.blend = fx::blend_from_name(o.blend);
+    fo.style.trail_ribbon = o.trail_ribbon;
+    fo.style.texture_dir = std::filesystem::path(input).parent_path();
+    return "";
+}
+
+int fail_with(const char* cmd, const std::string& message) {
+    std::fprintf(stderr, "neatfx %s: %s\n", cmd, message.c_str());
+    return 1;
+}
+
 std::string check_output_path(const std::filesystem::path& out) {
     std::error_code ec;
     if (std::filesystem::is_directory(out, ec)) return out.string() + ": is a folder";

@@ -4,11 +4,13 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
 
+#include <CLI/CLI.hpp>
 #include <glm/glm.hpp>
 
 #include "io/effect_file.h"
@@ -33,6 +35,25 @@ std::optional<std::pair<int, int>> parse_size(const std::string& text);
 std::optional<render::CameraPose> parse_camera(const std::string& text);
 /// "#RRGGBB" or "RRGGBB" (optionally "#RRGGBBAA"), else nullopt; channels 0..1.
 std::optional<glm::vec4> parse_colour(const std::string& text);
+
+/// The view options `render` and `flipbook` share.
+struct ViewCliOptions {
+    std::string camera;  ///< "yaw,pitch,dist"; "" = auto-framed
+    uint64_t seed = 1;   ///< simulation seed
+    std::string blend;   ///< "additive", "alpha" or "" (the effect's own)
+    bool trail_ribbon = false;
+};
+
+/// Adds --camera, --seed, --blend and --trail-ribbon to `cmd`, writing into `o` (which must
+/// outlive the parse).
+void add_view_options(CLI::App& cmd, ViewCliOptions& o);
+
+/// Sets fo's seed, camera, blend, trail ribbon and texture folder (the folder of `input`, the
+/// effect file) from `o`. "" or the message for a bad --camera.
+std::string apply_view_options(const ViewCliOptions& o, const std::string& input, render::FrameOptions& fo);
+
+/// Prints "neatfx CMD: message" to stderr and returns 1 (the subcommands' failure exit code).
+int fail_with(const char* cmd, const std::string& message);
 
 /// Loads an effect file; on failure prints the loader's message and returns nullopt.
 std::optional<io::EffectFile> load_for_render(const char* cmd, const std::string& path);
