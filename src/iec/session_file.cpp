@@ -14,6 +14,7 @@
 #include "io/atomic_write.h"
 #include "io/bounded_read.h"
 #include "io/genome_json.h"
+#include "io/json_fields.h"
 #include "neat/activation.h"
 
 namespace neatfx::iec {
@@ -27,7 +28,7 @@ constexpr size_t kMaxJsonDepth = 32;             ///< the format needs about 9
 constexpr size_t kMaxHistoryEntries = 1u << 20;  ///< per map of this generation's markings
 
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
-    throw SessionFileError(where + ": " + what);
+    io::json_fail<SessionFileError>(where, what);
 }
 
 std::string at(const std::string& where, size_t i) { return where + "[" + std::to_string(i) + "]"; }
@@ -61,23 +62,10 @@ uint64_t get_u64(const json& j, const std::string& where) {
     return j.get<uint64_t>();
 }
 
-double get_double(const json& j, const std::string& where) {
-    if (!j.is_number()) fail(where, "expected a number");
-    const double d = j.get<double>();
-    if (!std::isfinite(d)) fail(where, "not a finite number");
-    return d;
-}
-
-bool get_bool(const json& j, const std::string& where) {
-    if (!j.is_boolean()) fail(where, "expected true or false");
-    return j.get<bool>();
-}
-
+double get_double(const json& j, const std::string& where) { return io::json_finite<SessionFileError>(j, where); }
+bool get_bool(const json& j, const std::string& where) { return io::json_bool<SessionFileError>(j, where); }
 std::string get_string(const json& j, const std::string& where, size_t max_bytes) {
-    if (!j.is_string()) fail(where, "expected a string");
-    const auto& s = j.get_ref<const std::string&>();
-    if (s.size() > max_bytes) fail(where, "longer than " + std::to_string(max_bytes) + " bytes");
-    return s;
+    return io::json_string<SessionFileError>(j, where, max_bytes);
 }
 
 const json& get_array(const json& j, const std::string& where, size_t max_size) {

@@ -15,6 +15,7 @@
 #include "io/atomic_write.h"
 #include "io/bounded_read.h"
 #include "io/genome_json.h"
+#include "io/json_fields.h"
 
 namespace neatfx::io {
 
@@ -28,7 +29,7 @@ constexpr const char* kFormatName = "neatfx.effect";
 constexpr size_t kMaxJsonDepth = 32;  ///< deepest nesting the format needs is 4
 
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
-    throw EffectFileError(where + ": " + what);
+    json_fail<EffectFileError>(where, what);
 }
 
 std::string join(const std::string& where, const std::string& key) {
@@ -63,23 +64,14 @@ uint64_t get_u64(const json& j, const std::string& where, uint64_t max) {
 }
 
 float get_float(const json& j, const std::string& where) {
-    if (!j.is_number()) fail(where, "expected a number");
-    const double d = j.get<double>();
-    if (!std::isfinite(d)) fail(where, "not a finite number");
+    const double d = json_finite<EffectFileError>(j, where);
     if (std::abs(d) > FLT_MAX) fail(where, "out of range for a 32-bit float");
     return static_cast<float>(d);
 }
 
-bool get_bool(const json& j, const std::string& where) {
-    if (!j.is_boolean()) fail(where, "expected true or false");
-    return j.get<bool>();
-}
-
+bool get_bool(const json& j, const std::string& where) { return json_bool<EffectFileError>(j, where); }
 std::string get_string(const json& j, const std::string& where, size_t max_bytes) {
-    if (!j.is_string()) fail(where, "expected a string");
-    const auto& s = j.get_ref<const std::string&>();
-    if (s.size() > max_bytes) fail(where, "longer than " + std::to_string(max_bytes) + " bytes");
-    return s;
+    return json_string<EffectFileError>(j, where, max_bytes);
 }
 
 /// The double that prints as the shortest decimal that reads back as `f` ("0.15", not

@@ -2,6 +2,7 @@
 #include "io/genome_json.h"
 
 #include "io/atomic_write.h"
+#include "io/json_fields.h"
 
 #include <algorithm>
 #include <cmath>
@@ -31,7 +32,7 @@ const char* kind_name(NodeKind k) {
 }
 
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
-    throw GenomeJsonError(where + ": " + what);
+    json_fail<GenomeJsonError>(where, what);
 }
 
 void require_object(const json& j, const std::string& where,
@@ -61,10 +62,7 @@ uint32_t get_u32(const json& j, const std::string& where) {
     return static_cast<uint32_t>(v);
 }
 
-bool get_bool(const json& j, const std::string& where) {
-    if (!j.is_boolean()) fail(where, "expected true or false");
-    return j.get<bool>();
-}
+bool get_bool(const json& j, const std::string& where) { return json_bool<GenomeJsonError>(j, where); }
 
 neat::Activation get_activation(const json& j, const std::string& where) {
     if (!j.is_string()) fail(where, "expected an activation name");
