@@ -4,19 +4,7 @@
 set -u
 neatfx=$1
 dir=$2
-rm -rf "$dir" && mkdir -p "$dir" || exit 1
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-# expect CODE COMMAND...: runs the command, output to $dir/out, checks its exit code.
-expect() {
-    want=$1; shift
-    "$@" >"$dir/out" 2>&1
-    got=$?
-    [ "$got" = "$want" ] || { fail "$* exited $got, expected $want"; cat "$dir/out"; }
-}
-# contains TEXT: the last command's output contains TEXT.
-contains() { grep -qF -- "$1" "$dir/out" || { fail "output lacks '$1'"; cat "$dir/out"; }; }
+. "$(dirname "$0")/../expect.sh"   # fail, expect CODE CMD..., contains TEXT
 
 for cls in generic beam plane trail; do
     expect 0 "$neatfx" random --class $cls --seed 7 -o "$dir/$cls.neatfx"

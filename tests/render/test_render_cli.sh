@@ -5,16 +5,7 @@
 set -u
 neatfx=$1
 dir=$2
-rm -rf "$dir" && mkdir -p "$dir" || exit 1
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-expect() {
-    want=$1; shift
-    "$@" >"$dir/out" 2>&1
-    got=$?
-    [ "$got" = "$want" ] || { fail "$* exited $got, expected $want"; cat "$dir/out"; }
-}
-contains() { grep -qF -- "$1" "$dir/out" || { fail "output lacks '$1'"; cat "$dir/out"; }; }
+. "$(dirname "$0")/../expect.sh"   # fail, expect CODE CMD..., contains TEXT
 # is_png FILE W H: FILE is a PNG of W x H pixels (bytes 16..23 of the IHDR).
 is_png() {
     head -c 8 "$1" | od -An -tx1 | tr -d ' \n' | grep -q '^89504e470d0a1a0a$' || { fail "$1 is not a PNG"; return; }
