@@ -1,5 +1,5 @@
 # The editor (src/app/): the pure network-graph layout, and the real window under Xvfb driven by
-# xdotool (tests/app/test_editor.sh; skipped, exit 77, when Xvfb, xdotool or jq is missing).
+# xdotool (tests/app/test_editor.sh; it fails when Xvfb, xdotool or jq is missing).
 add_executable(test_app test_network_graph.cpp)
 target_compile_options(test_app PRIVATE ${NEATFX_WARNINGS})
 target_link_libraries(test_app PRIVATE neatfx_app_core GTest::gtest_main)
@@ -15,11 +15,4 @@ add_test(NAME app_editor_xvfb
                  $<TARGET_FILE:image_regions> ${CMAKE_CURRENT_BINARY_DIR}/editor)
 # Under ASan, LeakSanitizer's tracer crashes (signal 11) when a process that held a Mesa GLX
 # context exits normally; the test kills the editor with SIGKILL anyway, but stays safe.
-# NEATFX_TEST_SANITIZED tells the script which build it drives (see its start_editor).
-if(NEATFX_SANITIZE)
-  set(editor_test_sanitized 1)
-else()
-  set(editor_test_sanitized 0)
-endif()
-set_tests_properties(app_editor_xvfb PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
-                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;NEATFX_TEST_SANITIZED=${editor_test_sanitized}")
+set_tests_properties(app_editor_xvfb PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")

@@ -17,7 +17,6 @@ set -euo pipefail
 NEATFX=$1
 REGIONS=$2
 WORK=$3
-SRC_DIR=$(cd "$(dirname "$0")/../.." && pwd)   # neatfx's sources (to tell our frames from others')
 rm -rf "$WORK"
 mkdir -p "$WORK"
 SESSION=$WORK/session.json
@@ -33,7 +32,7 @@ fail() {
   exit 1
 }
 for tool in Xvfb xdotool jq; do
-  command -v "$tool" >/dev/null || { echo "SKIP: $tool is not installed (scripts/setup installs it)"; exit 77; }
+  command -v "$tool" >/dev/null || fail "$tool is not installed (scripts/setup installs it)"
 done
 note() { echo "-- $*"; }
 
@@ -52,7 +51,9 @@ cleanup() {
 }
 trap cleanup EXIT
 
-Xvfb ":$DISP" -screen 0 1280x800x24 -nolisten tcp >"$WORK/xvfb.log" 2>&1 &
+# -noreset: without it the server resets whenever its last client goes (after the xdotool probe
+# below, after a killed editor), and an editor started during the reset cannot open the display.
+Xvfb ":$DISP" -screen 0 1280x800x24 -nolisten tcp -noreset >"$WORK/xvfb.log" 2>&1 &
 XVFB_PID=$!
 export DISPLAY=":$DISP"
 for _ in $(seq 1 100); do
@@ -79,68 +80,25 @@ wait_for() {
 state_is() { jq -e "$1" "$CAP/state.json"; }   # a jq condition on the live state
 session_is() { jq -e "$1" "$SESSION"; }        # a jq condition on the autosaved session
 
-# A sanitizer's report in the editor's log (since the last start): a failure, never retried,
-# except a crash (SEGV, BUS, ILL) whose first frame lies outside neatfx's binary and sources,
-# i.e. inside the system's GL driver, which is retried like an exit.
-STARTS=0                                                     # editor launches so far
-last_start_log() { sed -n '/^--- start '"$STARTS"'$/,$p' "$WORK/editor.log"; }
-# (Here-strings, not pipes into grep -m1/-q: under pipefail an early-exiting grep can make the
-# pipeline fail with SIGPIPE.)
+# A sanitizer's report in the editor's log: named in the failure message.
 sanitizer_report() {
-  local log; log=$(last_start_log)
-  grep -E -m1 'ERROR: (Address|Leak)Sanitizer|runtime error:|SUMMARY: (Address|Undefined)' <<<"$log"
+  grep -E -m1 'ERROR: (Address|Leak)Sanitizer|runtime error:|SUMMARY: (Address|Undefined)' "$WORK/editor.log"
 }
-foreign_crash() {
-  local log; log=$(last_start_log)
-  grep -q -E 'ERROR: AddressSanitizer: (SEGV|BUS|ILL)|AddressSanitizer:DEADLYSIGNAL' <<<"$log" || return 1
-  local frame0; frame0=$(grep -m1 -E '^ *#0 ' <<<"$log" || true)
-  [ -n "$frame0" ] || return 1
-  case "$frame0" in *"$NEATFX"*|*"$SRC_DIR"*) return 1 ;; esac
-}
-# window_opens: 0 once the editor's window is mapped, 1 if the editor exits first.
-window_opens() {
+start_editor() {  # start_editor CAPTURE_DIR
+  CAP=$1
+  echo "--- start" >>"$WORK/editor.log"
+  "$NEATFX" --session "$SESSION" --seed 11 --test-capture "$CAP" >>"$WORK/editor.log" 2>&1 &
+  APP_PID=$!
   local end=$((SECONDS + TIMEOUT))
   until xdotool search --name '^neatfx' >/dev/null 2>&1; do
     [ "$SECONDS" -lt "$end" ] || fail "timed out waiting for: the editor's window"
     if ! kill -0 "$APP_PID" 2>/dev/null; then
-      START_RC=0; wait "$APP_PID" 2>/dev/null || START_RC=$?
+      local rc=0; wait "$APP_PID" 2>/dev/null || rc=$?
       APP_PID=
-      return 1
+      local report; report=$(sanitizer_report || true)
+      fail "the editor exited (status $rc) before its window opened${report:+: $report}"
     fi
     sleep 0.2
-  done
-}
-start_editor() {  # start_editor CAPTURE_DIR
-  CAP=$1
-  # An editor that exits before its window opens, with no sanitizer report (or only a crash
-  # inside the GL driver, see foreign_crash), is started again: at most three tries, each one
-  # reported with the editor's log. The CI machine once lost the sanitizer build's editor there,
-  # with no output to say why. Anything later is not retried.
-  local try
-  for try in 1 2 3; do
-    STARTS=$((STARTS + 1))
-    echo "--- start $STARTS" >>"$WORK/editor.log"
-    "$NEATFX" --session "$SESSION" --seed 11 --test-capture "$CAP" >>"$WORK/editor.log" 2>&1 &
-    APP_PID=$!
-    window_opens && break
-    if sanitizer_report >/dev/null && ! foreign_crash; then
-      fail "the editor failed a sanitizer check before its window opened"
-    fi
-    if [ "$try" -eq 3 ]; then
-      # The sanitizer build only: if the editor itself reported that it could not get a window
-      # or GL context (exit status 1, no crash, no sanitizer report), the instrumented binary
-      # cannot use this machine's GL driver, which the release build's run of this same test
-      # checks; say so and skip. Anything else fails.
-      if [ "${NEATFX_TEST_SANITIZED:-0}" = 1 ] && [ "$START_RC" -eq 1 ] &&
-         grep -q 'the editor cannot start' <<<"$(last_start_log)"; then
-        echo "SKIP: under the sanitizers the editor could not open its window three times:" >&2
-        tail -n 20 "$WORK/editor.log" >&2
-        exit 77
-      fi
-      fail "the editor exited (status $START_RC) before its window opened, three times"
-    fi
-    echo "WARN: the editor exited (status $START_RC) before its window opened (try $try); its log:" >&2
-    last_start_log | tail -n 40 >&2
   done
   WID=$(xdotool search --name '^neatfx' | head -1)
   wait_for "the first frames" state_is '.frame >= 3'
