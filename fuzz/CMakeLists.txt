@@ -13,7 +13,7 @@ function(neatfx_fuzzer name)
   set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch_${name})
   add_test(NAME ${name}
            COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
-                   sh -c "mkdir -p '${scratch}' && exec '$<TARGET_FILE:${name}>' -max_total_time=${NEATFX_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10 -max_len=65536 '${scratch}' '${corpus}'")
+                   sh -c "mkdir -p '${scratch}' && exec '$<TARGET_FILE:${name}>' -max_total_time=${NEATFX_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10 -max_len=131072 '${scratch}' '${corpus}'")
   set_tests_properties(${name} PROPERTIES TIMEOUT 600 LABELS fuzz)
 endfunction()
 

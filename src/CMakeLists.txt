@@ -7,6 +7,7 @@ target_link_libraries(neatfx_core PUBLIC hwy::hwy hwy::hwy_contrib Threads::Thre
 add_subdirectory(neat)
 add_subdirectory(net)
 add_subdirectory(fx)
+add_subdirectory(evo)
 add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(experiments)

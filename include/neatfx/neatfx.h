@@ -132,14 +132,19 @@ NFX_API nfx_result nfx_effect_save_memory(const nfx_effect* effect, char* buf, s
 NFX_API nfx_result nfx_effect_random(int cls, uint64_t seed, nfx_effect** out, char* err,
                                      size_t err_size);
 
-/* A mutated child of `parent` (NEAT weight and structural mutation). `strength` scales the
- * mutation: 1 = the editor's default, 0 = unchanged genome, must be finite and >= 0. Deterministic
- * in `seed`; the child's lineage names the parent. */
+/* A mutated child of `parent`: the editor's own operator (NEAT weight and structural mutation at
+ * the editor's default rates; a mutation that changed nothing is followed by a weight mutation).
+ * `strength` scales every part of it (perturbation size, replacement probability, structural and
+ * activation rates): 1 = the editor's default step, 0.1 a small one, 0 = an unchanged genome;
+ * finite, 0..100, else NFX_ERROR_ARGUMENT. Deterministic in `seed`; the child's lineage names the
+ * parent. */
 NFX_API nfx_result nfx_effect_mutate(const nfx_effect* parent, uint64_t seed, float strength,
                                      nfx_effect** out, char* err, size_t err_size);
 
-/* A NEAT crossover child of `a` and `b`, deterministic in `seed`; it keeps a's settings. The two
- * must have the same class and network layout, else NFX_ERROR_INVALID. */
+/* A NEAT crossover child of `a` and `b` (genes aligned by their markings, which are the same for
+ * the same structure in every file, so effects bred apart can be crossed), deterministic in `seed`;
+ * it keeps a's settings and is not mutated. The two must have the same class and network layout,
+ * else NFX_ERROR_INVALID. */
 NFX_API nfx_result nfx_effect_cross(const nfx_effect* a, const nfx_effect* b, uint64_t seed,
                                     nfx_effect** out, char* err, size_t err_size);
 

@@ -30,7 +30,7 @@ int Candidates::sync(const iec::Session& session) {
     pool_->run(changed.size(), [&](size_t task, size_t) {
         const int slot = changed[task];
         CandidateView& v = views_[static_cast<size_t>(slot)];
-        const fx::Effect& effect = session.candidate(slot).effect;
+        const fx::CheckedEffect& effect = session.candidate(slot).effect;
         v.key = keys[static_cast<size_t>(slot)];
         v.error.clear();
         try {

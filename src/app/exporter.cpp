@@ -23,7 +23,7 @@ constexpr double kExportWarmup = 3.0;
 
 std::string run_export(App& app, const ExportJob& job, const std::function<void(int, int)>& progress) {
     if (!app.renderer) return "no renderer";
-    const fx::Effect& effect = app.session.candidate(job.slot).effect;
+    const fx::CheckedEffect& effect = app.session.candidate(job.slot).effect;
     const std::filesystem::path out(job.path);
     std::error_code ec;
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path(), ec);

@@ -88,7 +88,7 @@ GraphLayout layout_network(const neat::Genome& genome, const fx::NetworkLayout& 
     }
     // Node order in `nodes` (and so the stable drawing order): top row, bottom row, hidden rows.
     std::vector<int> remap(genome.nodes.size(), -1);
-    int in_k = 0, out_k = 0;
+    int in_k = 0, out_k = 0, hidden_k = 0;
     auto place = [&](int gi, int row, int k, int count) {
         const auto& ng = genome.nodes[static_cast<size_t>(gi)];
         GraphNode node;
@@ -99,17 +99,19 @@ GraphLayout layout_network(const neat::Genome& genome, const fx::NetworkLayout& 
         node.y = g.rows > 1 ? static_cast<float>(row) / static_cast<float>(out_row) : 0.0f;
         switch (ng.kind) {
             case neat::NodeKind::Input:
-                node.label = in_k < static_cast<int>(layout.inputs.size()) ? layout.inputs[static_cast<size_t>(in_k)]
-                                                                           : "in" + std::to_string(in_k);
+                node.label = in_k < static_cast<int>(layout.inputs.size())
+                                 ? std::string(fx::input_info(layout.inputs[static_cast<size_t>(in_k)]).name)
+                                 : "in" + std::to_string(in_k);
                 ++in_k;
                 break;
             case neat::NodeKind::Bias: node.label = "bias"; break;
             case neat::NodeKind::Output:
-                node.label = out_k < static_cast<int>(layout.outputs.size()) ? layout.outputs[static_cast<size_t>(out_k)]
-                                                                             : std::string("out").append(std::to_string(out_k));
+                node.label = out_k < static_cast<int>(layout.outputs.size())
+                                 ? std::string(fx::output_info(layout.outputs[static_cast<size_t>(out_k)]).name)
+                                 : std::string("out").append(std::to_string(out_k));
                 ++out_k;
                 break;
-            case neat::NodeKind::Hidden: node.label = std::string("h").append(std::to_string(ng.id)); break;
+            case neat::NodeKind::Hidden: node.label = std::string("h").append(std::to_string(++hidden_k)); break;
         }
         remap[static_cast<size_t>(gi)] = static_cast<int>(g.nodes.size());
         g.nodes.push_back(std::move(node));

@@ -9,6 +9,7 @@
 
 #include "app/app.h"
 #include "app/style.h"
+#include "fx/settings_schema.h"
 #include "neat/activation.h"
 
 namespace neatfx::app {
@@ -48,11 +49,65 @@ bool enum_combo(const char* label, E& value, int count, NameFn name) {
     return changed;
 }
 
-bool drag_u32(const char* label, uint32_t& v, float speed, int lo, int hi) {
-    int i = static_cast<int>(std::min<uint32_t>(v, 2000000000u));
-    const bool c = ImGui::DragInt(label, &i, speed, lo, hi, "%d", ImGuiSliderFlags_AlwaysClamp);
-    v = static_cast<uint32_t>(std::clamp(i, lo, hi));
-    return c;
+/// The field's tooltip: its sentence, unit and range, from the schema.
+void field_tooltip(const fx::SettingField& f) {
+    if (!ImGui::IsItemHovered()) return;
+    std::string tip(f.tooltip);
+    if (f.type == fx::FieldType::Count || f.type == fx::FieldType::Number) {
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "\n%g to %g%s%s", f.lo, f.hi, f.unit.empty() ? "" : " ",
+                      std::string(f.unit).c_str());
+        tip += buf;
+    }
+    ImGui::SetTooltip("%s", tip.c_str());
+}
+
+/// One schema field as its widget; true when an edit is complete (released, picked or toggled).
+bool field_widget(const fx::SettingField& f, fx::EffectSettings& s) {
+    const std::string label(f.label);
+    bool done = false;
+    switch (f.type) {
+        case fx::FieldType::Count: {
+            int v = static_cast<int>(std::min<uint32_t>(s.*f.count, 2000000000u));
+            ImGui::DragInt(label.c_str(), &v, static_cast<float>(f.ui_step), static_cast<int>(f.lo),
+                           static_cast<int>(std::min(f.hi, 2e9)), "%d", ImGuiSliderFlags_AlwaysClamp);
+            s.*f.count = static_cast<uint32_t>(std::max(v, 0));
+            done = ImGui::IsItemDeactivatedAfterEdit();
+            break;
+        }
+        case fx::FieldType::Number: {
+            float v = static_cast<float>(fx::field_value(s, f));
+            const std::string format(f.format.empty() ? "%.3f" : f.format);
+            if (ImGui::DragFloat(label.c_str(), &v, static_cast<float>(f.ui_step), static_cast<float>(f.lo),
+                                 static_cast<float>(f.hi), format.c_str(), ImGuiSliderFlags_AlwaysClamp))
+                fx::set_field_value(s, f, v);
+            done = ImGui::IsItemDeactivatedAfterEdit();
+            break;
+        }
+        case fx::FieldType::Flag: done = ImGui::Checkbox(label.c_str(), &(s.*f.flag)); break;
+        case fx::FieldType::Choice: {
+            const int current = f.get_choice(s);
+            if (ImGui::BeginCombo(label.c_str(), std::string(f.choices[static_cast<size_t>(current)]).c_str())) {
+                for (size_t i = 0; i < f.choices.size(); ++i) {
+                    if (ImGui::Selectable(std::string(f.choices[i]).c_str(), static_cast<int>(i) == current)) {
+                        f.set_choice(s, static_cast<int>(i));
+                        done = true;
+                    }
+                }
+                ImGui::EndCombo();
+            }
+            break;
+        }
+        case fx::FieldType::Text: {
+            char buf[512];
+            std::snprintf(buf, sizeof buf, "%s", (s.*f.text).c_str());
+            if (ImGui::InputTextWithHint(label.c_str(), "built-in glow", buf, sizeof buf)) s.*f.text = buf;
+            done = ImGui::IsItemDeactivatedAfterEdit();
+            break;
+        }
+    }
+    field_tooltip(f);
+    return done;
 }
 
 }  // namespace
@@ -73,68 +128,33 @@ void SettingsPanel::Draw(App& app) {
     ImGui::SameLine();
     ImGui::TextDisabled("(a reset uses the class)");
 
-    heading("Emission");
-    drag_u32("Max particles", s.max_particles, 20.0f, 1, 100000);
-    commit.item();
-    ImGui::DragFloat("Emission /s", &s.emission_rate, 5.0f, 0.0f, 100000.0f, "%.0f", ImGuiSliderFlags_AlwaysClamp);
-    commit.item();
-    ImGui::DragFloatRange2("Time to live", &s.ttl_min, &s.ttl_max, 0.05f, 0.01f, 60.0f, "%.2f s", "%.2f s",
-                           ImGuiSliderFlags_AlwaysClamp);
-    commit.item();
-    commit.changed(enum_combo("Shape", s.shape, fx::kShapeCount, fx::shape_name));
-    ImGui::DragFloat3("Shape size", &s.shape_size.x, 0.01f, 0.0f, 50.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
-    commit.item();
-
-    heading("Motion");
-    ImGui::DragFloat("Speed S", &s.speed_scale, 0.01f, 0.0f, 20.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
-    commit.item();
-    ImGui::DragFloat("Max speed", &s.max_speed, 0.02f, 0.0f, 100.0f, "%.2f u/s", ImGuiSliderFlags_AlwaysClamp);
-    commit.item();
-
-    heading("Look");
-    ImGui::DragFloat("Particle size", &s.particle_size, 0.002f, 0.0f, 5.0f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
-    commit.item();
-    commit.changed(enum_combo("Blend", s.blend, fx::kBlendModeCount, fx::blend_name));
-    char tex[512];
-    std::snprintf(tex, sizeof tex, "%s", s.texture.c_str());
-    if (ImGui::InputTextWithHint("Texture", "built-in glow", tex, sizeof tex)) s.texture = tex;
-    commit.item();
-    heading("View (not saved in effects)");
-    ImGui::ColorEdit3("Background", &app.background.x, ImGuiColorEditFlags_NoInputs);
-    ImGui::SameLine();
-    ImGui::Checkbox("Ground grid", &app.style.ground_grid);
-    ImGui::SliderFloat("Glow", &app.style.intensity, 0.2f, 4.0f, "%.2f");
-
-    const fx::EffectClass shown = app.session.candidate(0).effect.cls;
-    if (shown == fx::EffectClass::Beam || cls == fx::EffectClass::Beam) {
-        heading("Beam");
-        ImGui::DragFloat3("Target", &s.beam_target.x, 0.05f, -100.0f, 100.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
-        commit.item();
-        drag_u32("Beams", s.beams_per_system, 0.1f, 1, 64);
-        commit.item();
-        drag_u32("Control points", s.control_points, 0.1f, 2, 32);
-        commit.item();
-        commit.changed(ImGui::Checkbox("Pin ends", &s.beam_pin_ends));
+    // Every field the shown candidates' class or the reset class uses, from the schema table,
+    // with the view options (not part of effects) after the look.
+    const fx::EffectClass shown = app.session.candidate(0).effect->cls;
+    for (int g = 0; g < fx::kGroupCount; ++g) {
+        const auto group = static_cast<fx::Group>(g);
+        bool headed = false;
+        for (const fx::SettingField& f : fx::settings_schema()) {
+            if (f.group != group || !(f.applies_to(shown) || f.applies_to(cls))) continue;
+            if (!headed) heading(std::string(fx::group_name(group)).c_str());
+            headed = true;
+            ImGui::PushID(f.key.data(), f.key.data() + f.key.size());
+            commit.changed(field_widget(f, s));
+            ImGui::PopID();
+        }
+        if (group == fx::Group::Look) {
+            heading("View (not saved in effects)");
+            ImGui::ColorEdit3("Background", &app.background.x, ImGuiColorEditFlags_NoInputs);
+            ImGui::SameLine();
+            ImGui::Checkbox("Ground grid", &app.style.ground_grid);
+            ImGui::SliderFloat("Glow", &app.style.intensity, 0.2f, 4.0f, "%.2f");
+        }
     }
-    if (shown == fx::EffectClass::Plane || cls == fx::EffectClass::Plane) {
-        heading("Plane");
-        ImGui::DragFloat("Quad size", &s.quad_size, 0.01f, 0.001f, 10.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
-        commit.item();
-        ImGui::DragFloat("Rise speed", &s.rise_speed, 0.01f, -20.0f, 20.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
-        commit.item();
-    }
-    if (shown == fx::EffectClass::Trail || cls == fx::EffectClass::Trail) {
-        heading("Trail");
-        drag_u32("Trail length", s.trail_length, 0.2f, 1, 256);
-        commit.item();
-        ImGui::DragFloat("Drop interval", &s.trail_interval, 0.002f, 0.001f, 1.0f, "%.3f s", ImGuiSliderFlags_AlwaysClamp);
-        commit.item();
-        ImGui::DragFloat("Trail size", &s.trail_size, 0.01f, 0.0f, 4.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
-        commit.item();
-    }
+    if (const std::string problem = fx::validate_settings(s); !problem.empty())
+        ImGui::TextColored(kColourError, "%s (it will be corrected when applied)", problem.c_str());
     ImGui::PopItemWidth();
     if (commit.now) {
-        app.report(app.session.set_settings(fx::clamp_settings(s)), "Settings applied to the nine");
+        app.report(app.session.set_settings(fx::clamp_settings(s, app.session.cls())), "Settings applied to the nine");
     }
 }
 

@@ -39,8 +39,8 @@ ImU32 node_colour(const GraphNode& n) {
 }  // namespace
 
 void DrawNetwork(App& app, int slot, float w, float h, bool show_disabled) {
-    const fx::Effect& effect = app.session.candidate(slot).effect;
-    const GraphLayout g = layout_network(effect.genome, fx::effect_layout(effect));
+    const fx::CheckedEffect& effect = app.session.candidate(slot).effect;
+    const GraphLayout g = layout_network(effect->genome, fx::effect_layout(effect.get()));
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     const ImVec2 p1(p0.x + w, p0.y + h);
     app.graph_rect = {p0.x, p0.y, w, h};
@@ -51,14 +51,14 @@ void DrawNetwork(App& app, int slot, float w, float h, bool show_disabled) {
     dl->PushClipRect(p0, p1, true);
 
     const float line = ImGui::GetTextLineHeight();
-    const std::string act = "hidden activation: " + std::string(neat::activation_name(effect.genome.hidden_activation)) +
-                            (effect.genome.per_node_activation ? " (per node)" : "");
+    const std::string act = "hidden activation: " + std::string(neat::activation_name(effect->genome.hidden_activation)) +
+                            (effect->genome.per_node_activation ? " (per node)" : "");
     ImGui::PushFont(bold_font());
     dl->AddText(ImVec2(p0.x + 10, p0.y + 8), ImGui::GetColorU32(kColourActivation), act.c_str());
     ImGui::PopFont();
-    const std::string sizes = std::to_string(effect.genome.num_hidden()) + " hidden, " +
-                              std::to_string(effect.genome.num_enabled_connections()) + " of " +
-                              std::to_string(effect.genome.connections.size()) + " connections enabled";
+    const std::string sizes = std::to_string(effect->genome.num_hidden()) + " hidden, " +
+                              std::to_string(effect->genome.num_enabled_connections()) + " of " +
+                              std::to_string(effect->genome.connections.size()) + " connections enabled";
     dl->AddText(ImVec2(p0.x + 10, p0.y + 10 + line), ImGui::GetColorU32(kColourCaption), sizes.c_str());
 
     const float radius = std::clamp(std::min(w, h) * 0.028f, 7.0f, 15.0f);

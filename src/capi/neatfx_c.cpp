@@ -1,4 +1,4 @@
-// The C API (include/neatfx/neatfx.h) over the core: handles wrap io::EffectFile and fx::System.
+// The C API (include/neatfx/neatfx.h) over the core: handles wrap evo::EffectAsset and fx::System.
 // Every entry point catches every exception (guard()); nothing here keeps global mutable state.
 #include "neatfx/neatfx.h"
 
@@ -21,14 +21,14 @@
 
 #include "fx/effect.h"
 #include "fx/system.h"
+#include "evo/breed.h"
 #include "io/effect_file.h"
-#include "io/effect_ops.h"
 #include "neat/random.h"
 
 using namespace neatfx;
 
 struct nfx_effect {
-    io::EffectFile file;
+    evo::EffectAsset file;
 };
 
 struct nfx_system {
@@ -99,7 +99,7 @@ bool is_newer_version(std::string_view text) noexcept {
 }
 
 /// Parses effect text; refusals become NFX_ERROR_PARSE (or NFX_ERROR_VERSION), prefixed.
-io::EffectFile parse_effect(std::string_view text, const std::string& prefix) {
+evo::EffectAsset parse_effect(std::string_view text, const std::string& prefix) {
     try {
         return io::effect_from_text(text);
     } catch (const io::EffectFileError& e) {
@@ -128,7 +128,7 @@ std::string read_file(const std::filesystem::path& path) {
     return text;
 }
 
-nfx_effect* new_effect(io::EffectFile file) { return new nfx_effect{std::move(file)}; }
+nfx_effect* new_effect(evo::EffectAsset file) { return new nfx_effect{std::move(file)}; }
 
 nfx_particle make_point(fx::Vec3 world, float r, float g, float b, float size, float alpha) {
     return {world.x, world.y, world.z, r, g, b, size, alpha};
@@ -213,9 +213,9 @@ nfx_result nfx_effect_random(int cls, uint64_t seed, nfx_effect** out, char* err
         if (cls < 0 || cls >= fx::kEffectClassCount)
             fail(NFX_ERROR_ARGUMENT, "unknown class " + std::to_string(cls) + " (0..3: generic, beam, plane, trail)");
         Rng rng(seed);
-        io::EffectFile file;
+        evo::EffectAsset file;
         file.effect = fx::random_effect(static_cast<fx::EffectClass>(cls), rng);
-        file.lineage.id = io::new_effect_id(rng);
+        file.lineage.id = evo::new_effect_id(rng);
         *out = new_effect(std::move(file));
     });
 }
@@ -226,9 +226,11 @@ nfx_result nfx_effect_mutate(const nfx_effect* parent, uint64_t seed, float stre
     return guard(err, err_size, NFX_ERROR_INVALID, [&] {
         require(parent != nullptr, "parent is NULL");
         require(out != nullptr, "out is NULL");
-        if (!std::isfinite(strength) || strength < 0.0f)
-            fail(NFX_ERROR_ARGUMENT, "strength: must be finite and >= 0, got " + std::to_string(strength));
-        *out = new_effect(io::mutate_effect(parent->file, seed, strength));
+        if (!std::isfinite(strength) || strength < 0.0f || strength > 100.0f)
+            fail(NFX_ERROR_ARGUMENT, "strength: must be finite and in [0, 100], got " + std::to_string(strength));
+        evo::BreedSettings settings;  // the editor's defaults
+        settings.strength = strength;
+        *out = new_effect(evo::mutate(parent->file, settings, seed));
     });
 }
 
@@ -239,7 +241,7 @@ nfx_result nfx_effect_cross(const nfx_effect* a, const nfx_effect* b, uint64_t s
         require(a != nullptr, "a is NULL");
         require(b != nullptr, "b is NULL");
         require(out != nullptr, "out is NULL");
-        *out = new_effect(io::cross_effects(a->file, b->file, seed));
+        *out = new_effect(evo::cross(a->file, b->file, seed));
     });
 }
 
@@ -255,7 +257,7 @@ nfx_result nfx_effect_clone(const nfx_effect* effect, nfx_effect** out, char* er
 void nfx_effect_destroy(nfx_effect* effect) { delete effect; }
 
 int nfx_effect_class(const nfx_effect* effect) {
-    return effect ? static_cast<int>(effect->file.effect.cls) : -1;
+    return effect ? static_cast<int>(effect->file.effect->cls) : -1;
 }
 
 uint64_t nfx_effect_generation(const nfx_effect* effect) {

@@ -1,4 +1,4 @@
-// `neatfx cross`: the NEAT crossover of two effect files of one class (io::cross_effects).
+// `neatfx cross`: the NEAT crossover of two effect files of one class (evo::cross).
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -6,7 +6,7 @@
 
 #include "cli/commands.h"
 #include "cli/effect_cli_util.h"
-#include "io/effect_ops.h"
+#include "evo/breed.h"
 
 namespace neatfx::cli {
 
@@ -20,10 +20,12 @@ struct CrossOptions {
 int run_cross(const CrossOptions& o) {
     const uint64_t seed = seed_or_fresh(o.seed);
     try {
-        const io::EffectFile child =
-            io::cross_effects(io::load_effect(o.a), io::load_effect(o.b), seed);
+        const evo::EffectAsset child = evo::cross(io::load_effect(o.a), io::load_effect(o.b), seed);
         return save_and_report(o.out, child, seed);
     } catch (const io::EffectFileError& e) {
+        std::fprintf(stderr, "neatfx cross: %s\n", e.what());
+        return 1;
+    } catch (const evo::BreedError& e) {
         std::fprintf(stderr, "neatfx cross: %s\n", e.what());
         return 1;
     }

@@ -1,10 +1,11 @@
-// `neatfx info FILE`: a summary of an effect file (class, activation, network, settings,
-// lineage, metadata).
+// `neatfx info FILE`: a summary of an effect file: class, activation, network, every setting the
+// class uses (labels, values and units from the schema table), lineage, metadata.
 #include <cstdio>
 #include <memory>
 #include <string>
 
 #include "cli/commands.h"
+#include "fx/settings_schema.h"
 #include "io/effect_file.h"
 #include "neat/activation.h"
 
@@ -18,16 +19,27 @@ std::string joined(const std::vector<std::string>& v) {
     return s;
 }
 
+std::string value_text(const fx::EffectSettings& s, const fx::SettingField& f) {
+    char buf[64];
+    switch (f.type) {
+        case fx::FieldType::Count: return std::to_string(s.*f.count);
+        case fx::FieldType::Number: std::snprintf(buf, sizeof buf, "%g", fx::field_value(s, f)); break;
+        case fx::FieldType::Flag: return s.*f.flag ? "on" : "off";
+        case fx::FieldType::Choice: return std::string(f.choices[static_cast<size_t>(f.get_choice(s))]);
+        case fx::FieldType::Text: return (s.*f.text).empty() ? "(built-in)" : s.*f.text;
+    }
+    return f.unit.empty() ? buf : std::string(buf) + " " + std::string(f.unit);
+}
+
 int run_info(const std::string& path) {
-    io::EffectFile f;
+    evo::EffectAsset f;
     try {
         f = io::load_effect(path);
     } catch (const io::EffectFileError& e) {
         std::fprintf(stderr, "neatfx info: %s\n", e.what());
         return 1;
     }
-    const auto& e = f.effect;
-    const auto& s = e.settings;
+    const fx::Effect& e = f.effect.get();
     const auto& g = e.genome;
     const fx::NetworkLayout layout = fx::effect_layout(e);
     std::printf("file:        %s\n", path.c_str());
@@ -36,26 +48,20 @@ int run_info(const std::string& path) {
                 std::string(neat::activation_name(g.hidden_activation)).c_str(),
                 std::string(neat::activation_name(g.output_activation)).c_str(),
                 g.per_node_activation ? " (per-node activations on)" : "");
-    std::printf("network:     %s -> %s\n", joined(layout.inputs).c_str(), joined(layout.outputs).c_str());
+    std::printf("network:     %s -> %s\n", joined(layout.input_names()).c_str(),
+                joined(layout.output_names()).c_str());
     std::printf("nodes:       %zu (%d hidden)\n", g.nodes.size(), g.num_hidden());
     std::printf("connections: %d enabled of %zu\n", g.num_enabled_connections(), g.connections.size());
-    std::printf("emission:    %u max particles, %g/s, burst %u every %g s, ttl %g..%g s\n",
-                s.max_particles, s.emission_rate, s.burst_count, s.burst_interval, s.ttl_min, s.ttl_max);
-    std::printf("shape:       %s %g x %g x %g\n", std::string(fx::shape_name(s.shape)).c_str(),
-                s.shape_size.x, s.shape_size.y, s.shape_size.z);
-    std::printf("motion:      speed scale %g, max speed %g units/s\n", s.speed_scale, s.max_speed);
-    std::printf("look:        size %g, %s blend, texture %s\n", s.particle_size,
-                std::string(fx::blend_name(s.blend)).c_str(),
-                s.texture.empty() ? "(built-in disc)" : s.texture.c_str());
-    if (e.cls == fx::EffectClass::Beam)
-        std::printf("beam:        target (%g, %g, %g), %u beams, %u control points%s\n",
-                    s.beam_target.x, s.beam_target.y, s.beam_target.z, s.beams_per_system,
-                    s.control_points, s.beam_pin_ends ? ", ends pinned" : "");
-    if (e.cls == fx::EffectClass::Plane)
-        std::printf("plane:       quad size %g, rise speed %g units/s\n", s.quad_size, s.rise_speed);
-    if (e.cls == fx::EffectClass::Trail)
-        std::printf("trail:       %u points every %g s, size %g\n", s.trail_length,
-                    s.trail_interval, s.trail_size);
+    int group = -1;
+    for (const fx::SettingField& field : fx::settings_schema()) {
+        if (!field.applies_to(e.cls)) continue;
+        if (static_cast<int>(field.group) != group) {
+            group = static_cast<int>(field.group);
+            std::printf("%s:\n", std::string(fx::group_name(field.group)).c_str());
+        }
+        std::printf("  %-26s %s\n", (std::string(field.label) + ":").c_str(),
+                    value_text(e.settings, field).c_str());
+    }
     std::printf("lineage:     id %s, generation %llu, parents %s\n",
                 f.lineage.id.empty() ? "(none)" : f.lineage.id.c_str(),
                 static_cast<unsigned long long>(f.lineage.generation),

@@ -1,4 +1,4 @@
-// `neatfx mutate`: a mutated child of an effect file (io::mutate_effect, what the editor uses).
+// `neatfx mutate`: a mutated child of an effect file (evo::mutate at the editor's default rates).
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -6,7 +6,7 @@
 
 #include "cli/commands.h"
 #include "cli/effect_cli_util.h"
-#include "io/effect_ops.h"
+#include "evo/breed.h"
 
 namespace neatfx::cli {
 
@@ -21,9 +21,14 @@ struct MutateOptions {
 int run_mutate(const MutateOptions& o) {
     const uint64_t seed = seed_or_fresh(o.seed);
     try {
-        const io::EffectFile child = io::mutate_effect(io::load_effect(o.in), seed, o.strength);
+        evo::BreedSettings settings;  // the editor's defaults
+        settings.strength = o.strength;
+        const evo::EffectAsset child = evo::mutate(io::load_effect(o.in), settings, seed);
         return save_and_report(o.out, child, seed);
     } catch (const io::EffectFileError& e) {
+        std::fprintf(stderr, "neatfx mutate: %s\n", e.what());
+        return 1;
+    } catch (const evo::BreedError& e) {
         std::fprintf(stderr, "neatfx mutate: %s\n", e.what());
         return 1;
     }
@@ -37,7 +42,7 @@ void register_mutate(CLI::App& app) {
     cmd->add_option("file", o->in, "Parent effect file")->required();
     cmd->add_option("--seed", o->seed, "Seed (default: a fresh one, printed)");
     cmd->add_option("--strength", o->strength,
-                    "Scales weight perturbation and structural mutation rates (1 = default)")
+                    "Scales every part of the mutation: 1 = the editor's default step, 0.1 a small one")
         ->check(CLI::Range(0.0, 100.0));
     cmd->add_option("-o,--output", o->out, "Output file (.neatfx)")->required();
     cmd->callback([o] { throw CLI::RuntimeError(run_mutate(*o)); });

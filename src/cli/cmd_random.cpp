@@ -31,10 +31,10 @@ int run_random(const RandomOptions& o) {
     }
     const uint64_t seed = seed_or_fresh(o.seed);
     Rng rng(seed);
-    io::EffectFile f;
+    evo::EffectAsset f;
     f.effect = fx::random_effect(*cls, rng, act);
     Rng id_rng(rng.next() ^ (0x9E3779B97F4A7C15ull * (static_cast<uint64_t>(*cls) + 1)));
-    f.lineage.id = io::new_effect_id(id_rng);  // differs between classes of one seed
+    f.lineage.id = evo::new_effect_id(id_rng);  // differs between classes of one seed
     return save_and_report(o.out, f, seed);
 }
 

@@ -20,7 +20,7 @@ inline uint64_t seed_or_fresh(const std::optional<uint64_t>& seed) {
 
 /// Saves `file` to `out` and prints "wrote OUT (seed N, id ID)"; on failure prints the error to
 /// stderr. Returns the exit code (0 or 1).
-inline int save_and_report(const std::string& out, const io::EffectFile& file, uint64_t seed) {
+inline int save_and_report(const std::string& out, const evo::EffectAsset& file, uint64_t seed) {
     try {
         io::save_effect(out, file);
     } catch (const io::EffectFileError& e) {

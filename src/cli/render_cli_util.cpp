@@ -64,7 +64,7 @@ std::optional<glm::vec4> parse_colour(const std::string& text) {
                      float((v >> 8) & 255) / 255.0f, float(v & 255) / 255.0f);
 }
 
-std::optional<io::EffectFile> load_for_render(const char* cmd, const std::string& path) {
+std::optional<evo::EffectAsset> load_for_render(const char* cmd, const std::string& path) {
     try {
         return io::load_effect(path);
     } catch (const io::EffectFileError& e) {

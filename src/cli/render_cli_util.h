@@ -56,7 +56,7 @@ std::string apply_view_options(const ViewCliOptions& o, const std::string& input
 int fail_with(const char* cmd, const std::string& message);
 
 /// Loads an effect file; on failure prints the loader's message and returns nullopt.
-std::optional<io::EffectFile> load_for_render(const char* cmd, const std::string& path);
+std::optional<evo::EffectAsset> load_for_render(const char* cmd, const std::string& path);
 
 /// "" if `out` can be created (its folder exists and is a folder), else a message, so a long
 /// render fails before it starts rather than after.

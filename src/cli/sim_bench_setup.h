@@ -11,30 +11,57 @@
 #include <algorithm>
 #include <cstddef>
 
+#include <utility>
+#include <vector>
+
 #include "fx/effect.h"
 #include "neat/genome.h"
+#include "neat/markings.h"
 
 namespace neatfx::cli {
 
-/// The bench genome fitted to class `cls` (see the file comment).
+/// The bench genome fitted to class `cls` (see the file comment), its input, bias and output
+/// nodes renamed to the class layout's ids (neat/markings.h) in column order.
 inline neat::Genome fit_bench_genome(neat::Genome g, fx::EffectClass cls) {
-    if (cls != fx::EffectClass::Plane) return g;
     auto nth = [&](neat::NodeKind kind, int n) {
         for (const auto& node : g.nodes)
             if (node.kind == kind && n-- == 0) return node.id;
-        return neat::NodeId(~0u);
+        return neat::NodeId(~0ull);
     };
-    const neat::NodeId py = nth(neat::NodeKind::Input, 1), vy = nth(neat::NodeKind::Output, 1);
-    std::erase_if(g.nodes, [&](const neat::NodeGene& n) { return n.id == py || n.id == vy; });
-    std::erase_if(g.connections, [&](const neat::ConnectionGene& c) {
-        return c.in == py || c.out == py || c.in == vy || c.out == vy;
-    });
+    if (cls == fx::EffectClass::Plane) {
+        const neat::NodeId py = nth(neat::NodeKind::Input, 1), vy = nth(neat::NodeKind::Output, 1);
+        std::erase_if(g.nodes, [&](const neat::NodeGene& n) { return n.id == py || n.id == vy; });
+        std::erase_if(g.connections, [&](const neat::ConnectionGene& c) {
+            return c.in == py || c.out == py || c.in == vy || c.out == vy;
+        });
+    }
+    const neat::MinimalLayout layout = fx::network_layout(cls, fx::default_settings(cls)).minimal();
+    std::vector<std::pair<neat::NodeId, neat::NodeId>> rename;
+    size_t in_k = 0, out_k = 0;
+    for (auto& n : g.nodes) {
+        neat::NodeId to = n.id;
+        if (n.kind == neat::NodeKind::Input && in_k < layout.inputs.size()) to = layout.inputs[in_k++];
+        if (n.kind == neat::NodeKind::Output && out_k < layout.outputs.size()) to = layout.outputs[out_k++];
+        if (n.kind == neat::NodeKind::Bias) to = neat::io_node_id(neat::NodeKind::Bias, "bias");
+        rename.push_back({n.id, to});
+        n.id = to;
+    }
+    auto renamed = [&](neat::NodeId id) {
+        for (const auto& [from, to] : rename)
+            if (from == id) return to;
+        return id;
+    };
+    for (auto& c : g.connections) {
+        c.in = renamed(c.in);
+        c.out = renamed(c.out);
+    }
+    neat::remark_connections(g);
     return g;
 }
 
 /// An effect of class `cls` with genome `g` (fitted) that holds `elements` network lanes at
 /// steady state.
-inline fx::Effect bench_effect(fx::EffectClass cls, const neat::Genome& g, size_t elements) {
+inline fx::CheckedEffect bench_effect(fx::EffectClass cls, const neat::Genome& g, size_t elements) {
     fx::Effect e;
     e.cls = cls;
     e.settings = fx::default_settings(cls);
@@ -54,7 +81,7 @@ inline fx::Effect bench_effect(fx::EffectClass cls, const neat::Genome& g, size_
     s.emission_rate = static_cast<float>(1.02 * static_cast<double>(owners) / 10.0);
     s.trail_length = 8;
     e.genome = fit_bench_genome(g, cls);
-    return e;
+    return fx::CheckedEffect::check_or_throw(std::move(e));
 }
 
 }  // namespace neatfx::cli

@@ -55,7 +55,8 @@ double xor_fitness(const neat::Genome& genome) { return fitness_of(outputs_of(ge
 bool xor_solved(const neat::Genome& genome) { return all_on_the_right_side(outputs_of(genome)); }
 
 XorRun run_xor(uint64_t seed, const neat::NeatSettings& settings, int max_generations) {
-    const neat::MinimalLayout layout{2, 1, true};
+    const std::string in[] = {"x0", "x1"}, out[] = {"xor"};
+    const neat::MinimalLayout layout = neat::MinimalLayout::named(in, out);
     neat::Population pop(settings, layout, neat::Activation::Sigmoid, neat::Activation::Sigmoid, seed);
     XorRun run;
     run.seed = seed;

@@ -3,6 +3,7 @@ target_sources(neatfx_core PRIVATE
   kernels.cpp
   layout.cpp
   settings.cpp
+  settings_schema.cpp
   shapes.cpp
   system.cpp
   system_readback.cpp

@@ -1,11 +1,13 @@
-// Random effects and effect checks.
+// Random effects, effect checks and CheckedEffect (fx/effect.h).
 #include "fx/effect.h"
+
+#include <stdexcept>
 
 #include "neat/activation.h"
 
 namespace neatfx::fx {
 
-Effect random_effect(EffectClass cls, Rng& rng, std::optional<neat::Activation> hidden) {
+CheckedEffect random_effect(EffectClass cls, Rng& rng, std::optional<neat::Activation> hidden) {
     Effect e;
     e.cls = cls;
     e.settings = default_settings(cls);
@@ -13,7 +15,7 @@ Effect random_effect(EffectClass cls, Rng& rng, std::optional<neat::Activation> 
         hidden ? *hidden : neat::kPaperActivations[rng.below(neat::kPaperActivations.size())];
     e.genome = neat::minimal_genome(effect_layout(e).minimal(), act, neat::Activation::Identity,
                                     kRandomEffectWeightRange, rng);
-    return e;
+    return CheckedEffect::check_or_throw(std::move(e));
 }
 
 NetworkLayout effect_layout(const Effect& effect) {
@@ -24,9 +26,28 @@ std::string check_effect(const Effect& effect) {
     if (static_cast<int>(effect.cls) >= kEffectClassCount) return "class: unknown class";
     if (std::string err = validate_settings(effect.settings); !err.empty())
         return "settings." + err;
-    if (std::string err = neat::check_genome(effect.genome, false); !err.empty())
+    if (std::string err = neat::check_genome(effect.genome, /*feed_forward=*/false); !err.empty())
         return "genome: " + err;
     return check_layout(effect.genome, effect_layout(effect));
+}
+
+CheckedEffect::CheckedEffect() {
+    Rng rng(0);
+    effect_.genome = neat::minimal_genome(effect_layout(effect_).minimal(), neat::Activation::Tanh,
+                                          neat::Activation::Identity, 0.0, rng);
+}
+
+std::optional<CheckedEffect> CheckedEffect::check(Effect effect, std::string* error) {
+    std::string err = check_effect(effect);
+    if (err.empty()) return CheckedEffect(std::move(effect));
+    if (error) *error = std::move(err);
+    return std::nullopt;
+}
+
+CheckedEffect CheckedEffect::check_or_throw(Effect effect) {
+    std::string err = check_effect(effect);
+    if (!err.empty()) throw std::invalid_argument(err);
+    return CheckedEffect(std::move(effect));
 }
 
 }  // namespace neatfx::fx

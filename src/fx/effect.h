@@ -1,11 +1,6 @@
-// An effect: what an effect file holds and what evolution works on: its class, its settings and
-// its genome. A running instance of an effect is a System (fx/system.h).
-//
-// Output activation. fx bounds every network output itself (velocity = max_speed * tanh(o),
-// colour = (tanh(o) + 1) / 2, fx/system.h), so random effects use the Identity output
-// activation: the output node passes its weighted sum (clamped to +-64 by net/) and tanh is the
-// one bipolar squashing, not two in a row. Genomes with another output activation still work
-// (the bench genomes use tanh): f is then applied to that activation's value.
+// An effect: what evolution works on and an effect file holds: its class, its settings and its
+// genome. CheckedEffect is an effect that passed check_effect; it can only be made by checking,
+// so code holding one never checks again (docs/architecture.md, "Checks at boundaries").
 #pragma once
 
 #include <optional>
@@ -20,7 +15,7 @@ namespace neatfx::fx {
 
 struct Effect {
     EffectClass cls = EffectClass::Generic;
-    EffectSettings settings;
+    EffectSettings settings = default_settings(EffectClass::Generic);
     neat::Genome genome;  ///< inputs/outputs as network_layout(cls, settings)
 
     friend bool operator==(const Effect&, const Effect&) = default;
@@ -29,17 +24,39 @@ struct Effect {
 /// Minimal genome weights of random effects are uniform in +-this (NEAT's usual start).
 inline constexpr double kRandomEffectWeightRange = 1.0;
 
-/// A new effect of class `cls`: default_settings(cls) and a minimal genome of the class layout
-/// (weights uniform in +-1, output activation Identity) whose hidden-node activation is `hidden`,
-/// or, when nullopt, drawn from the paper's Table I set (neat::kPaperActivations).
-Effect random_effect(EffectClass cls, Rng& rng,
-                     std::optional<neat::Activation> hidden = std::nullopt);
-
 /// The layout the effect's genome must have: network_layout(cls, settings).
 NetworkLayout effect_layout(const Effect& effect);
 
 /// Empty if the effect can run (settings valid, genome structurally valid and fitting the
-/// layout), else what is wrong, naming the field ("settings.ttl_min: ...", "genome: ...").
+/// layout; recurrent genomes run too, the effect file refuses them), else what is wrong, naming
+/// the field ("settings.ttl_min: ...", "genome: ...").
 std::string check_effect(const Effect& effect);
+
+class CheckedEffect {
+public:
+    /// A generic effect with default settings and a minimal genome of zero weights.
+    CheckedEffect();
+    /// The effect if check_effect accepts it, else nullopt with the reason in *error.
+    static std::optional<CheckedEffect> check(Effect effect, std::string* error = nullptr);
+    /// As check(), throwing std::invalid_argument with check_effect's message.
+    static CheckedEffect check_or_throw(Effect effect);
+
+    const Effect& get() const { return effect_; }
+    const Effect* operator->() const { return &effect_; }
+    /// A copy to edit; it must be checked again to become a CheckedEffect.
+    Effect edit() const { return effect_; }
+
+    friend bool operator==(const CheckedEffect&, const CheckedEffect&) = default;
+
+private:
+    explicit CheckedEffect(Effect effect) : effect_(std::move(effect)) {}
+    Effect effect_;
+};
+
+/// A new effect of class `cls`: default_settings(cls) and a minimal genome of the class layout
+/// (weights uniform in +-1, output activation Identity) whose hidden-node activation is `hidden`,
+/// or, when nullopt, drawn from the paper's Table I set (neat::kPaperActivations).
+CheckedEffect random_effect(EffectClass cls, Rng& rng,
+                            std::optional<neat::Activation> hidden = std::nullopt);
 
 }  // namespace neatfx::fx

@@ -1,53 +1,115 @@
-// Network layouts per class and options.
+// The port table and the layout of each class (fx/layout.h).
 #include "fx/layout.h"
 
-#include <string>
+#include <algorithm>
+
+#include "neat/markings.h"
 
 namespace neatfx::fx {
+
+namespace {
+
+constexpr std::array<PortInfo, kInputCount> kInputs = {{
+    {"Px", "Position X", "units", "Where the particle is, left to right, from the effect's centre."},
+    {"Py", "Height", "units", "How high the particle is above the effect's centre."},
+    {"Pz", "Position Z", "units", "Where the particle is, front to back, from the effect's centre."},
+    {"Dc", "Distance from centre", "units",
+     "How far the particle is from the centre (plane: a corner from its quad's centre)."},
+    {"Dt", "Distance to target", "units", "How far the beam point is from the beam's target."},
+    {"Age", "Age", "0..1", "How far through its life the particle is: 0 at birth, 1 at death."},
+    {"Rnd", "Random", "-1..1", "A number fixed at birth, different for every particle."},
+    {"T", "Time", "s", "Seconds since the effect started."},
+}};
+
+constexpr std::array<PortInfo, kOutputCount> kOutputs = {{
+    {"Vx", "Velocity X", "units/s", "Moves the particle left or right."},
+    {"Vy", "Up-velocity", "units/s", "Moves the particle up or down."},
+    {"Vz", "Velocity Z", "units/s", "Moves the particle forwards or back."},
+    {"R", "Red", "0..1", "How much red the particle glows with."},
+    {"G", "Green", "0..1", "How much green the particle glows with."},
+    {"B", "Blue", "0..1", "How much blue the particle glows with."},
+    {"Size", "Size", "0..2x", "Grows or shrinks the particle around its set size."},
+    {"A", "Opacity", "0..1", "How opaque the particle is."},
+}};
+
+std::string join(const std::vector<std::string>& names) {
+    std::string out;
+    for (const auto& n : names) out += (out.empty() ? "" : " ") + n;
+    return out;
+}
+
+}  // namespace
+
+const PortInfo& input_info(Input input) { return kInputs.at(static_cast<size_t>(input)); }
+const PortInfo& output_info(Output output) { return kOutputs.at(static_cast<size_t>(output)); }
+
+std::vector<std::string> NetworkLayout::input_names() const {
+    std::vector<std::string> out;
+    for (Input i : inputs) out.emplace_back(input_info(i).name);
+    return out;
+}
+
+std::vector<std::string> NetworkLayout::output_names() const {
+    std::vector<std::string> out;
+    for (Output o : outputs) out.emplace_back(output_info(o).name);
+    return out;
+}
+
+bool NetworkLayout::has(Input input) const {
+    return std::find(inputs.begin(), inputs.end(), input) != inputs.end();
+}
+
+bool NetworkLayout::has(Output output) const {
+    return std::find(outputs.begin(), outputs.end(), output) != outputs.end();
+}
+
+neat::MinimalLayout NetworkLayout::minimal() const {
+    return neat::MinimalLayout::named(input_names(), output_names(), true);
+}
 
 NetworkLayout network_layout(EffectClass cls, const EffectSettings& s) {
     NetworkLayout l;
     if (cls == EffectClass::Plane) {
-        l.inputs = {"Px", "Pz", "Dc"};
-        l.outputs = {"Vx", "Vz", "R", "G", "B"};
+        l.inputs = {Input::Px, Input::Pz, Input::Dc};
+        l.outputs = {Output::Vx, Output::Vz, Output::R, Output::G, Output::B};
     } else {
-        l.inputs = {"Px", "Py", "Pz", cls == EffectClass::Beam ? "Dt" : "Dc"};
-        l.outputs = {"Vx", "Vy", "Vz", "R", "G", "B"};
+        l.inputs = {Input::Px, Input::Py, Input::Pz, cls == EffectClass::Beam ? Input::Dt : Input::Dc};
+        l.outputs = {Output::Vx, Output::Vy, Output::Vz, Output::R, Output::G, Output::B};
     }
-    l.class_inputs = static_cast<int>(l.inputs.size());
-    l.class_outputs = static_cast<int>(l.outputs.size());
-    auto add_input = [&](bool on, const char* name, int& index) {
-        if (!on) return;
-        index = static_cast<int>(l.inputs.size());
-        l.inputs.push_back(name);
-    };
-    auto add_output = [&](bool on, const char* name, int& index) {
-        if (!on) return;
-        index = static_cast<int>(l.outputs.size());
-        l.outputs.push_back(name);
-    };
-    add_input(s.input_age, "Age", l.input_age);
-    add_input(s.input_random, "Rnd", l.input_random);
-    add_input(s.input_time, "T", l.input_time);
-    add_output(s.output_size, "Size", l.output_size);
-    add_output(s.output_alpha, "A", l.output_alpha);
+    if (s.input_age) l.inputs.push_back(Input::Age);
+    if (s.input_random) l.inputs.push_back(Input::Rnd);
+    if (s.input_time) l.inputs.push_back(Input::T);
+    if (s.output_size) l.outputs.push_back(Output::Size);
+    if (s.output_alpha) l.outputs.push_back(Output::A);
     return l;
 }
 
 std::string check_layout(const neat::Genome& genome, const NetworkLayout& layout) {
-    auto join = [](const std::vector<std::string>& names) {
-        std::string out;
-        for (const auto& n : names) out += (out.empty() ? "" : " ") + n;
-        return out;
-    };
-    const int in = genome.num_inputs(), out = genome.num_outputs();
-    if (in != static_cast<int>(layout.inputs.size()))
-        return "genome: " + std::to_string(in) + " inputs, the layout needs " +
-               std::to_string(layout.inputs.size()) + " (" + join(layout.inputs) + ")";
-    if (out != static_cast<int>(layout.outputs.size()))
-        return "genome: " + std::to_string(out) + " outputs, the layout needs " +
-               std::to_string(layout.outputs.size()) + " (" + join(layout.outputs) + ")";
-    if (genome.count(neat::NodeKind::Bias) != 1) return "genome: needs exactly one bias node";
+    const neat::MinimalLayout want = layout.minimal();
+    std::vector<neat::NodeId> in, out;
+    int bias = 0;
+    for (const auto& n : genome.nodes) {
+        if (n.kind == neat::NodeKind::Input) in.push_back(n.id);
+        if (n.kind == neat::NodeKind::Output) out.push_back(n.id);
+        if (n.kind == neat::NodeKind::Bias) ++bias;
+    }
+    if (in.size() != want.inputs.size())
+        return "genome: " + std::to_string(in.size()) + " inputs, the layout needs " +
+               std::to_string(want.inputs.size()) + " (" + join(layout.input_names()) + ")";
+    if (out.size() != want.outputs.size())
+        return "genome: " + std::to_string(out.size()) + " outputs, the layout needs " +
+               std::to_string(want.outputs.size()) + " (" + join(layout.output_names()) + ")";
+    for (size_t k = 0; k < in.size(); ++k)
+        if (in[k] != want.inputs[k])
+            return "genome: input " + std::to_string(k) + " is not the node of input " +
+                   std::string(input_info(layout.inputs[k]).name);
+    for (size_t k = 0; k < out.size(); ++k)
+        if (out[k] != want.outputs[k])
+            return "genome: output " + std::to_string(k) + " is not the node of output " +
+                   std::string(output_info(layout.outputs[k]).name);
+    if (bias != 1) return "genome: needs exactly one bias node";
+    if (genome.nodes[want.inputs.size()].id != neat::io_node_id(neat::NodeKind::Bias, "bias"))
+        return "genome: the bias node does not have the bias id";
     return {};
 }
 

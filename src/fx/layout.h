@@ -1,17 +1,14 @@
-// The network layout of each class (paper III-B, Fig. 3), plus the optional extra inputs and
-// outputs of EffectSettings: input and output names in genome order, and the matching
-// neat::MinimalLayout. Class inputs come first, then the extras in the order Age, Rnd, T; the
-// bias is a genome node, never an input column. Outputs: class outputs, then Size, A.
-//
-//   generic, trail: Px Py Pz Dc [Age Rnd T] (+bias) -> Vx Vy Vz R G B [Size A]
-//   beam:           Px Py Pz Dt [Age Rnd T] (+bias) -> Vx Vy Vz R G B [Size A]
-//   plane:          Px Pz Dc    [Age Rnd T] (+bias) -> Vx Vz R G B    [Size A]
-//
-// Positions are relative to the system position; Dc is the distance to the system centre
-// (plane: to the quad's centre), Dt the distance to the beam target.
+// The network layout of each class (paper III-B, Fig. 3) and the options of EffectSettings: the
+// one table of network inputs and outputs (file name, designer label, unit) and, per effect, the
+// ports in column order. The System binds its columns from it; the editor, `neatfx info` and the
+// shader generator read the same table (docs/architecture.md, "Layouts").
 #pragma once
 
+#include <array>
+#include <cstdint>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fx/settings.h"
@@ -20,27 +17,49 @@
 
 namespace neatfx::fx {
 
-struct NetworkLayout {
-    std::vector<std::string> inputs;   ///< input column names, genome input order, no bias
-    std::vector<std::string> outputs;  ///< output names, genome output order
-    int class_inputs = 0;   ///< inputs that come from the class (4, plane 3)
-    int class_outputs = 0;  ///< outputs that come from the class (6, plane 5)
-    int input_age = -1, input_random = -1, input_time = -1;  ///< indices of the extras, or -1
-    int output_size = -1, output_alpha = -1;                 ///< indices of the extras, or -1
+/// What a network input reads, per element.
+enum class Input : uint8_t { Px, Py, Pz, Dc, Dt, Age, Rnd, T };
+/// What a network output drives, per element.
+enum class Output : uint8_t { Vx, Vy, Vz, R, G, B, Size, A };
 
-    /// The minimal-genome layout: these inputs, a bias, these outputs.
-    neat::MinimalLayout minimal() const {
-        return {static_cast<int>(inputs.size()), static_cast<int>(outputs.size()), true};
-    }
-    /// The names for net::compile.
-    net::IoNames io_names() const { return {inputs, outputs}; }
+inline constexpr int kInputCount = 8;
+inline constexpr int kOutputCount = 8;
+
+/// One row of the port table.
+struct PortInfo {
+    std::string_view name;   ///< in files and compiled programs ("Px")
+    std::string_view label;  ///< for designers ("Position X")
+    std::string_view unit;   ///< "units", "0..1", "s"
+    std::string_view help;   ///< one sentence for a tooltip
 };
 
-/// The layout for class `cls` with the options of `s` (only the input_*/output_* flags matter).
+/// The table rows, indexed by the enums.
+const PortInfo& input_info(Input input);
+const PortInfo& output_info(Output output);
+
+struct NetworkLayout {
+    std::vector<Input> inputs;    ///< input columns, genome input order (the bias is a node)
+    std::vector<Output> outputs;  ///< output columns, genome output order
+
+    std::vector<std::string> input_names() const;
+    std::vector<std::string> output_names() const;
+    /// True if the layout has this port.
+    bool has(Input input) const;
+    bool has(Output output) const;
+    /// The minimal-genome layout: these inputs, a bias, these outputs, ids from the names.
+    neat::MinimalLayout minimal() const;
+    /// The names for net::compile.
+    net::IoNames io_names() const { return {input_names(), output_names()}; }
+};
+
+/// The layout for class `cls` with the options of `s` (only the input_*/output_* flags matter):
+/// class inputs, then Age, Rnd, T; class outputs, then Size, A.
+///   generic, trail: Px Py Pz Dc -> Vx Vy Vz R G B;  beam: Px Py Pz Dt -> ...;
+///   plane: Px Pz Dc -> Vx Vz R G B (corners keep a fixed y velocity).
 NetworkLayout network_layout(EffectClass cls, const EffectSettings& s);
 
-/// Empty if `genome` fits `layout` (that many inputs and outputs and one bias node), else what
-/// does not ("genome: 5 inputs, the beam layout needs 4 (Px Py Pz Dt)").
+/// Empty if `genome` fits `layout` (its input, bias and output nodes are the layout's, in
+/// order), else what does not ("genome: 5 inputs, the beam layout needs 4 (Px Py Pz Dt)").
 std::string check_layout(const neat::Genome& genome, const NetworkLayout& layout);
 
 }  // namespace neatfx::fx

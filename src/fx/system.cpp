@@ -14,9 +14,8 @@
 
 namespace neatfx::fx {
 
-System::System(const Effect& effect, uint64_t seed, Vec3 position)
-    : effect_(effect), position_(position), rng_(seed) {
-    if (std::string err = check_effect(effect_); !err.empty()) throw std::invalid_argument(err);
+System::System(const CheckedEffect& effect, uint64_t seed, Vec3 position)
+    : effect_(effect.get()), position_(position), rng_(seed) {
     layout_ = effect_layout(effect_);
     nets_.push_back(std::make_unique<net::BatchedNetwork>(
         net::compile(effect_.genome, layout_.io_names())));

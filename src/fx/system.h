@@ -73,9 +73,8 @@ struct TrailPoint {
 class System {
 public:
     /// An instance of `effect` at `position` with its generator seeded by `seed`; allocates every
-    /// column for the class capacity. Beams are born at once. Throws std::invalid_argument with
-    /// check_effect's message if the effect cannot run.
-    System(const Effect& effect, uint64_t seed, Vec3 position = {});
+    /// column for the class capacity. Beams are born at once.
+    System(const CheckedEffect& effect, uint64_t seed, Vec3 position = {});
     System(System&&) noexcept;
     System& operator=(System&&) noexcept;
     ~System();

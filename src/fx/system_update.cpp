@@ -31,50 +31,67 @@ void System::update_chunk(size_t chunk, size_t thread) {
     float* __restrict cr = col(R) + e0;
     float* __restrict cg = col(G) + e0;
     float* __restrict cb = col(B) + e0;
-    float* __restrict dist = sc.cols[0].data();
 
-    // --- inputs: positions are read in place; the distance input is computed ---
-    if (cls == EffectClass::Plane) {
-        for (size_t q = 0; q < n; q += 4) {  // Dc: distance to the quad's centre (same y)
-            const float cx = ((px[q] + px[q + 1]) + (px[q + 2] + px[q + 3])) * 0.25f;
-            const float cz = ((pz[q] + pz[q + 1]) + (pz[q + 2] + pz[q + 3])) * 0.25f;
-            for (size_t k = q; k < q + 4; ++k) {
-                const float dx = px[k] - cx, dz = pz[k] - cz;
-                dist[k] = std::sqrt(dx * dx + dz * dz);
+    // --- inputs, bound to columns by the layout (fx/layout.h): positions are read in place;
+    // the distance, age and time inputs are computed into scratch columns ---
+    float* dist = nullptr;
+    auto distance = [&]() -> const float* {
+        if (dist) return dist;
+        dist = sc.cols[0].data();
+        if (cls == EffectClass::Plane) {
+            for (size_t q = 0; q < n; q += 4) {  // distance to the quad's centre (same y)
+                const float cx = ((px[q] + px[q + 1]) + (px[q + 2] + px[q + 3])) * 0.25f;
+                const float cz = ((pz[q] + pz[q + 1]) + (pz[q + 2] + pz[q + 3])) * 0.25f;
+                for (size_t k = q; k < q + 4; ++k) {
+                    const float dx = px[k] - cx, dz = pz[k] - cz;
+                    dist[k] = std::sqrt(dx * dx + dz * dz);
+                }
+            }
+        } else {  // Dc: distance to the system centre; Dt: distance to the beam target
+            const Vec3 t = cls == EffectClass::Beam ? s.beam_target : Vec3{};
+            kernels::distance3(px, py, pz, t.x, t.y, t.z, dist, n);
+        }
+        return dist;
+    };
+    std::array<const float*, kInputCount> in{};
+    size_t ni = 0;
+    for (const Input port : layout_.inputs) {
+        switch (port) {
+            case Input::Px: in[ni++] = px; break;
+            case Input::Py: in[ni++] = py; break;
+            case Input::Pz: in[ni++] = pz; break;
+            case Input::Dc:
+            case Input::Dt: in[ni++] = distance(); break;
+            case Input::Age: {
+                float* a = sc.cols[1].data();
+                for (size_t i = 0; i < n; ++i) a[i] = age_[o0 + i / E] / ttl_[o0 + i / E];
+                in[ni++] = a;
+                break;
+            }
+            case Input::Rnd: in[ni++] = col(Rnd) + e0; break;
+            case Input::T: {
+                float* t = sc.cols[2].data();
+                std::fill(t, t + n, static_cast<float>(time_));
+                in[ni++] = t;
+                break;
             }
         }
-    } else {  // Dc: distance to the system centre; beam Dt: distance to the target
-        const Vec3 t = cls == EffectClass::Beam ? s.beam_target : Vec3{};
-        kernels::distance3(px, py, pz, t.x, t.y, t.z, dist, n);
-    }
-    std::array<const float*, 8> in{};
-    size_t ni = 0;
-    in[ni++] = px;
-    if (cls != EffectClass::Plane) in[ni++] = py;
-    in[ni++] = pz;
-    in[ni++] = dist;
-    if (s.input_age) {  // extras in layout order: Age, Rnd, T
-        float* a = sc.cols[1].data();
-        for (size_t i = 0; i < n; ++i) a[i] = age_[o0 + i / E] / ttl_[o0 + i / E];
-        in[ni++] = a;
-    }
-    if (s.input_random) in[ni++] = col(Rnd) + e0;
-    if (s.input_time) {
-        float* t = sc.cols[2].data();
-        std::fill(t, t + n, static_cast<float>(time_));
-        in[ni++] = t;
     }
 
-    std::array<float*, 8> out{};
+    std::array<float*, kOutputCount> out{};
     size_t no = 0;
-    out[no++] = vx;
-    if (cls != EffectClass::Plane) out[no++] = vy;
-    out[no++] = vz;
-    out[no++] = cr;
-    out[no++] = cg;
-    out[no++] = cb;
-    if (s.output_size) out[no++] = col(Size) + e0;
-    if (s.output_alpha) out[no++] = col(Alpha) + e0;
+    for (const Output port : layout_.outputs) {
+        switch (port) {
+            case Output::Vx: out[no++] = vx; break;
+            case Output::Vy: out[no++] = vy; break;
+            case Output::Vz: out[no++] = vz; break;
+            case Output::R: out[no++] = cr; break;
+            case Output::G: out[no++] = cg; break;
+            case Output::B: out[no++] = cb; break;
+            case Output::Size: out[no++] = col(Size) + e0; break;
+            case Output::A: out[no++] = col(Alpha) + e0; break;
+        }
+    }
     for (size_t k = 0; k < state_.size(); ++k) sc.state[k] = state_[k].data() + e0;
 
     const net::BatchIO io{std::span<const float* const>(in.data(), ni),
@@ -97,8 +114,8 @@ void System::update_chunk(size_t chunk, size_t thread) {
     kernels::unit(cr, n);
     kernels::unit(cg, n);
     kernels::unit(cb, n);
-    if (s.output_size) kernels::size(col(Size) + e0, s.particle_size, n);
-    if (s.output_alpha) kernels::unit(col(Alpha) + e0, n);
+    if (layout_.has(Output::Size)) kernels::size(col(Size) + e0, s.particle_size, n);
+    if (layout_.has(Output::A)) kernels::unit(col(Alpha) + e0, n);
     if (cls == EffectClass::Beam && s.beam_pin_ends) {
         for (size_t b = 0; b < n; b += E) {
             const size_t last = b + E - 1;

@@ -7,8 +7,8 @@
 
 #include "fx/effect.h"
 #include "fx/layout.h"
+#include "io/effect_file.h"
 #include "neat/activation.h"
-#include "neat/crossover.h"
 
 namespace neatfx::iec {
 
@@ -24,8 +24,6 @@ fx::EffectSettings for_candidate(const fx::EffectSettings& session, const fx::Ef
     s.output_alpha = own.output_alpha;
     return s;
 }
-
-uint64_t next_generation_number(uint64_t g) { return g == UINT64_MAX ? g : g + 1; }
 
 /// Well-formed UTF-8 (RFC 3629) without control characters, at most `max_bytes`: other bytes
 /// become '?', and a cut never splits a character. Keeps labels safe to write as JSON.
@@ -58,14 +56,6 @@ std::string no_slot(int slot) { return "no candidate " + std::to_string(slot) + 
 
 }  // namespace
 
-neat::MutationSettings default_iec_mutation() {
-    neat::MutationSettings m;
-    m.add_node_prob = 0.1;
-    m.add_connection_prob = 0.15;
-    m.activation_change_prob = 0.05;
-    return m;
-}
-
 std::string_view origin_name(Origin o) {
     switch (o) {
         case Origin::Random: return "random";
@@ -89,10 +79,6 @@ Session::Session(uint64_t seed, fx::EffectClass cls) {
     state_.cls = static_cast<int>(cls) < fx::kEffectClassCount ? cls : fx::EffectClass::Generic;
     state_.settings = fx::default_settings(state_.cls);
     state_.rng.reseed(seed);
-    fx::Effect probe;
-    probe.cls = state_.cls;
-    probe.settings = state_.settings;
-    state_.history = neat::InnovationHistory::for_layout(fx::effect_layout(probe).minimal());
     Generation g;
     g.origin = Origin::Random;
     g.candidates = random_candidates();
@@ -100,93 +86,40 @@ Session::Session(uint64_t seed, fx::EffectClass cls) {
     state_.current = 0;
 }
 
-std::array<io::EffectFile, kCandidates> Session::random_candidates() {
+std::array<evo::EffectAsset, kCandidates> Session::random_candidates() {
     const auto& allowed = state_.evolution.mutation.allowed_activations;
     const std::span<const neat::Activation> acts =
         allowed.empty() ? std::span<const neat::Activation>(neat::kPaperActivations) : allowed;
-    std::array<io::EffectFile, kCandidates> out;
+    std::array<evo::EffectAsset, kCandidates> out;
     for (auto& f : out) {
-        f.effect.cls = state_.cls;
-        f.effect.settings = state_.settings;
+        fx::Effect e;
+        e.cls = state_.cls;
+        e.settings = state_.settings;
         const neat::Activation act = acts[state_.rng.below(acts.size())];
-        f.effect.genome = neat::minimal_genome(fx::effect_layout(f.effect).minimal(), act,
-                                               neat::Activation::Identity,
-                                               fx::kRandomEffectWeightRange, state_.rng);
-        f.lineage.id = io::new_effect_id(state_.rng);
-        state_.history.reserve_above(f.effect.genome);  // a class switch changes the layout
+        e.genome = neat::minimal_genome(fx::effect_layout(e).minimal(), act,
+                                        neat::Activation::Identity,
+                                        fx::kRandomEffectWeightRange, state_.rng);
+        f.effect = fx::CheckedEffect::check_or_throw(std::move(e));  // valid settings: cannot throw
+        f.lineage.id = evo::new_effect_id(state_.rng);
     }
     return out;
 }
 
-neat::MutationSettings Session::effective_mutation() const {
-    const EvolutionSettings& e = state_.evolution;
-    neat::MutationSettings m = e.mutation;
-    m.feed_forward = true;
-    const double s = e.strength;
-    if (e.refine) {
-        m.weight_mutate_prob = 1.0;
-        m.weight_perturb_prob = 1.0;
-        m.weight_perturb_power = e.refine_power * s;
-        m.add_connection_prob = m.add_node_prob = m.toggle_enable_prob = 0.0;
-        m.activation_change_prob = m.node_activation_prob = 0.0;
-        return m;
+std::array<evo::EffectAsset, kCandidates> Session::breed(std::span<const evo::EffectAsset> parents,
+                                                         bool keep_first) {
+    // The session settings apply to offspring (the parents' layout options stay): set them on the
+    // parents once, and the offspring inherit them.
+    std::vector<evo::EffectAsset> adjusted(parents.begin(), parents.end());
+    for (auto& p : adjusted) {
+        fx::Effect e = p.effect.edit();
+        e.settings = for_candidate(state_.settings, e.settings);
+        p.effect = fx::CheckedEffect::check_or_throw(std::move(e));  // checked settings, kept layout
     }
-    for (double* p : {&m.weight_mutate_prob, &m.add_connection_prob, &m.add_node_prob,
-                      &m.toggle_enable_prob, &m.activation_change_prob, &m.node_activation_prob})
-        *p = std::min(1.0, *p * s);
-    m.weight_perturb_power *= s;
-    return m;
-}
-
-void Session::mutate_offspring(neat::Genome& genome) {
-    if (state_.evolution.strength <= 0.0) return;  // strength 0: clones
-    const neat::MutationSettings m = effective_mutation();
-    if (state_.evolution.refine) {
-        neat::mutate_weights(genome, m, state_.rng);
-        return;
-    }
-    const uint64_t before = neat::genome_hash(genome);
-    neat::mutate(genome, m, state_.history, state_.rng);
-    // mutate() leaves about one offspring in five untouched; nine slots are too few to waste.
-    if (neat::genome_hash(genome) == before) neat::mutate_weights(genome, m, state_.rng);
-}
-
-std::array<io::EffectFile, kCandidates> Session::breed(std::span<const io::EffectFile> parents,
-                                                       bool keep_first) {
-    state_.history.new_generation();  // one generation: identical mutations share markings
-    std::array<io::EffectFile, kCandidates> out;
+    std::array<evo::EffectAsset, kCandidates> out;
     size_t slot = 0;
-    if (keep_first) {
-        out[0] = parents[0];
-        out[0].effect.settings = for_candidate(state_.settings, parents[0].effect.settings);
-        slot = 1;
-    }
-    neat::CrossoverSettings cs;
-    cs.feed_forward = true;
-    for (; slot < out.size(); ++slot) {
-        const io::EffectFile* a = &parents[0];
-        const io::EffectFile* b = nullptr;
-        if (parents.size() > 1) {
-            const uint64_t ia = state_.rng.below(parents.size());
-            uint64_t ib = state_.rng.below(parents.size() - 1);
-            if (ib >= ia) ++ib;
-            a = &parents[ia];
-            b = &parents[ib];
-        }
-        io::EffectFile child = *a;
-        if (b) child.effect.genome = neat::crossover(a->effect.genome, 0.0, b->effect.genome, 0.0, cs, state_.rng);
-        mutate_offspring(child.effect.genome);
-        child.effect.settings = for_candidate(state_.settings, a->effect.settings);
-        child.lineage.parents = {a->lineage.id};
-        uint64_t g = a->lineage.generation;
-        if (b) {
-            child.lineage.parents.push_back(b->lineage.id);
-            g = std::max(g, b->lineage.generation);
-        }
-        child.lineage.generation = next_generation_number(g);
-        child.lineage.id = io::new_effect_id(state_.rng);
-        out[slot] = std::move(child);
-    }
+    if (keep_first) out[slot++] = adjusted[0];
+    for (; slot < out.size(); ++slot)
+        out[slot] = evo::offspring(adjusted, state_.evolution, state_.rng.next());
     return out;
 }
 
@@ -235,7 +168,7 @@ std::string Session::new_generation() {
     if (cur().selection.empty()) return "select a candidate first";
     if (state_.generations.size() >= kMaxGenerations)
         return "this session holds the most generations it can; open the effect in a new session";
-    std::vector<io::EffectFile> parents;
+    std::vector<evo::EffectAsset> parents;
     for (const int s : cur().selection) parents.push_back(cur().candidates[static_cast<size_t>(s)]);
     Generation g;
     g.parent = state_.current;
@@ -283,30 +216,30 @@ std::string Session::redo() {
     return "";
 }
 
-std::string Session::load_effect_as_seed(const io::EffectFile& file, const std::string& source) {
+std::string Session::load_effect_as_seed(const evo::EffectAsset& file, const std::string& source) {
     if (state_.generations.size() >= kMaxGenerations)
         return "this session holds the most generations it can; start a new session";
-    io::EffectFile seed;
-    try {  // exactly what an effect file may hold, so the session file can always be read back
-        seed = io::effect_from_json(io::effect_to_json(file));
-    } catch (const io::EffectFileError& e) {
-        return std::string("cannot open this effect: ") + e.what();
-    }
-    if (neat::has_cycle(seed.effect.genome)) return "cannot open this effect: genome: has a cycle";
-    if (seed.lineage.id.empty()) seed.lineage.id = io::new_effect_id(state_.rng);
-    state_.cls = seed.effect.cls;
-    state_.settings = seed.effect.settings;
-    state_.history.reserve_above(seed.effect.genome);
+    if (!evo::valid_effect_id(file.lineage.id)) return "cannot open this effect: lineage.id: not a valid id";
+    for (const auto& p : file.lineage.parents)
+        if (!evo::valid_effect_id(p)) return "cannot open this effect: lineage.parents: not a valid id";
+    if (file.lineage.parents.size() > evo::kMaxParents)
+        return "cannot open this effect: lineage.parents: too many";
+    evo::EffectAsset seed = file;
+    for (std::string* text : {&seed.metadata.name, &seed.metadata.author, &seed.metadata.notes})
+        *text = clean_text(*text, evo::kMaxMetadataBytes);  // what a session file can hold
+    if (seed.lineage.id.empty()) seed.lineage.id = evo::new_effect_id(state_.rng);
+    state_.cls = seed.effect->cls;
+    state_.settings = seed.effect->settings;
     Generation g;
     g.origin = Origin::Seed;
     g.source = clean_text(source.empty() ? seed.metadata.name : source, kMaxSourceBytes);
-    g.candidates = breed(std::span<const io::EffectFile>(&seed, 1), /*keep_first=*/true);
+    g.candidates = breed(std::span<const evo::EffectAsset>(&seed, 1), /*keep_first=*/true);
     push_generation(std::move(g));
     return "";
 }
 
 std::string Session::open_effect(const std::filesystem::path& path) {
-    io::EffectFile f;
+    evo::EffectAsset f;
     try {
         f = io::load_effect(path);
     } catch (const io::EffectFileError& e) {
@@ -318,8 +251,8 @@ std::string Session::open_effect(const std::filesystem::path& path) {
 std::string Session::save_candidate(int slot, const std::filesystem::path& path,
                                     const std::string& name) const {
     if (slot < 0 || slot >= kCandidates) return no_slot(slot);
-    io::EffectFile f = cur().candidates[static_cast<size_t>(slot)];
-    if (!name.empty()) f.metadata.name = clean_text(name, io::kMaxMetadataBytes);
+    evo::EffectAsset f = cur().candidates[static_cast<size_t>(slot)];
+    if (!name.empty()) f.metadata.name = clean_text(name, evo::kMaxMetadataBytes);
     try {
         io::save_effect(path, f);
     } catch (const io::EffectFileError& e) {
@@ -337,19 +270,23 @@ std::string Session::set_class(fx::EffectClass cls) {
 
 std::string Session::set_settings(const fx::EffectSettings& settings) {
     if (std::string err = fx::validate_settings(settings); !err.empty()) return "settings." + err;
-    for (const auto& c : cur().candidates) {  // settings valid and layout kept: cannot fail
-        fx::Effect e = c.effect;
+    std::array<fx::CheckedEffect, kCandidates> next;
+    for (size_t k = 0; k < next.size(); ++k) {  // settings valid and layout kept: cannot fail
+        fx::Effect e = cur().candidates[k].effect.edit();
         e.settings = for_candidate(settings, e.settings);
-        if (std::string err = fx::check_effect(e); !err.empty()) return err;
+        std::string err;
+        auto checked = fx::CheckedEffect::check(std::move(e), &err);
+        if (!checked) return err;
+        next[k] = std::move(*checked);
     }
     state_.settings = settings;
-    for (auto& c : cur().candidates) c.effect.settings = for_candidate(settings, c.effect.settings);
+    for (size_t k = 0; k < next.size(); ++k) cur().candidates[k].effect = std::move(next[k]);
     changed();
     return "";
 }
 
 std::string Session::set_evolution(const EvolutionSettings& evolution) {
-    if (std::string err = validate_evolution(evolution); !err.empty()) return err;
+    if (std::string err = evo::validate_breed(evolution); !err.empty()) return err;
     state_.evolution = evolution;
     changed();
     return "";
@@ -357,21 +294,21 @@ std::string Session::set_evolution(const EvolutionSettings& evolution) {
 
 // --- accessors -----------------------------------------------------------------------------------
 
-std::span<const io::EffectFile, kCandidates> Session::candidates() const {
-    return std::span<const io::EffectFile, kCandidates>(cur().candidates);
+std::span<const evo::EffectAsset, kCandidates> Session::candidates() const {
+    return std::span<const evo::EffectAsset, kCandidates>(cur().candidates);
 }
 
-const io::EffectFile& Session::candidate(int slot) const {
+const evo::EffectAsset& Session::candidate(int slot) const {
     return cur().candidates[static_cast<size_t>(std::clamp(slot, 0, kCandidates - 1))];
 }
 
 Caption Session::caption(int slot) const {
-    const fx::Effect& e = candidate(slot).effect;
+    const fx::Effect& e = candidate(slot).effect.get();
     Caption c;
     c.activation = std::string(neat::activation_name(e.genome.hidden_activation));
     if (e.genome.per_node_activation) c.activation += " (per node)";
     c.shape = std::string(fx::shape_name(e.settings.shape));
-    for (const auto& name : fx::effect_layout(e).inputs) c.inputs += (c.inputs.empty() ? "" : " ") + name;
+    for (const auto& name : fx::effect_layout(e).input_names()) c.inputs += (c.inputs.empty() ? "" : " ") + name;
     c.structure = std::to_string(e.genome.num_hidden()) + " hidden, " +
                   std::to_string(e.genome.num_enabled_connections()) + " connections";
     return c;

@@ -1,31 +1,7 @@
 // An interactive-evolution session (NEAT Particles paper, section III-E, Fig. 4): nine candidate
-// effects on screen, the designer selects one or more, "new generation" breeds nine offspring
-// from them, "reset" replaces all nine with random minimal ones. No GUI: the editor (app/)
-// redraws from this state every frame and turns clicks and keys into the action methods below.
-//
-// The session owns everything: class and settings for new candidates, evolution settings, ONE
-// innovation history (so the same structural mutation within one generation gets the same
-// marking in every offspring), the generation tree, the undo/redo stacks and the RNG. Every
-// random choice comes from the session's seeded Rng, so the same seed and the same actions give
-// the same session, byte for byte once saved (iec/session_file.h).
-//
-// Generation tree. Every generation is a node holding its nine candidates (io::EffectFile, with
-// lineage ids), the selection currently made in it, the slots of its parent generation it was
-// bred from, and its parent's index. new_generation appends a child of the *current* node, so
-// after go_to(k) or undo the next new_generation branches: the lineage is a tree, not a line.
-// reset and load_effect_as_seed append a new *root* (parent -1): their candidates have no
-// genetic parents. Nodes are never removed: nothing the designer made is lost.
-//
-// Undo/redo are navigation stacks over that tree (like a browser's back/forward): every action
-// that changes the current generation (new_generation, reset, go_to, load_effect_as_seed)
-// pushes the generation it left onto the undo stack and clears the redo stack; undo returns to
-// that generation (with its selection, which is stored in the node) and pushes the one it left
-// onto redo; redo goes forward again. The innovation history is never rewound: markings keep
-// counting, so a branch never reuses a number another branch holds.
-//
-// Actions return "" on success or a message for the designer ("select a candidate first");
-// they never throw for misuse. Autosave is the caller's job: revision() grows with every
-// change, dirty() says whether anything changed since mark_saved().
+// effects, a selection, new generation, reset, a generation tree with undo/redo, all seeded. No
+// GUI: the editor redraws from this state every frame. Breeding is evo/breed.h; how the tree,
+// undo and autosave work is in docs/architecture.md ("The session").
 #pragma once
 
 #include <array>
@@ -38,9 +14,8 @@
 #include <vector>
 
 #include "fx/settings.h"
-#include "io/effect_file.h"
-#include "neat/innovation.h"
-#include "neat/mutation.h"
+#include "evo/asset.h"
+#include "evo/breed.h"
 #include "neat/random.h"
 
 namespace neatfx::iec {
@@ -50,34 +25,15 @@ inline constexpr size_t kMaxGenerations = 10000;   ///< nodes in one session's t
 inline constexpr size_t kMaxUndo = 10000;          ///< undo (and redo) entries; the oldest drop off
 inline constexpr size_t kMaxSourceBytes = 4096;    ///< Generation::source text
 
-/// The NEAT mutation rates the editor starts with: the 2002 paper's weight mutation, structural
-/// rates raised for nine offspring (add node 0.1, add connection 0.15, so about one offspring in
-/// four complexifies), and a small chance (0.05) of a new hidden activation function.
-neat::MutationSettings default_iec_mutation();
-
-/// How offspring are made. Edited by the editor's evolution panel; checked by set_evolution.
-struct EvolutionSettings {
-    /// Base rates and powers (feed_forward is ignored: session effects are always feed-forward;
-    /// allowed_activations also restricts the hidden activation of reset's random candidates).
-    neat::MutationSettings mutation = default_iec_mutation();
-    /// Multiplies weight_mutate_prob, weight_perturb_power and the structural and toggle rates
-    /// (rates capped at 1), as io::mutate_effect does. 0 = offspring are clones; usual 0.5-3.
-    double strength = 1.0;
-    /// Refine mode: weights only (every weight perturbed by a small gaussian step, no new nodes
-    /// or connections, no toggles, activation unchanged), to fine-tune an almost-right candidate.
-    bool refine = false;
-    /// Std-dev of refine mode's weight step (times strength); usual 0.01-0.2.
-    double refine_power = 0.05;
+/// How offspring are made: the breeding settings (evo/breed.h) and whether the parent is kept.
+/// Edited by the editor's evolution panel; checked by set_evolution.
+struct EvolutionSettings : evo::BreedSettings {
     /// Put the (first selected) parent unchanged into slot 0 of the new generation, so a good
     /// candidate is never lost.
     bool keep_parent = true;
-};
 
-/// "" if every field is in range, else "evolution.FIELD: what is wrong" (file field names):
-/// probabilities in [0, 1], weight_perturb_power and refine_power in [0, 100], weight_limit in
-/// (0, 1000], weight_replace_range in [0, 1000], add_connection_tries in [1, 1000], strength in
-/// [0, 100], allowed_activations known and without duplicates.
-std::string validate_evolution(const EvolutionSettings& e);
+    friend bool operator==(const EvolutionSettings&, const EvolutionSettings&) = default;
+};
 
 /// How a generation came to be.
 enum class Origin : uint8_t {
@@ -95,7 +51,7 @@ struct Generation {
     int parent = -1;             ///< index of the generation bred from; -1 for a root (Random, Seed)
     Origin origin = Origin::Random;
     std::vector<int> bred_from;  ///< Offspring: the parent's slots selected, in selection order
-    std::array<io::EffectFile, kCandidates> candidates;
+    std::array<evo::EffectAsset, kCandidates> candidates;
     std::vector<int> selection;  ///< slots selected in this generation now, in click order
     std::string source;          ///< Seed: the opened effect's name or file; else ""
 };
@@ -105,7 +61,6 @@ struct SessionState {
     fx::EffectClass cls = fx::EffectClass::Generic;  ///< class of reset's new candidates
     fx::EffectSettings settings;                     ///< settings of new candidates and offspring
     EvolutionSettings evolution;
-    neat::InnovationHistory history;  ///< one per session, never rewound
     std::vector<Generation> generations;  ///< the tree; a parent always precedes its children
     int current = 0;                  ///< index of the generation on screen
     std::vector<int> undo, redo;      ///< generation indices; the back is the next to pop
@@ -148,10 +103,10 @@ public:
     // --- generations ------------------------------------------------------------------------
     /// Nine offspring of the selected candidates, as a new child of the current generation
     /// (which becomes current, with an empty selection). One parent: NEAT mutation. Several:
-    /// each offspring is the NEAT crossover of a random pair of distinct parents (equal fitness,
-    /// so genes of both come through), then mutated. keep_parent puts the first selected
-    /// parent, unchanged, in slot 0. refine mode mutates weights only. Offspring take the
-    /// session settings (except the layout options, which stay their parent's).
+    /// each offspring is the NEAT crossover of a random pair of distinct parents, then mutated
+    /// (evo::offspring, one seed per slot from the session generator). keep_parent puts the first
+    /// selected parent, unchanged, in slot 0. Offspring take the session settings (except the
+    /// layout options, which stay their parent's).
     /// "select a candidate first" when nothing is selected.
     std::string new_generation();
     /// Nine new random minimal candidates of class cls() and settings(), as a new root.
@@ -165,7 +120,7 @@ public:
     /// Open effect: a new root whose slot 0 is `file` (given a lineage id if it has none) and
     /// slots 1-8 eight offspring of it; class and settings become the file's. `source` names
     /// it in the history ("" = the file's metadata name). Refuses an invalid effect.
-    std::string load_effect_as_seed(const io::EffectFile& file, const std::string& source = "");
+    std::string load_effect_as_seed(const evo::EffectAsset& file, const std::string& source = "");
     /// load_effect_as_seed of io::load_effect(path); the load error is returned, never thrown.
     std::string open_effect(const std::filesystem::path& path);
     /// Save effect: candidate `slot` of the current generation to `path` (atomic), with
@@ -181,12 +136,12 @@ public:
     /// its genome was evolved with them), and to every later offspring and reset; layout
     /// options take effect at the next reset.
     std::string set_settings(const fx::EffectSettings& settings);
-    /// New evolution settings (checked by validate_evolution), used by later new_generation.
+    /// New evolution settings (checked by evo::validate_breed), used by later new_generation.
     std::string set_evolution(const EvolutionSettings& evolution);
 
     // --- what the UI draws ------------------------------------------------------------------
-    std::span<const io::EffectFile, kCandidates> candidates() const;
-    const io::EffectFile& candidate(int slot) const;  ///< slot 0..8 (clamped)
+    std::span<const evo::EffectAsset, kCandidates> candidates() const;
+    const evo::EffectAsset& candidate(int slot) const;  ///< slot 0..8 (clamped)
     Caption caption(int slot) const;
     std::span<const int> selection() const;  ///< slots in click order
     bool is_selected(int slot) const;
@@ -201,17 +156,13 @@ public:
     fx::EffectClass cls() const { return state_.cls; }
     const fx::EffectSettings& settings() const { return state_.settings; }
     const EvolutionSettings& evolution() const { return state_.evolution; }
-    const neat::InnovationHistory& innovations() const { return state_.history; }
-
-    /// The mutation settings new_generation uses now (strength and refine applied).
-    neat::MutationSettings effective_mutation() const;
 
     // --- persistence --------------------------------------------------------------------------
     /// Everything, with the RNG state; what save_session writes.
     const SessionState& state() const { return state_; }
     /// Replaces the whole session by `state` after checking it (indices in range, parents
-    /// before children, valid effects, one layout per generation, innovation counters above
-    /// every gene, ...). Returns "" or "field.path: what is wrong"; on error nothing changes.
+    /// before children, one layout per generation, ...). Returns "" or "field.path: what is
+    /// wrong"; on error nothing changes.
     std::string restore(SessionState state);
 
     /// Grows by one with every change of state (actions, settings); starts at 0.
@@ -221,10 +172,9 @@ public:
     void mark_saved() { saved_revision_ = revision_; }
 
 private:
-    std::array<io::EffectFile, kCandidates> random_candidates();
-    std::array<io::EffectFile, kCandidates> breed(std::span<const io::EffectFile> parents,
-                                                  bool keep_first);
-    void mutate_offspring(neat::Genome& genome);
+    std::array<evo::EffectAsset, kCandidates> random_candidates();
+    std::array<evo::EffectAsset, kCandidates> breed(std::span<const evo::EffectAsset> parents,
+                                                    bool keep_first);
     void push_generation(Generation g);
     void move_to(int index);  ///< current = index, pushing the old one onto undo, clearing redo
     Generation& cur() { return state_.generations[static_cast<size_t>(state_.current)]; }

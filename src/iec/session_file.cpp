@@ -13,9 +13,10 @@
 #include "fx/layout.h"
 #include "io/atomic_write.h"
 #include "io/bounded_read.h"
-#include "io/genome_json.h"
+#include "io/effect_file.h"
 #include "io/json_fields.h"
 #include "neat/activation.h"
+#include "neat/markings.h"
 
 namespace neatfx::iec {
 
@@ -25,7 +26,6 @@ using nlohmann::json;
 
 constexpr const char* kFormatName = "neatfx.session";
 constexpr size_t kMaxJsonDepth = 32;             ///< the format needs about 9
-constexpr size_t kMaxHistoryEntries = 1u << 20;  ///< per map of this generation's markings
 
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
     io::json_fail<SessionFileError>(where, what);
@@ -55,11 +55,6 @@ int64_t get_int(const json& j, const std::string& where, int64_t lo, int64_t hi)
     if (v < lo || v > hi)
         fail(where, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
-}
-
-uint64_t get_u64(const json& j, const std::string& where) {
-    if (!j.is_number_unsigned()) fail(where, "expected a non-negative integer");
-    return j.get<uint64_t>();
 }
 
 double get_double(const json& j, const std::string& where) { return io::json_finite<SessionFileError>(j, where); }
@@ -136,84 +131,21 @@ EvolutionSettings evolution_from_json(const json& j) {
 
 // --- class and settings: through the effect file's own reader -----------------------------------
 
-json settings_to_json(fx::EffectClass cls, const fx::EffectSettings& s) {
-    io::EffectFile f;
-    f.effect.cls = cls;
-    f.effect.settings = s;
-    return io::effect_to_json(f)["settings"];
-}
-
-/// Reads class and settings by wrapping them in an effect object (with a placeholder minimal
-/// genome of their layout) for io::effect_from_json, so the rules and messages are the effect
-/// file's ("settings.ttl_max: ...").
 std::pair<fx::EffectClass, fx::EffectSettings> class_settings_from_json(const json& cls_j, const json& s_j) {
     if (!cls_j.is_string()) fail("class", "expected a class name (generic, beam, plane, trail)");
     const auto cls = fx::class_from_name(cls_j.get_ref<const std::string&>());
     if (!cls) fail("class", "unknown class \"" + get_string(cls_j, "class", 64) + "\" (generic, beam, plane, trail)");
-    if (!s_j.is_object()) fail("settings", "expected an object");
-    fx::Effect probe;
-    probe.cls = *cls;
-    probe.settings = fx::default_settings(*cls);
-    for (auto [name, flag] : {std::pair{"input_age", &fx::EffectSettings::input_age},
-                              std::pair{"input_random", &fx::EffectSettings::input_random},
-                              std::pair{"input_time", &fx::EffectSettings::input_time},
-                              std::pair{"output_size", &fx::EffectSettings::output_size},
-                              std::pair{"output_alpha", &fx::EffectSettings::output_alpha}})
-        if (s_j.contains(name) && s_j[name].is_boolean()) probe.settings.*flag = s_j[name].get<bool>();
-    const fx::NetworkLayout layout = fx::effect_layout(probe);
-    Rng rng(0);
-    const neat::Genome placeholder = neat::minimal_genome(layout.minimal(), neat::Activation::Tanh,
-                                                          neat::Activation::Identity, 0.0, rng);
-    const json wrapped = {{"format", {{"name", "neatfx.effect"}, {"version", io::kEffectFormatVersion}}},
-                          {"class", cls_j},
-                          {"settings", s_j},
-                          {"network", {{"inputs", layout.inputs}, {"outputs", layout.outputs}}},
-                          {"genome", io::genome_to_json(placeholder)}};
+    fx::EffectSettings settings = fx::default_settings(*cls);
     try {
-        const io::EffectFile f = io::effect_from_json(wrapped);
-        return {f.effect.cls, f.effect.settings};
+        io::settings_from_json(s_j, settings);
     } catch (const io::EffectFileError& e) {
         throw SessionFileError(e.what());
     }
+    if (std::string err = fx::validate_settings(settings); !err.empty()) throw SessionFileError("settings." + err);
+    return {*cls, settings};
 }
 
-// --- innovation history and rng -------------------------------------------------------------------
-
-json history_to_json(const neat::InnovationHistory& h) {
-    json conns = json::array(), splits = json::array();
-    for (const auto& [pair, inno] : h.connections) conns.push_back({pair.first, pair.second, inno});
-    for (const auto& [split, m] : h.splits) splits.push_back({split, m.node, m.in_to_new, m.new_to_out});
-    return {{"next_node_id", h.next_node_id}, {"next_innovation", h.next_innovation},
-            {"generation", h.generation}, {"connections", std::move(conns)}, {"splits", std::move(splits)}};
-}
-
-std::vector<uint32_t> get_u32s(const json& j, const std::string& where, size_t count) {
-    if (!j.is_array() || j.size() != count) fail(where, "expected an array of " + std::to_string(count) + " integers");
-    std::vector<uint32_t> out;
-    for (size_t i = 0; i < count; ++i) out.push_back(static_cast<uint32_t>(get_int(j[i], at(where, i), 0, UINT32_MAX)));
-    return out;
-}
-
-neat::InnovationHistory history_from_json(const json& j) {
-    const std::string w = "history";
-    require_keys(j, w, {"next_node_id", "next_innovation", "generation", "connections", "splits"});
-    neat::InnovationHistory h;
-    h.next_node_id = static_cast<neat::NodeId>(get_int(j["next_node_id"], dot(w, "next_node_id"), 0, UINT32_MAX));
-    h.next_innovation = static_cast<neat::Innovation>(get_int(j["next_innovation"], dot(w, "next_innovation"), 0, UINT32_MAX));
-    h.generation = get_u64(j["generation"], dot(w, "generation"));
-    const std::string wc = dot(w, "connections"), ws = dot(w, "splits");
-    const json& conns = get_array(j["connections"], wc, kMaxHistoryEntries);
-    for (size_t i = 0; i < conns.size(); ++i) {
-        const auto v = get_u32s(conns[i], at(wc, i), 3);
-        if (!h.connections.emplace(std::pair{v[0], v[1]}, v[2]).second) fail(at(wc, i), "pair listed twice");
-    }
-    const json& splits = get_array(j["splits"], ws, kMaxHistoryEntries);
-    for (size_t i = 0; i < splits.size(); ++i) {
-        const auto v = get_u32s(splits[i], at(ws, i), 4);
-        if (!h.splits.emplace(v[0], neat::SplitMarking{v[1], v[2], v[3]}).second) fail(at(ws, i), "split listed twice");
-    }
-    return h;
-}
+// --- rng ---------------------------------------------------------------------------------------
 
 json rng_to_json(const Rng& rng) {
     json a = json::array();
@@ -257,13 +189,14 @@ json generation_head_json(const Generation& g) {
     return j;
 }
 
-json candidates_to_json(const std::array<io::EffectFile, kCandidates>& candidates) {
+json candidates_to_json(const std::array<evo::EffectAsset, kCandidates>& candidates) {
     json cands = json::array();
     for (const auto& c : candidates) cands.push_back(io::effect_to_json(c));
     return cands;
 }
 
-Generation generation_from_json(const json& j, const std::string& w, size_t count) {
+Generation generation_from_json(const json& j, const std::string& w, size_t count,
+                                std::optional<uint64_t> legacy_salt) {
     require_keys(j, w, {"parent", "origin", "bred_from", "selection", "source", "candidates"});
     Generation g;
     g.parent = static_cast<int>(get_int(j["parent"], dot(w, "parent"), -1, static_cast<int64_t>(count)));
@@ -278,7 +211,7 @@ Generation generation_from_json(const json& j, const std::string& w, size_t coun
     if (!cands.is_array() || cands.size() != kCandidates) fail(wc, "expected an array of 9 effects");
     for (size_t k = 0; k < cands.size(); ++k) {
         try {
-            g.candidates[k] = io::effect_from_json(cands[k]);
+            g.candidates[k] = io::effect_from_json(cands[k], legacy_salt);
         } catch (const io::EffectFileError& e) {
             fail(at(wc, k), e.what());
         }
@@ -290,9 +223,8 @@ Generation generation_from_json(const json& j, const std::string& w, size_t coun
 json session_head_json(const SessionState& s) {
     return {{"format", {{"name", kFormatName}, {"version", kSessionFormatVersion}}},
             {"class", std::string(fx::class_name(s.cls))},
-            {"settings", settings_to_json(s.cls, s.settings)},
+            {"settings", io::settings_to_json(s.settings)},
             {"evolution", evolution_to_json(s.evolution)},
-            {"history", history_to_json(s.history)},
             {"rng", rng_to_json(s.rng)},
             {"current", s.current},
             {"undo", s.undo},
@@ -343,18 +275,27 @@ Session session_from_json(const json& j) {
     if (version > kSessionFormatVersion)
         fail("format.version", "file is format version " + std::to_string(version) +
                                    "; this build reads up to " + std::to_string(kSessionFormatVersion));
-    require_keys(j, "", {"format", "class", "settings", "evolution", "history", "rng", "generations",
-                         "current", "undo", "redo"}, /*allow_x=*/true);
+    // Version 1 also held an innovation history, which content-derived markings made
+    // unnecessary (neat/markings.h): it is dropped, and its effects' hidden nodes are renamed
+    // into one namespace for the whole session (its generator state), so they keep aligning.
+    std::optional<uint64_t> legacy_salt;
+    if (version == 1) {
+        require_keys(j, "", {"format", "class", "settings", "evolution", "history", "rng",
+                             "generations", "current", "undo", "redo"}, /*allow_x=*/true);
+        legacy_salt = neat::text_hash(dump(j["rng"]));
+    } else {
+        require_keys(j, "", {"format", "class", "settings", "evolution", "rng", "generations",
+                             "current", "undo", "redo"}, /*allow_x=*/true);
+    }
     SessionState st;
     std::tie(st.cls, st.settings) = class_settings_from_json(j["class"], j["settings"]);
     st.evolution = evolution_from_json(j["evolution"]);
-    st.history = history_from_json(j["history"]);
     st.rng = rng_from_json(j["rng"]);
     const json& gens = get_array(j["generations"], "generations", kMaxGenerations);
     if (gens.empty()) fail("generations", "a session holds at least one generation");
     const auto n = static_cast<int64_t>(gens.size());
     for (size_t i = 0; i < gens.size(); ++i)
-        st.generations.push_back(generation_from_json(gens[i], at("generations", i), gens.size()));
+        st.generations.push_back(generation_from_json(gens[i], at("generations", i), gens.size(), legacy_salt));
     st.current = static_cast<int>(get_int(j["current"], "current", 0, std::max<int64_t>(0, n - 1)));
     st.undo = get_ints(j["undo"], "undo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
     st.redo = get_ints(j["redo"], "redo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));

@@ -1,27 +1,7 @@
-// The session file: a whole iec::Session (iec/session.h) as versioned, strictly validated JSON,
-// so the editor can autosave after every action and reopen exactly where it was, after a crash
-// or kill -9 too. Version 1, written compact (one line) with keys in sorted order:
-//
-//   { "format":     {"name": "neatfx.session", "version": 1},
-//     "class":      "beam",                        // class of reset's candidates
-//     "settings":   { as the effect file's "settings" (io/effect_file.h), every field },
-//     "evolution":  { "strength": 1, "refine": false, "refine_power": 0.05, "keep_parent": true,
-//                     "weight_mutate_prob": 0.8, ..., "allowed_activations": ["tanh", ...] },
-//     "history":    { "next_node_id": 12, "next_innovation": 34, "generation": 5,
-//                     "connections": [[in, out, innovation], ...],        // this generation's
-//                     "splits": [[split, node, in_to_new, new_to_out], ...] },
-//     "rng":        ["16 hex digits" x 4],         // xoshiro256** state words
-//     "generations": [ { "parent": -1, "origin": "random" | "offspring" | "seed",
-//                        "bred_from": [slots], "selection": [slots], "source": "",
-//                        "candidates": [ nine effect-file objects (io::effect_to_json) ] } ],
-//     "current": 3, "undo": [0, 1, 2], "redo": [] }
-//
-// Rules (the loader): every field is required and unknown fields are refused (keys beginning
-// "x-" at the top level are ignored); candidates load through io::effect_from_json (so older
-// effect versions migrate); then Session::restore checks the whole (indices, the tree, the
-// innovation counters). Errors name the field ("generations[2].candidates[4].genome.nodes[3]
-// .id: ..."). A newer version, a wrong "format.name", text over kMaxSessionFileBytes or nested
-// deeper than 32 levels are refused before anything else.
+// The session file: a whole iec::Session as versioned, strictly validated JSON (compact, keys
+// sorted), autosaved after every action so the editor reopens where it was, after kill -9 too.
+// Candidates are effect-file objects (io/effect_file.h). Version 1 files (with an innovation
+// history) still load. Errors name the field ("generations[2].candidates[4].genome...").
 #pragma once
 
 #include <array>
@@ -44,7 +24,7 @@ struct SessionFileError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-inline constexpr int kSessionFormatVersion = 1;
+inline constexpr int kSessionFormatVersion = 2;
 inline constexpr size_t kMaxSessionFileBytes = size_t{256} << 20;  ///< bytes (~40 KB per generation of small genomes)
 
 /// The JSON object for `session` (format above).
@@ -74,7 +54,7 @@ public:
 
 private:
     struct Entry {
-        std::array<io::EffectFile, kCandidates> candidates;  ///< as they were serialized
+        std::array<evo::EffectAsset, kCandidates> candidates;  ///< as they were serialized
         std::string text;                                    ///< their JSON array, compact
     };
     std::vector<Entry> entries_;  ///< by generation index

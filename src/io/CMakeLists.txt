@@ -3,6 +3,5 @@ target_sources(neatfx_core PRIVATE
   bounded_read.cpp
   genome_json.cpp
   effect_file.cpp
-  effect_ops.cpp
 )
 target_link_libraries(neatfx_core PUBLIC nlohmann_json::nlohmann_json)

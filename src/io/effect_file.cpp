@@ -1,5 +1,5 @@
-// The effect file: JSON <-> EffectFile with strict, field-naming validation (io/effect_file.h,
-// docs/file-format.md), bounded reads and atomic saves.
+// The effect file: JSON <-> evo::EffectAsset with strict, field-naming validation
+// (io/effect_file.h, docs/file-format.md), the migrations, bounded reads and atomic saves.
 #include "io/effect_file.h"
 
 #include <algorithm>
@@ -11,19 +11,20 @@
 #include <fstream>
 #include <initializer_list>
 #include <limits>
+#include <unordered_map>
 
 #include "io/atomic_write.h"
 #include "io/bounded_read.h"
 #include "io/genome_json.h"
 #include "io/json_fields.h"
+#include "fx/settings_schema.h"
+#include "neat/markings.h"
 
 namespace neatfx::io {
 
 namespace {
 
 using nlohmann::json;
-using fx::EffectSettings;
-using fx::Vec3;
 
 constexpr const char* kFormatName = "neatfx.effect";
 constexpr size_t kMaxJsonDepth = 32;  ///< deepest nesting the format needs is 4
@@ -84,114 +85,103 @@ double float_for_json(float f) {
     return d;
 }
 
-// --- settings: one table, used to write, read and default every field ---------------------
+// --- settings: written and read from the schema table ---------------------------------------
 
-using S = EffectSettings;
-struct UintField { const char* name; uint32_t S::*member; };
-struct FloatField { const char* name; float S::*member; };
-struct Vec3Field { const char* name; Vec3 S::*member; };
-struct BoolField { const char* name; bool S::*member; };
+/// "shape_size.x" -> {"shape_size", "x"}; "ttl_min" -> {"ttl_min", ""}.
+std::pair<std::string_view, std::string_view> split_key(std::string_view key) {
+    const size_t dot = key.find('.');
+    if (dot == std::string_view::npos) return {key, {}};
+    return {key.substr(0, dot), key.substr(dot + 1)};
+}
 
-constexpr std::array kUintFields = {
-    UintField{"max_particles", &S::max_particles},   UintField{"burst_count", &S::burst_count},
-    UintField{"beams_per_system", &S::beams_per_system},
-    UintField{"control_points", &S::control_points}, UintField{"trail_length", &S::trail_length},
-};
-constexpr std::array kFloatFields = {
-    FloatField{"emission_rate", &S::emission_rate}, FloatField{"burst_interval", &S::burst_interval},
-    FloatField{"ttl_min", &S::ttl_min},             FloatField{"ttl_max", &S::ttl_max},
-    FloatField{"speed_scale", &S::speed_scale},     FloatField{"max_speed", &S::max_speed},
-    FloatField{"particle_size", &S::particle_size}, FloatField{"quad_size", &S::quad_size},
-    FloatField{"rise_speed", &S::rise_speed},       FloatField{"trail_interval", &S::trail_interval},
-    FloatField{"trail_size", &S::trail_size},
-};
-constexpr std::array kVec3Fields = {Vec3Field{"shape_size", &S::shape_size},
-                                    Vec3Field{"beam_target", &S::beam_target}};
-constexpr std::array kBoolFields = {
-    BoolField{"beam_pin_ends", &S::beam_pin_ends}, BoolField{"input_age", &S::input_age},
-    BoolField{"input_random", &S::input_random},   BoolField{"input_time", &S::input_time},
-    BoolField{"output_size", &S::output_size},     BoolField{"output_alpha", &S::output_alpha},
-};
-constexpr size_t kMaxTextureBytes = 4096;
-
-json settings_to_json(const S& s) {
-    json j = json::object();
-    for (const auto& f : kUintFields) j[f.name] = s.*f.member;
-    for (const auto& f : kFloatFields) j[f.name] = float_for_json(s.*f.member);
-    for (const auto& f : kVec3Fields) {
-        const Vec3& v = s.*f.member;
-        j[f.name] = {{"x", float_for_json(v.x)}, {"y", float_for_json(v.y)}, {"z", float_for_json(v.z)}};
+json field_to_json(const fx::EffectSettings& s, const fx::SettingField& f) {
+    switch (f.type) {
+        case fx::FieldType::Count: return s.*f.count;
+        case fx::FieldType::Number: return float_for_json(static_cast<float>(fx::field_value(s, f)));
+        case fx::FieldType::Flag: return s.*f.flag;
+        case fx::FieldType::Choice: {
+            const auto i = static_cast<size_t>(f.get_choice(s));
+            return i < f.choices.size() ? std::string(f.choices[i]) : std::string("?");
+        }
+        case fx::FieldType::Text: return s.*f.text;
     }
-    for (const auto& f : kBoolFields) j[f.name] = s.*f.member;
-    j["shape"] = std::string(fx::shape_name(s.shape));
-    j["blend"] = std::string(fx::blend_name(s.blend));
-    j["texture"] = s.texture;
+    return nullptr;
+}
+
+void field_from_json(const json& v, const std::string& w, const fx::SettingField& f,
+                     fx::EffectSettings& s) {
+    switch (f.type) {
+        case fx::FieldType::Count:
+            s.*f.count = static_cast<uint32_t>(get_u64(v, w, UINT32_MAX));
+            return;
+        case fx::FieldType::Number: fx::set_field_value(s, f, get_float(v, w)); return;
+        case fx::FieldType::Flag: s.*f.flag = get_bool(v, w); return;
+        case fx::FieldType::Choice: {
+            const std::string name = get_string(v, w, 64);
+            for (size_t i = 0; i < f.choices.size(); ++i)
+                if (f.choices[i] == name) return f.set_choice(s, static_cast<int>(i));
+            std::string names;
+            for (std::string_view n : f.choices) names += (names.empty() ? "" : ", ") + std::string(n);
+            fail(w, "unknown " + std::string(f.key) + " \"" + name + "\" (" + names + ")");
+        }
+        case fx::FieldType::Text: s.*f.text = get_string(v, w, static_cast<size_t>(f.hi)); return;
+    }
+}
+
+}  // namespace
+
+json settings_to_json(const fx::EffectSettings& s) {
+    json j = json::object();
+    for (const fx::SettingField& f : fx::settings_schema()) {
+        const auto [name, part] = split_key(f.key);
+        if (part.empty()) j[std::string(name)] = field_to_json(s, f);
+        else j[std::string(name)][std::string(part)] = field_to_json(s, f);
+    }
     return j;
 }
 
-/// Reads the fields present in `j` over `s` (the class defaults); refuses unknown fields.
-void settings_from_json(const json& j, S& s) {
+void settings_from_json(const json& j, fx::EffectSettings& s) {
     const std::string where = "settings";
     if (!j.is_object()) fail(where, "expected an object");
     for (auto it = j.begin(); it != j.end(); ++it) {
         const std::string& key = it.key();
         const std::string w = where + "." + key;
-        const json& v = it.value();
-        bool done = false;
-        for (const auto& f : kUintFields)
-            if (key == f.name) s.*f.member = static_cast<uint32_t>(get_u64(v, w, UINT32_MAX)), done = true;
-        for (const auto& f : kFloatFields)
-            if (key == f.name) s.*f.member = get_float(v, w), done = true;
-        for (const auto& f : kBoolFields)
-            if (key == f.name) s.*f.member = get_bool(v, w), done = true;
-        for (const auto& f : kVec3Fields) {
-            if (key != f.name) continue;
-            require_object(v, w, {"x", "y", "z"});
-            Vec3& out = s.*f.member;
-            if (v.contains("x")) out.x = get_float(v["x"], w + ".x");
-            if (v.contains("y")) out.y = get_float(v["y"], w + ".y");
-            if (v.contains("z")) out.z = get_float(v["z"], w + ".z");
-            done = true;
+        if (const fx::SettingField* f = fx::find_setting(key)) {
+            field_from_json(it.value(), w, *f, s);
+            continue;
         }
-        if (done) continue;
-        if (key == "shape") {
-            const auto shape = fx::shape_from_name(get_string(v, w, 64));
-            if (!shape) fail(w, "unknown shape \"" + v.get<std::string>() + "\"");
-            s.shape = *shape;
-        } else if (key == "blend") {
-            const auto blend = fx::blend_from_name(get_string(v, w, 64));
-            if (!blend) fail(w, "unknown blend mode \"" + v.get<std::string>() + "\" (additive, alpha)");
-            s.blend = *blend;
-        } else if (key == "texture") {
-            s.texture = get_string(v, w, kMaxTextureBytes);
-        } else {
-            fail(w, "unknown field");
+        // An object of components ("shape_size": {"x": ...}); each part optional.
+        bool known = false;
+        for (const fx::SettingField& f : fx::settings_schema()) known = known || split_key(f.key).first == key;
+        if (!known) fail(w, "unknown field");
+        if (!it.value().is_object()) fail(w, "expected an object");
+        for (auto c = it.value().begin(); c != it.value().end(); ++c) {
+            const fx::SettingField* f = fx::find_setting(key + "." + c.key());
+            if (!f) fail(w + "." + c.key(), "unknown field");
+            field_from_json(c.value(), w + "." + c.key(), *f, s);
         }
     }
-    if (const std::string err = fx::validate_settings(s); !err.empty())
-        throw EffectFileError("settings." + err);
 }
+
+namespace {
 
 // --- lineage, metadata, network -------------------------------------------------------------
 
 std::string get_id(const json& j, const std::string& where) {
-    std::string id = get_string(j, where, kMaxIdBytes);
-    for (const char c : id) {
-        const bool ok = (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
-                        c == '-' || c == '_' || c == '.';
-        if (!ok) fail(where, "ids may hold only letters, digits, '-', '_' and '.'");
-    }
+    std::string id = get_string(j, where, evo::kMaxIdBytes);
+    if (!evo::valid_effect_id(id)) fail(where, "ids may hold only letters, digits, '-', '_' and '.'");
     return id;
 }
 
-EffectLineage lineage_from_json(const json& j) {
+evo::Lineage lineage_from_json(const json& j) {
     require_object(j, "lineage", {"id", "parents", "generation"});
-    EffectLineage l;
+    evo::Lineage l;
     if (j.contains("id")) l.id = get_id(j["id"], "lineage.id");
     if (j.contains("parents")) {
         const json& p = j["parents"];
         if (!p.is_array()) fail("lineage.parents", "expected an array of ids");
-        if (p.size() > kMaxParents) fail("lineage.parents", "more than " + std::to_string(kMaxParents) + " parents");
+        if (p.size() > evo::kMaxParents)
+            fail("lineage.parents", "more than " + std::to_string(evo::kMaxParents) + " parents");
         for (size_t i = 0; i < p.size(); ++i)
             l.parents.push_back(get_id(p[i], "lineage.parents[" + std::to_string(i) + "]"));
     }
@@ -200,12 +190,13 @@ EffectLineage lineage_from_json(const json& j) {
     return l;
 }
 
-EffectMetadata metadata_from_json(const json& j) {
+evo::Metadata metadata_from_json(const json& j) {
     require_object(j, "metadata", {"name", "author", "notes"});
-    EffectMetadata m;
-    if (j.contains("name")) m.name = get_string(j["name"], "metadata.name", kMaxMetadataBytes);
-    if (j.contains("author")) m.author = get_string(j["author"], "metadata.author", kMaxMetadataBytes);
-    if (j.contains("notes")) m.notes = get_string(j["notes"], "metadata.notes", kMaxMetadataBytes);
+    evo::Metadata m;
+    constexpr size_t kMax = evo::kMaxMetadataBytes;
+    if (j.contains("name")) m.name = get_string(j["name"], "metadata.name", kMax);
+    if (j.contains("author")) m.author = get_string(j["author"], "metadata.author", kMax);
+    if (j.contains("notes")) m.notes = get_string(j["notes"], "metadata.notes", kMax);
     return m;
 }
 
@@ -228,11 +219,63 @@ void check_names(const json& j, const std::string& where, const std::vector<std:
 
 // --- versions -------------------------------------------------------------------------------
 
+/// Version 1 -> 2: content-derived markings (neat/markings.h). Input, bias and output nodes get
+/// the ids of their names (network.inputs / outputs give the names, genome order the columns),
+/// hidden nodes are renamed into the namespace `salt`, every innovation is recomputed from its
+/// endpoints, and the genome is written as genome version 2. An object whose network or genome
+/// is malformed is left for from_current to refuse with its usual message.
+void migrate_1_to_2(json& j, std::optional<uint64_t> salt) {
+    j["format"]["version"] = 2;
+    const auto net = j.find("network");
+    const auto genome_it = j.find("genome");
+    if (net == j.end() || genome_it == j.end() || !net->is_object()) return;
+    auto names = [&](const char* key) {
+        std::vector<std::string> out;
+        const auto it = net->find(key);
+        if (it == net->end() || !it->is_array()) return out;
+        for (const auto& n : *it)
+            if (n.is_string()) out.push_back(n.get<std::string>());
+        return out;
+    };
+    const std::vector<std::string> inputs = names("inputs"), outputs = names("outputs");
+    neat::Genome g;
+    try {
+        g = genome_from_json(*genome_it, "genome", /*feed_forward=*/false);
+    } catch (const GenomeJsonError& e) {
+        throw EffectFileError(e.what());
+    }
+    if (!salt) {
+        const auto lineage = j.find("lineage");
+        const bool has_id = lineage != j.end() && lineage->is_object() && lineage->contains("id") &&
+                            (*lineage)["id"].is_string() && !(*lineage)["id"].get<std::string>().empty();
+        salt = neat::text_hash(has_id ? (*lineage)["id"].get<std::string>() : genome_it->dump());
+    }
+    std::unordered_map<neat::NodeId, neat::NodeId> rename;
+    size_t in_k = 0, out_k = 0;
+    for (auto& n : g.nodes) {
+        neat::NodeId to = neat::legacy_node_id(*salt, n.id);
+        if (n.kind == neat::NodeKind::Input && in_k < inputs.size())
+            to = neat::io_node_id(n.kind, inputs[in_k++]);
+        else if (n.kind == neat::NodeKind::Output && out_k < outputs.size())
+            to = neat::io_node_id(n.kind, outputs[out_k++]);
+        else if (n.kind == neat::NodeKind::Bias)
+            to = neat::io_node_id(n.kind, "bias");
+        rename[n.id] = to;
+        n.id = to;
+    }
+    for (auto& c : g.connections) {
+        c.in = rename.at(c.in);
+        c.out = rename.at(c.out);
+    }
+    neat::remark_connections(g);
+    *genome_it = genome_to_json(g);
+}
+
 /// Migrations, the one place older files are brought up to date: kMigrations[v - 1] turns a
 /// version-v object into a version v + 1 object (and sets format.version). When the format
 /// changes: bump kEffectFormatVersion, append a migration, store a file under tests/io/data/v<N>/.
-using Migration = void (*)(json&);
-const std::array<Migration, kEffectFormatVersion - 1> kMigrations = {};
+using Migration = void (*)(json&, std::optional<uint64_t> salt);
+const std::array<Migration, kEffectFormatVersion - 1> kMigrations = {migrate_1_to_2};
 
 /// The format version the object declares; refuses a wrong name and a newer version.
 int format_version(const json& j) {
@@ -252,56 +295,60 @@ int format_version(const json& j) {
     return static_cast<int>(v);
 }
 
-EffectFile from_current(const json& j) {
+evo::EffectAsset from_current(const json& j) {
     require_object(j, "", {"format", "class", "settings", "network", "genome", "lineage", "metadata"},
                    /*allow_x=*/true);
-    EffectFile f;
+    fx::Effect e;
     const json& cls = required(j, "", "class");
     if (!cls.is_string()) fail("class", "expected a class name (generic, beam, plane, trail)");
     const auto c = fx::class_from_name(cls.get_ref<const std::string&>());
     if (!c) fail("class", "unknown class \"" + get_string(cls, "class", 64) + "\" (generic, beam, plane, trail)");
-    f.effect.cls = *c;
-    f.effect.settings = fx::default_settings(*c);
-    settings_from_json(required(j, "", "settings"), f.effect.settings);
+    e.cls = *c;
+    e.settings = fx::default_settings(*c);
+    settings_from_json(required(j, "", "settings"), e.settings);  // ranges: check_effect below
 
-    const fx::NetworkLayout layout = fx::effect_layout(f.effect);
+    const fx::NetworkLayout layout = fx::effect_layout(e);
     const json& net = required(j, "", "network");
     require_object(net, "network", {"inputs", "outputs"});
     const std::string what = std::string(fx::class_name(*c)) + " (with these settings' options)";
-    check_names(required(net, "network", "inputs"), "network.inputs", layout.inputs, what);
-    check_names(required(net, "network", "outputs"), "network.outputs", layout.outputs, what);
+    check_names(required(net, "network", "inputs"), "network.inputs", layout.input_names(), what);
+    check_names(required(net, "network", "outputs"), "network.outputs", layout.output_names(), what);
 
     try {
-        f.effect.genome = genome_from_json(required(j, "", "genome"), "genome", /*feed_forward=*/true);
-    } catch (const GenomeJsonError& e) {
-        throw EffectFileError(e.what());
+        e.genome = genome_from_json(required(j, "", "genome"), "genome", /*feed_forward=*/true);
+    } catch (const GenomeJsonError& err) {
+        throw EffectFileError(err.what());
     }
-    if (std::string err = fx::check_layout(f.effect.genome, layout); !err.empty())
-        throw EffectFileError(err);
+    for (size_t i = 0; i < e.genome.connections.size(); ++i) {
+        const auto& gene = e.genome.connections[i];
+        if (gene.innovation != neat::connection_innovation(gene.in, gene.out))
+            fail("genome.connections[" + std::to_string(i) + "].innovation",
+                 "is not the marking of its endpoints (neat::connection_innovation)");
+    }
+    evo::EffectAsset f;
+    std::string err;
+    auto checked = fx::CheckedEffect::check(std::move(e), &err);  // settings and layout, once
+    if (!checked) throw EffectFileError(err);
+    f.effect = std::move(*checked);
     if (j.contains("lineage")) f.lineage = lineage_from_json(j["lineage"]);
     if (j.contains("metadata")) f.metadata = metadata_from_json(j["metadata"]);
-    if (std::string err = fx::check_effect(f.effect); !err.empty()) throw EffectFileError(err);
     return f;
 }
 
-/// Where a key goes in written text: the order of docs/file-format.md (header, then the
-/// settings in EffectSettings order, the genome's own order); unknown keys last, alphabetically.
+/// Where a key goes in written text: the order of docs/file-format.md (header, the settings in
+/// schema order, the genome's own order); unknown keys last.
 int key_rank(const std::string& key) {
     static const std::vector<std::string> order = [] {
         std::vector<std::string> o = {"format", "name", "version", "class", "settings"};
-        for (const char* k : {"max_particles", "emission_rate", "burst_count", "burst_interval",
-                              "ttl_min", "ttl_max", "shape", "shape_size", "x", "y", "z",
-                              "speed_scale", "max_speed", "particle_size", "blend", "texture",
-                              "beam_target", "beams_per_system", "control_points", "beam_pin_ends",
-                              "quad_size", "rise_speed", "trail_length", "trail_interval",
-                              "trail_size", "input_age", "input_random", "input_time",
-                              "output_size", "output_alpha"})
-            o.emplace_back(k);
-        for (const char* k : {"network", "inputs", "outputs", "genome", "hidden_activation",
-                              "output_activation", "per_node_activation", "nodes", "id", "kind",
-                              "activation", "connections", "innovation", "in", "out", "weight",
-                              "enabled", "lineage", "parents", "generation", "metadata", "author",
-                              "notes"})
+        for (const fx::SettingField& f : fx::settings_schema()) {
+            const std::string head(split_key(f.key).first);
+            if (std::find(o.begin(), o.end(), head) == o.end()) o.push_back(head);
+        }
+        for (const char* k : {"x", "y", "z", "network", "inputs", "outputs", "genome",
+                              "hidden_activation", "output_activation", "per_node_activation",
+                              "nodes", "id", "kind", "activation", "connections", "innovation",
+                              "in", "out", "weight", "enabled", "lineage", "parents", "generation",
+                              "metadata", "author", "notes"})
             o.emplace_back(k);
         return o;
     }();
@@ -329,33 +376,35 @@ nlohmann::ordered_json in_file_order(const json& j) {
 
 }  // namespace
 
-json effect_to_json(const EffectFile& f) {
-    const fx::NetworkLayout layout = fx::effect_layout(f.effect);
+json effect_to_json(const evo::EffectAsset& f) {
+    const fx::Effect& e = f.effect.get();
+    const fx::NetworkLayout layout = fx::effect_layout(e);
     return {{"format", {{"name", kFormatName}, {"version", kEffectFormatVersion}}},
-            {"class", std::string(fx::class_name(f.effect.cls))},
-            {"settings", settings_to_json(f.effect.settings)},
-            {"network", {{"inputs", layout.inputs}, {"outputs", layout.outputs}}},
-            {"genome", genome_to_json(f.effect.genome)},
+            {"class", std::string(fx::class_name(e.cls))},
+            {"settings", settings_to_json(e.settings)},
+            {"network", {{"inputs", layout.input_names()}, {"outputs", layout.output_names()}}},
+            {"genome", genome_to_json(e.genome)},
             {"lineage", {{"id", f.lineage.id}, {"parents", f.lineage.parents},
                          {"generation", f.lineage.generation}}},
             {"metadata", {{"name", f.metadata.name}, {"author", f.metadata.author},
                           {"notes", f.metadata.notes}}}};
 }
 
-EffectFile effect_from_json(const json& j) {
+evo::EffectAsset effect_from_json(const json& j, std::optional<uint64_t> legacy_salt) {
     if (!j.is_object()) fail("file", "expected a JSON object");
     const int version = format_version(j);
     if (version == kEffectFormatVersion) return from_current(j);
     json migrated = j;
-    for (int v = version; v < kEffectFormatVersion; ++v) kMigrations[static_cast<size_t>(v - 1)](migrated);
+    for (int v = version; v < kEffectFormatVersion; ++v)
+        kMigrations[static_cast<size_t>(v - 1)](migrated, legacy_salt);
     return from_current(migrated);
 }
 
-std::string effect_to_text(const EffectFile& f) {
+std::string effect_to_text(const evo::EffectAsset& f) {
     return in_file_order(effect_to_json(f)).dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
-EffectFile effect_from_text(std::string_view text) {
+evo::EffectAsset effect_from_text(std::string_view text) {
     if (text.size() > kMaxEffectFileBytes)
         fail("file", std::to_string(text.size()) + " bytes is larger than the limit of " +
                          std::to_string(kMaxEffectFileBytes));
@@ -382,7 +431,7 @@ EffectFile effect_from_text(std::string_view text) {
     return effect_from_json(j);
 }
 
-EffectFile load_effect(const std::filesystem::path& path) {
+evo::EffectAsset load_effect(const std::filesystem::path& path) {
     std::string text;
     if (std::string err = read_file_bounded(path, kMaxEffectFileBytes, "an effect file", text); !err.empty())
         throw EffectFileError(err);
@@ -393,15 +442,10 @@ EffectFile load_effect(const std::filesystem::path& path) {
     }
 }
 
-void save_effect(const std::filesystem::path& path, const EffectFile& f) {
+void save_effect(const std::filesystem::path& path, const evo::EffectAsset& f) {
     if (std::string err = write_file_atomic(path, effect_to_text(f)); !err.empty())
         throw EffectFileError(err);
 }
 
-std::string new_effect_id(Rng& rng) {
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(rng.next()));
-    return buf;
-}
 
 }  // namespace neatfx::io

@@ -12,6 +12,7 @@
 #include <limits>
 #include <sstream>
 #include <unordered_map>
+#include <set>
 #include <unordered_set>
 
 namespace neatfx::io {
@@ -64,6 +65,33 @@ uint32_t get_u32(const json& j, const std::string& where) {
 
 bool get_bool(const json& j, const std::string& where) { return json_bool<GenomeJsonError>(j, where); }
 
+/// Version 2 writes ids as 16 hex digits (64-bit markings do not survive a double, the only
+/// number some JSON readers have); version 1 wrote small integers.
+std::string id_text(uint64_t id) {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(id));
+    return buf;
+}
+
+uint64_t get_id(const json& j, const std::string& where, int version) {
+    if (version == 1) return get_u32(j, where);
+    if (!j.is_string()) fail(where, "expected an id of 16 hex digits");
+    const std::string& s = j.get_ref<const std::string&>();
+    uint64_t v = 0;
+    bool ok = s.size() == 16;
+    for (const char c : s) {
+        const int d = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
+        ok = ok && d >= 0;
+        v = (v << 4) | static_cast<uint64_t>(d < 0 ? 0 : d);
+    }
+    if (!ok) fail(where, "expected an id of 16 lower-case hex digits, got \"" + s.substr(0, 40) + "\"");
+    return v;
+}
+
+int kind_rank(NodeKind k) {
+    return k == NodeKind::Input ? 0 : k == NodeKind::Bias ? 1 : k == NodeKind::Output ? 2 : 3;
+}
+
 neat::Activation get_activation(const json& j, const std::string& where) {
     if (!j.is_string()) fail(where, "expected an activation name");
     const auto a = neat::activation_from_name(j.get<std::string>());
@@ -87,22 +115,21 @@ void check_references(const neat::Genome& g, const std::string& where) {
     for (size_t i = 0; i < g.nodes.size(); ++i)
         if (!kinds.emplace(g.nodes[i].id, g.nodes[i].kind).second)
             fail(where + ".nodes[" + std::to_string(i) + "].id",
-                 "duplicate node id " + std::to_string(g.nodes[i].id));
+                 "duplicate node id " + id_text(g.nodes[i].id));
     std::unordered_set<neat::Innovation> innovations;
-    std::unordered_set<uint64_t> pairs;
+    std::set<std::pair<neat::NodeId, neat::NodeId>> pairs;
     for (size_t i = 0; i < g.connections.size(); ++i) {
         const auto& c = g.connections[i];
         const std::string w = where + ".connections[" + std::to_string(i) + "]";
         if (!innovations.insert(c.innovation).second)
-            fail(w + ".innovation", "duplicate innovation " + std::to_string(c.innovation));
-        if (!kinds.count(c.in)) fail(w + ".in", "no node with id " + std::to_string(c.in));
+            fail(w + ".innovation", "duplicate innovation " + id_text(c.innovation));
+        if (!kinds.count(c.in)) fail(w + ".in", "no node with id " + id_text(c.in));
         const auto out = kinds.find(c.out);
-        if (out == kinds.end()) fail(w + ".out", "no node with id " + std::to_string(c.out));
+        if (out == kinds.end()) fail(w + ".out", "no node with id " + id_text(c.out));
         if (out->second == NodeKind::Input || out->second == NodeKind::Bias)
             fail(w + ".out", "a connection cannot feed an input or bias node");
-        if (!pairs.insert((uint64_t{c.in} << 32) | c.out).second)
-            fail(w, "duplicates another connection " + std::to_string(c.in) + " -> " +
-                        std::to_string(c.out));
+        if (!pairs.insert({c.in, c.out}).second)
+            fail(w, "duplicates another connection " + id_text(c.in) + " -> " + id_text(c.out));
     }
 }
 
@@ -111,12 +138,13 @@ void check_references(const neat::Genome& g, const std::string& where) {
 json genome_to_json(const neat::Genome& g) {
     json nodes = json::array(), connections = json::array();
     for (const auto& n : g.nodes) {
-        nodes.push_back({{"id", n.id},
+        nodes.push_back({{"id", id_text(n.id)},
                          {"kind", kind_name(n.kind)},
                          {"activation", neat::activation_name(n.activation)}});
     }
     for (const auto& c : g.connections)
-        connections.push_back({{"innovation", c.innovation}, {"in", c.in}, {"out", c.out},
+        connections.push_back({{"innovation", id_text(c.innovation)}, {"in", id_text(c.in)},
+                               {"out", id_text(c.out)},
                                {"weight", c.weight}, {"enabled", c.enabled}});
     return {{"format", "neatfx.genome"},
             {"version", kGenomeFormatVersion},
@@ -134,8 +162,11 @@ neat::Genome genome_from_json(const json& j, const std::string& where, bool feed
     const json& format = field(j, where, "format");
     if (!format.is_string() || format.get<std::string>() != "neatfx.genome")
         fail(where + ".format", "expected \"neatfx.genome\"");
-    if (get_u32(field(j, where, "version"), where + ".version") != kGenomeFormatVersion)
-        fail(where + ".version", "unsupported version (this build reads 1)");
+    const uint32_t version = get_u32(field(j, where, "version"), where + ".version");
+    if (version < 1 || version > static_cast<uint32_t>(kGenomeFormatVersion))
+        fail(where + ".version", "unsupported version " + std::to_string(version) +
+                                     " (this build reads 1 to " + std::to_string(kGenomeFormatVersion) + ")");
+    const int v = static_cast<int>(version);
 
     neat::Genome g;
     g.hidden_activation =
@@ -152,7 +183,7 @@ neat::Genome genome_from_json(const json& j, const std::string& where, bool feed
         const std::string w = where + ".nodes[" + std::to_string(i) + "]";
         require_object(nodes[i], w, {"id", "kind", "activation"});
         neat::NodeGene n;
-        n.id = get_u32(field(nodes[i], w, "id"), w + ".id");
+        n.id = get_id(field(nodes[i], w, "id"), w + ".id", v);
         n.kind = get_kind(field(nodes[i], w, "kind"), w + ".kind");
         if (nodes[i].contains("activation"))
             n.activation = get_activation(nodes[i]["activation"], w + ".activation");
@@ -165,9 +196,9 @@ neat::Genome genome_from_json(const json& j, const std::string& where, bool feed
         const std::string w = where + ".connections[" + std::to_string(i) + "]";
         require_object(conns[i], w, {"innovation", "in", "out", "weight", "enabled"});
         neat::ConnectionGene c;
-        c.innovation = get_u32(field(conns[i], w, "innovation"), w + ".innovation");
-        c.in = get_u32(field(conns[i], w, "in"), w + ".in");
-        c.out = get_u32(field(conns[i], w, "out"), w + ".out");
+        c.innovation = get_id(field(conns[i], w, "innovation"), w + ".innovation", v);
+        c.in = get_id(field(conns[i], w, "in"), w + ".in", v);
+        c.out = get_id(field(conns[i], w, "out"), w + ".out", v);
         const json& weight = field(conns[i], w, "weight");
         if (!weight.is_number() || !std::isfinite(weight.get<double>()))
             fail(w + ".weight", "not a finite number");
@@ -181,8 +212,15 @@ neat::Genome genome_from_json(const json& j, const std::string& where, bool feed
         g.connections.push_back(c);
     }
     check_references(g, where);
-    std::stable_sort(g.nodes.begin(), g.nodes.end(),
-                     [](const auto& a, const auto& b) { return a.id < b.id; });
+    // Version 1 kept nodes by id, inputs and outputs in column order among them; version 2 keeps
+    // the input, bias and output nodes in file order (their column order), hidden nodes by id.
+    if (v == 1)
+        std::stable_sort(g.nodes.begin(), g.nodes.end(),
+                         [](const auto& a, const auto& b) { return a.id < b.id; });
+    std::stable_sort(g.nodes.begin(), g.nodes.end(), [](const auto& a, const auto& b) {
+        const int ra = kind_rank(a.kind), rb = kind_rank(b.kind);
+        return ra != rb ? ra < rb : (ra == 3 && a.id < b.id);
+    });
     std::stable_sort(g.connections.begin(), g.connections.end(),
                      [](const auto& a, const auto& b) { return a.innovation < b.innovation; });
     if (feed_forward && neat::has_cycle(g))

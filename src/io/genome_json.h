@@ -1,15 +1,7 @@
-// A genome as JSON (used by bench/genomes/ and, embedded, by the effect file). Strict: every
-// field is checked, unknown fields are refused, and errors name the field ("genome.nodes[3].kind:
-// ..."); the result also passes neat::check_genome. Format, version 1:
-//
-//   { "format": "neatfx.genome", "version": 1,
-//     "hidden_activation": "tanh", "output_activation": "tanh", "per_node_activation": false,
-//     "nodes": [ {"id": 0, "kind": "input"}, {"id": 11, "kind": "hidden", "activation": "sine"} ],
-//     "connections": [ {"innovation": 0, "in": 0, "out": 5, "weight": 0.5, "enabled": true} ] }
-//
-// kind is input | bias | output | hidden; activation names are neat::activation_name's; a
-// node's "activation" is optional on input (default tanh; written for every node so a round trip
-// is exact) and only matters for hidden nodes with per_node_activation.
+// A genome as JSON (bench/genomes/, and embedded in effect files). Strict: unknown fields are
+// refused, errors name the field ("genome.nodes[3].kind: ..."), the result passes
+// neat::check_genome. Version 2 writes ids as 16 hex digits; version 1 (small integers) still
+// loads. The format is in docs/file-format.md ("genome").
 #pragma once
 
 #include <cstddef>
@@ -28,7 +20,7 @@ struct GenomeJsonError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-inline constexpr int kGenomeFormatVersion = 1;
+inline constexpr int kGenomeFormatVersion = 2;  ///< written; 1 and 2 are read
 inline constexpr size_t kMaxGenomeNodes = 100000;         ///< refuse larger genomes
 inline constexpr size_t kMaxGenomeConnections = 1000000;  ///< refuse larger genomes
 inline constexpr double kMaxGenomeWeight = 1e6;  ///< |weight| above this is refused (mutation clamps to 8)

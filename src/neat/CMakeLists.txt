@@ -1,7 +1,7 @@
 target_sources(neatfx_core PRIVATE
   activation.cpp
   genome.cpp
-  innovation.cpp
+  markings.cpp
   mutation.cpp
   crossover.cpp
   species.cpp

@@ -49,11 +49,18 @@ Genome crossover(const Genome& a, double fitness_a, const Genome& b, double fitn
         const ConnectionGene* ga = i < a.connections.size() ? &a.connections[i] : nullptr;
         const ConnectionGene* gb = j < b.connections.size() ? &b.connections[j] : nullptr;
         ConnectionGene gene;
-        bool take = false;
-        if (ga && gb && ga->innovation == gb->innovation) {  // matching
+        bool take = false, matched = false;
+        if (ga && gb && ga->innovation == gb->innovation &&
+            (ga->in != gb->in || ga->out != gb->out)) {
+            // Two structures under one marking (a 64-bit hash collision, neat/markings.h): never
+            // aligned; a's gene is offered alone, b's dropped, so the child's markings stay unique.
+            gene = *ga;
+            take = true;
+            ++i, ++j;
+        } else if (ga && gb && ga->innovation == gb->innovation) {  // matching
             gene = rng.chance(0.5) ? *ga : *gb;
             gene.enabled = !keep_disabled(!ga->enabled || !gb->enabled);
-            take = true;
+            take = matched = true;
             ++i, ++j;
         } else if (ga && (!gb || ga->innovation < gb->innovation)) {  // disjoint/excess of a
             gene = *ga;
@@ -65,7 +72,7 @@ Genome crossover(const Genome& a, double fitness_a, const Genome& b, double fitn
             ++j;
         }
         if (!take) continue;
-        if (!gene.enabled && !(ga && gb && ga->innovation == gb->innovation))
+        if (!gene.enabled && !matched)
             gene.enabled = !keep_disabled(true);
         if (!can_inherit(child, gene, settings)) continue;
         inherit_node(child, a, b, gene.in, rng);

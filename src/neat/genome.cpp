@@ -1,17 +1,36 @@
 #include "neat/genome.h"
 
+#include "neat/markings.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <set>
 #include <unordered_map>
 #include <unordered_set>
 
 namespace neatfx::neat {
 
+namespace {
+
+/// Position of a kind in the node order: inputs, bias, outputs, hidden.
+int kind_rank(NodeKind k) {
+    switch (k) {
+        case NodeKind::Input: return 0;
+        case NodeKind::Bias: return 1;
+        case NodeKind::Output: return 2;
+        case NodeKind::Hidden: return 3;
+    }
+    return 3;
+}
+
+}  // namespace
+
 int Genome::node_index(NodeId id) const {
-    auto it = std::lower_bound(nodes.begin(), nodes.end(), id,
-                               [](const NodeGene& n, NodeId v) { return n.id < v; });
-    return (it != nodes.end() && it->id == id) ? static_cast<int>(it - nodes.begin()) : -1;
+    // Genomes hold tens of nodes: a linear scan beats a map, and the order is not by id.
+    for (size_t i = 0; i < nodes.size(); ++i)
+        if (nodes[i].id == id) return static_cast<int>(i);
+    return -1;
 }
 
 int Genome::connection_index(Innovation innovation) const {
@@ -44,8 +63,11 @@ Activation Genome::activation_of(const NodeGene& node) const {
 }
 
 void Genome::add_node(const NodeGene& node) {
-    auto it = std::lower_bound(nodes.begin(), nodes.end(), node.id,
-                               [](const NodeGene& n, NodeId v) { return n.id < v; });
+    const int rank = kind_rank(node.kind);
+    auto it = std::find_if(nodes.begin(), nodes.end(), [&](const NodeGene& n) {
+        const int r = kind_rank(n.kind);
+        return r > rank || (rank == 3 && r == 3 && n.id > node.id);
+    });
     nodes.insert(it, node);
 }
 
@@ -55,25 +77,35 @@ void Genome::add_connection(const ConnectionGene& gene) {
     connections.insert(it, gene);
 }
 
+MinimalLayout MinimalLayout::named(std::span<const std::string> in,
+                                   std::span<const std::string> out, bool bias) {
+    MinimalLayout l;
+    for (const auto& n : in) l.inputs.push_back(io_node_id(NodeKind::Input, n));
+    for (const auto& n : out) l.outputs.push_back(io_node_id(NodeKind::Output, n));
+    l.bias = bias;
+    return l;
+}
+
 Genome minimal_genome(const MinimalLayout& layout, Activation hidden, Activation output,
                       double weight_range, Rng& rng) {
     Genome g;
     g.hidden_activation = hidden;
     g.output_activation = output;
-    NodeId id = 0;
-    for (int i = 0; i < layout.num_inputs; ++i) g.nodes.push_back({id++, NodeKind::Input, hidden});
-    if (layout.bias) g.nodes.push_back({id++, NodeKind::Bias, hidden});
-    const NodeId first_output = id;
-    for (int o = 0; o < layout.num_outputs; ++o) g.nodes.push_back({id++, NodeKind::Output, output});
-    const int sources = layout.num_inputs + (layout.bias ? 1 : 0);
-    for (int s = 0; s < sources; ++s) {
-        for (int o = 0; o < layout.num_outputs; ++o) {
-            const auto innovation = static_cast<Innovation>(s * layout.num_outputs + o);
-            g.connections.push_back({innovation, static_cast<NodeId>(s),
-                                     first_output + static_cast<NodeId>(o),
-                                     rng.uniform(-weight_range, weight_range), true});
-        }
+    std::vector<NodeId> sources = layout.inputs;
+    for (NodeId id : layout.inputs) g.nodes.push_back({id, NodeKind::Input, hidden});
+    if (layout.bias) {
+        const NodeId bias = io_node_id(NodeKind::Bias, "bias");
+        g.nodes.push_back({bias, NodeKind::Bias, hidden});
+        sources.push_back(bias);
     }
+    for (NodeId id : layout.outputs) g.nodes.push_back({id, NodeKind::Output, output});
+    // Weights in source-major order (the order of the rng draws is part of the format).
+    for (NodeId s : sources)
+        for (NodeId o : layout.outputs)
+            g.connections.push_back({connection_innovation(s, o), s, o,
+                                     rng.uniform(-weight_range, weight_range), true});
+    std::sort(g.connections.begin(), g.connections.end(),
+              [](const ConnectionGene& a, const ConnectionGene& b) { return a.innovation < b.innovation; });
     return g;
 }
 
@@ -137,13 +169,21 @@ bool has_cycle(const Genome& genome) {
 }
 
 std::string check_genome(const Genome& genome, bool feed_forward) {
-    for (size_t i = 1; i < genome.nodes.size(); ++i)
-        if (genome.nodes[i - 1].id >= genome.nodes[i].id)
-            return "node ids not strictly increasing at node " + std::to_string(i);
+    std::unordered_set<NodeId> ids;
+    for (size_t i = 0; i < genome.nodes.size(); ++i) {
+        const NodeGene& n = genome.nodes[i];
+        if (!ids.insert(n.id).second) return "node " + std::to_string(i) + ": duplicate id";
+        if (i == 0) continue;
+        const NodeGene& p = genome.nodes[i - 1];
+        if (kind_rank(p.kind) > kind_rank(n.kind) ||
+            (n.kind == NodeKind::Hidden && p.kind == NodeKind::Hidden && p.id >= n.id))
+            return "node " + std::to_string(i) +
+                   ": out of order (inputs, bias, outputs, then hidden nodes by id)";
+    }
     for (size_t i = 1; i < genome.connections.size(); ++i)
         if (genome.connections[i - 1].innovation >= genome.connections[i].innovation)
             return "innovations not strictly increasing at connection " + std::to_string(i);
-    std::unordered_set<uint64_t> pairs;
+    std::set<std::pair<NodeId, NodeId>> pairs;
     for (size_t i = 0; i < genome.connections.size(); ++i) {
         const auto& c = genome.connections[i];
         const std::string where = "connection " + std::to_string(i) + " (innovation " +
@@ -156,7 +196,7 @@ std::string check_genome(const Genome& genome, bool feed_forward) {
         if (out_kind == NodeKind::Input || out_kind == NodeKind::Bias)
             return where + ": feeds an input or bias node";
         if (!std::isfinite(c.weight)) return where + ": weight is not a finite number";
-        if (!pairs.insert((uint64_t{c.in} << 32) | c.out).second)
+        if (!pairs.insert({c.in, c.out}).second)
             return where + ": duplicates another connection between the same nodes";
     }
     if (feed_forward && has_cycle(genome)) return "connections form a cycle in a feed-forward genome";

@@ -1,8 +1,6 @@
-// NEAT genome: node genes and connection genes with historical markings.
-//
-// Stanley and Miikkulainen, "Evolving Neural Networks through Augmenting Topologies",
-// Evolutionary Computation 10(2), 2002, section 3.1. Node ids and innovation numbers are
-// identities shared across a population, never indices into these vectors.
+// NEAT genome: node genes and connection genes with historical markings (Stanley and
+// Miikkulainen, "Evolving Neural Networks through Augmenting Topologies", 2002, section 3.1).
+// Node ids and innovations are identities (neat/markings.h), never indices into these vectors.
 #pragma once
 
 #include <cstdint>
@@ -15,8 +13,8 @@
 
 namespace neatfx::neat {
 
-using NodeId = uint32_t;      ///< identity of a node gene, shared across genomes; not an index
-using Innovation = uint32_t;  ///< historical marking of a connection gene; not an index
+using NodeId = uint64_t;      ///< identity of a node gene, the same in every genome; not an index
+using Innovation = uint64_t;  ///< marking of a connection gene: a function of its endpoints
 
 enum class NodeKind : uint8_t { Input, Bias, Output, Hidden };
 
@@ -40,7 +38,8 @@ struct ConnectionGene {
 };
 
 struct Genome {
-    std::vector<NodeGene> nodes;              ///< sorted by id; inputs, bias, outputs come first
+    /// Inputs (in column order), the bias, outputs (in column order), then hidden nodes by id.
+    std::vector<NodeGene> nodes;
     std::vector<ConnectionGene> connections;  ///< sorted by innovation
     Activation hidden_activation = Activation::Tanh;  ///< shared by all hidden nodes (paper III-B)
     Activation output_activation = Activation::Tanh;  ///< applied at output nodes
@@ -62,7 +61,8 @@ struct Genome {
     /// The activation a node applies: its own when per-node is on, else the genome's.
     Activation activation_of(const NodeGene& node) const;
 
-    /// Inserts keeping the sort orders.
+    /// Inserts keeping the orders: an input, bias or output after the others of its kind, a hidden
+    /// node by id.
     void add_node(const NodeGene& node);
     void add_connection(const ConnectionGene& gene);
 
@@ -70,20 +70,22 @@ struct Genome {
     friend bool operator==(const Genome&, const Genome&) = default;
 };
 
-/// Ids of the minimal genome's nodes: inputs 0..n_in-1, bias n_in (if any), then the outputs.
-/// The minimal connections use the fixed innovations in*n_out + out_offset, so every minimal
-/// genome of a layout aligns with every other, whenever it was made.
+/// What a minimal genome connects: input and output node ids in column order, and a bias.
 struct MinimalLayout {
-    int num_inputs = 0;   ///< without the bias
-    int num_outputs = 0;
+    std::vector<NodeId> inputs;   ///< without the bias
+    std::vector<NodeId> outputs;
     bool bias = true;
 
-    int num_nodes() const { return num_inputs + (bias ? 1 : 0) + num_outputs; }
-    int num_connections() const { return (num_inputs + (bias ? 1 : 0)) * num_outputs; }
+    /// Ids from names (neat::io_node_id): the same names give the same nodes in every genome.
+    static MinimalLayout named(std::span<const std::string> inputs,
+                               std::span<const std::string> outputs, bool bias = true);
+    int num_inputs() const { return static_cast<int>(inputs.size()); }
+    int num_outputs() const { return static_cast<int>(outputs.size()); }
 };
 
 /// Inputs (and bias) fully connected to the outputs, no hidden nodes; weights uniform in
-/// [-weight_range, weight_range] from `rng`.
+/// [-weight_range, weight_range] from `rng`. Markings come from the node ids, so every minimal
+/// genome of a layout aligns with every other, whenever it was made.
 Genome minimal_genome(const MinimalLayout& layout, Activation hidden, Activation output,
                       double weight_range, Rng& rng);
 
@@ -94,9 +96,10 @@ bool creates_cycle(const Genome& genome, NodeId in, NodeId out);
 /// True if the connection genes (enabled or not) contain a directed cycle.
 bool has_cycle(const Genome& genome);
 
-/// Checks the structural invariants (sorted unique ids and innovations, endpoints exist,
-/// nothing feeds an input or bias, finite weights, no duplicate in->out, and no cycle when
-/// `feed_forward`). Returns an empty string when valid, else what is wrong.
+/// Checks the structural invariants (the node order above, unique ids, sorted unique
+/// innovations, endpoints exist, nothing feeds an input or bias, finite weights, no duplicate
+/// in->out, and no cycle when `feed_forward`). Returns an empty string when valid, else what is
+/// wrong.
 std::string check_genome(const Genome& genome, bool feed_forward);
 
 /// 64-bit FNV-1a over every gene field: equal genomes hash equal (used by determinism tests).

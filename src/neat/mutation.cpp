@@ -33,8 +33,7 @@ void mutate_weights(Genome& genome, const MutationSettings& settings, Rng& rng) 
     }
 }
 
-bool mutate_add_connection(Genome& genome, const MutationSettings& settings,
-                           InnovationHistory& history, Rng& rng) {
+bool mutate_add_connection(Genome& genome, const MutationSettings& settings, Rng& rng) {
     const size_t n = genome.nodes.size();
     if (n == 0) return false;
     for (int attempt = 0; attempt < settings.add_connection_tries; ++attempt) {
@@ -45,23 +44,23 @@ bool mutate_add_connection(Genome& genome, const MutationSettings& settings,
         if (genome.has_connection(from.id, to.id)) continue;
         if (settings.feed_forward && creates_cycle(genome, from.id, to.id)) continue;
         const double w = rng.uniform(-settings.weight_replace_range, settings.weight_replace_range);
-        genome.add_connection({history.connection(from.id, to.id), from.id, to.id, w, true});
+        genome.add_connection({connection_innovation(from.id, to.id), from.id, to.id, w, true});
         return true;
     }
     return false;
 }
 
-bool mutate_add_node(Genome& genome, InnovationHistory& history, Rng& rng) {
+bool mutate_add_node(Genome& genome, Rng& rng) {
     std::vector<size_t> enabled;
     for (size_t i = 0; i < genome.connections.size(); ++i)
         if (genome.connections[i].enabled) enabled.push_back(i);
     if (enabled.empty()) return false;
     const ConnectionGene old = genome.connections[enabled[rng.below(enabled.size())]];
-    const SplitMarking m = history.split(genome, old.innovation);
+    const NodeId node = next_split_node_id(genome, old.innovation);
     genome.connections[genome.connection_index(old.innovation)].enabled = false;
-    genome.add_node({m.node, NodeKind::Hidden, genome.hidden_activation});
-    genome.add_connection({m.in_to_new, old.in, m.node, 1.0, true});
-    genome.add_connection({m.new_to_out, m.node, old.out, old.weight, true});
+    genome.add_node({node, NodeKind::Hidden, genome.hidden_activation});
+    genome.add_connection({connection_innovation(old.in, node), old.in, node, 1.0, true});
+    genome.add_connection({connection_innovation(node, old.out), node, old.out, old.weight, true});
     return true;
 }
 
@@ -94,14 +93,14 @@ bool mutate_node_activation(Genome& genome, const MutationSettings& settings, Rn
     return true;
 }
 
-bool mutate(Genome& genome, const MutationSettings& settings, InnovationHistory& history, Rng& rng) {
+bool mutate(Genome& genome, const MutationSettings& settings, Rng& rng) {
     bool structural = false;
     // As in the 2002 paper, a structural mutation and a weight mutation are alternatives:
     // an offspring that grew a node keeps its weights, so the new structure is tested as is.
     if (rng.chance(settings.add_node_prob)) {
-        structural = mutate_add_node(genome, history, rng);
+        structural = mutate_add_node(genome, rng);
     } else if (rng.chance(settings.add_connection_prob)) {
-        structural = mutate_add_connection(genome, settings, history, rng);
+        structural = mutate_add_connection(genome, settings, rng);
     } else {
         if (rng.chance(settings.weight_mutate_prob)) mutate_weights(genome, settings, rng);
         if (rng.chance(settings.toggle_enable_prob)) mutate_toggle_enable(genome, settings, rng);

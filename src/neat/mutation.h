@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "neat/genome.h"
-#include "neat/innovation.h"
+#include "neat/markings.h"
 #include "neat/random.h"
 
 namespace neatfx::neat {
@@ -26,23 +26,26 @@ struct MutationSettings {
     bool feed_forward = true;           ///< never create a cycle (recurrence off)
     /// Functions that activation mutations may pick (empty: the paper's Table I set).
     std::vector<Activation> allowed_activations;
+
+    friend bool operator==(const MutationSettings&, const MutationSettings&) = default;
 };
 
 /// Applies each mutation with its probability, as the 2002 paper does for offspring.
 /// Returns true if the structure changed (a node or connection was added).
-bool mutate(Genome& genome, const MutationSettings& settings, InnovationHistory& history, Rng& rng);
+/// Markings come from content (neat/markings.h), so no history is needed.
+bool mutate(Genome& genome, const MutationSettings& settings, Rng& rng);
 
 /// Perturbs each enabled-or-not weight (gaussian, weight_perturb_power) or replaces it.
 void mutate_weights(Genome& genome, const MutationSettings& settings, Rng& rng);
 
 /// Adds a connection between two unconnected nodes (no duplicates, nothing into an input or
 /// bias, no cycle when feed_forward). Returns false if no valid pair was found.
-bool mutate_add_connection(Genome& genome, const MutationSettings& settings,
-                           InnovationHistory& history, Rng& rng);
+bool mutate_add_connection(Genome& genome, const MutationSettings& settings, Rng& rng);
 
 /// Splits a random enabled connection in->out: in->new with weight 1, new->out with the old
-/// weight, the old gene disabled. Returns false if there is no enabled connection.
-bool mutate_add_node(Genome& genome, InnovationHistory& history, Rng& rng);
+/// weight, the old gene disabled; the new node is next_split_node_id. Returns false if there is no
+/// enabled connection.
+bool mutate_add_node(Genome& genome, Rng& rng);
 
 /// Flips the enabled flag of one random connection; re-enabling respects feed_forward.
 bool mutate_toggle_enable(Genome& genome, const MutationSettings& settings, Rng& rng);

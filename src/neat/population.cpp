@@ -8,7 +8,7 @@ namespace neatfx::neat {
 
 Population::Population(const NeatSettings& s, const MinimalLayout& layout, Activation hidden,
                        Activation output, uint64_t seed)
-    : settings(s), history(InnovationHistory::for_layout(layout)), rng(seed) {
+    : settings(s), rng(seed) {
     speciation.threshold = s.compatibility_threshold;
     const int n = std::max(1, s.population_size);
     for (int i = 0; i < n; ++i)
@@ -103,7 +103,6 @@ void Population::next_generation() {
     }
     const std::vector<int> quota = offspring_quotas(shared, allowed, size);
 
-    history.new_generation();
     std::vector<Genome> next;
     next.reserve(size);
     const MutationSettings& ms = settings.mutation;
@@ -124,7 +123,7 @@ void Population::next_generation() {
             Genome child;
             if (pool == 1 || rng.chance(settings.mutate_only_prob)) {
                 child = genomes[mom];
-                mutate(child, ms, history, rng);
+                mutate(child, ms, rng);
             } else {
                 int dad = ranked[rng.below(pool)];
                 if (all.size() > 1 && rng.chance(settings.interspecies_mate_prob)) {
@@ -133,7 +132,7 @@ void Population::next_generation() {
                 }
                 child = crossover(genomes[mom], fitness[mom], genomes[dad], fitness[dad],
                                   settings.crossover, rng);
-                if (mom == dad || !rng.chance(settings.mate_only_prob)) mutate(child, ms, history, rng);
+                if (mom == dad || !rng.chance(settings.mate_only_prob)) mutate(child, ms, rng);
             }
             next.push_back(std::move(child));
         }

@@ -9,7 +9,6 @@
 
 #include "neat/crossover.h"
 #include "neat/genome.h"
-#include "neat/innovation.h"
 #include "neat/mutation.h"
 #include "neat/random.h"
 #include "neat/species.h"
@@ -43,7 +42,6 @@ struct Population {
     std::vector<Genome> genomes;
     std::vector<double> fitness;  ///< set by the caller before next_generation(); >= 0
     SpeciationState speciation;
-    InnovationHistory history;
     Rng rng;
     uint64_t generation = 0;
     double best_fitness_ever = -1.0;

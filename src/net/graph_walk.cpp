@@ -1,5 +1,6 @@
 #include "net/graph_walk.h"
 
+#include <algorithm>
 #include <unordered_map>
 
 #include "net/activation.h"
@@ -41,6 +42,9 @@ GraphWalkNetwork GraphWalkNetwork::build(const neat::Genome& genome) {
     for (size_t head = 0; head < ready.size(); ++head) {
         const int i = ready[head];
         const auto& node = genome.nodes[i];
+        // Incoming by source in genome node order, as net::compile sums them.
+        std::sort(incoming[i].begin(), incoming[i].end(),
+                  [](const auto& x, const auto& y) { return x.source < y.source; });
         if (node.kind == NodeKind::Hidden || node.kind == NodeKind::Output)
             net.order.push_back({i, genome.activation_of(node), incoming[i]});
         for (int to : outgoing[i])

@@ -186,7 +186,7 @@ Program compile(const neat::Genome& g) {
         }
     }
 
-    // Computed nodes ordered by (depth, node id); nodes are sorted by id already.
+    // Computed nodes ordered by depth, ties in genome node order (outputs, then hidden by id).
     std::vector<uint32_t> order;
     for (uint32_t i = 0; i < n; ++i)
         if (live[i] && !is_source_kind(g.nodes[i].kind)) order.push_back(i);
@@ -231,8 +231,13 @@ Program compile(const neat::Genome& g) {
         node.activation = g.activation_of(g.nodes[v]);
         node.first_edge = p.num_edges();
         node.depth = depth[v];
-        for (uint32_t c : a.in[v]) {  // innovation order
-            const uint32_t u = a.from[c];
+        // Sources in genome node order (inputs in column order, the bias, outputs, hidden nodes
+        // by id): a canonical order, independent of how genes are marked, that the graph walk
+        // repeats (net/graph_walk.cpp), so every evaluator sums in the same order.
+        std::vector<std::pair<uint32_t, uint32_t>> edges;  // (source node index, connection)
+        for (uint32_t c : a.in[v]) edges.push_back({a.from[c], c});
+        std::sort(edges.begin(), edges.end());
+        for (const auto& [u, c] : edges) {
             p.edge_source.push_back(recurrent[c] ? slot[u] : dense[u]);
             p.edge_target.push_back(dense[v]);
             p.edge_weight.push_back(static_cast<float>(g.connections[c].weight));

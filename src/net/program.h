@@ -5,16 +5,17 @@
 // connections; nodes that cannot reach an output, or are not reached from an input or the bias,
 // are pruned (outputs are always kept; an output with no incoming connection evaluates its
 // activation of 0); the remaining nodes are ordered by depth (inputs 0; a node sits one deeper
-// than its deepest non-recurrent source), ties by node id; connections are flat arrays grouped by
-// target in evaluation order, in innovation order within a target, so each node sums its
-// incoming sources in a fixed order every evaluator repeats.
+// than its deepest non-recurrent source), ties in genome order; connections are flat arrays
+// grouped by target in evaluation order, by the source's genome node order within a target, so
+// each node sums its incoming sources in a fixed order every evaluator repeats, whatever the
+// markings.
 //
 // Dense value indices (never node ids) lay the value array out as
 //   [ inputs (genome input order) | bias (if the genome has one) | state slots | computed nodes ]
 // and the computed nodes appear in evaluation order. An output is one of the computed nodes.
 //
 // Recurrence (semantics). A connection is *recurrent* when it is a back edge of a depth-first
-// search from the inputs then the bias, in node id order, following outgoing connections in
+// search from the inputs then the bias, in genome node order, following outgoing connections in
 // innovation order; a self-loop is always one. A feed-forward genome has none. A recurrent
 // connection reads its source's value from the *previous* activation of the same particle; every
 // other connection reads the value computed earlier in the same activation. So a signal crosses

@@ -18,7 +18,7 @@ void cross_fade(Image& a, const Image& b, double wa) {
 
 }  // namespace
 
-std::optional<Flipbook> render_flipbook(const fx::Effect& effect, FrameOptions frame,
+std::optional<Flipbook> render_flipbook(const fx::CheckedEffect& effect, FrameOptions frame,
                                         const FlipbookOptions& o, Renderer& renderer,
                                         const std::function<void(int, int)>& progress,
                                         std::string* error) {

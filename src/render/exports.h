@@ -39,7 +39,7 @@ struct Flipbook {
 /// background, converted to straight alpha and bled, placed left to right then top to bottom.
 /// `frame` supplies everything else (seed, camera, style; its size and background are
 /// replaced). nullopt with *error on a bad option or a GL failure.
-std::optional<Flipbook> render_flipbook(const fx::Effect& effect, FrameOptions frame,
+std::optional<Flipbook> render_flipbook(const fx::CheckedEffect& effect, FrameOptions frame,
                                         const FlipbookOptions& options, Renderer& renderer,
                                         const std::function<void(int, int)>& progress,
                                         std::string* error);

@@ -13,7 +13,7 @@ uint64_t steps_for_time(double seconds) {
     return static_cast<uint64_t>(std::llround(std::min(seconds, 1e7) / fx::kFixedStep));
 }
 
-OrbitCamera auto_frame(const fx::Effect& effect, uint64_t seed, float fov_deg, float aspect) {
+OrbitCamera auto_frame(const fx::CheckedEffect& effect, uint64_t seed, float fov_deg, float aspect) {
     OrbitCamera cam;
     cam.fov_deg = fov_deg;
     fx::System probe(effect, seed);
@@ -37,7 +37,7 @@ OrbitCamera auto_frame(const fx::Effect& effect, uint64_t seed, float fov_deg, f
         hi[a] = v[std::min(v.size() - 1, v.size() * 98 / 100)];
     }
     const glm::vec3 centre = 0.5f * (lo + hi);
-    const float pad = effect.settings.particle_size;
+    const float pad = effect->settings.particle_size;
     lo -= glm::vec3(pad);
     hi += glm::vec3(pad);
     // The nearest distance at which all eight corners of the box project inside 90% of the
@@ -66,20 +66,15 @@ OrbitCamera auto_frame(const fx::Effect& effect, uint64_t seed, float fov_deg, f
     return cam;
 }
 
-std::optional<OffscreenEffect> OffscreenEffect::create(const fx::Effect& effect,
+std::optional<OffscreenEffect> OffscreenEffect::create(const fx::CheckedEffect& effect,
                                                        const FrameOptions& options,
                                                        Renderer& renderer, std::string* error) {
-    const std::string problem = fx::check_effect(effect);
-    if (!problem.empty()) {
-        if (error != nullptr) *error = "effect cannot run: " + problem;
-        return std::nullopt;
-    }
     auto target = RenderTarget::create(options.width, options.height, options.samples, error);
     if (!target) return std::nullopt;
     return OffscreenEffect(effect, options, renderer, std::move(*target));
 }
 
-OffscreenEffect::OffscreenEffect(const fx::Effect& effect, const FrameOptions& options,
+OffscreenEffect::OffscreenEffect(const fx::CheckedEffect& effect, const FrameOptions& options,
                                  Renderer& renderer, RenderTarget target)
     : effect_(effect), options_(options), renderer_(&renderer), target_(std::move(target)) {
     system_.emplace(effect_, options_.seed);
@@ -88,8 +83,8 @@ OffscreenEffect::OffscreenEffect(const fx::Effect& effect, const FrameOptions& o
         camera_.pitch_deg = options_.camera->pitch_deg;
         camera_.distance = options_.camera->distance;
         camera_.fov_deg = options_.fov_deg;
-        if (effect_.cls == fx::EffectClass::Beam) {
-            const fx::Vec3 t = effect_.settings.beam_target;
+        if (effect_->cls == fx::EffectClass::Beam) {
+            const fx::Vec3 t = effect_->settings.beam_target;
             camera_.target = 0.5f * glm::vec3(t.x, t.y, t.z);
         }
     } else {

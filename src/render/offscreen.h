@@ -57,8 +57,8 @@ uint64_t steps_for_time(double seconds);
 class OffscreenEffect {
 public:
     /// Builds the system and the target (needs a current context; `renderer` must outlive
-    /// this). nullopt with *error when the effect cannot run or the target cannot be made.
-    static std::optional<OffscreenEffect> create(const fx::Effect& effect,
+    /// this). nullopt with *error when the target cannot be made.
+    static std::optional<OffscreenEffect> create(const fx::CheckedEffect& effect,
                                                  const FrameOptions& options, Renderer& renderer,
                                                  std::string* error = nullptr);
 
@@ -73,10 +73,10 @@ public:
     const FrameOptions& options() const { return options_; }
 
 private:
-    OffscreenEffect(const fx::Effect& effect, const FrameOptions& options, Renderer& renderer,
+    OffscreenEffect(const fx::CheckedEffect& effect, const FrameOptions& options, Renderer& renderer,
                     RenderTarget target);
 
-    fx::Effect effect_;
+    fx::CheckedEffect effect_;
     FrameOptions options_;
     Renderer* renderer_;
     RenderTarget target_;
@@ -86,6 +86,6 @@ private:
 
 /// The auto-framed camera for `effect` with `seed` for a view of aspect width / height (see
 /// the header comment).
-OrbitCamera auto_frame(const fx::Effect& effect, uint64_t seed, float fov_deg, float aspect = 1.0f);
+OrbitCamera auto_frame(const fx::CheckedEffect& effect, uint64_t seed, float fov_deg, float aspect = 1.0f);
 
 }  // namespace neatfx::render

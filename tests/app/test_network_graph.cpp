@@ -7,7 +7,6 @@
 #include "app/network_graph.h"
 #include "fx/effect.h"
 #include "fx/layout.h"
-#include "neat/innovation.h"
 #include "neat/mutation.h"
 
 namespace neatfx::app {
@@ -22,7 +21,7 @@ const GraphNode* find(const GraphLayout& g, const std::string& label) {
 
 TEST(NetworkGraph, MinimalGenericGenomeHasTwoRowsWithThePaperLabels) {
     Rng rng(3);
-    const fx::Effect e = fx::random_effect(fx::EffectClass::Generic, rng);
+    const fx::Effect e = fx::random_effect(fx::EffectClass::Generic, rng).get();
     const GraphLayout g = layout_network(e.genome, fx::effect_layout(e));
     EXPECT_EQ(g.rows, 2);
     for (const char* in : {"Px", "Py", "Pz", "Dc", "bias"}) {
@@ -48,26 +47,25 @@ TEST(NetworkGraph, MinimalGenericGenomeHasTwoRowsWithThePaperLabels) {
 
 TEST(NetworkGraph, HiddenNodesSitBetweenByDepth) {
     Rng rng(5);
-    fx::Effect e = fx::random_effect(fx::EffectClass::Beam, rng);
+    fx::Effect e = fx::random_effect(fx::EffectClass::Beam, rng).edit();
     const auto layout = fx::effect_layout(e);
-    auto history = neat::InnovationHistory::for_layout(layout.minimal());
     // Split one connection, then split the new node's outgoing connection: a chain of two.
-    ASSERT_TRUE(neat::mutate_add_node(e.genome, history, rng));
+    ASSERT_TRUE(neat::mutate_add_node(e.genome, rng));
     const neat::NodeId first = e.genome.nodes.back().id;
     const auto out_of_first = std::find_if(e.genome.connections.begin(), e.genome.connections.end(),
                                            [&](const neat::ConnectionGene& c) { return c.in == first && c.enabled; });
     ASSERT_NE(out_of_first, e.genome.connections.end());
     // Disable every other enabled connection so the next split must be first -> out.
     for (auto& c : e.genome.connections) c.enabled = c.in == first && c.out == out_of_first->out;
-    ASSERT_TRUE(neat::mutate_add_node(e.genome, history, rng));
+    ASSERT_TRUE(neat::mutate_add_node(e.genome, rng));
     const GraphLayout g = layout_network(e.genome, layout);
     EXPECT_EQ(g.rows, 4);  // inputs, depth 1, depth 2, outputs
-    const GraphNode* h1 = find(g, std::string("h").append(std::to_string(first)));
-    ASSERT_NE(h1, nullptr);
-    const GraphNode* h2 = nullptr;
+    const GraphNode *h1 = nullptr, *h2 = nullptr;
     for (const auto& n : g.nodes) {
-        if (n.kind == neat::NodeKind::Hidden && n.id != first) h2 = &n;
+        if (n.kind == neat::NodeKind::Hidden) (n.id == first ? h1 : h2) = &n;
     }
+    ASSERT_NE(h1, nullptr);
+    EXPECT_EQ(h1->label.substr(0, 1), "h");  // hidden nodes are numbered h1, h2, ...
     ASSERT_NE(h2, nullptr);
     EXPECT_GT(h1->y, 0.0f);
     EXPECT_LT(h1->y, h2->y);
@@ -79,7 +77,7 @@ TEST(NetworkGraph, HiddenNodesSitBetweenByDepth) {
 
 TEST(NetworkGraph, EdgeNearFindsTheSegmentUnderThePointer) {
     Rng rng(9);
-    const fx::Effect e = fx::random_effect(fx::EffectClass::Plane, rng);
+    const fx::Effect e = fx::random_effect(fx::EffectClass::Plane, rng).get();
     const GraphLayout g = layout_network(e.genome, fx::effect_layout(e));
     ASSERT_FALSE(g.edges.empty());
     const GraphEdge& target = g.edges.front();

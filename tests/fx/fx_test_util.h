@@ -8,67 +8,75 @@
 #include <tuple>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "fx/effect.h"
 #include "fx/system.h"
 #include "neat/genome.h"
-#include "neat/innovation.h"
+#include "neat/markings.h"
 #include "neat/mutation.h"
 
 namespace neatfx::fx::testing {
 
-/// A genome of `layout`: inputs ids 0.., the bias next, then the outputs; connections
-/// (input name or "bias", output name, weight); Identity outputs, so output = weighted sum.
+/// A genome of `layout` (its input, bias and output nodes); connections (input name or "bias",
+/// output name, weight); Identity outputs, so output = weighted sum.
 inline neat::Genome wired_genome(const NetworkLayout& layout,
                                  std::initializer_list<std::tuple<std::string, std::string, double>> wires,
                                  neat::Activation output = neat::Activation::Identity) {
-    neat::Genome g;
-    g.hidden_activation = neat::Activation::Tanh;
-    g.output_activation = output;
-    const auto ni = static_cast<neat::NodeId>(layout.inputs.size());
-    for (neat::NodeId i = 0; i < ni; ++i) g.add_node({i, neat::NodeKind::Input, neat::Activation::Identity});
-    g.add_node({ni, neat::NodeKind::Bias, neat::Activation::Identity});
-    for (size_t o = 0; o < layout.outputs.size(); ++o)
-        g.add_node({ni + 1 + static_cast<neat::NodeId>(o), neat::NodeKind::Output, output});
+    Rng unused(0);
+    neat::Genome g = neat::minimal_genome(layout.minimal(), neat::Activation::Tanh, output, 0.0, unused);
+    g.connections.clear();
+    const std::vector<std::string> inputs = layout.input_names(), outputs = layout.output_names();
     auto in_id = [&](const std::string& name) -> neat::NodeId {
-        if (name == "bias") return ni;
-        for (size_t i = 0; i < layout.inputs.size(); ++i)
-            if (layout.inputs[i] == name) return static_cast<neat::NodeId>(i);
+        if (name == "bias") return neat::io_node_id(neat::NodeKind::Bias, "bias");
+        for (const auto& n : inputs)
+            if (n == name) return neat::io_node_id(neat::NodeKind::Input, n);
         throw std::invalid_argument("no input " + name);
     };
     auto out_id = [&](const std::string& name) -> neat::NodeId {
-        for (size_t o = 0; o < layout.outputs.size(); ++o)
-            if (layout.outputs[o] == name) return ni + 1 + static_cast<neat::NodeId>(o);
+        for (const auto& n : outputs)
+            if (n == name) return neat::io_node_id(neat::NodeKind::Output, n);
         throw std::invalid_argument("no output " + name);
     };
-    neat::Innovation innov = 0;
-    for (const auto& [in, out, w] : wires) g.add_connection({innov++, in_id(in), out_id(out), w, true});
+    for (const auto& [in, out, w] : wires) {
+        const neat::NodeId a = in_id(in), b = out_id(out);
+        g.add_connection({neat::connection_innovation(a, b), a, b, w, true});
+    }
     return g;
 }
 
 /// An effect of `cls` with the given settings and a genome built by `wired_genome`.
-inline Effect wired_effect(EffectClass cls, const EffectSettings& s,
-                           std::initializer_list<std::tuple<std::string, std::string, double>> wires) {
+inline CheckedEffect wired_effect(EffectClass cls, const EffectSettings& s,
+                                  std::initializer_list<std::tuple<std::string, std::string, double>> wires) {
     Effect e;
     e.cls = cls;
     e.settings = s;
     e.genome = wired_genome(network_layout(cls, s), wires);
-    return e;
+    return CheckedEffect::check_or_throw(std::move(e));
 }
 
 /// A random effect of `cls` mutated `generations` times (hidden nodes, new connections,
 /// recurrent ones too), with hidden activation `act`.
-inline Effect evolved_effect(EffectClass cls, neat::Activation act, uint64_t seed, int generations = 30) {
+inline CheckedEffect evolved_effect(EffectClass cls, neat::Activation act, uint64_t seed, int generations = 30) {
     Rng rng(seed);
-    Effect e = random_effect(cls, rng, act);
-    neat::InnovationHistory history = neat::InnovationHistory::for_layout(effect_layout(e).minimal());
+    Effect e = random_effect(cls, rng, act).edit();
     neat::MutationSettings ms;
     ms.add_node_prob = 0.5;
     ms.add_connection_prob = 0.6;
     ms.feed_forward = false;  // recurrent connections too: network state slots
-    for (int g = 0; g < generations; ++g) neat::mutate(e.genome, ms, history, rng);
+    for (int g = 0; g < generations; ++g) neat::mutate(e.genome, ms, rng);
     e.genome.hidden_activation = act;
-    return e;
+    return CheckedEffect::check_or_throw(std::move(e));
+}
+
+/// A hand-built effect checked, for a System (throws with the reason if it cannot run).
+inline CheckedEffect checked(Effect e) { return CheckedEffect::check_or_throw(std::move(e)); }
+
+/// `e` with settings `s` (the layout options must stay), checked again.
+inline CheckedEffect with_settings(const CheckedEffect& e, const EffectSettings& s) {
+    Effect draft = e.edit();
+    draft.settings = s;
+    return CheckedEffect::check_or_throw(std::move(draft));
 }
 
 /// True if every float of the live state is finite.

@@ -16,7 +16,7 @@ using testing::wired_effect;
 constexpr float kTol = 2e-5f;
 
 EffectSettings beam_settings() {
-    EffectSettings s;
+    EffectSettings s = default_settings(EffectClass::Generic);
     s.beams_per_system = 5;
     s.control_points = 7;
     s.beam_target = {4.0f, 1.0f, -2.0f};
@@ -62,7 +62,7 @@ TEST(Beam, ControlPointsAreJitteredByTheGenerationShape) {
 TEST(Beam, NetworkReadsPositionsAndDistanceToTarget) {
     EffectSettings s = beam_settings();
     s.shape = Shape::Box;
-    const Effect e = wired_effect(EffectClass::Beam, s,
+    const CheckedEffect e = wired_effect(EffectClass::Beam, s,
                                   {{"Px", "Vx", 1.0}, {"Py", "Vy", -1.0}, {"Pz", "Vz", 0.5},
                                    {"Dt", "R", 1.0}, {"Dt", "G", -0.3}, {"bias", "B", 1.0}});
     System sys(e, 3);
@@ -103,8 +103,8 @@ TEST(Beam, BezierCurveStartsAndEndsAtItsEndControlPoints) {
     EffectSettings s = beam_settings();
     s.shape = Shape::Box;
     Rng rng(4);
-    Effect e = random_effect(EffectClass::Beam, rng);
-    e.settings = s;
+    CheckedEffect e = random_effect(EffectClass::Beam, rng);
+    e = testing::with_settings(e, s);
     System sys(e, 4);
     for (int i = 0; i < 20; ++i) sys.step_fixed();
     for (size_t b = 0; b < sys.count(); ++b) {
@@ -121,8 +121,8 @@ TEST(Beam, BeamsRespawnByTheirTimeToLive) {
     s.ttl_min = 0.2f;
     s.ttl_max = 0.5f;
     Rng rng(5);
-    Effect e = random_effect(EffectClass::Beam, rng, neat::Activation::Sine);
-    e.settings = s;
+    CheckedEffect e = random_effect(EffectClass::Beam, rng, neat::Activation::Sine);
+    e = testing::with_settings(e, s);
     System sys(e, 5);
     std::vector<int> reborn(s.beams_per_system, 0);
     std::vector<float> last_age(s.beams_per_system, 0.0f);
@@ -149,8 +149,8 @@ TEST(Beam, PinnedEndsStayAtSystemAndTarget) {
     s.beam_pin_ends = true;
     s.shape = Shape::Sphere;
     Rng rng(6);
-    Effect e = random_effect(EffectClass::Beam, rng);
-    e.settings = s;
+    CheckedEffect e = random_effect(EffectClass::Beam, rng);
+    e = testing::with_settings(e, s);
     System sys(e, 6);
     for (int i = 0; i < 100; ++i) sys.step_fixed();
     for (size_t b = 0; b < sys.count(); ++b) {

@@ -18,7 +18,7 @@ using testing::wired_effect;
 constexpr float kTol = 2e-5f;  // net/'s tanh is within ~1e-6 of libm's
 
 EffectSettings echo_settings() {
-    EffectSettings s;
+    EffectSettings s = default_settings(EffectClass::Generic);
     s.max_particles = 300;
     s.emission_rate = 0.0f;
     s.burst_count = 200;
@@ -47,7 +47,7 @@ float colour(float o) { return (std::tanh(o) + 1.0f) * 0.5f; }
 
 TEST(Generic, NetworkReadsPositionsAndDistanceToCentre) {
     const EffectSettings s = echo_settings();
-    const Effect e = wired_effect(EffectClass::Generic, s,
+    const CheckedEffect e = wired_effect(EffectClass::Generic, s,
                                   {{"Px", "Vx", 1.0}, {"Py", "Vy", 1.0}, {"Pz", "Vz", 1.0},
                                    {"Dc", "R", 1.0}, {"bias", "G", 0.5}, {"Px", "B", -2.0}});
     // The system sits away from the origin: the network sees positions relative to it.
@@ -80,7 +80,7 @@ TEST(Generic, NetworkReadsPositionsAndDistanceToCentre) {
 
 TEST(Generic, VelocityAndColourAreBounded) {
     EffectSettings s = echo_settings();
-    const Effect e = wired_effect(EffectClass::Generic, s,
+    const CheckedEffect e = wired_effect(EffectClass::Generic, s,
                                   {{"bias", "Vx", 1e6}, {"bias", "Vy", -1e6}, {"bias", "R", 1e6},
                                    {"bias", "G", -1e6}});
     System sys(e, 2);
@@ -101,7 +101,7 @@ TEST(Generic, OptionInputsAreAgeFractionRandomConstantAndTime) {
     s.ttl_min = 1.0f;
     s.ttl_max = 3.0f;
     s.input_age = s.input_random = s.input_time = true;
-    const Effect e = wired_effect(EffectClass::Generic, s,
+    const CheckedEffect e = wired_effect(EffectClass::Generic, s,
                                   {{"Age", "R", 1.0}, {"Rnd", "G", 1.0}, {"T", "B", 1.0}});
     System sys(e, 3);
     for (int i = 0; i < 30; ++i) sys.step_fixed();
@@ -122,7 +122,7 @@ TEST(Generic, OptionInputsAreAgeFractionRandomConstantAndTime) {
 TEST(Generic, OptionOutputsDriveSizeAndAlpha) {
     EffectSettings s = echo_settings();
     s.output_size = s.output_alpha = true;
-    const Effect e = wired_effect(EffectClass::Generic, s, {{"Px", "Size", 1.0}, {"Py", "A", 1.0}});
+    const CheckedEffect e = wired_effect(EffectClass::Generic, s, {{"Px", "Size", 1.0}, {"Py", "A", 1.0}});
     System sys(e, 4);
     sys.step_fixed();
     const Snapshot before(sys);
@@ -135,7 +135,7 @@ TEST(Generic, OptionOutputsDriveSizeAndAlpha) {
 }
 
 TEST(Generic, MovingTheSystemLeavesParticlesInTheWorldUnlessCarried) {
-    const Effect e = wired_effect(EffectClass::Generic, echo_settings(), {});
+    const CheckedEffect e = wired_effect(EffectClass::Generic, echo_settings(), {});
     System sys(e, 5);
     sys.step_fixed();
     const Snapshot a(sys);
@@ -147,18 +147,22 @@ TEST(Generic, MovingTheSystemLeavesParticlesInTheWorldUnlessCarried) {
     EXPECT_FLOAT_EQ(sys.elements().px[0], a.px[0] - 1.0f);
 }
 
-TEST(Generic, ConstructionRefusesABadEffect) {
-    Effect e = wired_effect(EffectClass::Generic, echo_settings(), {});
+TEST(Generic, ABadEffectNeverBecomesACheckedEffectSoNoSystemRunsIt) {
+    Effect e = wired_effect(EffectClass::Generic, echo_settings(), {}).edit();
     e.settings.ttl_min = 0.0f;
-    EXPECT_THROW(System(e, 1), std::invalid_argument);
-    e = wired_effect(EffectClass::Generic, echo_settings(), {});
+    std::string why;
+    EXPECT_FALSE(CheckedEffect::check(e, &why));
+    EXPECT_EQ(why.rfind("settings.ttl_min:", 0), 0u) << why;
+    e = wired_effect(EffectClass::Generic, echo_settings(), {}).edit();
     e.cls = EffectClass::Plane;
-    EXPECT_THROW(System(e, 1), std::invalid_argument);
+    EXPECT_FALSE(CheckedEffect::check(e, &why));
+    EXPECT_EQ(why.rfind("genome:", 0), 0u) << why;
+    EXPECT_THROW((void)CheckedEffect::check_or_throw(e), std::invalid_argument);
 }
 
 TEST(Generic, ColumnsDoNotMoveWhileStepping) {
     Rng rng(1);
-    Effect e = random_effect(EffectClass::Generic, rng);
+    CheckedEffect e = random_effect(EffectClass::Generic, rng);
     System sys(e, 6);
     sys.step_fixed();
     const float* px = sys.elements().px.data();

@@ -16,7 +16,7 @@ using testing::wired_effect;
 constexpr float kTol = 2e-5f;
 
 EffectSettings plane_settings() {
-    EffectSettings s;
+    EffectSettings s = default_settings(EffectClass::Generic);
     s.max_particles = 100;
     s.emission_rate = 0.0f;
     s.burst_count = 50;
@@ -51,7 +51,7 @@ TEST(Plane, QuadsStartAsSquaresOfQuadSizeInTheXzPlane) {
 
 TEST(Plane, NetworkReadsCornerXzAndDistanceToQuadCentre) {
     const EffectSettings s = plane_settings();
-    const Effect e = wired_effect(EffectClass::Plane, s,
+    const CheckedEffect e = wired_effect(EffectClass::Plane, s,
                                   {{"Px", "Vx", 1.0}, {"Pz", "Vz", -1.0}, {"Dc", "R", 1.0},
                                    {"Px", "G", 0.5}, {"Pz", "G", 0.5}, {"bias", "B", -1.0},
                                    {"Dc", "Vx", 2.0}});
@@ -90,8 +90,8 @@ TEST(Plane, CornersStayCoplanarFor10000Steps) {
     s.ttl_min = 0.5f;
     s.ttl_max = 3.0f;
     for (neat::Activation act : {neat::Activation::Sine, neat::Activation::Tangent}) {
-        Effect e = testing::evolved_effect(EffectClass::Plane, act, 7);
-        e.settings = s;
+        CheckedEffect e = testing::evolved_effect(EffectClass::Plane, act, 7);
+        e = testing::with_settings(e, s);
         System sys(e, 7);
         for (int step = 0; step < 10000; ++step) {
             sys.step_fixed();

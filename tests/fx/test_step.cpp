@@ -33,15 +33,14 @@ EffectSettings busy_settings(EffectClass cls) {
 Effect busy_effect(EffectClass cls, neat::Activation act, uint64_t seed) {
     EffectSettings s = busy_settings(cls);
     Rng rng(seed);
-    Effect e = random_effect(cls, rng, act);
+    Effect e = random_effect(cls, rng, act).edit();
     e.settings = s;
     e.genome = neat::minimal_genome(effect_layout(e).minimal(), act, neat::Activation::Identity, 1.0, rng);
-    neat::InnovationHistory h = neat::InnovationHistory::for_layout(effect_layout(e).minimal());
     neat::MutationSettings ms;
     ms.add_node_prob = 0.5;
     ms.add_connection_prob = 0.6;
     ms.feed_forward = false;
-    for (int g = 0; g < 30; ++g) neat::mutate(e.genome, ms, h, rng);
+    for (int g = 0; g < 30; ++g) neat::mutate(e.genome, ms, rng);
     e.genome.hidden_activation = act;
     return e;
 }
@@ -49,7 +48,7 @@ Effect busy_effect(EffectClass cls, neat::Activation act, uint64_t seed) {
 TEST(Step, TimeToLiveIsRespected) {
     for (EffectClass cls : kAllClasses) {
         const Effect e = busy_effect(cls, neat::Activation::Sine, 1);
-        System sys(e, 1);
+        System sys(testing::checked(e), 1);
         for (int step = 0; step < 300; ++step) {
             sys.step_fixed();
             for (size_t o = 0; o < sys.count(); ++o) {
@@ -66,7 +65,7 @@ TEST(Step, EmissionRateIsHonoured) {
         Effect e = busy_effect(cls, neat::Activation::Tanh, 2);
         e.settings.ttl_min = e.settings.ttl_max = 5.0f;
         e.settings.emission_rate = 333.0f;
-        System sys(e, 2);
+        System sys(testing::checked(e), 2);
         for (int i = 0; i < 60; ++i) sys.step_fixed();  // 1 s
         EXPECT_NEAR(double(sys.count()), 333.0, 1.0) << class_name(cls);
         for (int i = 0; i < 60; ++i) sys.step_fixed();
@@ -79,7 +78,7 @@ TEST(Step, EmissionIsCappedByMaxParticles) {
     e.settings.ttl_min = e.settings.ttl_max = 5.0f;
     e.settings.emission_rate = 5000.0f;
     e.settings.max_particles = 1000;
-    System sys(e, 3);
+    System sys(testing::checked(e), 3);
     for (int i = 0; i < 60; ++i) sys.step_fixed();
     EXPECT_EQ(sys.count(), 1000u);
     EXPECT_EQ(sys.capacity(), 1000u);
@@ -90,13 +89,13 @@ TEST(Step, BurstsAtStartAndEveryInterval) {
     e.settings.ttl_min = e.settings.ttl_max = 10.0f;
     e.settings.emission_rate = 0.0f;
     e.settings.burst_count = 100;
-    System sys(e, 4);
+    System sys(testing::checked(e), 4);
     sys.step_fixed();
     EXPECT_EQ(sys.count(), 100u);
     for (int i = 0; i < 59; ++i) sys.step_fixed();
     EXPECT_EQ(sys.count(), 100u);  // one burst only
     e.settings.burst_interval = 0.5f;
-    System again(e, 4);
+    System again(testing::checked(e), 4);
     for (int i = 0; i < 60; ++i) again.step_fixed();  // bursts at 0 and 0.5 s
     EXPECT_EQ(again.count(), 200u);
 }
@@ -114,7 +113,7 @@ TEST(Step, NoNaNAfter10000StepsOfExplodingGenomes) {
             c.weight = (rng.chance(0.5) ? 1.0 : -1.0) * 1e30 * rng.uniform(0.5, 1.0);
         e.genome.output_activation = neat::Activation::Tangent;
         ASSERT_EQ(check_effect(e), "");
-        System sys(e, 5);
+        System sys(testing::checked(e), 5);
         EXPECT_GT(sys.program().num_state_slots, 0u) << class_name(cls);  // recurrent
         EXPECT_GT(sys.program().nodes.size(), sys.program().num_outputs + 3) << class_name(cls);
         for (int step = 0; step < 10000; ++step) {
@@ -131,7 +130,7 @@ TEST(Step, NoNaNAfter10000StepsOfExplodingGenomes) {
 TEST(Step, SameSeedGivesBitIdenticalState) {
     for (EffectClass cls : kAllClasses) {
         const Effect e = busy_effect(cls, neat::Activation::Sine, 6);
-        System a(e, 42), b(e, 42), c(e, 43);
+        System a(testing::checked(e), 42), b(testing::checked(e), 42), c(testing::checked(e), 43);
         for (int i = 0; i < 300; ++i) {
             a.step(1.0 / 60.0);
             b.step(1.0 / 60.0);
@@ -141,7 +140,7 @@ TEST(Step, SameSeedGivesBitIdenticalState) {
         EXPECT_NE(a.state_hash(), c.state_hash()) << class_name(cls);
         EXPECT_GT(a.count(), 0u);
         a.restart(42);
-        System fresh(e, 42);
+        System fresh(testing::checked(e), 42);
         EXPECT_EQ(a.state_hash(), fresh.state_hash()) << class_name(cls);
         // ... and stays equal: nothing from before the restart (old trail rows) shows through.
         for (int i = 0; i < 40; ++i) {
@@ -155,7 +154,7 @@ TEST(Step, SameSeedGivesBitIdenticalState) {
 TEST(Step, FrameRateIndependent30Versus144Fps) {
     for (EffectClass cls : kAllClasses) {
         const Effect e = busy_effect(cls, neat::Activation::Sine, 7);
-        System slow(e, 7), fast(e, 7);
+        System slow(testing::checked(e), 7), fast(testing::checked(e), 7);
         for (int f = 0; f < 60; ++f) slow.step(1.0 / 30.0);   // 2 s
         for (int f = 0; f < 288; ++f) fast.step(1.0 / 144.0);  // 2 s
         EXPECT_EQ(slow.steps(), 120u);
@@ -173,7 +172,7 @@ TEST(Step, FrameRateIndependent30Versus144Fps) {
 
 TEST(Step, UnevenFramesAccumulate) {
     const Effect e = busy_effect(EffectClass::Generic, neat::Activation::Tanh, 8);
-    System sys(e, 8);
+    System sys(testing::checked(e), 8);
     sys.step(0.01);
     EXPECT_EQ(sys.steps(), 0u);
     EXPECT_NEAR(sys.pending_time(), 0.01, 1e-12);
@@ -194,7 +193,7 @@ TEST(Step, ThreadCountDoesNotChangeTheResult) {
         e.settings.max_particles = 20000;  // many chunks
         e.settings.emission_rate = 15000.0f;
         e.settings.beams_per_system = 2000;
-        System a(e, 9), b(e, 9), c(e, 9);
+        System a(testing::checked(e), 9), b(testing::checked(e), 9), c(testing::checked(e), 9);
         for (int i = 0; i < 90; ++i) {
             a.step_fixed(&one);
             b.step_fixed(&two);
@@ -211,8 +210,8 @@ TEST(Step, NineSystemsInParallelMatchEachAlone) {
     std::vector<System*> ptrs;
     for (int i = 0; i < 9; ++i) {
         const Effect e = busy_effect(kAllClasses[i % 4], neat::Activation::Sine, 100 + i);
-        par.push_back(std::make_unique<System>(e, i));
-        alone.push_back(std::make_unique<System>(e, i));
+        par.push_back(std::make_unique<System>(testing::checked(e), i));
+        alone.push_back(std::make_unique<System>(testing::checked(e), i));
         ptrs.push_back(par.back().get());
     }
     net::ThreadPool pool(2);
@@ -234,7 +233,7 @@ TEST(Step, PrefillReachesSteadyStateCount) {
         e.settings.emission_rate = 1000.0f;
         e.settings.ttl_min = 1.0f;
         e.settings.ttl_max = 2.0f;
-        System sys(e, 10);
+        System sys(testing::checked(e), 10);
         sys.prefill();
         EXPECT_EQ(sys.count(), 1500u);
         for (size_t o = 0; o < sys.count(); ++o) ASSERT_LT(sys.ages()[o], sys.ttls()[o]);

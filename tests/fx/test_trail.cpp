@@ -12,7 +12,7 @@ namespace neatfx::fx {
 namespace {
 
 EffectSettings trail_settings() {
-    EffectSettings s;
+    EffectSettings s = default_settings(EffectClass::Generic);
     s.max_particles = 50;
     s.emission_rate = 0.0f;
     s.burst_count = 20;
@@ -26,8 +26,8 @@ EffectSettings trail_settings() {
 
 TEST(Trail, UsesTheGenericNetworkLayout) {
     Rng rng(1);
-    Effect e = random_effect(EffectClass::Trail, rng);
-    e.settings = trail_settings();
+    CheckedEffect e = random_effect(EffectClass::Trail, rng);
+    e = testing::with_settings(e, trail_settings());
     const System sys(e, 1);
     EXPECT_EQ(sys.program().input_names, (std::vector<std::string>{"Px", "Py", "Pz", "Dc"}));
     EXPECT_EQ(sys.program().output_names,
@@ -35,9 +35,10 @@ TEST(Trail, UsesTheGenericNetworkLayout) {
 }
 
 TEST(Trail, PointsKeepTheColourAndPositionTheyWereDroppedWith) {
-    Effect e = testing::evolved_effect(EffectClass::Trail, neat::Activation::Sine, 2);
-    e.settings = trail_settings();
-    e.settings.input_time = false;
+    CheckedEffect e = testing::evolved_effect(EffectClass::Trail, neat::Activation::Sine, 2);
+    EffectSettings s = trail_settings();
+    s.input_time = false;
+    e = testing::with_settings(e, s);
     System sys(e, 2);
     struct Drop { float x, r, g, b; uint64_t step; };
     std::vector<Drop> drops;  // particle 0's drops, oldest first
@@ -73,8 +74,8 @@ TEST(Trail, PointsKeepTheColourAndPositionTheyWereDroppedWith) {
 
 TEST(Trail, PointsShrinkAndFadeOverTheirLife) {
     Rng rng(3);
-    Effect e = random_effect(EffectClass::Trail, rng);
-    e.settings = trail_settings();
+    CheckedEffect e = random_effect(EffectClass::Trail, rng);
+    e = testing::with_settings(e, trail_settings());
     System sys(e, 3);
     for (int i = 0; i < 200; ++i) sys.step_fixed();
     const float life = sys.trail_life();
@@ -85,7 +86,7 @@ TEST(Trail, PointsShrinkAndFadeOverTheirLife) {
             const TrailPoint t = sys.trail_point(p, k);
             EXPECT_LT(t.age, life);
             const float left = 1.0f - t.age / life;
-            EXPECT_NEAR(t.size, e.settings.particle_size * e.settings.trail_size * left, 1e-6f);
+            EXPECT_NEAR(t.size, e->settings.particle_size * e->settings.trail_size * left, 1e-6f);
             EXPECT_NEAR(t.alpha, left, 1e-6f);
             EXPECT_LT(t.size, last_size);
             EXPECT_LT(t.alpha, last_alpha);
@@ -100,8 +101,8 @@ TEST(Trail, TrailsFollowTheirParticleThroughCompaction) {
     s.emission_rate = 40.0f;
     s.ttl_min = 0.3f;
     s.ttl_max = 1.5f;
-    Effect e = testing::evolved_effect(EffectClass::Trail, neat::Activation::Tanh, 4);
-    e.settings = s;
+    CheckedEffect e = testing::evolved_effect(EffectClass::Trail, neat::Activation::Tanh, 4);
+    e = testing::with_settings(e, s);
     System sys(e, 4);
     for (int step = 0; step < 600; ++step) {
         sys.step_fixed();

@@ -38,11 +38,12 @@ inline std::set<neat::Innovation> innovations(const neat::Genome& g) {
 
 /// A valid random effect whose connections are all disabled but the first, so add-node can
 /// only split that one.
-inline io::EffectFile one_connection_effect(fx::EffectClass cls, uint64_t seed) {
+inline evo::EffectAsset one_connection_effect(fx::EffectClass cls, uint64_t seed) {
     Rng rng(seed);
-    io::EffectFile f;
-    f.effect = fx::random_effect(cls, rng, neat::Activation::Sine);
-    for (size_t i = 1; i < f.effect.genome.connections.size(); ++i) f.effect.genome.connections[i].enabled = false;
+    evo::EffectAsset f;
+    fx::Effect e = fx::random_effect(cls, rng, neat::Activation::Sine).edit();
+    for (size_t i = 1; i < e.genome.connections.size(); ++i) e.genome.connections[i].enabled = false;
+    f.effect = fx::CheckedEffect::check_or_throw(std::move(e));
     f.lineage.id = "seed0001";
     f.metadata.name = "one connection";
     return f;

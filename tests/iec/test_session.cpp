@@ -9,7 +9,9 @@
 
 #include "iec/session.h"
 #include "iec/session_file.h"
-#include "io/effect_ops.h"
+#include "evo/breed.h"
+#include "io/effect_file.h"
+#include "neat/markings.h"
 #include "session_test_util.h"
 
 namespace neatfx::iec {
@@ -18,13 +20,14 @@ namespace {
 using testing::hidden_ids;
 using testing::innovations;
 
-void expect_minimal(const io::EffectFile& f, fx::EffectClass cls) {
-    EXPECT_EQ(fx::check_effect(f.effect), "");
-    EXPECT_EQ(f.effect.cls, cls);
-    EXPECT_EQ(f.effect.genome.num_hidden(), 0);
-    const auto layout = fx::effect_layout(f.effect).minimal();
-    EXPECT_EQ(static_cast<int>(f.effect.genome.connections.size()), layout.num_connections());
-    EXPECT_EQ(f.effect.genome.num_enabled_connections(), layout.num_connections());
+void expect_minimal(const evo::EffectAsset& f, fx::EffectClass cls) {
+    EXPECT_EQ(fx::check_effect(f.effect.get()), "");
+    EXPECT_EQ(f.effect->cls, cls);
+    EXPECT_EQ(f.effect->genome.num_hidden(), 0);
+    const auto layout = fx::effect_layout(f.effect.get()).minimal();
+    const int connections = (layout.num_inputs() + 1) * layout.num_outputs();
+    EXPECT_EQ(static_cast<int>(f.effect->genome.connections.size()), connections);
+    EXPECT_EQ(f.effect->genome.num_enabled_connections(), connections);
     EXPECT_TRUE(f.lineage.parents.empty());
     EXPECT_EQ(f.lineage.generation, 0u);
     EXPECT_EQ(f.lineage.id.size(), 16u);
@@ -63,7 +66,7 @@ TEST(Session, NewGenerationWithNothingSelectedIsRefusedWithAMessage) {
 TEST(Session, NewGenerationGivesNineValidOffspringOfTheSelectedParent) {
     Session s(2);
     ASSERT_EQ(s.select(4), "");
-    const io::EffectFile parent = s.candidate(4);
+    const evo::EffectAsset parent = s.candidate(4);
     ASSERT_EQ(s.new_generation(), "");
     ASSERT_EQ(s.generation_count(), 2);
     EXPECT_EQ(s.current(), 1);
@@ -73,13 +76,13 @@ TEST(Session, NewGenerationGivesNineValidOffspringOfTheSelectedParent) {
     EXPECT_TRUE(s.selection().empty());
     EXPECT_EQ(s.label(1), "Gen 1 (from 0)");
     for (int k = 1; k < kCandidates; ++k) {
-        const io::EffectFile& c = s.candidate(k);
-        EXPECT_EQ(fx::check_effect(c.effect), "") << k;
-        EXPECT_FALSE(neat::has_cycle(c.effect.genome));
-        EXPECT_EQ(c.effect.cls, parent.effect.cls);
+        const evo::EffectAsset& c = s.candidate(k);
+        EXPECT_EQ(fx::check_effect(c.effect.get()), "") << k;
+        EXPECT_FALSE(neat::has_cycle(c.effect->genome));
+        EXPECT_EQ(c.effect->cls, parent.effect->cls);
         EXPECT_EQ(c.lineage.parents, std::vector<std::string>{parent.lineage.id});
         EXPECT_EQ(c.lineage.generation, 1u);
-        EXPECT_NE(neat::genome_hash(c.effect.genome), neat::genome_hash(parent.effect.genome)) << k;
+        EXPECT_NE(neat::genome_hash(c.effect->genome), neat::genome_hash(parent.effect->genome)) << k;
     }
 }
 
@@ -87,7 +90,7 @@ TEST(Session, KeepParentOnPutsTheParentUnchangedInSlotZero) {
     Session s(3);
     ASSERT_TRUE(s.evolution().keep_parent);  // the default
     s.select(6);
-    const io::EffectFile parent = s.candidate(6);
+    const evo::EffectAsset parent = s.candidate(6);
     s.new_generation();
     EXPECT_EQ(io::effect_to_json(s.candidate(0)), io::effect_to_json(parent));
 }
@@ -98,62 +101,70 @@ TEST(Session, KeepParentOffMakesAllNineOffspring) {
     e.keep_parent = false;
     ASSERT_EQ(s.set_evolution(e), "");
     s.select(6);
-    const io::EffectFile parent = s.candidate(6);
+    const evo::EffectAsset parent = s.candidate(6);
     s.new_generation();
     for (const auto& c : s.candidates()) {
         EXPECT_NE(c.lineage.id, parent.lineage.id);
         EXPECT_EQ(c.lineage.parents, std::vector<std::string>{parent.lineage.id});
-        EXPECT_NE(neat::genome_hash(c.effect.genome), neat::genome_hash(parent.effect.genome));
+        EXPECT_NE(neat::genome_hash(c.effect->genome), neat::genome_hash(parent.effect->genome));
     }
 }
 
 TEST(Session, OffspringSplittingTheSameConnectionShareTheNodeIdAndInnovations) {
-    Session s(4);
-    ASSERT_EQ(s.set_evolution(with_add_node_always(s)), "");
-    s.select(0);
-    const neat::Genome parent = s.candidate(0).effect.genome;
-    s.new_generation();
-    std::map<neat::Innovation, std::array<uint32_t, 3>> by_split;  // split -> node, in->new, new->out
-    std::set<neat::NodeId> nodes;
-    for (int k = 1; k < kCandidates; ++k) {
-        const neat::Genome& g = s.candidate(k).effect.genome;
-        const auto hidden = hidden_ids(g);
-        ASSERT_EQ(hidden.size(), 1u) << k;  // add node with probability 1 on a minimal parent
-        const neat::NodeId h = *hidden.begin();
-        neat::Innovation split = 0, a = 0, b = 0;
-        for (const auto& c : g.connections) {
-            if (!c.enabled) split = c.innovation;
-            if (c.out == h) a = c.innovation;
-            if (c.in == h) b = c.innovation;
+    // Over a few sessions of plane offspring (20 connections to split, 8 offspring each), every
+    // split of one connection gives one node and one pair of innovations; different splits differ.
+    size_t shared = 0;
+    for (uint64_t seed = 4; seed < 10; ++seed) {
+        Session s(seed, fx::EffectClass::Plane);
+        ASSERT_EQ(s.set_evolution(with_add_node_always(s)), "");
+        s.select(0);
+        const neat::Genome parent = s.candidate(0).effect->genome;
+        s.new_generation();
+        std::map<neat::Innovation, std::array<uint64_t, 3>> by_split;  // split -> node, in->new, new->out
+        std::set<neat::NodeId> nodes;
+        for (int k = 1; k < kCandidates; ++k) {
+            const neat::Genome& g = s.candidate(k).effect->genome;
+            const auto hidden = hidden_ids(g);
+            ASSERT_EQ(hidden.size(), 1u) << k;  // add node with probability 1 on a minimal parent
+            const neat::NodeId h = *hidden.begin();
+            neat::Innovation split = 0, a = 0, b = 0;
+            for (const auto& c : g.connections) {
+                if (!c.enabled) split = c.innovation;
+                if (c.out == h) a = c.innovation;
+                if (c.in == h) b = c.innovation;
+            }
+            const auto [it, fresh] = by_split.try_emplace(split, std::array<uint64_t, 3>{h, a, b});
+            EXPECT_EQ(it->second, (std::array<uint64_t, 3>{h, a, b})) << "offspring " << k;
+            if (fresh) {
+                EXPECT_TRUE(nodes.insert(h).second) << "two splits got one node id";
+            } else {
+                ++shared;
+            }
+            EXPECT_EQ(h, neat::split_node_id(split, 0));  // the first split of that connection
+            EXPECT_LT(parent.node_index(h), 0);
         }
-        const auto [it, fresh] = by_split.try_emplace(split, std::array<uint32_t, 3>{h, a, b});
-        EXPECT_EQ(it->second, (std::array<uint32_t, 3>{h, a, b})) << "offspring " << k;
-        if (fresh) {
-            EXPECT_TRUE(nodes.insert(h).second) << "two splits got one node id";
-        }
-        EXPECT_GE(h, static_cast<neat::NodeId>(parent.nodes.size()));
     }
-    EXPECT_LT(by_split.size(), 8u) << "no two offspring split the same connection with this seed";
+    EXPECT_GT(shared, 0u) << "no two offspring split the same connection in these sessions";
 }
 
-TEST(Session, AllNineSplittingTheOnlyConnectionGetTheSameMarkingsAndTheNextGenerationNewOnes) {
+TEST(Session, AllNineSplittingTheOnlyConnectionGetTheSameMarkingsInEveryGeneration) {
     Session s(5);
     ASSERT_EQ(s.set_evolution(with_add_node_always(s)), "");
     ASSERT_EQ(s.load_effect_as_seed(testing::one_connection_effect(fx::EffectClass::Generic, 9)), "");
     std::set<neat::NodeId> nodes;
     std::set<std::set<neat::Innovation>> genes;
     for (int k = 1; k < kCandidates; ++k) {
-        nodes.insert(*hidden_ids(s.candidate(k).effect.genome).begin());
-        genes.insert(innovations(s.candidate(k).effect.genome));
+        nodes.insert(*hidden_ids(s.candidate(k).effect->genome).begin());
+        genes.insert(innovations(s.candidate(k).effect->genome));
     }
     EXPECT_EQ(nodes.size(), 1u);
     EXPECT_EQ(genes.size(), 1u);
-    // The same split in the next generation is a new mutation with new markings.
+    // The same split in a later generation is the same structure: the same markings again
+    // (markings come from content, neat/markings.h, not from when the mutation happened).
     s.select(0);  // the seed, kept unchanged
     s.new_generation();
-    const neat::NodeId next = *hidden_ids(s.candidate(1).effect.genome).begin();
-    EXPECT_GT(next, *nodes.begin());
-    EXPECT_EQ(hidden_ids(s.candidate(8).effect.genome), std::set<neat::NodeId>{next});
+    EXPECT_EQ(hidden_ids(s.candidate(1).effect->genome), nodes);
+    EXPECT_EQ(innovations(s.candidate(8).effect->genome), *genes.begin());
 }
 
 TEST(Session, SeveralSelectedParentsAreCrossedSoOffspringHoldGenesOfBoth) {
@@ -164,10 +175,10 @@ TEST(Session, SeveralSelectedParentsAreCrossedSoOffspringHoldGenesOfBoth) {
     int a = -1, b = -1;  // two offspring with different hidden nodes
     for (int k = 1; k < kCandidates && b < 0; ++k)
         for (int m = k + 1; m < kCandidates && b < 0; ++m)
-            if (hidden_ids(s.candidate(k).effect.genome) != hidden_ids(s.candidate(m).effect.genome)) a = k, b = m;
+            if (hidden_ids(s.candidate(k).effect->genome) != hidden_ids(s.candidate(m).effect->genome)) a = k, b = m;
     ASSERT_GE(b, 0);
-    const neat::NodeId ha = *hidden_ids(s.candidate(a).effect.genome).begin();
-    const neat::NodeId hb = *hidden_ids(s.candidate(b).effect.genome).begin();
+    const neat::NodeId ha = *hidden_ids(s.candidate(a).effect->genome).begin();
+    const neat::NodeId hb = *hidden_ids(s.candidate(b).effect->genome).begin();
     const std::string ida = s.candidate(a).lineage.id, idb = s.candidate(b).lineage.id;
     s.set_evolution(EvolutionSettings{});  // default rates: crossover, then ordinary mutation
     s.select(a);
@@ -177,13 +188,13 @@ TEST(Session, SeveralSelectedParentsAreCrossedSoOffspringHoldGenesOfBoth) {
     EXPECT_EQ(s.candidate(0).lineage.id, ida);  // the first selected parent is kept
     for (int k = 1; k < kCandidates; ++k) {
         const auto& c = s.candidate(k);
-        const auto hidden = hidden_ids(c.effect.genome);
+        const auto hidden = hidden_ids(c.effect->genome);
         EXPECT_TRUE(hidden.count(ha) && hidden.count(hb)) << "offspring " << k;
         EXPECT_EQ(std::set<std::string>(c.lineage.parents.begin(), c.lineage.parents.end()),
                   (std::set<std::string>{ida, idb}));
         EXPECT_EQ(c.lineage.generation, 2u);
-        EXPECT_EQ(fx::check_effect(c.effect), "");
-        EXPECT_FALSE(neat::has_cycle(c.effect.genome));
+        EXPECT_EQ(fx::check_effect(c.effect.get()), "");
+        EXPECT_FALSE(neat::has_cycle(c.effect->genome));
     }
 }
 
@@ -194,7 +205,7 @@ TEST(Session, ResetGivesNineFreshMinimalCandidatesOfTheChosenClassAsANewRoot) {
     std::set<std::string> before;
     for (const auto& c : s.candidates()) before.insert(c.lineage.id);
     ASSERT_EQ(s.set_class(fx::EffectClass::Plane), "");
-    EXPECT_EQ(s.candidate(0).effect.cls, fx::EffectClass::Generic);  // until the reset
+    EXPECT_EQ(s.candidate(0).effect->cls, fx::EffectClass::Generic);  // until the reset
     ASSERT_EQ(s.reset(), "");
     EXPECT_EQ(s.current(), 2);
     EXPECT_EQ(s.generation(2).parent, -1);
@@ -215,7 +226,7 @@ TEST(Session, ResetDrawsHiddenActivationsFromTheAllowedSet) {
     ASSERT_EQ(s.set_evolution(e), "");
     s.reset();
     for (const auto& c : s.candidates()) {
-        const auto act = c.effect.genome.hidden_activation;
+        const auto act = c.effect->genome.hidden_activation;
         EXPECT_TRUE(act == neat::Activation::Gaussian || act == neat::Activation::Abs);
     }
 }
@@ -292,10 +303,10 @@ TEST(Session, RefineModeChangesWeightsOnlyInSmallSteps) {
     e.refine = true;  // overrides every structural rate
     ASSERT_EQ(s.set_evolution(e), "");
     s.select(3);
-    const neat::Genome parent = s.candidate(3).effect.genome;
+    const neat::Genome parent = s.candidate(3).effect->genome;
     s.new_generation();
     for (int k = 1; k < kCandidates; ++k) {
-        const neat::Genome& g = s.candidate(k).effect.genome;
+        const neat::Genome& g = s.candidate(k).effect->genome;
         ASSERT_EQ(g.nodes.size(), parent.nodes.size());
         ASSERT_EQ(g.connections.size(), parent.connections.size());
         EXPECT_EQ(g.hidden_activation, parent.hidden_activation);
@@ -319,9 +330,9 @@ TEST(Session, StrengthZeroGivesClonesOfTheParent) {
     e.strength = 0.0;
     s.set_evolution(e);
     s.select(2);
-    const uint64_t parent = neat::genome_hash(s.candidate(2).effect.genome);
+    const uint64_t parent = neat::genome_hash(s.candidate(2).effect->genome);
     s.new_generation();
-    for (const auto& c : s.candidates()) EXPECT_EQ(neat::genome_hash(c.effect.genome), parent);
+    for (const auto& c : s.candidates()) EXPECT_EQ(neat::genome_hash(c.effect->genome), parent);
 }
 
 TEST(Session, SettingsApplyToTheCurrentCandidatesAndOffspringAndLayoutOptionsAtTheNextReset) {
@@ -332,19 +343,19 @@ TEST(Session, SettingsApplyToTheCurrentCandidatesAndOffspringAndLayoutOptionsAtT
     st.input_age = true;
     ASSERT_EQ(s.set_settings(st), "");
     for (const auto& c : s.candidates()) {
-        EXPECT_EQ(c.effect.settings.ttl_min, 0.5f);
-        EXPECT_EQ(c.effect.settings.shape, fx::Shape::Ring);
-        EXPECT_FALSE(c.effect.settings.input_age);  // its genome was made without the input
-        EXPECT_EQ(fx::check_effect(c.effect), "");
+        EXPECT_EQ(c.effect->settings.ttl_min, 0.5f);
+        EXPECT_EQ(c.effect->settings.shape, fx::Shape::Ring);
+        EXPECT_FALSE(c.effect->settings.input_age);  // its genome was made without the input
+        EXPECT_EQ(fx::check_effect(c.effect.get()), "");
     }
     EXPECT_EQ(s.caption(0).shape, "ring");
     s.select(0);
     s.new_generation();
-    EXPECT_EQ(s.candidate(5).effect.settings.shape, fx::Shape::Ring);
-    EXPECT_FALSE(s.candidate(5).effect.settings.input_age);
+    EXPECT_EQ(s.candidate(5).effect->settings.shape, fx::Shape::Ring);
+    EXPECT_FALSE(s.candidate(5).effect->settings.input_age);
     s.reset();
-    EXPECT_TRUE(s.candidate(5).effect.settings.input_age);
-    EXPECT_EQ(s.candidate(5).effect.genome.num_inputs(), 5);
+    EXPECT_TRUE(s.candidate(5).effect->settings.input_age);
+    EXPECT_EQ(s.candidate(5).effect->genome.num_inputs(), 5);
     EXPECT_EQ(s.caption(5).inputs, "Px Py Pz Dc Age");
 }
 
@@ -373,10 +384,14 @@ TEST(Session, MisuseReturnsAMessageAndChangesNothing) {
 TEST(Session, OpenEffectSeedsARootWithTheFileAndEightOffspring) {
     const auto dir = testing::temp_dir("open");
     Session other(16, fx::EffectClass::Beam);
-    io::EffectFile file = io::mutate_effect(other.candidate(0), 3, 8.0);
-    for (int r = 0; r < 6; ++r) file = io::mutate_effect(file, 100 + static_cast<uint64_t>(r), 8.0);
+    evo::BreedSettings strong;
+    strong.strength = 8.0;
+    evo::EffectAsset file = evo::mutate(other.candidate(0), strong, 3);
+    for (int r = 0; r < 6; ++r) file = evo::mutate(file, strong, 100 + static_cast<uint64_t>(r));
     file.metadata.name = "fire";
-    file.effect.settings.emission_rate = 77.0f;
+    fx::Effect edited = file.effect.edit();
+    edited.settings.emission_rate = 77.0f;
+    file.effect = fx::CheckedEffect::check_or_throw(edited);
     io::save_effect(dir / "fire.neatfx", file);
 
     Session s(17, fx::EffectClass::Generic);
@@ -388,25 +403,18 @@ TEST(Session, OpenEffectSeedsARootWithTheFileAndEightOffspring) {
     EXPECT_EQ(s.cls(), fx::EffectClass::Beam);
     EXPECT_EQ(s.settings().emission_rate, 77.0f);
     EXPECT_EQ(io::effect_to_json(s.candidate(0)), io::effect_to_json(file));
-    uint32_t max_node = 0;
-    for (const auto& n : file.effect.genome.nodes) max_node = std::max(max_node, n.id);
-    EXPECT_GT(s.innovations().next_node_id, max_node);
     for (int k = 1; k < kCandidates; ++k) {
         EXPECT_EQ(s.candidate(k).lineage.parents, std::vector<std::string>{file.lineage.id});
-        EXPECT_EQ(fx::check_effect(s.candidate(k).effect), "");
-        for (const auto& n : s.candidate(k).effect.genome.nodes)
-            if (file.effect.genome.node_index(n.id) < 0) {
-                EXPECT_GT(n.id, max_node);
-            }
+        EXPECT_EQ(fx::check_effect(s.candidate(k).effect.get()), "");
     }
-    // A bad effect is refused with a message.
-    io::EffectFile bad = file;
-    bad.effect.genome.connections[0].out = 999;
+    // An effect a file cannot hold is refused with a message.
+    evo::EffectAsset bad = file;
+    bad.lineage.id = "not an id!";
     EXPECT_EQ(s.load_effect_as_seed(bad).rfind("cannot open this effect: ", 0), 0u);
     EXPECT_EQ(s.generation_count(), 2);
     // Save effect writes the chosen candidate.
     ASSERT_EQ(s.save_candidate(4, dir / "out.neatfx", "my beam"), "");
-    const io::EffectFile saved = io::load_effect(dir / "out.neatfx");
+    const evo::EffectAsset saved = io::load_effect(dir / "out.neatfx");
     EXPECT_EQ(saved.metadata.name, "my beam");
     EXPECT_EQ(saved.lineage.id, s.candidate(4).lineage.id);
     EXPECT_NE(s.save_candidate(4, dir / "no" / "such" / "dir.neatfx"), "");
@@ -416,7 +424,7 @@ TEST(Session, OpenEffectSeedsARootWithTheFileAndEightOffspring) {
 TEST(Session, CaptionsNameTheActivationShapeAndInputs) {
     const Session s(18, fx::EffectClass::Plane);
     const Caption c = s.caption(2);
-    EXPECT_EQ(c.activation, neat::activation_name(s.candidate(2).effect.genome.hidden_activation));
+    EXPECT_EQ(c.activation, neat::activation_name(s.candidate(2).effect->genome.hidden_activation));
     EXPECT_EQ(c.shape, "sphere");
     EXPECT_EQ(c.inputs, "Px Pz Dc");
     EXPECT_EQ(c.structure, "0 hidden, 20 connections");

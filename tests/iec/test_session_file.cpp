@@ -2,6 +2,8 @@
 // strict refusal of bad files with the field named, and the fuzzer's seed corpus.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -11,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "iec/session_file.h"
+#include "io/effect_file.h"
+#include "neat/markings.h"
 #include "session_test_util.h"
 
 namespace neatfx::iec {
@@ -48,7 +52,7 @@ std::string error_of_text(const std::string& text) {
     return "";
 }
 
-/// A session that went through every kind of action, with its innovation maps non-empty.
+/// A session that went through every kind of action, the last generation all split.
 Session scripted_session(uint64_t seed) {
     Session s(seed);
     testing::run_script(s);
@@ -57,7 +61,7 @@ Session scripted_session(uint64_t seed) {
     e.mutation.add_node_prob = 1.0;
     e.mutation.allowed_activations = {neat::Activation::Sine, neat::Activation::Tanh};
     s.set_evolution(e);
-    s.new_generation();  // from the selected slot 2: this generation's splits are recorded
+    s.new_generation();  // from the selected slot 2: every offspring has a new hidden node
     s.select(1);
     return s;
 }
@@ -77,7 +81,6 @@ void continue_evolution(Session& s) {
 TEST(SessionFile, SaveThenLoadGivesTheSameStateAndReSavingTheSameBytes) {
     const auto dir = testing::temp_dir("roundtrip");
     const Session s = scripted_session(30);
-    ASSERT_FALSE(s.innovations().splits.empty());
     save_session(dir / "a.session", s);
     const Session loaded = load_session(dir / "a.session");
     EXPECT_FALSE(loaded.dirty());
@@ -87,8 +90,7 @@ TEST(SessionFile, SaveThenLoadGivesTheSameStateAndReSavingTheSameBytes) {
     EXPECT_EQ(loaded.can_redo(), s.can_redo());
     EXPECT_EQ(loaded.state().undo, s.state().undo);
     EXPECT_EQ(loaded.state().redo, s.state().redo);
-    EXPECT_EQ(loaded.innovations().splits.size(), s.innovations().splits.size());
-    EXPECT_EQ(loaded.innovations().next_innovation, s.innovations().next_innovation);
+    for (int g = 0; g < s.generation_count(); ++g) EXPECT_EQ(loaded.generation(g).candidates, s.generation(g).candidates);
     for (int i = 0; i < 4; ++i) EXPECT_EQ(loaded.state().rng.s[i], s.state().rng.s[i]);
     EXPECT_EQ(std::vector<int>(loaded.selection().begin(), loaded.selection().end()), std::vector<int>{1});
     EXPECT_EQ(loaded.evolution().mutation.allowed_activations, s.evolution().mutation.allowed_activations);
@@ -223,7 +225,8 @@ TEST(SessionFile, ANewerVersionAndAnotherKindOfFileAreRefused) {
     json j = session_to_json(Session(34));
     json newer = j;
     newer["format"]["version"] = kSessionFormatVersion + 1;
-    EXPECT_EQ(error_of(newer).rfind("format.version: file is format version 2", 0), 0u) << error_of(newer);
+    EXPECT_EQ(error_of(newer).rfind("format.version: file is format version " + std::to_string(kSessionFormatVersion + 1), 0), 0u)
+        << error_of(newer);
     json effect = io::effect_to_json(Session(34).candidate(0));
     EXPECT_EQ(error_of(effect).rfind("format.name: expected \"neatfx.session\"", 0), 0u) << error_of(effect);
     EXPECT_EQ(error_of(json::array()), "file: expected a JSON object");
@@ -245,8 +248,7 @@ TEST(SessionFile, BadFieldsAreRefusedWithTheFieldNamed) {
         {"evolution.strength: expected a number", [](json& j) { j["evolution"]["strength"] = "x"; }},
         {"evolution.weight_perturb_prob: must be a probability", [](json& j) { j["evolution"]["weight_perturb_prob"] = 1.5; }},
         {"evolution.allowed_activations[0]: unknown activation", [](json& j) { j["evolution"]["allowed_activations"] = {"warp"}; }},
-        {"history.next_node_id: ", [](json& j) { j["history"]["next_node_id"] = 3; }},
-        {"history.splits[0]: expected an array of 4", [](json& j) { j["history"]["splits"][0] = {1, 2}; }},
+        {"history: unknown field", [](json& j) { j["history"] = json::object(); }},  // gone in version 2
         {"rng[2]: expected 16", [](json& j) { j["rng"][2] = "12"; }},
         {"rng: the all-zero state", [](json& j) { j["rng"] = {"0000000000000000", "0000000000000000", "0000000000000000", "0000000000000000"}; }},
         {"generations: a session holds at least one", [](json& j) { j["generations"] = json::array(); }},
@@ -300,7 +302,7 @@ TEST(SessionFile, DeepNestingAndMissingOrOddPathsAreRefused) {
 
 TEST(SessionFile, AnOddSourceNameIsCleanedSoTheSessionStillSavesAndLoads) {
     Session s(37);
-    const io::EffectFile f = s.candidate(3);
+    const evo::EffectAsset f = s.candidate(3);
     ASSERT_EQ(s.load_effect_as_seed(f, "bad\xff\xfe\tname \xc3\xa9" + std::string(5000, 'x')), "");
     const std::string label = s.label(1);
     EXPECT_EQ(label.rfind("Gen 1 (opened bad???name \xc3\xa9xxx", 0), 0u) << label;
@@ -315,8 +317,9 @@ TEST(SessionFile, RestoreRefusesAnInconsistentStateAndKeepsTheOldOne) {
     st.generations[1].bred_from.clear();
     EXPECT_EQ(s.restore(st), "generations[1].bred_from: empty");
     st = scripted_session(36).state();
-    st.generations[2].candidates[4].effect.genome.nodes[0].id = 1u << 30;
-    EXPECT_NE(s.restore(st), "");
+    Rng rng(1);
+    st.generations[2].candidates[4].effect = fx::random_effect(fx::EffectClass::Plane, rng);
+    EXPECT_EQ(s.restore(st), "generations[2].candidates[4]: class or network layout differs from candidates[0]");
     EXPECT_EQ(s.generation_count(), 1);
     EXPECT_EQ(s.restore(scripted_session(36).state()), "");
     EXPECT_EQ(s.generation_count(), scripted_session(36).generation_count());
@@ -334,7 +337,7 @@ TEST(SessionFile, SeedCorpusSessionsRoundTripAndTheCommittedOnesLoad) {
     plane.undo();
     for (const Session* s : {&fresh, &plane}) {
         const std::string text = session_to_text(*s);
-        EXPECT_LT(text.size(), 65536u);  // the fuzzer's -max_len
+        EXPECT_LT(text.size(), 131072u);  // the fuzzer's -max_len
         EXPECT_EQ(session_to_text(session_from_text(text)), text);
     }
     if (const char* out = std::getenv("NEATFX_WRITE_SESSION_CORPUS")) {
@@ -346,6 +349,48 @@ TEST(SessionFile, SeedCorpusSessionsRoundTripAndTheCommittedOnesLoad) {
         ASSERT_TRUE(std::filesystem::exists(corpus / name)) << name;
         EXPECT_NO_THROW((void)load_session(corpus / name)) << name;
     }
+}
+
+TEST(SessionFile, VersionOneSessionsLoadWithTheirCandidatesAndAlignedHiddenNodes) {
+    // Stored by the build before content-derived markings: an innovation history, counter-
+    // numbered nodes. Loading drops the history; each effect keeps its settings and genome
+    // structure, and a hidden node two candidates shared keeps one (new) id in both.
+    const std::filesystem::path dir = std::filesystem::path(NEATFX_SOURCE_DIR) / "tests/iec/data/v1";
+    int files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        if (entry.path().extension() != ".session") continue;
+        ++files;
+        const json old = json::parse(read_text(entry.path()));
+        ASSERT_EQ(old["format"]["version"], 1);
+        const Session s = load_session(entry.path());
+        ASSERT_EQ(s.generation_count(), static_cast<int>(old["generations"].size()));
+        std::map<uint64_t, neat::NodeId> renamed;  // old hidden id -> new id, across the session
+        for (int g = 0; g < s.generation_count(); ++g)
+            for (int k = 0; k < kCandidates; ++k) {
+                const json& was = old["generations"][static_cast<size_t>(g)]["candidates"][static_cast<size_t>(k)];
+                const fx::Effect& now = s.generation(g).candidates[static_cast<size_t>(k)].effect.get();
+                EXPECT_EQ(io::settings_to_json(now.settings), io::effect_to_json(io::effect_from_json(was))["settings"]);
+                EXPECT_EQ(now.genome.connections.size(), was["genome"]["connections"].size());
+                std::vector<neat::NodeId> hidden;
+                for (const auto& n : now.genome.nodes)
+                    if (n.kind == neat::NodeKind::Hidden) hidden.push_back(n.id);
+                std::vector<uint64_t> old_hidden;
+                for (const auto& n : was["genome"]["nodes"])
+                    if (n["kind"] == "hidden") old_hidden.push_back(n["id"].get<uint64_t>());
+                ASSERT_EQ(hidden.size(), old_hidden.size());
+                for (uint64_t id : old_hidden) {
+                    const neat::NodeId want = neat::legacy_node_id(neat::text_hash(old["rng"].dump()), id);
+                    EXPECT_GE(now.genome.node_index(want), 0);
+                    const auto [it, fresh] = renamed.try_emplace(id, want);
+                    EXPECT_EQ(it->second, want);
+                }
+            }
+        const std::string text = session_to_text(s);
+        EXPECT_EQ(json::parse(text)["format"]["version"], kSessionFormatVersion);
+        EXPECT_EQ(json::parse(text).count("history"), 0u);
+        EXPECT_EQ(session_to_text(session_from_text(text)), text);
+    }
+    EXPECT_GE(files, 2);
 }
 
 }  // namespace

@@ -22,6 +22,7 @@ namespace {
 using nlohmann::json;
 using testing::json_error;
 using testing::sample_effect;
+using evo::new_effect_id;
 using testing::text_error;
 namespace fs = std::filesystem;
 
@@ -57,18 +58,22 @@ TEST(EffectFile, RoundTripsEvolvedEffectsOfEveryClassExactly) {
     TempDir dir;
     for (const auto cls : kClasses) {
         for (uint64_t seed = 1; seed <= 5; ++seed) {
-            EffectFile f = sample_effect(cls, seed * 31 + static_cast<uint64_t>(cls), 6, seed == 2);
-            if (seed == 3) f.effect.settings.ttl_min = 0.123456789f;
-            if (seed == 3) f.effect.settings.texture = "fx/spark.png";
-            ASSERT_EQ(fx::check_effect(f.effect), "");
-            EXPECT_GT(f.effect.genome.num_hidden(), 0) << "mutate more";
+            evo::EffectAsset f = sample_effect(cls, seed * 31 + static_cast<uint64_t>(cls), 6, seed == 2);
+            if (seed == 3) {
+                fx::Effect e = f.effect.edit();
+                e.settings.ttl_min = 0.123456789f;
+                e.settings.texture = "fx/spark.png";
+                f.effect = fx::CheckedEffect::check_or_throw(e);
+            }
+            ASSERT_EQ(fx::check_effect(f.effect.get()), "");
+            EXPECT_GT(f.effect->genome.num_hidden(), 0) << "mutate more";
             const fs::path path = dir.path / "e.neatfx";
             save_effect(path, f);
-            const EffectFile back = load_effect(path);
+            const evo::EffectAsset back = load_effect(path);
             EXPECT_EQ(effect_to_text(back), effect_to_text(f));
             EXPECT_EQ(read_all(path), effect_to_text(f));
-            EXPECT_EQ(neat::genome_hash(back.effect.genome), neat::genome_hash(f.effect.genome));
-            EXPECT_EQ(back.effect.settings.ttl_min, f.effect.settings.ttl_min);
+            EXPECT_EQ(neat::genome_hash(back.effect->genome), neat::genome_hash(f.effect->genome));
+            EXPECT_EQ(back.effect->settings.ttl_min, f.effect->settings.ttl_min);
             EXPECT_EQ(back.lineage.parents, f.lineage.parents);
             EXPECT_EQ(back.metadata.notes, f.metadata.notes);
         }
@@ -76,7 +81,7 @@ TEST(EffectFile, RoundTripsEvolvedEffectsOfEveryClassExactly) {
 }
 
 TEST(EffectFile, TextIsPrettyStableAndEndsWithANewline) {
-    const EffectFile f = sample_effect(fx::EffectClass::Beam, 7);
+    const evo::EffectAsset f = sample_effect(fx::EffectClass::Beam, 7);
     const std::string text = effect_to_text(f);
     EXPECT_EQ(text, effect_to_text(effect_from_text(text)));
     EXPECT_EQ(text.back(), '\n');
@@ -115,7 +120,7 @@ TEST(EffectFile, RejectsWrongTypesNamingTheField) {
         {json::json_pointer("/settings/ttl_max"), 0.5, "settings.ttl_max: must be at least ttl_min"},
         {json::json_pointer("/settings/shape"), "blob", "settings.shape: unknown shape \"blob\""},
         {json::json_pointer("/settings/shape"), 1, "settings.shape: expected a string"},
-        {json::json_pointer("/settings/blend"), "multiply", "settings.blend: unknown blend mode"},
+        {json::json_pointer("/settings/blend"), "multiply", "settings.blend: unknown blend \"multiply\" (additive, alpha)"},
         {json::json_pointer("/settings/shape_size"), json::array({1, 2, 3}), "settings.shape_size: expected an object"},
         {json::json_pointer("/settings/shape_size/y"), true, "settings.shape_size.y: expected a number"},
         {json::json_pointer("/settings/shape_size/w"), 1.0, "settings.shape_size.w: unknown field"},
@@ -130,7 +135,9 @@ TEST(EffectFile, RejectsWrongTypesNamingTheField) {
         {json::json_pointer("/genome/nodes/1/kind"), "sideways", "genome.nodes[1].kind"},
         {json::json_pointer("/genome/connections/2/weight"), "heavy", "genome.connections[2].weight: not a finite number"},
         {json::json_pointer("/genome/connections/2/enabled"), "yes", "genome.connections[2].enabled"},
-        {json::json_pointer("/genome/connections/0/in"), -1, "genome.connections[0].in"},
+        {json::json_pointer("/genome/connections/0/in"), -1, "genome.connections[0].in: expected an id of 16 hex digits"},
+        {json::json_pointer("/genome/connections/0/in"), "12", "genome.connections[0].in: expected an id of 16"},
+        {json::json_pointer("/genome/connections/0/innovation"), "0000000000000001", "genome.connections[0].innovation: is not the marking of its endpoints"},
         {json::json_pointer("/genome/hidden_activation"), "sinc", "genome.hidden_activation"},
         {json::json_pointer("/lineage"), "abc", "lineage: expected an object"},
         {json::json_pointer("/lineage/id"), 12, "lineage.id: expected a string"},
@@ -139,7 +146,7 @@ TEST(EffectFile, RejectsWrongTypesNamingTheField) {
         {json::json_pointer("/lineage/parents/0"), 7, "lineage.parents[0]: expected a string"},
         {json::json_pointer("/lineage/generation"), -3, "lineage.generation: expected a non-negative integer"},
         {json::json_pointer("/metadata/name"), 5, "metadata.name: expected a string"},
-        {json::json_pointer("/metadata/notes"), std::string(kMaxMetadataBytes + 1, 'n'), "metadata.notes: longer than"},
+        {json::json_pointer("/metadata/notes"), std::string(evo::kMaxMetadataBytes + 1, 'n'), "metadata.notes: longer than"},
         {json::json_pointer("/metadata/rating"), 5, "metadata.rating: unknown field"},
         {json::json_pointer("/genre"), "fire", "genre: unknown field"},
     };
@@ -187,13 +194,13 @@ TEST(EffectFile, RejectsNaNInfinityAndHugeWeights) {
 
 TEST(EffectFile, RejectsDanglingConnectionEnds) {
     json j = effect_to_json(sample_effect(fx::EffectClass::Generic, 6));
-    j["genome"]["connections"][3]["out"] = 9999;
-    EXPECT_ERROR_HAS(json_error(j), "genome.connections[3].out: no node with id 9999");
+    j["genome"]["connections"][3]["out"] = "000000000000270f";
+    EXPECT_ERROR_HAS(json_error(j), "genome.connections[3].out: no node with id 000000000000270f");
     j = effect_to_json(sample_effect(fx::EffectClass::Generic, 6));
-    j["genome"]["connections"][1]["in"] = 12345;
-    EXPECT_ERROR_HAS(json_error(j), "genome.connections[1].in: no node with id 12345");
+    j["genome"]["connections"][1]["in"] = "0000000000003039";
+    EXPECT_ERROR_HAS(json_error(j), "genome.connections[1].in: no node with id 0000000000003039");
     j = effect_to_json(sample_effect(fx::EffectClass::Generic, 6));
-    j["genome"]["connections"][0]["out"] = 0;  // into an input
+    j["genome"]["connections"][0]["out"] = j["genome"]["nodes"][0]["id"];  // into an input
     EXPECT_ERROR_HAS(json_error(j), "genome.connections[0].out: a connection cannot feed an input");
 }
 
@@ -207,7 +214,7 @@ TEST(EffectFile, RejectsDuplicateNodeIdsInnovationsAndConnections) {
     EXPECT_ERROR_HAS(json_error(j), "genome.connections[4].innovation: duplicate innovation");
     j = good;
     json copy = j["genome"]["connections"][0];
-    copy["innovation"] = 4000000;
+    copy["innovation"] = "00000000003d0900";
     j["genome"]["connections"].push_back(copy);
     EXPECT_ERROR_HAS(json_error(j), "duplicates another connection");
 }
@@ -215,11 +222,11 @@ TEST(EffectFile, RejectsDuplicateNodeIdsInnovationsAndConnections) {
 TEST(EffectFile, RejectsCyclesInAFeedForwardGenome) {
     // Find a hidden node h fed by some node; add h -> h (self-loop) and an output -> hidden loop.
     json j = effect_to_json(sample_effect(fx::EffectClass::Generic, 9));
-    uint32_t hidden = 0;
+    std::string hidden;
     for (const auto& n : j["genome"]["nodes"])
-        if (n["kind"] == "hidden") hidden = n["id"].get<uint32_t>();
-    ASSERT_NE(hidden, 0u);
-    json loop = {{"innovation", 3000000}, {"in", hidden}, {"out", hidden}, {"weight", 0.5}, {"enabled", false}};
+        if (n["kind"] == "hidden") hidden = n["id"].get<std::string>();
+    ASSERT_FALSE(hidden.empty());
+    json loop = {{"innovation", "00000000002dc6c0"}, {"in", hidden}, {"out", hidden}, {"weight", 0.5}, {"enabled", false}};
     j["genome"]["connections"].push_back(loop);
     EXPECT_ERROR_HAS(json_error(j), "genome.connections: the connections form a cycle");
 }
@@ -241,7 +248,7 @@ TEST(EffectFile, RejectsANewerVersionNamingBothVersions) {
     json j = effect_to_json(sample_effect(fx::EffectClass::Generic, 11));
     j["format"]["version"] = kEffectFormatVersion + 1;
     j["shiny_new_field"] = 1;  // the version is refused before fields are looked at
-    EXPECT_ERROR_HAS(json_error(j), "format.version: file is format version 2; this build reads up to 1");
+    EXPECT_ERROR_HAS(json_error(j), "format.version: file is format version 3; this build reads up to 2");
 }
 
 TEST(EffectFile, RejectsAGigabyteFileBySizeWithoutReadingIt) {
@@ -277,12 +284,12 @@ TEST(EffectFile, MissingSettingsLineageAndMetadataTakeDefaults) {
     j["settings"] = {{"emission_rate", 12.5}, {"shape_size", {{"y", 2.0}}}};
     j.erase("lineage");
     j.erase("metadata");
-    const EffectFile f = effect_from_json(j);
+    const evo::EffectAsset f = effect_from_json(j);
     const fx::EffectSettings d = fx::default_settings(fx::EffectClass::Plane);
-    EXPECT_EQ(f.effect.settings.emission_rate, 12.5f);
-    EXPECT_EQ(f.effect.settings.max_particles, d.max_particles);  // the plane default, 500
-    EXPECT_EQ(f.effect.settings.shape_size.x, d.shape_size.x);
-    EXPECT_EQ(f.effect.settings.shape_size.y, 2.0f);
+    EXPECT_EQ(f.effect->settings.emission_rate, 12.5f);
+    EXPECT_EQ(f.effect->settings.max_particles, d.max_particles);  // the plane default, 500
+    EXPECT_EQ(f.effect->settings.shape_size.x, d.shape_size.x);
+    EXPECT_EQ(f.effect->settings.shape_size.y, 2.0f);
     EXPECT_EQ(f.lineage.id, "");
     EXPECT_EQ(f.lineage.generation, 0u);
     EXPECT_EQ(f.metadata.name, "");
@@ -291,7 +298,7 @@ TEST(EffectFile, MissingSettingsLineageAndMetadataTakeDefaults) {
 TEST(EffectFile, IgnoresTopLevelXKeysAndRefusesOtherUnknownKeys) {
     json j = effect_to_json(sample_effect(fx::EffectClass::Trail, 14));
     j["x-editor"] = {{"camera", {1, 2, 3}}};
-    const EffectFile f = effect_from_json(j);
+    const evo::EffectAsset f = effect_from_json(j);
     EXPECT_EQ(effect_to_json(f).count("x-editor"), 0u);  // ignored, not written back
     j["settings"]["x-note"] = "hi";
     EXPECT_ERROR_HAS(json_error(j), "settings.x-note: unknown field");
@@ -306,9 +313,9 @@ TEST(EffectFile, LoadsEveryOlderVersion) {
         for (const auto& entry : fs::directory_iterator(dir)) {
             if (entry.path().extension() != ".neatfx") continue;
             ++files;
-            EffectFile f;
+            evo::EffectAsset f;
             EXPECT_NO_THROW(f = load_effect(entry.path())) << entry.path();
-            EXPECT_EQ(fx::check_effect(f.effect), "") << entry.path();
+            EXPECT_EQ(fx::check_effect(f.effect.get()), "") << entry.path();
         }
         EXPECT_GE(files, 1) << "no stored file of version " << v;
     }
@@ -317,10 +324,10 @@ TEST(EffectFile, LoadsEveryOlderVersion) {
 TEST(EffectFile, AtomicSaveLeavesTheOldFileIntactWhenTheWriteFails) {
     TempDir dir;
     const fs::path path = dir.path / "keep.neatfx";
-    const EffectFile old_file = sample_effect(fx::EffectClass::Generic, 15);
+    const evo::EffectAsset old_file = sample_effect(fx::EffectClass::Generic, 15);
     save_effect(path, old_file);
     const std::string before = read_all(path);
-    const EffectFile next = sample_effect(fx::EffectClass::Beam, 16);
+    const evo::EffectAsset next = sample_effect(fx::EffectClass::Beam, 16);
 
     // The target is a folder: refused, naming it.
     fs::create_directory(dir.path / "folder.neatfx");
@@ -371,8 +378,8 @@ TEST(EffectFile, TheExampleInTheFormatDocumentLoads) {
     ASSERT_NE(start, std::string::npos) << "docs/file-format.md has no ```json example";
     const size_t end = doc.find("```", start + 8);
     ASSERT_NE(end, std::string::npos);
-    const EffectFile f = effect_from_text(std::string_view(doc).substr(start + 8, end - start - 8));
-    EXPECT_EQ(f.effect.cls, fx::EffectClass::Plane);
+    const evo::EffectAsset f = effect_from_text(std::string_view(doc).substr(start + 8, end - start - 8));
+    EXPECT_EQ(f.effect->cls, fx::EffectClass::Plane);
     EXPECT_EQ(f.metadata.name, "rising embers");
 }
 

@@ -61,16 +61,30 @@ TEST(GenomeJson, ErrorsNameTheField) {
     j["colour"] = 3;
     EXPECT_NE(error_of(j).find("genome.colour: unknown field"), std::string::npos);
     j = good;
-    j["connections"][1]["out"] = 99;  // no such node
-    EXPECT_NE(error_of(j).find("genome.connections[1].out: no node with id 99"), std::string::npos)
+    j["connections"][1]["out"] = "0000000000000063";  // no such node
+    EXPECT_NE(error_of(j).find("genome.connections[1].out: no node with id 0000000000000063"), std::string::npos)
+        << error_of(j);
+    j = good;
+    j["connections"][1]["out"] = 99;  // version 2 ids are hex strings
+    EXPECT_NE(error_of(j).find("genome.connections[1].out: expected an id of 16 hex digits"), std::string::npos)
         << error_of(j);
     j = good;
     j["connections"][0]["in"] = -1;
     EXPECT_NE(error_of(j).find("genome.connections[0].in"), std::string::npos);
     j = good;
-    j["version"] = 2;
-    EXPECT_NE(error_of(j).find("genome.version"), std::string::npos);
+    j["version"] = 3;
+    EXPECT_NE(error_of(j).find("genome.version: unsupported version 3"), std::string::npos) << error_of(j);
     EXPECT_NE(error_of(json::array()).find("expected an object"), std::string::npos);
+}
+
+TEST(GenomeJson, VersionOneWithSmallIntegerIdsStillLoads) {
+    json j = genome_to_json(sample_genome());
+    j["version"] = 1;
+    for (auto& n : j["nodes"]) n["id"] = std::stoull(n["id"].get<std::string>(), nullptr, 16);
+    for (auto& c : j["connections"])
+        for (const char* k : {"innovation", "in", "out"}) c[k] = std::stoull(c[k].get<std::string>(), nullptr, 16);
+    EXPECT_EQ(genome_from_json(j), sample_genome());
+    EXPECT_EQ(genome_to_json(sample_genome())["nodes"][3]["id"], "0000000000000007");
 }
 
 TEST(GenomeJson, SaveThenLoad) {

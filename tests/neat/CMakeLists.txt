@@ -1,6 +1,6 @@
 add_executable(test_neat
   test_genome.cpp
-  test_innovation.cpp
+  test_markings.cpp
   test_mutation.cpp
   test_crossover.cpp
   test_species.cpp

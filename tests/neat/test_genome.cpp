@@ -6,11 +6,12 @@
 
 using namespace neatfx;
 using namespace neatfx::neat;
+using neat::testing::test_layout;
 using neat::testing::make_genome;
 
 TEST(Genome, MinimalGenomeConnectsEveryInputAndTheBiasToEveryOutput) {
     Rng rng(1);
-    const Genome g = minimal_genome({4, 6, true}, Activation::Tanh, Activation::Tanh, 1.0, rng);
+    const Genome g = minimal_genome(test_layout(4, 6, true), Activation::Tanh, Activation::Tanh, 1.0, rng);
     EXPECT_EQ(g.num_inputs(), 4);
     EXPECT_EQ(g.count(NodeKind::Bias), 1);
     EXPECT_EQ(g.num_outputs(), 6);
@@ -25,8 +26,8 @@ TEST(Genome, MinimalGenomeConnectsEveryInputAndTheBiasToEveryOutput) {
 
 TEST(Genome, MinimalGenomesOfOneLayoutAlignGeneByGene) {
     Rng rng(7);
-    const Genome a = minimal_genome({3, 2, true}, Activation::Tanh, Activation::Tanh, 1.0, rng);
-    const Genome b = minimal_genome({3, 2, true}, Activation::Sine, Activation::Tanh, 1.0, rng);
+    const Genome a = minimal_genome(test_layout(3, 2, true), Activation::Tanh, Activation::Tanh, 1.0, rng);
+    const Genome b = minimal_genome(test_layout(3, 2, true), Activation::Sine, Activation::Tanh, 1.0, rng);
     ASSERT_EQ(a.connections.size(), b.connections.size());
     for (size_t i = 0; i < a.connections.size(); ++i) {
         EXPECT_EQ(a.connections[i].innovation, b.connections[i].innovation);

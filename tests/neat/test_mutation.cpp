@@ -1,20 +1,21 @@
 #include <gtest/gtest.h>
 
 #include "neat/mutation.h"
+#include "tests/neat/genome_builder.h"
 
 using namespace neatfx;
 using namespace neatfx::neat;
+using neat::testing::test_layout;
 
 namespace {
-Genome minimal(Rng& rng) { return minimal_genome({2, 1, true}, Activation::Tanh, Activation::Tanh, 1.0, rng); }
+Genome minimal(Rng& rng) { return minimal_genome(test_layout(2, 1, true), Activation::Tanh, Activation::Tanh, 1.0, rng); }
 }  // namespace
 
 TEST(Mutation, AddNodeSplitsWithWeightOneInAndOldWeightOut) {
     Rng rng(4);
-    auto h = InnovationHistory::for_layout({2, 1, true});
     Genome g = minimal(rng);
     const Genome before = g;
-    ASSERT_TRUE(mutate_add_node(g, h, rng));
+    ASSERT_TRUE(mutate_add_node(g, rng));
     ASSERT_EQ(g.num_hidden(), 1);
     const NodeId hidden = g.nodes.back().id;
     ASSERT_EQ(g.connections.size(), before.connections.size() + 2);
@@ -22,8 +23,9 @@ TEST(Mutation, AddNodeSplitsWithWeightOneInAndOldWeightOut) {
     for (const auto& c : g.connections)
         if (!c.enabled) old = &c;
     ASSERT_NE(old, nullptr);
-    const ConnectionGene& in_new = g.connections[g.connection_index(h.splits.at(old->innovation).in_to_new)];
-    const ConnectionGene& new_out = g.connections[g.connection_index(h.splits.at(old->innovation).new_to_out)];
+    EXPECT_EQ(hidden, split_node_id(old->innovation, 0));
+    const ConnectionGene& in_new = g.connections[g.connection_index(connection_innovation(old->in, hidden))];
+    const ConnectionGene& new_out = g.connections[g.connection_index(connection_innovation(hidden, old->out))];
     EXPECT_EQ(in_new.in, old->in);
     EXPECT_EQ(in_new.out, hidden);
     EXPECT_EQ(in_new.weight, 1.0);
@@ -35,14 +37,13 @@ TEST(Mutation, AddNodeSplitsWithWeightOneInAndOldWeightOut) {
 
 TEST(Mutation, AddConnectionNeverDuplicatesAndNeverFeedsAnInput) {
     Rng rng(9);
-    auto h = InnovationHistory::for_layout({2, 1, true});
     Genome g = minimal(rng);
     MutationSettings s;
-    for (int i = 0; i < 5; ++i) mutate_add_node(g, h, rng);
-    for (int i = 0; i < 200; ++i) mutate_add_connection(g, s, h, rng);
+    for (int i = 0; i < 5; ++i) mutate_add_node(g, rng);
+    for (int i = 0; i < 200; ++i) mutate_add_connection(g, s, rng);
     EXPECT_EQ(check_genome(g, true), "");
     // Fully connected now: another add finds nothing.
-    for (int i = 0; i < 50; ++i) s.add_connection_tries = 1000, mutate_add_connection(g, s, h, rng);
+    for (int i = 0; i < 50; ++i) s.add_connection_tries = 1000, mutate_add_connection(g, s, rng);
     EXPECT_EQ(check_genome(g, true), "");
 }
 
@@ -54,11 +55,9 @@ TEST(Mutation, FeedForwardNeverCreatesACycleOverManyMutations) {
     s.toggle_enable_prob = 0.3;
     for (uint64_t seed = 0; seed < 40; ++seed) {
         Rng rng(seed);
-        auto h = InnovationHistory::for_layout({4, 6, true});
-        Genome g = minimal_genome({4, 6, true}, Activation::Tanh, Activation::Tanh, 1.0, rng);
+        Genome g = minimal_genome(test_layout(4, 6, true), Activation::Tanh, Activation::Tanh, 1.0, rng);
         for (int step = 0; step < 150; ++step) {
-            mutate(g, s, h, rng);
-            if (step % 10 == 0) h.new_generation();
+            mutate(g, s, rng);
             ASSERT_FALSE(has_cycle(g)) << "seed " << seed << " step " << step;
         }
         EXPECT_EQ(check_genome(g, true), "");
@@ -72,10 +71,9 @@ TEST(Mutation, RecurrentModeMayCreateCycles) {
     bool any_cycle = false;
     for (uint64_t seed = 0; seed < 20 && !any_cycle; ++seed) {
         Rng rng(seed);
-        auto h = InnovationHistory::for_layout({2, 2, true});
-        Genome g = minimal_genome({2, 2, true}, Activation::Tanh, Activation::Tanh, 1.0, rng);
-        for (int i = 0; i < 4; ++i) mutate_add_node(g, h, rng);
-        for (int i = 0; i < 40; ++i) mutate_add_connection(g, s, h, rng);
+        Genome g = minimal_genome(test_layout(2, 2, true), Activation::Tanh, Activation::Tanh, 1.0, rng);
+        for (int i = 0; i < 4; ++i) mutate_add_node(g, rng);
+        for (int i = 0; i < 40; ++i) mutate_add_connection(g, s, rng);
         EXPECT_EQ(check_genome(g, false), "");
         any_cycle = has_cycle(g);
     }
@@ -104,10 +102,9 @@ TEST(Mutation, ActivationChangePicksAnotherAllowedFunction) {
 
 TEST(Mutation, PerNodeActivationChangesOnlyTheChosenHiddenNode) {
     Rng rng(6);
-    auto h = InnovationHistory::for_layout({2, 1, true});
     Genome g = minimal(rng);
     g.per_node_activation = true;
-    mutate_add_node(g, h, rng);
+    mutate_add_node(g, rng);
     MutationSettings s;
     s.allowed_activations = {Activation::Tanh, Activation::Gaussian};
     ASSERT_TRUE(mutate_node_activation(g, s, rng));

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "tests/neat/genome_builder.h"
+
 #include <numeric>
 
 #include "experiments/xor.h"
@@ -25,7 +27,7 @@ double noisy_fitness(const Genome& g) { return static_cast<double>(genome_hash(g
 
 TEST(Population, SizeStaysExactlyConstantOverAHundredGenerations) {
     for (int size : {150, 9, 2, 1}) {
-        Population pop(settings_of_size(size), {5, 6, true}, Activation::Tanh, Activation::Tanh, 7);
+        Population pop(settings_of_size(size), neat::testing::test_layout(5, 6, true), Activation::Tanh, Activation::Tanh, 7);
         for (int gen = 0; gen < 100; ++gen) {
             pop.evaluate(noisy_fitness);
             pop.next_generation();
@@ -38,7 +40,7 @@ TEST(Population, SizeStaysExactlyConstantOverAHundredGenerations) {
 TEST(Population, AllZeroFitnessAndTotalStagnationStillBreed) {
     auto s = settings_of_size(9);
     s.stagnation_generations = 1;  // every species stagnates at once
-    Population pop(s, {2, 1, true}, Activation::Tanh, Activation::Tanh, 3);
+    Population pop(s, neat::testing::test_layout(2, 1, true), Activation::Tanh, Activation::Tanh, 3);
     for (int gen = 0; gen < 50; ++gen) {
         pop.evaluate([](const Genome&) { return 0.0; });
         pop.next_generation();
@@ -72,7 +74,7 @@ TEST(Population, TheBestSpeciesIsNeverDroppedForStagnation) {
     s.mutation.add_connection_prob = 0.0;
     s.mutation.weight_mutate_prob = 0.0;  // offspring of the champion stay identical
     s.crossover.disable_prob = 0.0;
-    Population pop(s, {2, 1, true}, Activation::Tanh, Activation::Tanh, 5);
+    Population pop(s, neat::testing::test_layout(2, 1, true), Activation::Tanh, Activation::Tanh, 5);
     const Genome champion = pop.genomes[0];
     const uint64_t champion_hash = genome_hash(champion);
     auto fitness = [&](const Genome& g) { return genome_hash(g) == champion_hash ? 10.0 : 1.0; };
@@ -87,7 +89,7 @@ TEST(Population, TheBestSpeciesIsNeverDroppedForStagnation) {
 
 TEST(Population, SameSeedGivesTheSameBestGenomeBitForBit) {
     auto run = [](uint64_t seed) {
-        Population pop(experiments::xor_settings(), {2, 1, true}, Activation::Sigmoid,
+        Population pop(experiments::xor_settings(), neat::testing::test_layout(2, 1, true), Activation::Sigmoid,
                        Activation::Sigmoid, seed);
         for (int gen = 0; gen < 25; ++gen) {
             pop.evaluate(experiments::xor_fitness);

@@ -84,12 +84,13 @@ TEST(Program, OrdersByDepthThenIdAndGroupsEdgesByTarget) {
             EXPECT_EQ(p.edge_target[e], n.index);
         }
     }
-    // Node 50's incoming edges keep innovation order: 90 (inn 1) then bias (inn 5).
+    // Node 50's incoming edges go by genome node order, whatever their innovations: the bias
+    // (a source node, before the hidden ones) then 90.
     const auto& n50 = p.nodes[2];
     ASSERT_EQ(n50.num_edges, 2u);
-    EXPECT_EQ(p.value_node_id[p.edge_source[n50.first_edge]], 90u);
-    EXPECT_EQ(p.edge_source[n50.first_edge + 1], p.bias_index());
-    EXPECT_FLOAT_EQ(p.edge_weight[n50.first_edge], 0.25f);
+    EXPECT_EQ(p.edge_source[n50.first_edge], p.bias_index());
+    EXPECT_EQ(p.value_node_id[p.edge_source[n50.first_edge + 1]], 90u);
+    EXPECT_FLOAT_EQ(p.edge_weight[n50.first_edge + 1], 0.25f);
     EXPECT_EQ(p.output_index, (std::vector<uint32_t>{p.nodes[3].index}));
     EXPECT_EQ(p.num_state_slots, 0u);
 }

@@ -50,12 +50,20 @@ inline Gl& gl() {
 
 /// A random effect of class `cls` from `seed`, with a look tuned so the pictures are not
 /// trivial at 128x128: bigger particles, a beam ribbon and planes that read at that size.
-inline fx::Effect test_effect(fx::EffectClass cls, uint64_t seed) {
+inline fx::CheckedEffect test_effect(fx::EffectClass cls, uint64_t seed) {
     Rng rng(seed);
-    fx::Effect e = fx::random_effect(cls, rng);
+    fx::Effect e = fx::random_effect(cls, rng).edit();
     e.settings.particle_size = 0.4f;
     e.settings.quad_size = 0.6f;
-    return e;
+    return fx::CheckedEffect::check_or_throw(std::move(e));
+}
+
+/// `effect` changed by `change(fx::Effect&)` and checked again.
+template <class Change>
+fx::CheckedEffect edited(const fx::CheckedEffect& effect, Change change) {
+    fx::Effect e = effect.edit();
+    change(e);
+    return fx::CheckedEffect::check_or_throw(std::move(e));
 }
 
 /// 128x128 options, no MSAA (cheaper, and the same on every llvmpipe), seed 1.
@@ -68,7 +76,7 @@ inline FrameOptions small_frame(int size = 128) {
 }
 
 /// Renders `effect` at frame time `t` with `options`.
-inline Image render_at(const fx::Effect& effect, const FrameOptions& options, double t) {
+inline Image render_at(const fx::CheckedEffect& effect, const FrameOptions& options, double t) {
     std::string error;
     auto view = OffscreenEffect::create(effect, options, *gl().renderer, &error);
     EXPECT_TRUE(view.has_value()) << error;

@@ -24,7 +24,7 @@ std::filesystem::path temp_file(const std::string& name) {
 
 TEST(Flipbook, FrameKEqualsRenderAtTheSameTime) {
     NEATFX_REQUIRE_GL();
-    const fx::Effect e = test_effect(fx::EffectClass::Trail, 5);
+    const fx::CheckedEffect e = test_effect(fx::EffectClass::Trail, 5);
     FlipbookOptions fb;
     fb.columns = 4;
     fb.rows = 2;
@@ -111,7 +111,7 @@ TEST(Flipbook, RefusesBadOptions) {
 
 TEST(Gif, DecodesToNFramesOfTheRightSize) {
     NEATFX_REQUIRE_GL();
-    const fx::Effect e = test_effect(fx::EffectClass::Beam, 5);
+    const fx::CheckedEffect e = test_effect(fx::EffectClass::Beam, 5);
     std::string error;
     auto view = OffscreenEffect::create(e, small_frame(48), *gl().renderer, &error);
     ASSERT_TRUE(view) << error;
@@ -196,7 +196,7 @@ TEST(Geometry, RibbonFacesTheCamera) {
 }
 
 TEST(Geometry, BeamRibbonsHaveSegmentsAndPlanesTwoTrianglesPerQuad) {
-    const fx::Effect beam = test_effect(fx::EffectClass::Beam, 3);
+    const fx::CheckedEffect beam = test_effect(fx::EffectClass::Beam, 3);
     fx::System bs(beam, 1);
     std::vector<MeshVertex> v;
     build_beams(bs, {0, 0, 10}, 16, 0.3f, true, v);

@@ -50,7 +50,7 @@ TEST(RenderLook, FourClassesOfOneSeedGiveVisiblyDifferentImages) {
 
 TEST(RenderLook, AdditiveAndAlphaBlendingDiffer) {
     NEATFX_REQUIRE_GL();
-    const fx::Effect e = test_effect(fx::EffectClass::Generic, kSeed);
+    const fx::CheckedEffect e = test_effect(fx::EffectClass::Generic, kSeed);
     FrameOptions additive = small_frame(), alpha = small_frame();
     additive.style.blend = fx::BlendMode::Additive;
     alpha.style.blend = fx::BlendMode::Alpha;
@@ -63,10 +63,10 @@ TEST(RenderLook, AdditiveAndAlphaBlendingDiffer) {
 
 TEST(RenderLook, TheEffectsBlendSettingIsUsedWhenTheStyleDoesNotOverride) {
     NEATFX_REQUIRE_GL();
-    fx::Effect e = test_effect(fx::EffectClass::Plane, kSeed);
+    fx::CheckedEffect e = test_effect(fx::EffectClass::Plane, kSeed);
     FrameOptions forced = small_frame();
     forced.style.blend = fx::BlendMode::Alpha;
-    e.settings.blend = fx::BlendMode::Alpha;
+    e = edited(e, [](fx::Effect& x) { x.settings.blend = fx::BlendMode::Alpha; });
     const ImageDiff d = compare_images(render_at(e, small_frame(), kT), render_at(e, forced, kT));
     EXPECT_EQ(d.max, 0);
 }
@@ -74,7 +74,7 @@ TEST(RenderLook, TheEffectsBlendSettingIsUsedWhenTheStyleDoesNotOverride) {
 TEST(RenderLook, SameEffectAndSeedGiveIdenticalPixelsTwice) {
     NEATFX_REQUIRE_GL();
     for (int c = 0; c < 4; ++c) {
-        const fx::Effect e = test_effect(fx::EffectClass(c), kSeed);
+        const fx::CheckedEffect e = test_effect(fx::EffectClass(c), kSeed);
         const Image a = render_at(e, small_frame(), kT), b = render_at(e, small_frame(), kT);
         EXPECT_EQ(a.rgba, b.rgba) << fx::class_name(fx::EffectClass(c));
     }
@@ -82,7 +82,7 @@ TEST(RenderLook, SameEffectAndSeedGiveIdenticalPixelsTwice) {
 
 TEST(RenderLook, AnotherSeedGivesAnotherPicture) {
     NEATFX_REQUIRE_GL();
-    const fx::Effect e = test_effect(fx::EffectClass::Generic, kSeed);
+    const fx::CheckedEffect e = test_effect(fx::EffectClass::Generic, kSeed);
     FrameOptions other = small_frame();
     other.seed = 2;
     EXPECT_GT(compare_images(render_at(e, small_frame(), kT), render_at(e, other, kT)).differing, 0.001);
@@ -90,7 +90,7 @@ TEST(RenderLook, AnotherSeedGivesAnotherPicture) {
 
 TEST(RenderLook, ARewoundFrameEqualsTheFrameRenderedFresh) {
     NEATFX_REQUIRE_GL();
-    const fx::Effect e = test_effect(fx::EffectClass::Trail, kSeed);
+    const fx::CheckedEffect e = test_effect(fx::EffectClass::Trail, kSeed);
     std::string error;
     auto view = OffscreenEffect::create(e, small_frame(), *gl().renderer, &error);
     ASSERT_TRUE(view) << error;
@@ -110,7 +110,7 @@ TEST(RenderLook, BillboardsAreOneDrawCallPerSystem) {
 
 TEST(RenderLook, GroundGridAndBackgroundShowWithoutParticles) {
     NEATFX_REQUIRE_GL();
-    fx::Effect e = test_effect(fx::EffectClass::Generic, kSeed);
+    fx::CheckedEffect e = test_effect(fx::EffectClass::Generic, kSeed);
     FrameOptions o = small_frame();
     o.background = {0.2f, 0.4f, 0.6f, 1.0f};
     const Image empty = render_at(e, o, 0.0);  // no particles at time 0
@@ -124,10 +124,10 @@ TEST(RenderLook, GroundGridAndBackgroundShowWithoutParticles) {
 
 TEST(RenderLook, MissingTextureFallsBackToTheGlowWithAWarning) {
     NEATFX_REQUIRE_GL();
-    fx::Effect e = test_effect(fx::EffectClass::Generic, kSeed);
+    fx::CheckedEffect e = test_effect(fx::EffectClass::Generic, kSeed);
     const Image glow = render_at(e, small_frame(), kT);
     (void)gl().renderer->take_warnings();
-    e.settings.texture = "no_such_texture_anywhere.png";
+    e = edited(e, [](fx::Effect& x) { x.settings.texture = "no_such_texture_anywhere.png"; });
     const Image fallback = render_at(e, small_frame(), kT);
     const auto warnings = gl().renderer->take_warnings();
     ASSERT_EQ(warnings.size(), 1u);
@@ -141,15 +141,15 @@ TEST(RenderLook, BrokenTextureFileFallsBackAndAPngTextureIsUsed) {
     std::filesystem::create_directories(dir);
     { std::FILE* f = std::fopen((dir / "broken.png").c_str(), "wb"); std::fputs("not a png", f); std::fclose(f); }
     ASSERT_EQ(write_png(dir / "square.png", Image(16, 16, 255, 255, 255, 255)), "");
-    fx::Effect e = test_effect(fx::EffectClass::Generic, kSeed);
+    fx::CheckedEffect e = test_effect(fx::EffectClass::Generic, kSeed);
     const Image glow = render_at(e, small_frame(), kT);
     FrameOptions o = small_frame();
     o.style.texture_dir = dir;  // textures are relative to the effect file's folder
     (void)gl().renderer->take_warnings();
-    e.settings.texture = "broken.png";
+    e = edited(e, [](fx::Effect& x) { x.settings.texture = "broken.png"; });
     EXPECT_EQ(render_at(e, o, kT).rgba, glow.rgba);
     EXPECT_EQ(gl().renderer->take_warnings().size(), 1u);
-    e.settings.texture = "square.png";
+    e = edited(e, [](fx::Effect& x) { x.settings.texture = "square.png"; });
     const Image square = render_at(e, o, kT);
     EXPECT_TRUE(gl().renderer->take_warnings().empty());
     EXPECT_GT(mean_brightness(square), mean_brightness(glow));  // solid quads hold more light

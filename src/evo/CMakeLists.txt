@@ -1,0 +1,4 @@
+target_sources(neatfx_core PRIVATE
+  asset.cpp
+  breed.cpp
+)

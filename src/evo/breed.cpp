@@ -1,0 +1,181 @@
+// The breeding operators (evo/breed.h).
+#include "evo/breed.h"
+
+#include <algorithm>
+#include <array>
+#include <utility>
+#include <vector>
+
+#include "neat/crossover.h"
+#include "neat/markings.h"
+
+namespace neatfx::evo {
+
+namespace {
+
+/// An id that differs between children of different parents, seeds, classes and genomes.
+std::string child_id(uint64_t seed, std::span<const EffectAsset* const> parents,
+                     const fx::Effect& child) {
+    uint64_t h = seed ^ 0x9E3779B97F4A7C15ull;
+    for (const EffectAsset* p : parents) h = neat::text_hash(std::to_string(h) + "|" + p->lineage.id);
+    h ^= neat::text_hash(fx::class_name(child.cls));
+    Rng rng(h ^ neat::genome_hash(child.genome));
+    return new_effect_id(rng);
+}
+
+uint64_t next_generation(uint64_t g) { return g == UINT64_MAX ? g : g + 1; }
+
+/// The child asset: `base`'s metadata, the effect checked once (its one check: breeding keeps
+/// genomes valid, so a refusal here is a bug and says so), lineage from the parents.
+EffectAsset make_child(const EffectAsset& base, fx::Effect effect,
+                       std::span<const EffectAsset* const> parents, uint64_t seed) {
+    std::string err;
+    auto checked = fx::CheckedEffect::check(std::move(effect), &err);
+    if (!checked) throw std::logic_error("evo: breeding made an invalid effect (a bug): " + err);
+    EffectAsset child{std::move(*checked), base.metadata, {}};
+    uint64_t g = 0;
+    for (const EffectAsset* p : parents) {
+        child.lineage.parents.push_back(p->lineage.id);
+        g = std::max(g, p->lineage.generation);
+    }
+    child.lineage.generation = next_generation(g);
+    child.lineage.id = child_id(seed, parents, child.effect.get());
+    return child;
+}
+
+void require_valid(const BreedSettings& s) {
+    if (std::string err = validate_breed(s); !err.empty()) throw BreedError(err);
+}
+
+void mutate_genome(neat::Genome& genome, const BreedSettings& s, Rng& rng) {
+    if (s.strength <= 0.0) return;  // strength 0: clones
+    const neat::MutationSettings m = effective_mutation(s);
+    if (s.refine) {
+        neat::mutate_weights(genome, m, rng);
+        return;
+    }
+    const uint64_t before = neat::genome_hash(genome);
+    neat::mutate(genome, m, rng);
+    if (neat::genome_hash(genome) == before) neat::mutate_weights(genome, m, rng);
+}
+
+void require_same_layout(const EffectAsset& a, const EffectAsset& b) {
+    const fx::Effect& ea = a.effect.get();
+    const fx::Effect& eb = b.effect.get();
+    if (ea.cls != eb.cls)
+        throw BreedError("cross: a is " + std::string(fx::class_name(ea.cls)) + ", b is " +
+                         std::string(fx::class_name(eb.cls)) +
+                         "; only effects of one class can be crossed");
+    const fx::NetworkLayout la = fx::effect_layout(ea), lb = fx::effect_layout(eb);
+    if (la.inputs != lb.inputs || la.outputs != lb.outputs)
+        throw BreedError("cross: the network layouts differ (a has " +
+                         std::to_string(la.inputs.size()) + " inputs and " +
+                         std::to_string(la.outputs.size()) + " outputs, b has " +
+                         std::to_string(lb.inputs.size()) + " and " +
+                         std::to_string(lb.outputs.size()) +
+                         "): the input/output options must match");
+}
+
+neat::Genome cross_genomes(const EffectAsset& a, const EffectAsset& b, Rng& rng) {
+    require_same_layout(a, b);
+    neat::CrossoverSettings cs;
+    cs.feed_forward = true;
+    return neat::crossover(a.effect->genome, 0.0, b.effect->genome, 0.0, cs, rng);
+}
+
+std::string at(const char* what, size_t i) { return std::string(what) + "[" + std::to_string(i) + "]"; }
+
+}  // namespace
+
+neat::MutationSettings default_mutation() {
+    neat::MutationSettings m;
+    m.add_node_prob = 0.1;
+    m.add_connection_prob = 0.15;
+    m.activation_change_prob = 0.05;
+    return m;
+}
+
+std::string validate_breed(const BreedSettings& e) {
+    const neat::MutationSettings& m = e.mutation;
+    const auto bad = [](double v, double lo, double hi) { return !(v >= lo && v <= hi); };
+    const std::pair<const char*, double> probs[] = {
+        {"weight_mutate_prob", m.weight_mutate_prob},   {"weight_perturb_prob", m.weight_perturb_prob},
+        {"add_connection_prob", m.add_connection_prob}, {"add_node_prob", m.add_node_prob},
+        {"toggle_enable_prob", m.toggle_enable_prob},   {"activation_change_prob", m.activation_change_prob},
+        {"node_activation_prob", m.node_activation_prob}};
+    for (const auto& [name, v] : probs)
+        if (bad(v, 0.0, 1.0)) return std::string("evolution.") + name + ": must be a probability in [0, 1]";
+    if (bad(m.weight_perturb_power, 0.0, 100.0)) return "evolution.weight_perturb_power: must be in [0, 100]";
+    if (bad(m.weight_replace_range, 0.0, 1000.0)) return "evolution.weight_replace_range: must be in [0, 1000]";
+    if (bad(m.weight_limit, 0.0, 1000.0) || m.weight_limit == 0.0)
+        return "evolution.weight_limit: must be in (0, 1000]";
+    if (m.add_connection_tries < 1 || m.add_connection_tries > 1000)
+        return "evolution.add_connection_tries: must be in [1, 1000]";
+    std::array<bool, neat::kActivationCount> seen{};
+    for (size_t i = 0; i < m.allowed_activations.size(); ++i) {
+        const auto a = static_cast<size_t>(m.allowed_activations[i]);
+        if (a >= seen.size()) return at("evolution.allowed_activations", i) + ": unknown activation";
+        if (seen[a]) return at("evolution.allowed_activations", i) + ": listed twice";
+        seen[a] = true;
+    }
+    if (bad(e.strength, 0.0, 100.0)) return "evolution.strength: must be in [0, 100]";
+    if (bad(e.refine_power, 0.0, 100.0)) return "evolution.refine_power: must be in [0, 100]";
+    return "";
+}
+
+neat::MutationSettings effective_mutation(const BreedSettings& e) {
+    neat::MutationSettings m = e.mutation;
+    m.feed_forward = true;
+    const double s = e.strength;
+    if (e.refine) {
+        m.weight_mutate_prob = 1.0;
+        m.weight_perturb_prob = 1.0;
+        m.weight_perturb_power = e.refine_power * s;
+        m.add_connection_prob = m.add_node_prob = m.toggle_enable_prob = 0.0;
+        m.activation_change_prob = m.node_activation_prob = 0.0;
+        return m;
+    }
+    for (double* p : {&m.weight_mutate_prob, &m.add_connection_prob, &m.add_node_prob,
+                      &m.toggle_enable_prob, &m.activation_change_prob, &m.node_activation_prob})
+        *p = std::min(1.0, *p * s);
+    m.weight_perturb_prob = 1.0 - std::min(1.0, (1.0 - m.weight_perturb_prob) * s);  // replacements
+    m.weight_perturb_power *= s;
+    return m;
+}
+
+EffectAsset mutate(const EffectAsset& parent, const BreedSettings& settings, uint64_t seed) {
+    require_valid(settings);
+    Rng rng(seed);
+    fx::Effect e = parent.effect.edit();
+    mutate_genome(e.genome, settings, rng);
+    const EffectAsset* parents[] = {&parent};
+    return make_child(parent, std::move(e), parents, seed);
+}
+
+EffectAsset cross(const EffectAsset& a, const EffectAsset& b, uint64_t seed) {
+    Rng rng(seed);
+    fx::Effect e = a.effect.edit();
+    e.genome = cross_genomes(a, b, rng);
+    const EffectAsset* parents[] = {&a, &b};
+    return make_child(a, std::move(e), parents, seed);
+}
+
+EffectAsset offspring(std::span<const EffectAsset> parents, const BreedSettings& settings,
+                      uint64_t seed) {
+    if (parents.empty()) throw BreedError("offspring: no parent");
+    if (parents.size() == 1) return mutate(parents[0], settings, seed);
+    require_valid(settings);
+    Rng rng(seed);
+    const uint64_t ia = rng.below(parents.size());
+    uint64_t ib = rng.below(parents.size() - 1);
+    if (ib >= ia) ++ib;
+    const EffectAsset& a = parents[ia];
+    const EffectAsset& b = parents[ib];
+    fx::Effect e = a.effect.edit();
+    e.genome = cross_genomes(a, b, rng);
+    mutate_genome(e.genome, settings, rng);
+    const EffectAsset* pair[] = {&a, &b};
+    return make_child(a, std::move(e), pair, seed);
+}
+
+}  // namespace neatfx::evo

@@ -1,0 +1,68 @@
+// Breeding effect assets: the one operator behind the editor's new generation, `neatfx mutate
+// | cross` and nfx_effect_mutate | cross. Each call is deterministic in its seed, keeps genomes
+// feed-forward and fills in the child's lineage. Policy and defaults: docs/architecture.md.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <string>
+
+#include "evo/asset.h"
+#include "neat/mutation.h"
+
+namespace neatfx::evo {
+
+/// Misuse of an operator (parents of different classes, a bad strength); what() says why.
+struct BreedError : std::invalid_argument {
+    using std::invalid_argument::invalid_argument;
+};
+
+/// The rates every breeder starts with: the 2002 paper's weight mutation (0.8 of offspring,
+/// each weight perturbed with probability 0.9 by a gaussian of 0.5, else replaced), structural
+/// rates raised for nine offspring (add node 0.1, add connection 0.15) and a new hidden
+/// activation with probability 0.05.
+neat::MutationSettings default_mutation();
+
+struct BreedSettings {
+    /// Base rates and powers (feed_forward is ignored: effects are always feed-forward;
+    /// allowed_activations also restricts the hidden activation of random candidates).
+    neat::MutationSettings mutation = default_mutation();
+    /// Scales every part of a mutation: perturbation size, replacement probability, structural,
+    /// toggle and activation rates (rates capped at 1). 0 = clones; usual 0.1-3.
+    double strength = 1.0;
+    /// Refine: weights only (every weight perturbed by a small gaussian step, no replacements, no
+    /// structure, activation kept), to fine-tune an almost-right effect.
+    bool refine = false;
+    /// Std-dev of refine's weight step (times strength); usual 0.01-0.2.
+    double refine_power = 0.05;
+
+    friend bool operator==(const BreedSettings&, const BreedSettings&) = default;
+};
+
+/// "" if every field is in range, else "evolution.FIELD: what is wrong": probabilities in [0, 1],
+/// weight_perturb_power and refine_power in [0, 100], weight_limit in (0, 1000],
+/// weight_replace_range in [0, 1000], add_connection_tries in [1, 1000], strength in [0, 100],
+/// allowed_activations known and without duplicates.
+std::string validate_breed(const BreedSettings& settings);
+
+/// The neat::MutationSettings a mutation runs with (strength and refine applied).
+neat::MutationSettings effective_mutation(const BreedSettings& settings);
+
+/// A mutated child of `parent`. A mutation that changed nothing is followed by a weight mutation
+/// (nine slots are too few to waste on a copy), except at strength 0, which clones. Lineage:
+/// parents = {parent id}, generation + 1, an id from the seed. Throws BreedError for settings
+/// validate_breed refuses.
+EffectAsset mutate(const EffectAsset& parent, const BreedSettings& settings, uint64_t seed);
+
+/// The NEAT crossover of `a` and `b` with equal fitness (matching genes drawn at random, disjoint
+/// genes from both), not mutated. The child has a's settings and metadata. Throws BreedError if
+/// the classes or network layouts differ.
+EffectAsset cross(const EffectAsset& a, const EffectAsset& b, uint64_t seed);
+
+/// One offspring as the editor makes it: one parent is mutated; of several, a random pair of
+/// distinct parents is crossed and the child mutated. `parents` must not be empty.
+EffectAsset offspring(std::span<const EffectAsset> parents, const BreedSettings& settings,
+                      uint64_t seed);
+
+}  // namespace neatfx::evo

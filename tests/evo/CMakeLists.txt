@@ -1,0 +1,5 @@
+add_executable(test_evo test_breed.cpp)
+target_compile_options(test_evo PRIVATE ${NEATFX_WARNINGS})
+target_include_directories(test_evo PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_evo PRIVATE neatfx_core GTest::gtest_main)
+gtest_discover_tests(test_evo DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,144 @@
+// The breeding operators (evo/breed.h): mutate, cross and offspring, as the editor, the CLI and
+// the C API all use them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "evo/breed.h"
+#include "tests/evo/sample_assets.h"
+
+namespace neatfx::evo {
+namespace {
+
+using testing::sample_effect;
+
+BreedSettings at_strength(double s) {
+    BreedSettings b;
+    b.strength = s;
+    return b;
+}
+
+std::string error_of_cross(const EffectAsset& a, const EffectAsset& b) {
+    try {
+        (void)cross(a, b, 1);
+    } catch (const BreedError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+/// A random effect with lineage, as a reset makes one.
+EffectAsset fresh(fx::EffectClass cls, uint64_t seed) {
+    Rng rng(seed);
+    EffectAsset f;
+    f.effect = fx::random_effect(cls, rng);
+    f.lineage.id = new_effect_id(rng);
+    return f;
+}
+
+TEST(Breed, MutateGivesAValidChildWithTheParentAsLineage) {
+    const EffectAsset parent = sample_effect(fx::EffectClass::Beam, 1);
+    for (uint64_t seed = 0; seed < 20; ++seed) {
+        const EffectAsset child = mutate(parent, at_strength(3.0), seed);
+        EXPECT_EQ(fx::check_effect(child.effect.get()), "");
+        EXPECT_EQ(child.lineage.parents, std::vector<std::string>{parent.lineage.id});
+        EXPECT_EQ(child.lineage.generation, parent.lineage.generation + 1);
+        EXPECT_EQ(child.lineage.id.size(), 16u);
+        EXPECT_NE(child.lineage.id, parent.lineage.id);
+        EXPECT_EQ(child.effect->cls, parent.effect->cls);
+        EXPECT_EQ(child.metadata.name, parent.metadata.name);
+    }
+}
+
+TEST(Breed, MutateIsDeterministicForASeedAndVariesAcrossSeeds) {
+    const EffectAsset parent = sample_effect(fx::EffectClass::Generic, 2);
+    EXPECT_EQ(mutate(parent, {}, 5), mutate(parent, {}, 5));
+    EXPECT_NE(mutate(parent, {}, 5).effect, mutate(parent, {}, 6).effect);
+}
+
+TEST(Breed, AMutationThatChangedNothingIsRetriedSoNoChildIsACopy) {
+    // The 2002 rates alone leave about one child in five unchanged; nine slots cannot afford it.
+    int copies = 0;
+    for (uint64_t seed = 0; seed < 400; ++seed) {
+        const EffectAsset parent = fresh(fx::EffectClass::Generic, seed);
+        if (mutate(parent, {}, seed * 7 + 1).effect->genome == parent.effect->genome) ++copies;
+    }
+    EXPECT_EQ(copies, 0);
+}
+
+TEST(Breed, StrengthScalesTheWeightStepAndTheStructuralRates) {
+    // Mean |weight change| per child and the share of children that grow, at 0.1 and at 1.
+    auto measure = [](double strength, double* step, double* grown) {
+        double dw = 0.0;
+        int n = 0, grew = 0;
+        for (uint64_t seed = 0; seed < 300; ++seed) {
+            const EffectAsset parent = fresh(fx::EffectClass::Generic, seed);
+            const EffectAsset child = mutate(parent, at_strength(strength), seed + 1000);
+            const auto& pc = parent.effect->genome.connections;
+            const auto& cc = child.effect->genome.connections;
+            if (cc.size() != pc.size()) ++grew;
+            for (const auto& c : pc) {
+                const int k = child.effect->genome.connection_index(c.innovation);
+                dw += std::fabs(cc[static_cast<size_t>(k)].weight - c.weight);
+                ++n;
+            }
+        }
+        *step = dw / n;
+        *grown = grew / 300.0;
+    };
+    double small_step, small_grown, full_step, full_grown;
+    measure(0.1, &small_step, &small_grown);
+    measure(1.0, &full_step, &full_grown);
+    EXPECT_LT(small_step, 0.25 * full_step) << small_step << " vs " << full_step;
+    EXPECT_LT(small_grown, 0.5 * full_grown) << small_grown << " vs " << full_grown;
+    EXPECT_GT(full_grown, 0.05);  // add node 0.1 (a minimal genome has no pair left to connect)
+}
+
+TEST(Breed, StrengthZeroClonesTheGenomeAndStrongMutationGrowsIt) {
+    const EffectAsset parent = sample_effect(fx::EffectClass::Trail, 3);
+    EXPECT_EQ(mutate(parent, at_strength(0.0), 9).effect->genome, parent.effect->genome);
+    EffectAsset f = parent;
+    for (uint64_t s = 0; s < 30; ++s) f = mutate(f, at_strength(10.0), s);
+    EXPECT_GT(f.effect->genome.num_hidden(), parent.effect->genome.num_hidden());
+    EXPECT_EQ(f.lineage.generation, parent.lineage.generation + 30);
+    EXPECT_THROW((void)mutate(parent, at_strength(-1.0), 1), BreedError);
+    EXPECT_THROW((void)mutate(parent, at_strength(std::nan("")), 1), BreedError);
+}
+
+TEST(Breed, CrossGivesAValidChildOfBothParents) {
+    const EffectAsset a = sample_effect(fx::EffectClass::Generic, 5);
+    EffectAsset b = mutate(a, at_strength(5.0), 77);
+    b.lineage.generation = 9;
+    const EffectAsset child = cross(a, b, 3);
+    EXPECT_EQ(fx::check_effect(child.effect.get()), "");
+    EXPECT_EQ(child.lineage.parents, (std::vector<std::string>{a.lineage.id, b.lineage.id}));
+    EXPECT_EQ(child.lineage.generation, 10u);
+    EXPECT_EQ(cross(a, b, 3), child);
+}
+
+TEST(Breed, CrossRefusesDifferentClassesAndLayouts) {
+    const EffectAsset beam = sample_effect(fx::EffectClass::Beam, 6);
+    const EffectAsset plane = sample_effect(fx::EffectClass::Plane, 6);
+    EXPECT_NE(error_of_cross(beam, plane).find("cross: a is beam, b is plane"), std::string::npos)
+        << error_of_cross(beam, plane);
+    const EffectAsset wide = sample_effect(fx::EffectClass::Beam, 7, 2, /*options=*/true);
+    EXPECT_NE(error_of_cross(beam, wide).find("cross: the network layouts differ"), std::string::npos)
+        << error_of_cross(beam, wide);
+}
+
+TEST(Breed, OffspringOfSeveralParentsCrossesTwoDistinctOnesThenMutates) {
+    std::vector<EffectAsset> parents;
+    for (uint64_t s = 0; s < 3; ++s) parents.push_back(sample_effect(fx::EffectClass::Generic, 20 + s));
+    for (uint64_t seed = 0; seed < 30; ++seed) {
+        const EffectAsset child = offspring(parents, {}, seed);
+        ASSERT_EQ(child.lineage.parents.size(), 2u);
+        EXPECT_NE(child.lineage.parents[0], child.lineage.parents[1]);
+        EXPECT_EQ(fx::check_effect(child.effect.get()), "");
+    }
+    // One parent: exactly mutate().
+    EXPECT_EQ(offspring(std::span<const EffectAsset>(parents.data(), 1), {}, 4), mutate(parents[0], {}, 4));
+}
+
+}  // namespace
+}  // namespace neatfx::evo

@@ -1,0 +1,111 @@
+// The session breeds with the one model operator (evo/breed.h) that the CLI and the C API use,
+// and its markings mean the same in every session: effects evolved apart can be crossed.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+
+#include "evo/breed.h"
+#include "iec/session.h"
+#include "io/effect_file.h"
+#include "session_test_util.h"
+
+namespace neatfx::iec {
+namespace {
+
+/// Every (innovation -> endpoints) and (node id -> kind) of every candidate of every generation.
+struct Markings {
+    std::map<neat::Innovation, std::pair<neat::NodeId, neat::NodeId>> connections;
+    std::map<neat::NodeId, neat::NodeKind> nodes;
+    int clashes = 0;  ///< a marking seen standing for two structures
+
+    void add(const neat::Genome& g) {
+        for (const auto& c : g.connections) {
+            const auto [it, fresh] = connections.try_emplace(c.innovation, c.in, c.out);
+            if (!fresh && it->second != std::make_pair(c.in, c.out)) ++clashes;
+        }
+        for (const auto& n : g.nodes) {
+            const auto [it, fresh] = nodes.try_emplace(n.id, n.kind);
+            if (!fresh && it->second != n.kind) ++clashes;
+        }
+    }
+};
+
+/// 30 generations, each bred from one candidate picked by the session's own seed.
+Session evolved(uint64_t seed, Markings& seen) {
+    Session s(seed, fx::EffectClass::Generic);
+    EvolutionSettings e = s.evolution();
+    e.mutation.add_node_prob = 0.3;  // grow enough structure to collide if markings were local
+    e.mutation.add_connection_prob = 0.4;
+    s.set_evolution(e);
+    Rng pick(seed * 7 + 1);
+    for (int g = 0; g < 30; ++g) {
+        for (const auto& c : s.candidates()) seen.add(c.effect->genome);
+        EXPECT_EQ(s.select(static_cast<int>(pick.below(kCandidates))), "");
+        EXPECT_EQ(s.new_generation(), "");
+    }
+    for (const auto& c : s.candidates()) seen.add(c.effect->genome);
+    return s;
+}
+
+TEST(SessionBreeding, TwoSessionsNeverUseOneMarkingForTwoStructuresAndCrossAligned) {
+    Markings seen;
+    const Session a = evolved(101, seen), b = evolved(202, seen);
+    EXPECT_EQ(seen.clashes, 0);
+    EXPECT_GT(seen.connections.size(), 60u);
+    // The best of each (the kept parents) share the minimal genes and perhaps some splits: every
+    // connection they share by endpoints must share its innovation, so crossover aligns it.
+    const neat::Genome& ga = a.candidate(0).effect->genome;
+    const neat::Genome& gb = b.candidate(0).effect->genome;
+    ASSERT_GT(ga.num_hidden() + gb.num_hidden(), 4);
+    std::set<neat::Innovation> shared_by_endpoints, shared_by_marking;
+    for (const auto& ca : ga.connections)
+        for (const auto& cb : gb.connections) {
+            if (ca.in == cb.in && ca.out == cb.out) shared_by_endpoints.insert(ca.innovation);
+            if (ca.innovation == cb.innovation) shared_by_marking.insert(ca.innovation);
+        }
+    EXPECT_EQ(shared_by_endpoints, shared_by_marking);
+    EXPECT_GE(shared_by_marking.size(), 30u);  // at least the minimal genome's (4 + 1) x 6
+    const evo::EffectAsset child = evo::cross(a.candidate(0), b.candidate(0), 9);
+    EXPECT_EQ(fx::check_effect(child.effect.get()), "");
+    for (const neat::Innovation inno : shared_by_marking)
+        EXPECT_GE(child.effect->genome.connection_index(inno), 0) << "a shared gene lost";
+}
+
+TEST(SessionBreeding, TheSessionsChildIsTheModelsChildForTheSameParentAndSeed) {
+    Session s(7, fx::EffectClass::Beam);
+    s.select(3);
+    Rng rng = s.state().rng;  // the generator new_generation draws its per-slot seeds from
+    ASSERT_EQ(s.new_generation(), "");
+    const evo::EffectAsset& parent = s.candidate(0);  // kept: the parent with the session's settings
+    for (int slot = 1; slot < kCandidates; ++slot) {
+        const uint64_t seed = rng.next();
+        EXPECT_EQ(evo::mutate(parent, s.evolution(), seed), s.candidate(slot)) << "slot " << slot;
+    }
+}
+
+TEST(SessionBreeding, TheCliChildIsTheSessionsChildAtTheDefaultSettings) {
+    // `neatfx mutate --seed N` and the session's new generation give the same file for the same
+    // parent, seed and (default) evolution settings.
+    const auto dir = testing::temp_dir("cli_child");
+    Session s(8, fx::EffectClass::Trail);
+    s.select(5);
+    Rng rng = s.state().rng;
+    ASSERT_EQ(s.new_generation(), "");
+    ASSERT_EQ(s.evolution(), EvolutionSettings{});
+    ASSERT_EQ(s.save_candidate(0, dir / "parent.neatfx"), "");
+    rng.next();  // slot 1's seed
+    const uint64_t seed = rng.next();  // slot 2's
+    const std::string cmd = std::string(NEATFX_BINARY) + " mutate " + (dir / "parent.neatfx").string() +
+                            " --seed " + std::to_string(seed) + " -o " + (dir / "child.neatfx").string() +
+                            " > /dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    EXPECT_EQ(io::load_effect(dir / "child.neatfx"), s.candidate(2));
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace neatfx::iec
