@@ -3,7 +3,7 @@
 add_executable(neatfx_bench_net bench_net.cpp)
 target_compile_options(neatfx_bench_net PRIVATE ${NEATFX_WARNINGS})
 target_compile_definitions(neatfx_bench_net PRIVATE NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(neatfx_bench_net PRIVATE neatfx_core benchmark::benchmark)
+target_link_libraries(neatfx_bench_net PRIVATE neatfx_research benchmark::benchmark)
 set_target_properties(neatfx_bench_net PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # `neatfx bench sim` (src/cli/cmd_bench_sim.cpp) measures the same figures in one run.

@@ -8,9 +8,9 @@
 
 #include "io/genome_json.h"
 #include "net/batched.h"
-#include "net/graph_walk.h"
 #include "net/reference.h"
 #include "net/thread_pool.h"
+#include "research/graph_walk.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-# The core library: neat/ net/ (and later fx/ io/). No OpenGL, no windowing, deterministic.
+# The core library: neat/ net/ fx/ io/, the game runtime. No OpenGL, no windowing, deterministic.
 add_library(neatfx_core STATIC)
 target_include_directories(neatfx_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(neatfx_core PRIVATE ${NEATFX_WARNINGS})
@@ -8,8 +8,8 @@ add_subdirectory(neat)
 add_subdirectory(net)
 add_subdirectory(fx)
 add_subdirectory(io)
+add_subdirectory(research)
 add_subdirectory(render)
-add_subdirectory(experiments)
 add_subdirectory(iec)
 add_subdirectory(app)
 add_subdirectory(cli)

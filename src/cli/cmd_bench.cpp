@@ -20,10 +20,10 @@
 #include "hwy/targets.h"
 #include "io/genome_json.h"
 #include "net/batched.h"
-#include "net/graph_walk.h"
 #include "net/program.h"
 #include "net/reference.h"
 #include "net/thread_pool.h"
+#include "research/graph_walk.h"
 
 #ifndef NEATFX_SOURCE_DIR
 #define NEATFX_SOURCE_DIR "."

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "experiments/xor.h"
+#include "research/xor.h"
 
 namespace neatfx::cli {
 

@@ -4,6 +4,4 @@ target_sources(neatfx_core PRIVATE
   innovation.cpp
   mutation.cpp
   crossover.cpp
-  species.cpp
-  population.cpp
 )

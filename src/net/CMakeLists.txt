@@ -2,7 +2,6 @@ target_sources(neatfx_core PRIVATE
   activation.cpp
   batched.cpp
   batched_simd.cpp
-  graph_walk.cpp
   program.cpp
   reference.cpp
   thread_pool.cpp

@@ -3,8 +3,6 @@ add_executable(test_neat
   test_innovation.cpp
   test_mutation.cpp
   test_crossover.cpp
-  test_species.cpp
-  test_population.cpp
 )
 target_compile_options(test_neat PRIVATE ${NEATFX_WARNINGS})
 target_include_directories(test_neat PRIVATE ${PROJECT_SOURCE_DIR})

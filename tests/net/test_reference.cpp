@@ -1,12 +1,11 @@
-// The reference evaluator against hand calculations (recurrent state semantics) and against the
-// per-sample graph walk on feed-forward genomes.
+// The reference evaluator against hand calculations (recurrent state semantics); its comparison
+// with the per-sample graph walk is in tests/research/test_graph_walk.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
 #include "net/activation.h"
-#include "net/graph_walk.h"
 #include "net/reference.h"
 #include "random_genome.h"
 
@@ -65,27 +64,6 @@ TEST(Reference, CycleDelaysOnlyTheBackEdge) {
         const double b = std::tanh(a);
         EXPECT_NEAR(out[0], b, 2e-6) << "t=" << t;  // a signal crosses a->b->out at once
         b_prev = b;
-    }
-}
-
-TEST(Reference, EqualsGraphWalkOnFeedForwardGenomes) {
-    Rng rng(7);
-    test::RandomGenomeSpec spec;
-    spec.feed_forward = true;
-    for (int gi = 0; gi < 300; ++gi) {
-        const neat::Genome g = test::random_genome(rng, spec);
-        const Program p = compile(g);
-        const GraphWalkNetwork walk = GraphWalkNetwork::build(g);
-        ASSERT_EQ(p.num_state_slots, 0u);
-        std::vector<float> values(p.num_values), walk_values(walk.num_values);
-        std::vector<float> in(p.num_inputs), out(p.num_outputs), walk_out(p.num_outputs);
-        for (int s = 0; s < 20; ++s) {
-            for (auto& x : in) x = static_cast<float>(rng.uniform(-2.0, 2.0));
-            reference_activate(p, in, out, {}, values);
-            walk.activate(in, walk_out, walk_values);
-            for (uint32_t o = 0; o < p.num_outputs; ++o)
-                ASSERT_EQ(out[o], walk_out[o]) << "genome " << gi << " output " << o;
-        }
     }
 }
 

@@ -1,4 +1,4 @@
-#include "net/graph_walk.h"
+#include "research/graph_walk.h"
 
 #include <unordered_map>
 

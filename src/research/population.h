@@ -12,7 +12,7 @@
 #include "neat/innovation.h"
 #include "neat/mutation.h"
 #include "neat/random.h"
-#include "neat/species.h"
+#include "research/species.h"
 
 namespace neatfx::neat {
 

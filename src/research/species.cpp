@@ -1,4 +1,4 @@
-#include "neat/species.h"
+#include "research/species.h"
 
 #include <algorithm>
 #include <cmath>

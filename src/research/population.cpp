@@ -1,4 +1,4 @@
-#include "neat/population.h"
+#include "research/population.h"
 
 #include <algorithm>
 #include <cmath>

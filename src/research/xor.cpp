@@ -1,10 +1,10 @@
-#include "experiments/xor.h"
+#include "research/xor.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
-#include "net/graph_walk.h"
+#include "research/graph_walk.h"
 
 namespace neatfx::experiments {
 

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "neat/species.h"
+#include "research/species.h"
 #include "tests/neat/genome_builder.h"
 
 using namespace neatfx;

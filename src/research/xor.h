@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "neat/genome.h"
-#include "neat/population.h"
+#include "research/population.h"
 
 namespace neatfx::experiments {
 

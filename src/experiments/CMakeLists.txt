@@ -1,3 +1,0 @@
-target_sources(neatfx_core PRIVATE
-  xor.cpp
-)

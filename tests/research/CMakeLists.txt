@@ -1,0 +1,12 @@
+# research/ (src/research/): speciation, the NEAT population loop, the XOR experiment and the
+# graph walk, in an executable of their own over neatfx_research.
+add_executable(test_research
+  test_species.cpp
+  test_population.cpp
+  test_xor.cpp
+  test_graph_walk.cpp
+)
+target_compile_options(test_research PRIVATE ${NEATFX_WARNINGS})
+target_include_directories(test_research PRIVATE ${PROJECT_SOURCE_DIR})  # tests/neat, tests/net helpers
+target_link_libraries(test_research PRIVATE neatfx_research GTest::gtest_main)
+gtest_discover_tests(test_research DISCOVERY_TIMEOUT 60)
