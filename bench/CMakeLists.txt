@@ -10,7 +10,7 @@ set_target_properties(neatfx_bench_net PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMA
 add_executable(neatfx_bench_sim bench_sim.cpp)
 target_compile_options(neatfx_bench_sim PRIVATE ${NEATFX_WARNINGS})
 target_compile_definitions(neatfx_bench_sim PRIVATE NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(neatfx_bench_sim PRIVATE neatfx_core benchmark::benchmark)
+target_link_libraries(neatfx_bench_sim PRIVATE neatfx_research benchmark::benchmark)
 set_target_properties(neatfx_bench_sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # The editor's autosave: session copy, session_to_text and the atomic write, at 10-300 generations.

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "cli/sim_bench_setup.h"
 #include "fx/system.h"
 #include "io/genome_json.h"
 #include "net/thread_pool.h"
+#include "research/sim_bench_setup.h"
 
 namespace {
 
@@ -33,8 +33,8 @@ net::ThreadPool& all_threads() {
 /// Args: class (0..3), genome (0 small, 1 medium), elements, threads (1 or 0 = all).
 void BM_Step(benchmark::State& state) {
     const auto cls = static_cast<fx::EffectClass>(state.range(0));
-    fx::System sys(cli::bench_effect(cls, bench_genome(state.range(1)),
-                                     static_cast<size_t>(state.range(2))),
+    fx::System sys(research::bench_effect(cls, bench_genome(state.range(1)),
+                                          static_cast<size_t>(state.range(2))),
                    7);
     sys.prefill();
     net::ThreadPool* pool = state.range(3) == 1 ? nullptr : &all_threads();
@@ -62,7 +62,7 @@ void BM_EditorFrame(benchmark::State& state) {
     std::vector<fx::System*> systems;
     for (int i = 0; i < 9; ++i) {
         owned.push_back(std::make_unique<fx::System>(
-            cli::bench_effect(fx::EffectClass::Generic, bench_genome(0), 10000), 1000 + i));
+            research::bench_effect(fx::EffectClass::Generic, bench_genome(0), 10000), 1000 + i));
         owned.back()->prefill();
         systems.push_back(owned.back().get());
     }

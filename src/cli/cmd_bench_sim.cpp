@@ -15,11 +15,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "cli/sim_bench_setup.h"
 #include "fx/system.h"
 #include "hwy/targets.h"
 #include "io/genome_json.h"
 #include "net/thread_pool.h"
+#include "research/sim_bench_setup.h"
 
 #ifndef NEATFX_SOURCE_DIR
 #define NEATFX_SOURCE_DIR "."
@@ -77,7 +77,7 @@ EditorFrame measure_editor(const neat::Genome& small, net::ThreadPool* pool, siz
     std::vector<fx::System*> systems;
     for (size_t i = 0; i < f.systems; ++i) {
         owned.push_back(std::make_unique<fx::System>(
-            bench_effect(fx::EffectClass::Generic, small, f.particles), 1000 + i));
+            research::bench_effect(fx::EffectClass::Generic, small, f.particles), 1000 + i));
         owned.back()->prefill();
         systems.push_back(owned.back().get());
     }
@@ -105,7 +105,7 @@ int run_bench_sim(const BenchSimOptions& opt) {
         for (fx::EffectClass cls : {fx::EffectClass::Generic, fx::EffectClass::Beam,
                                     fx::EffectClass::Plane, fx::EffectClass::Trail}) {
             for (size_t n : {size_t{100000}, size_t{1000000}}) {
-                fx::System sys(bench_effect(cls, g, n), 7);
+                fx::System sys(research::bench_effect(cls, g, n), 7);
                 sys.prefill();
                 for (net::ThreadPool* p : {static_cast<net::ThreadPool*>(nullptr), &pool}) {
                     Row r;

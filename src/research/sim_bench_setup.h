@@ -1,11 +1,5 @@
-// Shared by `neatfx bench sim` (src/cli/cmd_bench_sim.cpp) and bench/bench_sim.cpp: the effect
-// each simulation benchmark runs. Header-only, outside the core library.
-//
-// The bench genomes (bench/genomes) have the generic layout, Px Py Pz Dc + bias -> Vx Vy Vz R G B.
-// Generic, trail and beam use them as they are (beam reads Dt where generic reads Dc); plane
-// drops the Py input and the Vy output with their connections (Px Pz Dc -> Vx Vz R G B).
-// Steady state at N elements: max = N owners (plane N/4 quads, beam N/8 beams of 8 points),
-// lives of 8-12 s, an emission rate 2% above the replacement rate so the cap holds, prefilled.
+// The effect each simulation benchmark runs, shared by `neatfx bench sim` (cli/cmd_bench_sim.cpp)
+// and bench/bench_sim.cpp. Header-only benchmark support, outside the game runtime.
 #pragma once
 
 #include <algorithm>
@@ -14,9 +8,11 @@
 #include "fx/effect.h"
 #include "neat/genome.h"
 
-namespace neatfx::cli {
+namespace neatfx::research {
 
-/// The bench genome fitted to class `cls` (see the file comment).
+/// The bench genome (bench/genomes: the generic layout, Px Py Pz Dc + bias -> Vx Vy Vz R G B)
+/// fitted to class `cls`: generic, trail and beam use it as it is (beam reads Dt where generic
+/// reads Dc); plane drops the Py input and the Vy output with their connections.
 inline neat::Genome fit_bench_genome(neat::Genome g, fx::EffectClass cls) {
     if (cls != fx::EffectClass::Plane) return g;
     auto nth = [&](neat::NodeKind kind, int n) {
@@ -33,7 +29,8 @@ inline neat::Genome fit_bench_genome(neat::Genome g, fx::EffectClass cls) {
 }
 
 /// An effect of class `cls` with genome `g` (fitted) that holds `elements` network lanes at
-/// steady state.
+/// steady state: max = `elements` owners (plane /4 quads, beam /8 beams of 8 points), lives of
+/// 8-12 s, an emission rate (per s) 2% above the replacement rate so the cap holds.
 inline fx::Effect bench_effect(fx::EffectClass cls, const neat::Genome& g, size_t elements) {
     fx::Effect e;
     e.cls = cls;
@@ -57,4 +54,4 @@ inline fx::Effect bench_effect(fx::EffectClass cls, const neat::Genome& g, size_
     return e;
 }
 
-}  // namespace neatfx::cli
+}  // namespace neatfx::research
