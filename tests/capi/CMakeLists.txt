@@ -11,6 +11,12 @@ set_tests_properties(capi.headless_c PROPERTIES
   PASS_REGULAR_EXPRESSION "frame 120: t = 2\\.000 s, [1-9][0-9]* particles.*final: [1-9][0-9]* particles"
   FAIL_REGULAR_EXPRESSION "cannot|error")
 
+# nm over both libraries: libneatfx.so exports only nfx_*, and neither holds research code. Also
+# in the sanitizer build (llvm-nm; the .so is linked without --no-undefined there): the same holds.
+add_test(NAME capi.runtime_symbols
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_runtime_symbols.sh
+                 $<TARGET_FILE:neatfx_c_shared> $<TARGET_FILE:neatfx_c> ${CMAKE_NM})
+
 # cmake --install into a temporary prefix, then configure + build + run examples/headless_c as a
 # standalone project with find_package(neatfx), once against libneatfx.so, once libneatfx.a.
 # Not in sanitizer/fuzz builds: the consumer is built without their runtimes.
