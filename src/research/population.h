@@ -11,7 +11,7 @@
 #include "neat/genome.h"
 #include "neat/mutation.h"
 #include "neat/random.h"
-#include "neat/species.h"
+#include "research/species.h"
 
 namespace neatfx::neat {
 
