@@ -13,14 +13,14 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
-    neatfx::io::EffectFile f;
+    neatfx::evo::EffectAsset f;
     try {
         f = neatfx::io::effect_from_text(text);
     } catch (const neatfx::io::EffectFileError&) {
         return 0;
     }
-    if (!neatfx::fx::check_effect(f.effect).empty()) std::abort();  // accepted but not runnable
-    (void)neatfx::net::compile(f.effect.genome, neatfx::fx::effect_layout(f.effect).io_names());
+    if (!neatfx::fx::check_effect(f.effect.get()).empty()) std::abort();  // accepted but not runnable
+    (void)neatfx::net::compile(f.effect->genome, neatfx::fx::effect_layout(f.effect.get()).io_names());
     const std::string once = neatfx::io::effect_to_text(f);
     const std::string twice = neatfx::io::effect_to_text(neatfx::io::effect_from_text(once));
     if (once != twice) std::abort();  // the round trip must be exact

@@ -3,6 +3,8 @@
 add_executable(test_capi test_capi.cpp)
 target_compile_options(test_capi PRIVATE ${NEATFX_WARNINGS})
 target_link_libraries(test_capi PRIVATE neatfx::neatfx GTest::gtest_main Threads::Threads)
+target_compile_definitions(test_capi PRIVATE NEATFX_BINARY="$<TARGET_FILE:neatfx>")
+add_dependencies(test_capi neatfx)  # compared with the CLI's children
 gtest_discover_tests(test_capi DISCOVERY_TIMEOUT 60)
 
 # The plain-C example: 120 frames of a random generic effect; a count > 0 at every report.

@@ -486,3 +486,34 @@ TEST(CApi, SystemsOnTwoThreadsMatchSequentialRuns) {
             EXPECT_TRUE(same_bytes(seq_last[cls], par_last[t][cls])) << "thread " << t << ", class " << cls;
         }
 }
+
+namespace {
+
+TEST(CApi, AGamesMutateAndCrossAreTheEditorsAndTheClis) {
+    // The game's child is the CLI's child for the same parent and seed, and the CLI's is the
+    // editor's (tests/iec/test_session_breeding.cpp): one operator at the editor's defaults.
+    Effect parent = random_effect(NFX_CLASS_PLANE, 5), other = random_effect(NFX_CLASS_PLANE, 6);
+    const fs::path dir = temp_dir();
+    char err[512];
+    const std::string p = (dir / "p.neatfx").string(), q = (dir / "q.neatfx").string();
+    ASSERT_EQ(nfx_effect_save_file(parent.get(), p.c_str(), err, sizeof err), NFX_OK) << err;
+    ASSERT_EQ(nfx_effect_save_file(other.get(), q.c_str(), err, sizeof err), NFX_OK) << err;
+    auto cli = [&](const std::string& args, const std::string& out) {
+        const std::string cmd = std::string(NEATFX_BINARY) + " " + args + " -o " + out + " > /dev/null";
+        return std::system(cmd.c_str());
+    };
+    ASSERT_EQ(cli("mutate " + p + " --seed 41", (dir / "m.neatfx").string()), 0);
+    ASSERT_EQ(cli("cross " + p + " " + q + " --seed 42", (dir / "c.neatfx").string()), 0);
+    nfx_effect* raw = nullptr;
+    ASSERT_EQ(nfx_effect_mutate(parent.get(), 41, 1.0f, &raw, err, sizeof err), NFX_OK) << err;
+    Effect mutated(raw);
+    ASSERT_EQ(nfx_effect_cross(parent.get(), other.get(), 42, &raw, err, sizeof err), NFX_OK) << err;
+    Effect crossed(raw);
+    std::ifstream m(dir / "m.neatfx"), c(dir / "c.neatfx");
+    const std::string cli_mutated((std::istreambuf_iterator<char>(m)), {}), cli_crossed((std::istreambuf_iterator<char>(c)), {});
+    EXPECT_EQ(to_text(mutated.get()), cli_mutated);
+    EXPECT_EQ(to_text(crossed.get()), cli_crossed);
+    fs::remove_all(dir);
+}
+
+}  // namespace

@@ -10,7 +10,8 @@ add_executable(test_render
   test_geometry.cpp
 )
 target_compile_options(test_render PRIVATE ${NEATFX_WARNINGS})
-target_compile_definitions(test_render PRIVATE NEATFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+target_compile_definitions(test_render PRIVATE NEATFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                           NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(test_render PRIVATE neatfx_render neatfx_core GIF::GIF PkgConfig::EPOXY GTest::gtest_main)
 # No leak suppressions are needed under ASan: the EGL display is never terminated (see
 # render/gl_context.cpp), which is also what keeps Mesa from leaking while unloading its driver.

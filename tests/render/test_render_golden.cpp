@@ -1,11 +1,13 @@
 // Golden-image and look tests: every class renders headless to the image it rendered when the
 // golden was made (within a tolerance), and the look responds to what it should.
 #include <array>
+#include <filesystem>
 #include <string>
 
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>
 
+#include "io/effect_file.h"
 #include "render/image.h"
 #include "render/render_target.h"
 #include "render_test_util.h"
@@ -183,6 +185,27 @@ TEST(RenderTarget, ReadsBackTopRowFirst) {
     EXPECT_EQ(img.pixel(7, 2)[0], 255);
     EXPECT_EQ(img.pixel(0, 3)[0], 0);
     EXPECT_EQ(img.pixel(7, 5)[0], 0);
+}
+
+// Files of the first format (tests/io/data/v1/) migrate as they load and must still look the way
+// they did: the goldens v1_*.png were rendered by the build before the migration existed (`neatfx
+// render FILE --size 128x128 --warmup 2`), and the settings below are that command's.
+TEST(RenderLook, StoredVersionOneFilesLookAsTheyDidBeforeTheMigration) {
+    NEATFX_REQUIRE_GL();
+    const std::filesystem::path data = std::filesystem::path(NEATFX_SOURCE_DIR) / "tests/io/data/v1";
+    int files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(data)) {
+        if (entry.path().extension() != ".neatfx") continue;
+        ++files;
+        const evo::EffectAsset asset = io::load_effect(entry.path());
+        FrameOptions o;
+        o.width = o.height = 128;
+        o.background = glm::vec4(5.0f / 255.0f, 5.0f / 255.0f, 10.0f / 255.0f, 1.0f);
+        o.style.texture_dir = data;
+        const Image now = render_at(asset.effect, o, 2.0);
+        expect_matches_golden(now, "v1_" + entry.path().stem().string(), 8, 0.05);
+    }
+    EXPECT_GE(files, 5);
 }
 
 }  // namespace
