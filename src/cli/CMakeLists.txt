@@ -3,6 +3,7 @@ add_executable(neatfx
   cmd_xor.cpp
   cmd_bench.cpp
   cmd_bench_sim.cpp
+  cmd_bench_variety.cpp
   cmd_random.cpp
   cmd_mutate.cpp
   cmd_cross.cpp

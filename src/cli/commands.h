@@ -15,6 +15,8 @@ void register_bench(CLI::App& app);
 
 /// `neatfx bench sim`: adds the subcommand to the `bench` group (src/cli/cmd_bench_sim.cpp).
 void register_bench_sim(CLI::App& bench);
+/// `neatfx bench variety`: the nine of a reset, per class (src/cli/cmd_bench_variety.cpp).
+void register_bench_variety(CLI::App& bench);
 
 /// Effect-file subcommands (src/cli/cmd_random.cpp, cmd_mutate.cpp, cmd_cross.cpp,
 /// cmd_validate.cpp, cmd_info.cpp): `neatfx random|mutate|cross|validate|info`.

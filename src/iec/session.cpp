@@ -7,6 +7,7 @@
 
 #include "fx/effect.h"
 #include "fx/layout.h"
+#include "evo/reset.h"
 #include "io/effect_file.h"
 #include "neat/activation.h"
 
@@ -87,21 +88,10 @@ Session::Session(uint64_t seed, fx::EffectClass cls) {
 }
 
 std::array<evo::EffectAsset, kCandidates> Session::random_candidates() {
-    const auto& allowed = state_.evolution.mutation.allowed_activations;
-    const std::span<const neat::Activation> acts =
-        allowed.empty() ? std::span<const neat::Activation>(neat::kPaperActivations) : allowed;
+    std::vector<evo::EffectAsset> fresh = evo::reset_candidates(
+        state_.cls, state_.settings, state_.evolution.mutation.allowed_activations, kCandidates, state_.rng);
     std::array<evo::EffectAsset, kCandidates> out;
-    for (auto& f : out) {
-        fx::Effect e;
-        e.cls = state_.cls;
-        e.settings = state_.settings;
-        const neat::Activation act = acts[state_.rng.below(acts.size())];
-        e.genome = neat::minimal_genome(fx::effect_layout(e).minimal(), act,
-                                        neat::Activation::Identity,
-                                        fx::kRandomEffectWeightRange, state_.rng);
-        f.effect = fx::CheckedEffect::check_or_throw(std::move(e));  // valid settings: cannot throw
-        f.lineage.id = evo::new_effect_id(state_.rng);
-    }
+    std::move(fresh.begin(), fresh.end(), out.begin());
     return out;
 }
 

@@ -5,6 +5,7 @@ add_library(neatfx_research STATIC
   graph_walk.cpp
   population.cpp
   species.cpp
+  variety.cpp
   xor.cpp
 )
 target_compile_options(neatfx_research PRIVATE ${NEATFX_WARNINGS})
