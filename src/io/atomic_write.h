@@ -10,6 +10,10 @@
 namespace neatfx::io {
 
 /// Writes `data` (bytes) to `path` atomically (POSIX: write, fsync, rename, fsync the folder).
+/// The file gets the mode any newly created file gets: 0666 less the process umask (0644 under
+/// the usual umask 022, 0600 under 077), or what the folder's default ACL says. The kernel
+/// applies it when the temporary file is created (open with O_EXCL and 0666), so there is no
+/// umask to read and no race with threads that change it. The old file's mode is not kept.
 /// Returns "" on success, else "PATH: what failed (strerror)"; the temporary file is removed.
 std::string write_file_atomic(const std::filesystem::path& path, std::string_view data);
 

@@ -3,6 +3,7 @@ add_executable(test_io
   test_genome_json.cpp
   test_effect_file.cpp
   test_effect_ops.cpp
+  test_atomic_write.cpp
 )
 target_compile_options(test_io PRIVATE ${NEATFX_WARNINGS})
 target_compile_definitions(test_io PRIVATE NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
