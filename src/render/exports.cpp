@@ -18,22 +18,27 @@ void cross_fade(Image& a, const Image& b, double wa) {
 
 }  // namespace
 
+std::string check_flipbook_options(const FlipbookOptions& o) {
+    if (o.columns < 1 || o.rows < 1 || o.columns > 256 || o.rows > 256) {
+        return "flipbook grid must be 1..256 by 1..256";
+    }
+    if (o.cell < 1 || o.cell > 4096 || o.cell * o.columns > 16384 || o.cell * o.rows > 16384) {
+        return "flipbook cell must be 1..4096 pixels and the sheet at most 16384 per side";
+    }
+    if (!(o.fps > 0.0) || o.fps > 240.0) return "flipbook fps must be in (0, 240]";
+    if (!(o.warmup >= 0.0) || o.warmup > 3600.0) return "warm-up must be 0..3600 s";
+    return {};
+}
+
 std::optional<Flipbook> render_flipbook(const fx::Effect& effect, FrameOptions frame,
                                         const FlipbookOptions& o, Renderer& renderer,
                                         const std::function<void(int, int)>& progress,
-                                        std::string* error) {
+                                        std::string* error, std::stop_token cancel) {
     auto fail = [&](std::string m) -> std::optional<Flipbook> {
         if (error != nullptr) *error = std::move(m);
         return std::nullopt;
     };
-    if (o.columns < 1 || o.rows < 1 || o.columns > 256 || o.rows > 256) {
-        return fail("flipbook grid must be 1..256 by 1..256");
-    }
-    if (o.cell < 1 || o.cell > 4096 || o.cell * o.columns > 16384 || o.cell * o.rows > 16384) {
-        return fail("flipbook cell must be 1..4096 pixels and the sheet at most 16384 per side");
-    }
-    if (!(o.fps > 0.0) || o.fps > 240.0) return fail("flipbook fps must be in (0, 240]");
-    if (!(o.warmup >= 0.0) || o.warmup > 3600.0) return fail("warm-up must be 0..3600 s");
+    if (std::string bad = check_flipbook_options(o); !bad.empty()) return fail(std::move(bad));
     frame.width = frame.height = o.cell;
     frame.background = glm::vec4(0.0f);
     auto view = OffscreenEffect::create(effect, frame, renderer, error);
@@ -50,6 +55,7 @@ std::optional<Flipbook> render_flipbook(const fx::Effect& effect, FrameOptions f
     book.duration = n / o.fps;
     book.sheet = Image(o.columns * o.cell, o.rows * o.cell);
     for (int k = 0; k < n; ++k) {
+        if (cancel.stop_requested()) return fail("cancelled");
         Image cell = view->frame_at(o.warmup + k / o.fps);
         if (later) cross_fade(cell, later->frame_at(o.warmup + (k + n) / o.fps), double(k) / n);
         unpremultiply(cell);

@@ -1,12 +1,13 @@
-// The exports built on OffscreenEffect: a sprite-sheet flipbook (with its JSON sidecar) and the
-// 3x3 contact sheet of candidates. (A still PNG is OffscreenEffect::frame_at + write_png; an
-// animated GIF is frame_at per frame + write_gif.)
+// The images built on OffscreenEffect: a sprite-sheet flipbook (with its JSON sidecar) and the
+// 3x3 contact sheet of candidates. Exporting an effect to files (PNG, GIF, flipbook, with
+// progress and cancellation) is export/export.h, over these.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <span>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -34,15 +35,19 @@ struct Flipbook {
     double duration = 0.0;  ///< frames / fps, seconds
 };
 
+/// "" when the options are in range, else what is wrong ("flipbook grid must be ...").
+std::string check_flipbook_options(const FlipbookOptions& options);
+
 /// Frame k of a flipbook shows time warmup + k / fps (loop: that frame cross-faded with the one
 /// N frames later, weight k / N on the first), rendered at cell x cell on a transparent
 /// background, converted to straight alpha and bled, placed left to right then top to bottom.
 /// `frame` supplies everything else (seed, camera, style; its size and background are
-/// replaced). nullopt with *error on a bad option or a GL failure.
+/// replaced). `progress(done, total)` after each frame; `cancel` is checked before each frame.
+/// nullopt with *error on a bad option, a GL failure or a stop request ("cancelled").
 std::optional<Flipbook> render_flipbook(const fx::Effect& effect, FrameOptions frame,
                                         const FlipbookOptions& options, Renderer& renderer,
                                         const std::function<void(int, int)>& progress,
-                                        std::string* error);
+                                        std::string* error, std::stop_token cancel = {});
 
 /// The sidecar: {"image", "grid": {"columns", "rows"}, "cell": {"width", "height"}, "frames",
 /// "fps", "duration", "loop", "order": "left-to-right, top-to-bottom", "alpha": "straight"}.

@@ -4,9 +4,10 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <system_error>
 
 #include <gif_lib.h>
+
+#include "io/atomic_write.h"
 
 namespace neatfx::render {
 
@@ -120,41 +121,55 @@ std::vector<uint8_t> median_cut_palette(std::span<const Image> frames, int colou
     return palette;
 }
 
-std::string write_gif(const std::filesystem::path& path, std::span<const Image> frames,
-                      double fps, const std::function<void(int, int)>& progress) {
-    const std::string name = path.string();
-    if (frames.empty()) return name + ": no frames to write";
-    if (!(fps > 0.0) || fps > kMaxGifFps) return name + ": GIF fps must be in (0, 50]";
+namespace {
+
+/// giflib's output function: appends to the std::string in UserData.
+int append_bytes(GifFileType* gif, const GifByteType* data, int size) {
+    static_cast<std::string*>(gif->UserData)->append(reinterpret_cast<const char*>(data), size_t(size));
+    return size;
+}
+
+}  // namespace
+
+std::optional<std::string> encode_gif(std::span<const Image> frames, double fps,
+                                      std::string* error,
+                                      const std::function<void(int, int)>& progress,
+                                      std::stop_token cancel) {
+    auto refuse = [&](std::string message) -> std::optional<std::string> {
+        if (error != nullptr) *error = std::move(message);
+        return std::nullopt;
+    };
+    if (frames.empty()) return refuse("no frames to write");
+    if (!(fps > 0.0) || fps > kMaxGifFps) return refuse("GIF fps must be in (0, 50]");
     const int w = frames[0].width, h = frames[0].height;
     for (const Image& f : frames) {
-        if (f.width != w || f.height != h || f.empty()) return name + ": frames differ in size";
+        if (f.width != w || f.height != h || f.empty()) return refuse("frames differ in size");
     }
-    if (w > 65535 || h > 65535) return name + ": too large for a GIF";
+    if (w > 65535 || h > 65535) return refuse("too large for a GIF");
 
     const std::vector<uint8_t> palette = median_cut_palette(frames, 256);
     const int entries = int(palette.size() / 3);
     int map_size = 2;
     while (map_size < entries) map_size *= 2;
     ColorMapObject* map = GifMakeMapObject(map_size, nullptr);
-    if (map == nullptr) return name + ": out of memory";
+    if (map == nullptr) return refuse("out of memory");
     for (int i = 0; i < map_size; ++i) {
         const int j = std::min(i, entries - 1);
         map->Colors[i] = {palette[size_t(j) * 3], palette[size_t(j) * 3 + 1], palette[size_t(j) * 3 + 2]};
     }
 
-    int error = 0;
-    GifFileType* gif = EGifOpenFileName(name.c_str(), false, &error);
+    std::string bytes;
+    int gif_error = 0;
+    GifFileType* gif = EGifOpen(&bytes, &append_bytes, &gif_error);
     if (gif == nullptr) {
         GifFreeMapObject(map);
-        return name + ": cannot open for writing (" + GifErrorString(error) + ")";
+        return refuse(std::string("cannot start the GIF (") + GifErrorString(gif_error) + ")");
     }
     auto fail = [&](const char* what) {
         int close_error = 0;
         EGifCloseFile(gif, &close_error);
         GifFreeMapObject(map);
-        std::error_code ec;
-        std::filesystem::remove(path, ec);
-        return name + ": " + what;
+        return refuse(what);
     };
     EGifSetGifVersion(gif, true);
     if (EGifPutScreenDesc(gif, w, h, 8, 0, map) != GIF_OK) return fail("cannot write the header");
@@ -187,6 +202,7 @@ std::string write_gif(const std::filesystem::path& path, std::span<const Image> 
     std::vector<GifPixelType> line(static_cast<size_t>(w));
     const int total = int(frames.size());
     for (int k = 0; k < total; ++k) {
+        if (cancel.stop_requested()) return fail("cancelled");
         GraphicsControlBlock gcb{};
         gcb.DisposalMode = DISPOSE_DO_NOT;
         gcb.UserInputFlag = false;
@@ -206,17 +222,23 @@ std::string write_gif(const std::filesystem::path& path, std::span<const Image> 
                 line[size_t(x)] = nearest(std::clamp(p[0] + d, 0, 255), std::clamp(p[1] + d, 0, 255),
                                           std::clamp(p[2] + d, 0, 255));
             }
-            if (EGifPutLine(gif, line.data(), w) != GIF_OK) return fail("cannot write pixels (disk full?)");
+            if (EGifPutLine(gif, line.data(), w) != GIF_OK) return fail("cannot encode pixels (out of memory?)");
         }
         if (progress) progress(k + 1, total);
     }
     GifFreeMapObject(map);
-    if (EGifCloseFile(gif, &error) != GIF_OK) {
-        std::error_code ec;
-        std::filesystem::remove(path, ec);
-        return name + ": cannot finish the file (" + GifErrorString(error) + ")";
+    if (EGifCloseFile(gif, &gif_error) != GIF_OK) {
+        return refuse(std::string("cannot finish the GIF (") + GifErrorString(gif_error) + ")");
     }
-    return {};
+    return bytes;
+}
+
+std::string write_gif(const std::filesystem::path& path, std::span<const Image> frames,
+                      double fps, const std::function<void(int, int)>& progress) {
+    std::string error;
+    const std::optional<std::string> bytes = encode_gif(frames, fps, &error, progress);
+    if (!bytes) return path.string() + ": " + error;
+    return io::write_file_atomic(path, *bytes);
 }
 
 }  // namespace neatfx::render

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "io/atomic_write.h"
+
 // Debian's libstb ships the implementations in -lstb: include the declarations only.
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -21,12 +23,24 @@ Image::Image(int w, int h, uint8_t r, uint8_t g, uint8_t b, uint8_t a)
     }
 }
 
+std::optional<std::string> encode_png(const Image& image) {
+    if (image.empty()) return std::nullopt;
+    std::string bytes;
+    const auto append = [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
+    };
+    if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 4, image.rgba.data(),
+                                image.width * 4)) {
+        return std::nullopt;
+    }
+    return bytes;
+}
+
 std::string write_png(const std::filesystem::path& path, const Image& image) {
     if (image.empty()) return path.string() + ": cannot write an empty image";
-    const int ok = stbi_write_png(path.string().c_str(), image.width, image.height, 4,
-                                  image.rgba.data(), image.width * 4);
-    if (!ok) return path.string() + ": cannot write the PNG (folder missing or not writable?)";
-    return {};
+    const std::optional<std::string> bytes = encode_png(image);
+    if (!bytes) return path.string() + ": cannot encode the PNG (out of memory?)";
+    return io::write_file_atomic(path, *bytes);
 }
 
 std::optional<Image> read_image(const std::filesystem::path& path, std::string* error) {

@@ -1,5 +1,5 @@
-// RGBA8 images in memory, top row first, and the pixel operations the exports need: PNG read
-// and write (stb_image / stb_image_write), premultiplied <-> straight alpha, colour bleeding
+// RGBA8 images in memory, top row first, and the pixel operations the exports need: PNG read,
+// encode and atomic write (stb_image / stb_image_write), premultiplied <-> straight alpha, colour bleeding
 // into transparent pixels, copying one image into another, and difference statistics for the
 // golden-image tests.
 #pragma once
@@ -27,7 +27,12 @@ struct Image {
     const uint8_t* pixel(int x, int y) const { return rgba.data() + (size_t(y) * width + x) * 4; }
 };
 
-/// Writes `image` as a PNG. Returns "" on success, else a message naming the path.
+/// The PNG file's bytes for `image` (stb_image_write, in memory); nullopt for an empty image.
+std::optional<std::string> encode_png(const Image& image);
+
+/// Writes `image` as a PNG through io::write_file_atomic (the old file stays intact on
+/// failure; the mode is 0666 less the umask). Returns "" on success, else a message naming the
+/// path.
 std::string write_png(const std::filesystem::path& path, const Image& image);
 
 /// Reads a PNG (or any format stb_image knows) as RGBA8; nullopt with *error set on failure.
