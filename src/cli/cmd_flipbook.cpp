@@ -3,13 +3,12 @@
 // background, straight alpha, colour bled into transparent pixels) and SHEET.json beside it.
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <string>
 
 #include "cli/commands.h"
 #include "cli/render_cli_util.h"
-#include "render/exports.h"
+#include "export/export.h"
 
 namespace neatfx::cli {
 
@@ -38,41 +37,30 @@ int run_flipbook(const FlipbookCliOptions& o) {
     if (std::sscanf(o.grid.c_str(), "%d%c%d%c", &columns, &x, &rows, &extra) != 3 || x != 'x') {
         return fail("--grid \"" + o.grid + "\": expected CxR, e.g. 8x8");
     }
-    render::FlipbookOptions fb;
-    fb.columns = columns;
-    fb.rows = rows;
-    fb.cell = o.cell;
-    fb.fps = o.fps;
-    fb.warmup = o.warmup;
-    fb.loop = o.loop;
-    render::FrameOptions fo;
-    if (const std::string bad = apply_view_options(o.view, o.input, fo); !bad.empty()) return fail(bad);
+    exports::Request request;
+    request.kind = exports::Kind::Flipbook;
+    request.output = out;
+    request.columns = columns;
+    request.rows = rows;
+    request.cell = o.cell;
+    request.fps = o.fps;
+    request.warmup = o.warmup;
+    request.loop = o.loop;
+    request.effect_name = o.input;
+    if (const std::string bad = apply_view_options(o.view, o.input, request.frame); !bad.empty()) return fail(bad);
     if (const std::string bad = check_output_path(out); !bad.empty()) return fail(bad);
+    if (const std::string bad = exports::check_request(request); !bad.empty()) return fail(bad);
 
     auto file = load_for_render(kCmd, o.input);
     if (!file) return 1;
-    auto gl = start_gl(kCmd);
-    if (!gl) return 1;
-    std::string error;
-    std::optional<render::Flipbook> book;
-    {
-        ProgressBar bar("flipbook");
-        book = render::render_flipbook(file->effect, fo, fb, gl->renderer,
-                                       [&](int d, int t) { bar.update(d, t); }, &error);
-    }
-    if (!book) return fail(error);
-    print_warnings(kCmd, gl->renderer);
-    if (const std::string e = render::write_png(out, book->sheet); !e.empty()) return fail(e);
-    std::filesystem::path json_path = out;
-    json_path.replace_extension(".json");
-    {
-        std::ofstream json(json_path);
-        json << render::flipbook_json(*book, out.filename().string()).dump(2) << '\n';
-        if (!json) return fail(json_path.string() + ": cannot write the sidecar");
-    }
+    const exports::Result result = run_export_with_bars(request, file->effect, {"flipbook", nullptr, nullptr});
+    print_warnings(kCmd, result.warnings);
+    if (!result.ok()) return fail(result.error);
+    const int frames = exports::frame_count(request);
     std::printf("wrote %s (%dx%d frames of %dpx, %d frames at %g fps = %.2f s%s) and %s (%.2f s)\n",
-                o.out.c_str(), columns, rows, o.cell, book->frames, o.fps, book->duration,
-                o.loop ? ", looping" : "", json_path.string().c_str(), seconds_since(started));
+                o.out.c_str(), columns, rows, o.cell, frames, o.fps, frames / o.fps,
+                o.loop ? ", looping" : "", exports::sidecar_path(out).string().c_str(),
+                seconds_since(started));
     return 0;
 }
 

@@ -5,12 +5,11 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "cli/commands.h"
 #include "cli/render_cli_util.h"
+#include "export/export.h"
 #include "render/gif.h"
-#include "render/image.h"
 #include "render/offscreen.h"
 
 namespace neatfx::cli {
@@ -47,9 +46,6 @@ int run_render(const RenderOptions& o) {
     if (!(o.warmup >= 0.0) || o.warmup > 3600.0) return fail("--warmup must be 0..3600 seconds");
     const auto size = parse_size(o.size);
     if (!size) return fail("--size \"" + o.size + "\": expected WxH, each side 1..8192 pixels");
-    if (gif && double(size->first) * size->second * 4.0 * frames > 2.0 * (1u << 30)) {
-        return fail("the GIF's frames would need more than 2 GiB; use fewer frames or a smaller size");
-    }
     render::FrameOptions fo;
     fo.width = size->first;
     fo.height = size->second;
@@ -60,42 +56,30 @@ int run_render(const RenderOptions& o) {
     fo.style.ground_grid = o.ground_grid;
     if (const std::string bad = check_output_path(out); !bad.empty()) return fail(bad);
 
+    exports::Request request;
+    request.kind = gif ? exports::Kind::Gif : exports::Kind::Png;
+    request.output = out;
+    request.frame = fo;
+    request.frames = frames;
+    request.fps = o.fps;
+    request.warmup = o.warmup;
+    request.effect_name = o.input;
+    if (const std::string bad = exports::check_request(request); !bad.empty()) return fail(bad);
+
     auto file = load_for_render(kCmd, o.input);
     if (!file) return 1;
-    auto gl = start_gl(kCmd);
-    if (!gl) return 1;
-    std::string error;
-    auto view = render::OffscreenEffect::create(file->effect, fo, gl->renderer, &error);
-    if (!view) return fail(o.input + ": " + error);
-
+    const exports::Result result = run_export_with_bars(request, file->effect, {"rendering", "encoding "});
+    print_warnings(kCmd, result.warnings);
+    if (!result.ok()) return fail(result.error);
     if (!gif) {
-        const render::Image image = view->frame_at(o.warmup);
-        print_warnings(kCmd, gl->renderer);
-        if (const std::string e = render::write_png(out, image); !e.empty()) return fail(e);
         std::printf("wrote %s (%dx%d, t = %.2f s, seed %llu, %.2f s)\n", o.out.c_str(), fo.width,
                     fo.height, o.warmup, static_cast<unsigned long long>(o.view.seed),
                     seconds_since(started));
-        return 0;
+    } else {
+        std::printf("wrote %s (%dx%d, %d frames at %g fps, seed %llu, %.2f s)\n", o.out.c_str(),
+                    fo.width, fo.height, frames, o.fps, static_cast<unsigned long long>(o.view.seed),
+                    seconds_since(started));
     }
-    std::vector<render::Image> images;
-    images.reserve(size_t(frames));
-    {
-        ProgressBar bar("rendering");
-        for (int k = 0; k < frames; ++k) {
-            images.push_back(view->frame_at(o.warmup + k / o.fps));
-            bar.update(k + 1, frames);
-        }
-    }
-    print_warnings(kCmd, gl->renderer);
-    {
-        ProgressBar bar("encoding ");
-        const std::string e = render::write_gif(out, images, o.fps,
-                                                [&](int d, int t) { bar.update(d, t); });
-        if (!e.empty()) return fail(e);
-    }
-    std::printf("wrote %s (%dx%d, %d frames at %g fps, seed %llu, %.2f s)\n", o.out.c_str(),
-                fo.width, fo.height, frames, o.fps, static_cast<unsigned long long>(o.view.seed),
-                seconds_since(started));
     return 0;
 }
 

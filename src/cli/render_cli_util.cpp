@@ -111,9 +111,27 @@ std::string check_output_path(const std::filesystem::path& out) {
 }
 
 void print_warnings(const char* cmd, render::Renderer& renderer) {
-    for (const std::string& w : renderer.take_warnings()) {
-        std::fprintf(stderr, "neatfx %s: warning: %s\n", cmd, w.c_str());
-    }
+    print_warnings(cmd, renderer.take_warnings());
+}
+
+void print_warnings(const char* cmd, const std::vector<std::string>& warnings) {
+    for (const std::string& w : warnings) std::fprintf(stderr, "neatfx %s: warning: %s\n", cmd, w.c_str());
+}
+
+exports::Result run_export_with_bars(const exports::Request& request, const fx::Effect& effect,
+                                     std::array<const char*, 3> labels) {
+    std::optional<ProgressBar> bar;
+    int bar_phase = -1;
+    exports::Result result = exports::run_export(request, effect, [&](exports::Phase phase, int done, int total) {
+        const int p = int(phase);
+        if (p != bar_phase) {
+            bar.reset();  // ends the previous phase's line
+            bar_phase = p;
+            if (labels[size_t(p)] != nullptr && total > 1) bar.emplace(labels[size_t(p)]);
+        }
+        if (bar) bar->update(done, total);
+    });
+    return result;
 }
 
 ProgressBar::ProgressBar(std::string label)

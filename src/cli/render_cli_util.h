@@ -1,18 +1,21 @@
 // Helpers shared by the rendering subcommands (render, flipbook, grid): option parsing, the
-// headless GL start-up, loading the effect, and a terminal progress bar. Every failure prints
+// headless GL start-up, loading the effect, and terminal progress bars (one per export phase). Every failure prints
 // "neatfx CMD: what went wrong" to stderr and the caller returns a non-zero exit code.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <glm/glm.hpp>
 
+#include "export/export.h"
 #include "io/effect_file.h"
 #include "render/gl_context.h"
 #include "render/offscreen.h"
@@ -64,6 +67,8 @@ std::string check_output_path(const std::filesystem::path& out);
 
 /// Prints the renderer's warnings (e.g. a texture that fell back to the glow) to stderr.
 void print_warnings(const char* cmd, render::Renderer& renderer);
+/// Prints "neatfx CMD: warning: W" to stderr for each warning.
+void print_warnings(const char* cmd, const std::vector<std::string>& warnings);
 
 /// A one-line progress bar on stderr, drawn only when stderr is a terminal.
 class ProgressBar {
@@ -79,6 +84,11 @@ private:
     bool drawn_ = false;
     std::chrono::steady_clock::time_point last_{};
 };
+
+/// exports::run_export on this thread with a ProgressBar per phase that has a label (rendering,
+/// encoding, writing; nullptr = none) and more than one step; each bar ends before the next.
+exports::Result run_export_with_bars(const exports::Request& request, const fx::Effect& effect,
+                                     std::array<const char*, 3> labels);
 
 /// Seconds since `start`.
 inline double seconds_since(std::chrono::steady_clock::time_point start) {
