@@ -48,7 +48,6 @@ target_link_libraries(neatfx_app_core PUBLIC neatfx_core)
 add_library(neatfx_app STATIC
   app.cpp
   candidates.cpp
-  exporter.cpp
   gl_target.cpp
   history_panel.cpp
   main_screen.cpp
@@ -59,5 +58,5 @@ add_library(neatfx_app STATIC
   zoom_view.cpp
 )
 target_compile_options(neatfx_app PRIVATE ${NEATFX_WARNINGS})
-target_link_libraries(neatfx_app PUBLIC neatfx_app_core neatfx_iec neatfx_render neatfx_imgui_backends
+target_link_libraries(neatfx_app PUBLIC neatfx_app_core neatfx_iec neatfx_render neatfx_export neatfx_imgui_backends
                       PkgConfig::APP_EPOXY nlohmann_json::nlohmann_json)

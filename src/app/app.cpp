@@ -111,6 +111,7 @@ struct AppCallbacks {
 App::App(AppOptions o) : options(std::move(o)) { style.intensity = kDefaultGlow; }
 
 App::~App() {
+    export_job.reset();  // cancels and joins a running export
     renderer.reset();
     candidates = Candidates(pool);  // the GL objects go while the context is current
     zoom_target = GlTarget();
@@ -293,6 +294,42 @@ void App::open_effect(const std::filesystem::path& path) {
     if (mode == Mode::Zoom) zoom_slot = 0;
 }
 
+void App::start_export(int slot, exports::Request request) {
+    if (export_job) return error("an export is running: wait for it or cancel it (status bar)");
+    if (slot < 0 || slot >= iec::kCandidates) return error("select a candidate to export");
+    std::error_code ec;
+    if (request.output.has_parent_path()) std::filesystem::create_directories(request.output.parent_path(), ec);
+    if (const std::string bad = exports::check_request(request); !bad.empty()) return error(bad);
+    export_started_frame_ = frame;
+    export_job = std::make_unique<exports::BackgroundExport>(std::move(request), session.candidate(slot).effect);
+}
+
+void App::cancel_export() {
+    if (export_job) export_job->cancel();
+}
+
+void App::poll_export() {
+    if (!export_job || !export_job->finished()) return;
+    const exports::Result& r = export_job->result();
+    const std::string path = export_job->request().output.string();
+    ++last_export.count;
+    last_export.path = path;
+    last_export.frames_during = frame - export_started_frame_;
+    if (r.cancelled) {
+        last_export.outcome = "cancelled";
+        info("Export cancelled; nothing was written");
+    } else if (!r.error.empty()) {
+        last_export.outcome = "failed";
+        error("export failed: " + r.error);
+    } else {
+        last_export.outcome = "written";
+        const auto kind = export_job->request().kind;
+        info("Exported " + path + (kind == exports::Kind::Flipbook ? " and " + exports::sidecar_path(path).filename().string() : ""));
+    }
+    if (r.ok() && !r.warnings.empty()) error(r.warnings.front());  // e.g. a texture fell back to the glow
+    export_job.reset();
+}
+
 // --- the frame ---------------------------------------------------------------------------------
 
 void App::handle_keys() {
@@ -387,9 +424,12 @@ void App::frame_ui() {
 
     // Status bar.
     const double now = glfwGetTime();
-    if (!status.text.empty() && now < status.until) {
+    const bool show_status = !status.text.empty() && now < status.until;
+    if (export_job) toolbar.DrawExportProgress(*this);  // and the status message after it
+    if (export_job && show_status) ImGui::SameLine();
+    if (show_status) {
         ImGui::TextColored(status.error ? kColourError : kColourInfo, "%s", status.text.c_str());
-    } else {
+    } else if (!export_job) {
         ImGui::TextDisabled("%s  |  %zu particles  |  %.0f fps  |  F1 help", session.label(session.current()).c_str(),
                             candidates.particle_count(), fps);
     }
@@ -398,27 +438,6 @@ void App::frame_ui() {
     ImGui::End();
     handle_keys();
     clicks.clear();
-}
-
-void App::present_progress(const std::string& label, int done, int total) {
-    AppCallbacks::flush(*this);
-    glfwPollEvents();
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    const ImGuiViewport* vp = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.5f),
-                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-    ImGui::SetNextWindowSize(ImVec2(420, 0));
-    ImGui::Begin("Exporting", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings);
-    ImGui::TextUnformatted(label.c_str());
-    const float f = total > 0 ? static_cast<float>(done) / static_cast<float>(total) : 0.0f;
-    char overlay[64];
-    std::snprintf(overlay, sizeof overlay, "%d / %d", done, total);
-    ImGui::ProgressBar(f, ImVec2(-1, 0), overlay);
-    ImGui::End();
-    draw_imgui_frame();
-    glfwSwapBuffers(window_);
 }
 
 void App::draw_imgui_frame() {
@@ -438,16 +457,6 @@ int App::run() {
         glfwPollEvents();
         click_queue_.swap(clicks);
         click_queue_.clear();
-        if (pending_export) {
-            const ExportJob job = *pending_export;
-            pending_export.reset();
-            const char* what = job.kind == ExportKind::Png ? "PNG" : job.kind == ExportKind::Gif ? "GIF" : "flipbook";
-            const std::string label = std::string("Exporting ") + what + " to " + job.path;
-            const std::string r = run_export(*this, job, [&](int done, int total) { present_progress(label, done, total); });
-            report(r, "Exported " + job.path);
-            last = glfwGetTime();
-            continue;
-        }
         const double now = glfwGetTime();
         const double dt = std::min(now - last, 0.1);
         last = now;
@@ -459,6 +468,7 @@ int App::run() {
         }
 
         sync_candidates();
+        poll_export();
         if (!paused) {
             candidates.step(dt * playback_speed);
         } else if (step_once) {
@@ -489,6 +499,15 @@ int App::run() {
         set_title();
         if (!options.test_capture.empty()) write_test_state();
         if (last_frame) break;
+    }
+    if (export_job) {  // closing the editor cancels the export (one already writing completes)
+        export_job->cancel();
+        export_job->wait();
+        const exports::Result& r = export_job->result();
+        const std::string path = export_job->request().output.string();
+        if (r.cancelled) std::fprintf(stderr, "neatfx: the export to %s was cancelled: the editor closed\n", path.c_str());
+        else if (!r.error.empty()) std::fprintf(stderr, "neatfx: export failed: %s\n", r.error.c_str());
+        export_job.reset();
     }
     autosave(/*at_exit=*/true);
     save_writer_.flush();

@@ -8,9 +8,10 @@
 // was, after kill -9 too.
 //
 // Test hooks (tests/app/test_editor.sh): --test-capture DIR makes the app write DIR/state.json
-// (mode, generation, selection, panel rectangles in window pixels) whenever it changes and a PNG
-// of its own framebuffer, DIR/capture-NNN.png with a .json beside it, each time F12 is pressed
-// and DIR/exit.png on exit; --frames N quits after N frames.
+// (mode, generation, selection, panel rectangles in window pixels, export state) whenever it
+// changes and a PNG of its own framebuffer, DIR/capture-NNN.png with a .json beside it, each
+// time F12 is pressed and DIR/exit.png on exit (all atomically); --frames N quits after N
+// frames.
 #pragma once
 
 #include <array>
@@ -29,6 +30,7 @@
 #include "app/settings_panel.h"
 #include "app/toolbar.h"
 #include "app/zoom_view.h"
+#include "export/background.h"
 #include "iec/autosave.h"
 #include "iec/session.h"
 #include "iec/session_file.h"
@@ -106,8 +108,11 @@ public:
     void error(const std::string& text);
     /// The slot Save/Export act on: the zoomed one in zoom mode, else the first selected; -1.
     int target_slot() const;
-    /// Draws one frame holding only a progress bar (between frames, during an export).
-    void present_progress(const std::string& label, int done, int total);
+    /// Starts exporting candidate `slot` in the background (one export at a time; the folder is
+    /// created); progress and Cancel show in the status bar, the outcome as a status message.
+    void start_export(int slot, exports::Request request);
+    /// Asks the running export to stop (it writes nothing).
+    void cancel_export();
 
     /// A mouse press on the window this frame (GLFW callback queue: presses shorter than a
     /// frame are never lost, and a double click is detected by press times, not frames).
@@ -152,7 +157,22 @@ public:
     SettingsPanel settings_panel;
     HistoryPanel history_panel;
     HelpOverlay help_overlay;
-    std::optional<ExportJob> pending_export;  ///< run between frames (run_export)
+    /// The running export (on its own thread and EGL context), if any.
+    std::unique_ptr<exports::BackgroundExport> export_job;
+    Rect export_cancel_rect;  ///< the status bar's Cancel button this frame (while exporting)
+    /// The Export dialog this frame (for --test-capture): drawn or not, its GIF choice and its
+    /// Export button.
+    struct ExportDialogRects {
+        bool open = false;
+        Rect gif, go;
+    } export_dialog;
+    /// The last finished export, for --test-capture's state.json.
+    struct ExportRecord {
+        int count = 0;             ///< exports finished this run
+        std::string outcome;       ///< "written", "cancelled" or "failed"
+        std::string path;          ///< its output file
+        uint64_t frames_during = 0;  ///< window frames drawn while it ran
+    } last_export;
 
 private:
     void frame_ui();
@@ -167,6 +187,8 @@ private:
     void capture(const std::string& name);
     void set_title();
     void sync_candidates();
+    /// Reports a finished export and drops it (each frame).
+    void poll_export();
     friend struct AppCallbacks;
 
     GLFWwindow* window_ = nullptr;
@@ -191,6 +213,7 @@ private:
     double last_press_time_ = -1.0;
     float last_press_x_ = -1e9f, last_press_y_ = -1e9f;
     bool capture_requested_ = false;
+    uint64_t export_started_frame_ = 0;
 };
 
 }  // namespace neatfx::app

@@ -1,12 +1,13 @@
 /// --test-capture: the editor's own framebuffer as PNG and its state as JSON (app.h), so the
-/// real-window test can check what real input events did without guessing at pixels.
+/// real-window test can check what real input events did without guessing at pixels. Every
+/// file is written atomically (io::write_file_atomic): a reader never sees half of one.
 #include <cstdio>
-#include <fstream>
 #include <system_error>
 
 #include <nlohmann/json.hpp>
 
 #include "app/app.h"
+#include "io/atomic_write.h"
 #include "render/image.h"
 
 #define GLFW_INCLUDE_NONE
@@ -18,17 +19,10 @@ namespace {
 
 nlohmann::json rect_json(const Rect& r) { return {r.x, r.y, r.w, r.h}; }
 
-/// Writes `text` to `path` through a temporary file and a rename, so a reader never sees half.
-void write_atomically(const std::filesystem::path& path, const std::string& text) {
-    std::filesystem::path tmp = path;
-    tmp += ".tmp";
-    {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        f << text;
-        if (!f) return;
+void write_or_say(const std::filesystem::path& path, const std::string& text) {
+    if (const std::string err = io::write_file_atomic(path, text); !err.empty()) {
+        std::fprintf(stderr, "neatfx: --test-capture: %s\n", err.c_str());
     }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
 }
 
 }  // namespace
@@ -55,6 +49,26 @@ static nlohmann::json test_state(const App& app) {
     for (int s = 0; s < iec::kCandidates; ++s) live.push_back(app.candidates[s].system ? app.candidates[s].system->count() : 0);
     j["particles"] = live;
     j["status"] = app.status.text;
+    nlohmann::json dialog = nullptr;
+    if (app.export_dialog.open) {
+        dialog = {{"path", app.toolbar.export_path},
+                  {"gif", rect_json(app.export_dialog.gif)},
+                  {"export", rect_json(app.export_dialog.go)}};
+    }
+    j["export_dialog"] = dialog;
+    // The running export's phase (not its counts: the state is rewritten when it changes) and
+    // the last finished one, with the window frames drawn while it ran.
+    nlohmann::json running = nullptr;
+    if (app.export_job) {
+        running = {{"kind", exports::kind_name(app.export_job->request().kind)},
+                   {"phase", exports::phase_name(app.export_job->status().phase)},
+                   {"cancel_button", rect_json(app.export_cancel_rect)}};
+    }
+    j["export"] = running;
+    j["last_export"] = {{"count", app.last_export.count},
+                        {"outcome", app.last_export.outcome},
+                        {"path", app.last_export.path},
+                        {"frames_during", app.last_export.frames_during}};
     return j;
 }
 
@@ -66,7 +80,7 @@ void App::write_test_state() {
     if (text == last_state_ && frame % 30 != 0) return;  // rewritten on change (and now and then)
     last_state_ = text;
     j["frame"] = frame;
-    write_atomically(options.test_capture / "state.json", j.dump() + "\n");
+    write_or_say(options.test_capture / "state.json", j.dump() + "\n");
 }
 
 void App::capture(const std::string& name) {
@@ -79,15 +93,11 @@ void App::capture(const std::string& name) {
     j["frame"] = frame;
     j["width"] = w;
     j["height"] = h;
-    write_atomically(options.test_capture / (name + ".json"), j.dump() + "\n");
-    // The PNG last, through a rename: a test that sees it sees its JSON too.
-    const auto tmp = options.test_capture / (name + ".png.tmp");
-    const std::string err = render::write_png(tmp, img);
-    if (!err.empty()) {
+    write_or_say(options.test_capture / (name + ".json"), j.dump() + "\n");
+    // The PNG last (atomic too): a test that sees it sees its JSON.
+    if (const std::string err = render::write_png(options.test_capture / (name + ".png"), img); !err.empty()) {
         std::fprintf(stderr, "neatfx: --test-capture: %s\n", err.c_str());
-        return;
     }
-    std::filesystem::rename(tmp, options.test_capture / (name + ".png"), ec);
 }
 
 }  // namespace neatfx::app

@@ -1,6 +1,7 @@
 /// The toolbar, its dialogs and the help overlay (toolbar.h).
 #include "app/toolbar.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -9,6 +10,8 @@
 
 #include "app/app.h"
 #include "app/style.h"
+#include "export/export.h"
+#include "render/gif.h"
 
 namespace neatfx::app {
 
@@ -45,6 +48,33 @@ bool path_field(const char* label, char* buf, size_t size) {
     return ImGui::InputText(label, buf, size, ImGuiInputTextFlags_EnterReturnsTrue);
 }
 
+/// The last ImGui item's rectangle, window pixels (for --test-capture).
+Rect item_rect() {
+    const ImVec2 lo = ImGui::GetItemRectMin(), size = ImGui::GetItemRectSize();
+    return {lo.x, lo.y, size.x, size.y};
+}
+
+/// Simulated seconds before the first exported frame (as the CLI's --warmup default).
+constexpr double kExportWarmup = 3.0;
+
+/// The dialog's choices as an export request. The extension wins: a path ending in .gif is a
+/// GIF, anything else a PNG (the flipbook's sheet is a PNG too).
+exports::Request export_request(const Toolbar& t, const App& app) {
+    exports::Request r;
+    const std::string ext = std::filesystem::path(t.export_path).extension().string();
+    r.kind = ext == ".gif" || ext == ".GIF" ? exports::Kind::Gif
+             : t.export_kind == 2           ? exports::Kind::Flipbook
+                                            : exports::Kind::Png;
+    r.output = t.export_path;
+    r.frame.width = r.frame.height = std::clamp(t.export_size, 16, 4096);
+    r.frame.background = app.background;
+    r.cell = std::clamp(t.export_size, 16, 512);
+    r.frames = std::clamp(t.export_frames, 1, 1000);
+    if (r.kind == exports::Kind::Gif) r.fps = std::clamp(double(t.export_fps), 1.0, render::kMaxGifFps);
+    r.warmup = kExportWarmup;
+    return r;
+}
+
 }  // namespace
 
 void Toolbar::RequestSave(App& app) {
@@ -61,6 +91,7 @@ void Toolbar::RequestOpen(App& app) {
 }
 
 void Toolbar::RequestExport(App& app) {
+    if (app.export_job) return app.error("an export is running: wait for it or cancel it (status bar)");
     const int slot = app.target_slot();
     if (slot < 0) return app.error("select a candidate to export (click it), or zoom into one");
     const char* ext = export_kind == 0 ? ".png" : export_kind == 1 ? ".gif" : "-flipbook.png";
@@ -80,7 +111,10 @@ void Toolbar::Draw(App& app) {
     separator();
     if (button("Save", "Ctrl+S: the selected candidate to a .neatfx file", app.target_slot() >= 0)) RequestSave(app);
     if (button("Open", "Ctrl+O: seed a new generation from a .neatfx file")) RequestOpen(app);
-    if (button("Export", "Ctrl+E: the selected candidate as PNG, GIF or flipbook", app.target_slot() >= 0)) RequestExport(app);
+    if (button("Export", "Ctrl+E: the selected candidate as PNG, GIF or flipbook (in the background)",
+               app.target_slot() >= 0 && !app.export_job)) {
+        RequestExport(app);
+    }
     separator();
     if (button(app.paused ? "Play (Space)" : "Pause (Space)", nullptr)) app.paused = !app.paused;
     if (button("Step", "one simulation step (.)", app.paused)) app.step_once = true;
@@ -132,13 +166,16 @@ void Toolbar::DrawDialogs(App& app) {
         }
         ImGui::EndPopup();
     }
+    app.export_dialog.open = false;
     if (ImGui::BeginPopupModal("Export", nullptr, flags)) {
+        app.export_dialog.open = true;
         const int slot = app.target_slot();
         ImGui::Text("Candidate %d, rendered offscreen:", slot + 1);
         const int before = export_kind;
         ImGui::RadioButton("PNG", &export_kind, 0);
         ImGui::SameLine();
         ImGui::RadioButton("GIF", &export_kind, 1);
+        app.export_dialog.gif = item_rect();
         ImGui::SameLine();
         ImGui::RadioButton("Flipbook (8x8 sprite sheet + .json)", &export_kind, 2);
         if (export_kind != before && slot >= 0) {
@@ -155,26 +192,37 @@ void Toolbar::DrawDialogs(App& app) {
             ImGui::SliderFloat("Fps", &export_fps, 5.0f, 50.0f, "%.0f");
         }
         go |= ImGui::Button("Export");
+        app.export_dialog.go = item_rect();
         ImGui::SameLine();
         if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
         if (go && slot >= 0) {
-            ExportJob job;
-            // The extension wins: a path ending in .gif is a GIF, anything else a PNG (the
-            // flipbook's sheet is a PNG too).
-            const std::string ext = std::filesystem::path(export_path).extension().string();
-            job.kind = ext == ".gif" || ext == ".GIF" ? ExportKind::Gif
-                       : export_kind == 2             ? ExportKind::Flipbook
-                                                      : ExportKind::Png;
-            job.slot = slot;
-            job.path = export_path;
-            job.size = export_size;
-            job.frames = export_frames;
-            job.fps = export_fps;
-            app.pending_export = job;
+            app.start_export(slot, export_request(*this, app));
             ImGui::CloseCurrentPopup();
         }
         ImGui::EndPopup();
     }
+}
+
+void Toolbar::DrawExportProgress(App& app) {
+    const exports::BackgroundExport& job = *app.export_job;
+    const exports::Status st = job.status();
+    const exports::Kind kind = job.request().kind;
+    ImGui::TextColored(kColourInfo, "Exporting %s to %s", exports::kind_name(kind),
+                       job.request().output.filename().string().c_str());
+    ImGui::SameLine();
+    // The bar fills once per phase; its text names the phase and counts in it ("rendering frame
+    // 22 / 48", then "encoding frame 3 / 48"), so the numbers are what a person expects.
+    const std::string text = job.cancelling() ? std::string("cancelling...")
+                             : st.total > 0   ? exports::progress_text(kind, st.phase, st.done, st.total)
+                                              : std::string("starting...");
+    const float fraction = st.total > 0 ? float(st.done) / float(st.total) : 0.0f;
+    ImGui::ProgressBar(fraction, ImVec2(std::clamp(ImGui::GetContentRegionAvail().x * 0.4f, 160.0f, 420.0f), 0), text.c_str());
+    ImGui::SameLine();
+    ImGui::BeginDisabled(job.cancelling());
+    if (ImGui::Button("Cancel##export")) app.cancel_export();
+    ImGui::EndDisabled();
+    app.export_cancel_rect = item_rect();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("stop the export; nothing is written");
 }
 
 void HelpOverlay::Draw(App& app) {
@@ -197,7 +245,7 @@ void HelpOverlay::Draw(App& app) {
         {"R", "reset: nine new random candidates"},
         {"Ctrl+Z / Ctrl+Y", "undo / redo (over generations)"},
         {"Ctrl+S / Ctrl+O", "save the selected effect / open an effect as a seed"},
-        {"Ctrl+E", "export PNG, GIF or flipbook"},
+        {"Ctrl+E", "export PNG, GIF or flipbook (runs in the background)"},
         {"Space / .", "pause or play / one step"},
         {"zoom: drag, wheel", "orbit, zoom (double-click resets the view)"},
         {"F1 or ?", "this help"},

@@ -7,7 +7,10 @@
 # Steps: open a fresh session; click candidate 2; N; double-click candidate 5 (zoom); F12;
 # Esc; Ctrl+Z. Check: the session file holds 2 generations, the current one is generation 0 with
 # candidate 2 selected, generation 1 bred from it; the grid capture shows nine lit cells; the
-# zoom capture shows the network (lit, several node colours). Then kill -9 the editor, reopen the
+# zoom capture shows the network (lit, several node colours). Then Ctrl+E, GIF, Export: the
+# export runs in the background while the window keeps drawing frames, and the GIF appears with
+# mode 0644 (the editor runs under umask 022); the same export again, cancelled with a click on
+# Cancel, leaves that file as it was. Then kill -9 the editor, reopen the
 # session (the same state, on screen too), press N there (a branch from generation 0), kill -9
 # again and reopen once more: three generations, the new one a second child of generation 0.
 # Every wait is on a condition (state.json, the session file, a capture appearing), with
@@ -22,6 +25,8 @@ mkdir -p "$WORK"
 SESSION=$WORK/session.json
 CAP=$WORK/cap
 TIMEOUT=${NEATFX_TEST_TIMEOUT:-90}
+umask 022                        # the exported file's mode is checked against it
+export XDG_DATA_HOME=$WORK/data  # the dialogs' default folders: never the user's own
 
 # On failure, what the editor and Xvfb printed comes with the message: CI shows only this output.
 fail() {
@@ -180,6 +185,64 @@ wait_for "undo saved" session_is '.current == 0'
 session_is '(.generations | length) == 2 and .generations[0].selection == [1] and .redo == [1]' >/dev/null \
   || fail "session after undo: $(jq -c '{current, undo, redo, sel: [.generations[].selection]}' "$SESSION")"
 
+# --- export in the background: the window keeps drawing, the file gets the usual mode -----------
+# click_at JQ_PATH: a click at the centre of the rectangle the state names.
+click_at() {
+  local x y
+  read -r x y < <(jq -r "$1 | \"\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)\"" "$CAP/state.json")
+  xdotool mousemove --window "$WID" "$x" "$y" click 1
+}
+# export_gif: Ctrl+E, a click on GIF, a click on Export, all by pointer (no typing); the file
+# is the dialog's default for the candidate, in $XDG_DATA_HOME/neatfx/effects.
+export_gif() {
+  xdotool key ctrl+e
+  wait_for "the export dialog" state_is '.export_dialog != null'
+  click_at .export_dialog.gif
+  wait_for "GIF chosen in the dialog" state_is '.export_dialog.path | endswith(".gif")'
+  EXPORT=$(jq -r .export_dialog.path "$CAP/state.json")
+  click_at .export_dialog.export
+}
+note "Ctrl+E, GIF, Export: candidate 2 as a GIF (48 frames, 512 px)"
+export_gif
+case "$EXPORT" in "$XDG_DATA_HOME"/neatfx/effects/*.gif) ;; *) fail "the dialog's default path: $EXPORT" ;; esac
+wait_for "the export to start" state_is '.export != null or .last_export.count == 1'
+EXPORTING=$(capture exporting)   # the status bar's progress and Cancel, over a live grid
+jq -e '.export != null' "$EXPORTING.json" >/dev/null && note "captured during the export ($EXPORTING.png)"
+wait_for "the export to finish" state_is '.last_export.count == 1 and .export == null'
+state_is '.last_export.outcome == "written"' >/dev/null \
+  || fail "the export: $(jq -c '{last_export, status}' "$CAP/state.json")"
+state_is ".last_export.path == \"$EXPORT\"" >/dev/null || fail "exported to $(jq -r .last_export.path "$CAP/state.json")"
+DRAWN=$(jq -r '.last_export.frames_during' "$CAP/state.json")
+note "the window drew $DRAWN frames while the export ran; wrote $EXPORT"
+[ "$DRAWN" -ge 3 ] || fail "the window drew only $DRAWN frames during the export: it blocked"
+head -c 6 "$EXPORT" | grep -q GIF89a || fail "$EXPORT is not a GIF"
+MODE=$(stat -c %a "$EXPORT")
+[ "$MODE" = 644 ] || fail "$EXPORT has mode $MODE under umask 022, expected 644"
+state_is '.status | startswith("Exported ")' >/dev/null || fail "status after the export: $(jq -r .status "$CAP/state.json")"
+
+# Cancel: the same export again, and a click on the status bar's Cancel while it runs: the GIF
+# from before stays as it was. An export that ends before the click arrives (a fast machine) is
+# tried again; three in a row that never cancel fail.
+cp "$EXPORT" "$WORK/first.gif"
+done_exports=1
+for attempt in 1 2 3; do
+  note "export again and click Cancel (attempt $attempt)"
+  export_gif
+  wait_for "the export to start or end" state_is ".export != null or .last_export.count == $((done_exports + 1))"
+  if state_is '.export != null' >/dev/null 2>&1; then click_at .export.cancel_button; fi
+  done_exports=$((done_exports + 1))
+  wait_for "the export to end" state_is ".last_export.count == $done_exports and .export == null"
+  state_is '.last_export.outcome == "cancelled"' >/dev/null 2>&1 && break
+  cp "$WORK/first.gif" "$EXPORT"
+done
+state_is '.last_export.outcome == "cancelled"' >/dev/null || fail "Cancel never stopped an export: $(jq -c .last_export "$CAP/state.json")"
+cmp -s "$EXPORT" "$WORK/first.gif" || fail "a cancelled export changed $EXPORT"
+leftovers=$(find "$XDG_DATA_HOME" -name '*.tmp-*')
+[ -z "$leftovers" ] || fail "temporary files left by the exports: $leftovers"
+state_is '.status | startswith("Export cancelled")' >/dev/null || fail "status after Cancel: $(jq -r .status "$CAP/state.json")"
+xdotool mousemove --window "$WID" 640 400
+capture cancelled >/dev/null
+
 # --- 2. kill -9 mid-session, reopen: the state is there ---------------------------------------
 note "kill -9, reopen"
 kill_editor
@@ -201,4 +264,4 @@ session_is '.generations[2].parent == 0 and .generations[2].bred_from == [1] and
 start_editor "$WORK/cap3"
 state_is '.current == 2 and .generations == 3' >/dev/null || fail "reopened after the branch: $(cat "$CAP/state.json")"
 kill_editor
-note "ok: screenshots in $WORK (grid.png, zoom.png, reopened.png)"
+note "ok: screenshots in $WORK (grid.png, zoom.png, exporting.png, cancelled.png, reopened.png)"
