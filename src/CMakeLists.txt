@@ -1,4 +1,4 @@
-# The core library: neat/ net/ fx/ io/, the game runtime. No OpenGL, no windowing, deterministic.
+# The core library: neat/ net/ fx/ evo/ io/, the game runtime. No OpenGL, no windowing, deterministic.
 add_library(neatfx_core STATIC)
 target_include_directories(neatfx_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(neatfx_core PRIVATE ${NEATFX_WARNINGS})
@@ -11,6 +11,7 @@ add_subdirectory(evo)
 add_subdirectory(io)
 add_subdirectory(research)
 add_subdirectory(render)
+add_subdirectory(export)
 add_subdirectory(iec)
 add_subdirectory(app)
 add_subdirectory(cli)
