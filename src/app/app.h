@@ -1,17 +1,6 @@
-// The editor (issue 7, paper §III-E and Fig. 4): a GLFW window with Dear ImGui over an
-// iec::Session and the renderer. Dear ImGui style: App owns every piece of state (the session,
-// the nine live candidates, view and playback state, dialogs); each panel is a struct with a
-// Draw(App&) that redraws the UI from that state every frame and turns clicks and keys into the
-// action methods below. Every action that changes the session is autosaved at the end of the
-// frame (serialized through a SessionTextCache, written atomically by an AutosaveWriter thread,
-// so the frame never waits for the disk), and `neatfx --session FILE` reopens exactly where it
-// was, after kill -9 too.
-//
-// Test hooks (tests/app/test_editor.sh): --test-capture DIR makes the app write DIR/state.json
-// (mode, generation, selection, panel rectangles in window pixels, export state) whenever it
-// changes and a PNG of its own framebuffer, DIR/capture-NNN.png with a .json beside it, each
-// time F12 is pressed and DIR/exit.png on exit (all atomically); --frames N quits after N
-// frames.
+// The editor (paper §III-E, Fig. 4): a GLFW window with Dear ImGui over an iec::Session and the
+// renderer. App owns every piece of state and the panels redraw from it each frame; actions
+// autosave at the end of the frame. The test hooks (--test-capture, --frames) are in README.md.
 #pragma once
 
 #include <array>

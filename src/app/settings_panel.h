@@ -1,9 +1,6 @@
-// The settings panel: the class picker for resets, the session's effect settings (particles,
-// emission, time to live, speed S, generation shape and size, look, class-specific fields), the
-// evolution settings (mutation strength, structural rates, allowed activations, refine mode,
-// keep parent) and the view (background). Edits go to a draft and are committed to the session
-// when an item is released (IsItemDeactivatedAfterEdit), so one slider drag is one change and one
-// autosave.
+// The settings panel: the class for resets, every effect setting of the schema table
+// (fx/settings_schema.h) grouped as the table groups them, the evolution settings and the view.
+// Edits go to a draft and commit when an item is released: one drag, one change, one autosave.
 #pragma once
 
 #include "fx/settings.h"

@@ -1,8 +1,6 @@
-// `neatfx bench net`: the network evaluators on the shipped benchmark genomes (bench/genomes:
-// small, medium, large), each with tanh and with sine hidden nodes, over N particles (default
-// 1M): the per-particle reference evaluator, the per-particle graph walk (the NEAT-library
-// anchor), and the batched SIMD evaluator on 1 thread and on all threads, in particle
-// evaluations per second, all in one run. `bench` is a group: issue 4 adds `bench sim`.
+// `neatfx bench net`: the network evaluators on the bench genomes (small, medium, large; tanh
+// and sine hidden nodes) over N particles: reference, graph walk and batched on 1 and all threads,
+// in evaluations per second, one run. `bench` is the group of every benchmark.
 #include <algorithm>
 #include <array>
 #include <chrono>

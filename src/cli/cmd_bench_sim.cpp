@@ -1,9 +1,5 @@
-// `neatfx bench sim`: the simulation step (fx/system.h) at steady state. For each class
-// (generic, beam, plane, trail), the small and medium bench genomes, 100k and 1M live elements
-// (a particle, control point or corner counts as one), on 1 thread and on all threads:
-// element updates per second (one internal step = one network evaluation, bounding, integration,
-// ages, deaths, emission). Then the editor's frame: nine generic systems of 10k particles stepped
-// together by step_systems. All figures from one run; about a minute in all.
+// `neatfx bench sim`: the simulation step at steady state per class, bench genome, 100k and 1M
+// elements, on 1 thread and on all; then the editor's frame of nine systems. One run, ~1 minute.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

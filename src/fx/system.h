@@ -1,32 +1,7 @@
-// A running effect: a System is one instance of an Effect at a position, with its particles in
-// structure-of-arrays float columns, its own seeded generator and its compiled network. One
-// simulation code for the editor, the CLI renderer and the game runtime.
-//
-// Elements and owners. The network runs once per *element* per internal step: a particle
-// (generic, trail), a Bezier control point (beam) or a quad corner (plane). Elements belong to
-// *owners*, the things that are born and die: particles, beams (control_points elements each)
-// and quads (4 corners each). Owner o's elements are [o*E, o*E + E), E = elements_per_owner().
-// Per-element columns: position, velocity, colour, size, alpha, random constant, network state.
-// Per-owner columns: age and time to live (trail: the ring buffer of trail points).
-//
-// Space. Positions are stored in *system space*, relative to position(): exactly what the
-// network reads (paper III-B). World position = position() + stored position. set_position
-// moves the system; by default the particles stay where they are in the world.
-//
-// One internal step (kFixedStep, 1/60 s), in this order:
-//   1. emission: bursts and rate (fractions accumulate), capped by max_particles;
-//   2. one batched network evaluation over every element, in chunks spread over the pool:
-//      inputs from the current state; velocity = max_speed * f(o), colour = (f(o) + 1) / 2 with
-//      f = tanh (NaN -> 0 first, so NaN never enters the state); then P += S * V * T, age += T;
-//      trail particles drop a trail point every trail_interval (one clock for the system);
-//   3. death: owners with age >= ttl are removed by swap-with-last compaction (the dead in
-//      descending index order, O(deaths), deterministic); beams respawn in place instead.
-// The chunks (whole owners, about one network block each) run on the pool; each pool thread has
-// its own BatchedNetwork of the same Program (an evaluator is not reentrant) and evaluates its
-// chunk right before bounding and integrating it, while the chunk's columns are in L1.
-// step(dt) accumulates frame time and runs whole internal steps, so 30 fps and 144 fps give the
-// same motion. Nothing allocates in steady state: every column is sized for the class's capacity
-// at construction. The result is bit-identical for any thread count and for the same seed.
+// A running effect: one instance of an Effect at a position, its particles in structure-of-arrays
+// columns (system space), its own seeded generator and its compiled network. One simulation code
+// for the editor, the CLI and the game runtime. Elements and owners, the step order and the
+// threading are in docs/architecture.md ("The simulation").
 #pragma once
 
 #include <array>

@@ -1,5 +1,5 @@
 # The interactive-evolution session (no GUI): what the editor (app/) drives. Not part of the
-# game runtime core (DESIGN.md), so a library of its own over neatfx_core.
+# game runtime, so a library of its own over neatfx_core (docs/architecture.md, "Layers").
 add_library(neatfx_iec STATIC
   session.cpp
   session_restore.cpp

@@ -1,11 +1,6 @@
-// The editor's autosave writer: session text is written on a worker thread, atomically (io/
-// atomic_write.h: temporary file, fsync, rename), so the UI never waits for the disk. The fsync
-// is most of a save's cost once the text is incremental (SessionTextCache): ~6 ms at 100
-// generations, ~34 ms at 300 (bench/bench_session.cpp), two dropped frames at 60 fps.
-//
-// The newest request wins: a save queued while another waits replaces it (both hold the whole
-// session; only the last matters). The destructor finishes what is queued, so closing the editor
-// loses nothing; a kill -9 during a write leaves the previous file (the write is atomic).
+// The editor's autosave writer: session text written atomically on a worker thread, so the UI
+// never waits for the disk; the newest request wins and the destructor finishes what is queued
+// (docs/architecture.md, "Autosave").
 #pragma once
 
 #include <condition_variable>

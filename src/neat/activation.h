@@ -1,9 +1,5 @@
-// The activation functions a genome can name. The maths lives in net/activation.h; this header
-// only names them, so that genomes (neat/) do not depend on the evaluators (net/).
-//
-// The set is the NEAT Particles paper's Table I (bipolar sigmoid, hyperbolic tangent, sine,
-// cosine, tangent, ramp, step) plus gaussian, absolute value and identity, and NEAT's classic
-// steepened sigmoid 1/(1+e^{-4.9x}) that the 2002 XOR experiment uses.
+// The activation functions a genome can name (the paper's Table I, gaussian, abs, identity and
+// NEAT's steepened sigmoid); the maths lives in net/activation.h, so neat/ never depends on net/.
 #pragma once
 
 #include <array>

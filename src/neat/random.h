@@ -1,9 +1,5 @@
-// Seeded pseudo-random generator used by every random choice in neatfx.
-//
-// xoshiro256** (Blackman and Vigna, "Scrambled linear pseudorandom number generators", 2018),
-// seeded through splitmix64. The distributions are written here rather than taken from <random>
-// because the standard library's distributions differ between implementations; ours give the
-// same numbers on every platform, so an effect file and a seed always give the same frames.
+// The seeded generator behind every random choice: xoshiro256** (Blackman and Vigna 2018) seeded
+// through splitmix64, with our own distributions, since <random>'s differ between libraries.
 #pragma once
 
 #include <cmath>

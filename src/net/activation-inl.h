@@ -1,10 +1,6 @@
-// Vector form of the activation functions (see net/activation.h for the definitions), per
-// Highway target. Include after hwy/highway.h from a file that may use foreach_target.h.
-//
-// Sin, Cos and Exp come from Highway's contrib/math; tanh (and the sigmoids through it) is a
-// rational approximation written here, 2.5x cheaper than contrib's. Every op here is lane-wise,
-// so one lane of a full vector and a one-lane vector of the same target compute bit-identical
-// results: that is how the scalar form in activation.cpp agrees exactly with this one.
+// Vector form of the activation functions (net/activation.h), per Highway target; include after
+// hwy/highway.h from a file that may use foreach_target.h. Every op is lane-wise, which is what
+// lets the one-lane scalar form agree exactly.
 
 // Per-target include guard (the Highway idiom: the guard toggles once per target).
 #if defined(NEATFX_NET_ACTIVATION_INL_H_) == defined(HWY_TARGET_TOGGLE)

@@ -1,15 +1,6 @@
-// The activation functions' maths. Every evaluator (graph walk, reference, batched) uses the one
-// definition here, in a scalar form (`activate`) and a vector form (net/activation-inl.h) that
-// agree bit for bit on any one machine, because the scalar form *is* the vector code run on a
-// one-lane vector of the same Highway target (runtime dispatch). `activate_libm` is the same
-// function written with <cmath>; tests use it as the accuracy yardstick (a few ulp).
-//
-// Every function first maps NaN to 0 and clamps its input to [-kInputLimit, kInputLimit], so
-// NaN and infinity never leave an activation and every output is bounded (|out| <= 64).
-// Sin, cos and exp follow Highway's contrib/math (hwy/contrib/math/math-inl.h); tanh is a
-// rational approximation (net/activation-inl.h: ~0.4e-6 from libm, bounded, 2.5x cheaper than
-// contrib's Tanh); tangent is sin/cos clamped to +-kTangentLimit; both sigmoids are written
-// through tanh (2/(1+e^{-kx}) - 1 == tanh(kx/2)): exact maths, and no exp overflow.
+// The activation functions' maths, one definition for every evaluator: a scalar form that runs the
+// vector code (net/activation-inl.h) on one lane, so both agree bit for bit; inputs clamped and NaN
+// mapped to 0, so outputs are bounded. tanh is our own rational fit (docs/architecture.md).
 #pragma once
 
 #include <algorithm>

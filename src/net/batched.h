@@ -1,15 +1,6 @@
-// The batched evaluator: one Program over many particles at once, lanes = particles.
-//
-// Structure of arrays in and out (net/batch_io.h). Particles are cut into blocks of
-// block_lanes() lanes (128-1024, sized so a block's value columns stay near L1); per block, per
-// node in program order, the node's weighted sources are summed over the block and its
-// activation applied (Google Highway SIMD, the best target of the CPU chosen at run time by
-// HWY_DYNAMIC_DISPATCH; sin/cos/exp from hwy/contrib/math). The per-lane operations are
-// exactly the reference evaluator's (net/reference.h): same summation order, no fused
-// multiply-add, the same activation code, so results agree bit for bit with it (up to the sign
-// of a zero sum) and do not depend on the block size or the thread count. Blocks run on an
-// optional ThreadPool; each pool thread owns scratch columns allocated once and then reused,
-// so steady-state evaluation allocates nothing.
+// The batched evaluator: one Program over many particles at once (blocks of 128-1024 lanes,
+// Highway SIMD chosen at run time, blocks on an optional ThreadPool), bit for bit the reference
+// evaluator's results; allocates nothing in steady state (docs/architecture.md, "Evaluators").
 #pragma once
 
 #include <cstddef>

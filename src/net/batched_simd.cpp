@@ -1,9 +1,6 @@
-// The batched evaluator's SIMD kernel, compiled once per Highway target (foreach_target.h) and
-// chosen at run time (HWY_DYNAMIC_DISPATCH). One block: for each node in program order, over the
-// block's lanes in chunks of four vectors: sum the node's weighted sources (first product, then
-// one Add(sum, Mul(value, weight)) per edge, in edge order: the reference's operations), apply
-// the activation, store. The activation switch is hoisted out of the lane loop; four independent
-// accumulators give the out-of-order core enough work to hide the polynomial latencies.
+// The batched evaluator's SIMD kernel, compiled per Highway target and chosen at run time: per
+// node, the weighted sources summed in edge order (the reference's operations), then the
+// activation, four accumulators at a time.
 #include <cstddef>
 #include <cstdint>
 

@@ -1,34 +1,7 @@
-// A genome compiled into a flat program: what every fast evaluator runs.
-//
-// Follows SharpNEAT's network compilation (Colin Green, SharpNEAT 4: acyclic graph depth
-// analysis, and the flat connection arrays of its acyclic neural net): only enabled
-// connections; nodes that cannot reach an output, or are not reached from an input or the bias,
-// are pruned (outputs are always kept; an output with no incoming connection evaluates its
-// activation of 0); the remaining nodes are ordered by depth (inputs 0; a node sits one deeper
-// than its deepest non-recurrent source), ties in genome order; connections are flat arrays
-// grouped by target in evaluation order, by the source's genome node order within a target, so
-// each node sums its incoming sources in a fixed order every evaluator repeats, whatever the
-// markings.
-//
-// Dense value indices (never node ids) lay the value array out as
-//   [ inputs (genome input order) | bias (if the genome has one) | state slots | computed nodes ]
-// and the computed nodes appear in evaluation order. An output is one of the computed nodes.
-//
-// Recurrence (semantics). A connection is *recurrent* when it is a back edge of a depth-first
-// search from the inputs then the bias, in genome node order, following outgoing connections in
-// innovation order; a self-loop is always one. A feed-forward genome has none. A recurrent
-// connection reads its source's value from the *previous* activation of the same particle; every
-// other connection reads the value computed earlier in the same activation. So a signal crosses
-// any acyclic path in one activation and each loop costs one activation of delay. The program
-// keeps one state slot per node that is the source of a recurrent connection
-// (`num_state_slots`); a particle's state starts at 0 (at spawn) and after each activation slot k
-// holds the value of node `state_source[k]`. Other libraries differ: neat-python's
-// RecurrentNetwork and SharpNEAT's cyclic network delay *every* connection by one step (all
-// nodes update in parallel from the previous values, SharpNEAT optionally several times per
-// activation), so a signal needs one step per layer; MultiNEAT's Activate() likewise computes
-// every connection's signal from the activations stored by the previous call (as we read it).
-// We delay only the back edges, so a recurrent genome without its loops behaves exactly like
-// the feed-forward one, and a feed-forward genome needs no state at all.
+// A genome compiled into a flat program: what every fast evaluator runs. Pruned, ordered by depth,
+// flat edge arrays grouped by target and summed in a canonical order; recurrent edges read the
+// previous activation. Semantics and the comparison with SharpNEAT and neat-python:
+// docs/architecture.md ("The compiled program").
 #pragma once
 
 #include <cstdint>

@@ -1,10 +1,6 @@
-// A small pool of persistent worker threads for data-parallel loops (the batched evaluator runs
-// its blocks on it). The caller's thread takes part as thread 0. Tasks are handed out by an
-// atomic counter, so which thread runs which task varies, and callers must make each task's
-// result independent of that (the evaluator does: every block is independent).
-//
-// The usual fork-join pool (one mutex + condition variable per generation, cf. Highway's
-// hwy/contrib/thread_pool and BS::thread_pool); nothing is allocated per run.
+// A small fork-join pool of persistent worker threads for data-parallel loops; the caller's thread
+// takes part as thread 0 and nothing is allocated per run. Which thread runs which task varies:
+// each task's result must not depend on it.
 #pragma once
 
 #include <atomic>

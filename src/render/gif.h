@@ -1,9 +1,5 @@
-// Animated GIF export (giflib 5). One global 256-colour palette for the whole animation, made by
-// median cut over a 6-bit-per-channel histogram of every frame (so the palette follows the
-// effect's own gradients: many entries where the glow fades, few where nothing is), then an
-// 8x8 ordered (Bayer) dither, which unlike error diffusion does not shimmer from frame to frame.
-// The animation loops forever (NETSCAPE2.0); frame delays are whole centiseconds spread so that
-// the mean rate matches the fps.
+// Animated GIF encoding (giflib 5): one median-cut palette for the whole animation and an ordered
+// dither that does not shimmer from frame to frame; loops forever, delays spread to match the fps.
 #pragma once
 
 #include <cstdint>

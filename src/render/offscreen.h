@@ -1,18 +1,7 @@
 // One effect rendered offscreen frame by frame: a System, a RenderTarget and the camera, on a
-// shared Renderer. What the CLI's render/flipbook/grid commands and the golden tests use, so a
-// GIF frame, a flipbook cell and a PNG at the same time are the same picture.
-//
-// Time. Frame time t (seconds since the system started) means the state after
-// steps_for_time(t) = round(t / fx::kFixedStep) internal steps, whatever the frame rate, so any
-// two outputs asked for the same t see the same state. Asking for an earlier time than the
-// current one rebuilds the system from its seed (deterministic).
-//
-// Framing. Without an explicit camera the view is auto-framed once, from a probe run of the
-// same effect and seed to kFramingTime seconds: the target is the centre of the box between the
-// 2nd and 98th percentiles of the elements on each axis, at the nearest distance from which the
-// whole box projects into 90% of the view. The framing depends on neither the
-// warm-up nor the frame times asked for. An explicit pose orbits the system (beam: the middle
-// of system and target).
+// shared Renderer. Frame time t means round(t * 60) steps; without a camera the view is
+// auto-framed once from a probe run, so every export of one time shows one picture
+// (docs/architecture.md, "Rendering").
 #pragma once
 
 #include <cstdint>

@@ -1,24 +1,6 @@
-// Draws a running fx::System into the current framebuffer with OpenGL 3.3 core, the way the
-// paper renders (III-D): generic and trail particles are textured billboards facing the camera;
-// beam and plane geometry is textured but not billboarded.
-//
-//   billboards  instanced camera-facing quads, per instance position, colour, size, alpha;
-//               one draw call per system (a trail system's trail points and heads together).
-//   beams       each beam's Bezier curve tessellated into `beam_segments` pieces, drawn as a
-//               ribbon facing the camera around the curve's tangent; colour (and alpha)
-//               Bernstein-blended from the control points' colours like the curve itself.
-//   planes      each quad from its four corners, per-corner colour, the texture, both faces.
-//   trails      trail points as smaller fading billboards, or (trail_ribbon) one connected
-//               ribbon per particle through its trail.
-//
-// Blending: premultiplied colour throughout (shaders output rgb*a, a; textures are stored
-// premultiplied), so neither mode gives dark halos. Additive: ONE, ONE for colour and alpha
-// (glow; alpha is the clamped sum of coverage). Alpha: ONE, ONE_MINUS_SRC_ALPHA for both, with
-// billboards and quads sorted back to front (stable sort). Either way the target's premultiplied
-// colour never exceeds its alpha, so a transparent target converts to straight alpha without
-// loss and, composited over black, gives back the opaque render. No depth buffer is used or
-// written; the draw order is stable (grid, meshes, trail points, particles, each in element
-// order unless sorted for alpha).
+// Draws a running fx::System into the current framebuffer with OpenGL 3.3 core, as the paper does
+// (III-D): billboards, beam ribbons, plane quads, trails, premultiplied blending with no depth
+// writes and a stable draw order (docs/architecture.md, "Rendering").
 #pragma once
 
 #include <filesystem>

@@ -1,9 +1,5 @@
-// The renderer's GLSL 3.30 core shaders, embedded as strings (their one home), and a small
-// compiled-program wrapper. Two programs:
-//   billboard: instanced camera-facing quads (generic and trail particles, trail points);
-//   mesh:      world-space triangles with per-vertex colour and uv (beam ribbons, plane quads,
-//              trail ribbons) and lines (the ground grid, untextured).
-// Both output premultiplied colour: rgb * alpha, alpha. Textures are stored premultiplied too.
+// The renderer's GLSL 3.30 core shaders (their one home) and a compiled-program wrapper: billboard
+// (instanced camera-facing quads) and mesh (ribbons, quads, grid lines), both premultiplied.
 #pragma once
 
 #include <string>
