@@ -211,6 +211,7 @@ void register_bench(CLI::App& app) {
     });
     register_bench_sim(*bench);
     register_bench_variety(*bench);
+    register_bench_evolve(*bench);
 }
 
 }  // namespace neatfx::cli

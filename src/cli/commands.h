@@ -17,6 +17,8 @@ void register_bench(CLI::App& app);
 void register_bench_sim(CLI::App& bench);
 /// `neatfx bench variety`: the nine of a reset, per class (src/cli/cmd_bench_variety.cpp).
 void register_bench_variety(CLI::App& bench);
+/// `neatfx bench evolve`: the simulated designer and the targets (src/cli/cmd_bench_evolve.cpp).
+void register_bench_evolve(CLI::App& bench);
 
 /// Effect-file subcommands (src/cli/cmd_random.cpp, cmd_mutate.cpp, cmd_cross.cpp,
 /// cmd_validate.cpp, cmd_info.cpp): `neatfx random|mutate|cross|validate|info`.

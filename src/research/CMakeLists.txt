@@ -5,6 +5,8 @@ add_library(neatfx_research STATIC
   graph_walk.cpp
   population.cpp
   species.cpp
+  evolve.cpp
+  targets.cpp
   variety.cpp
   xor.cpp
 )

@@ -1,0 +1,203 @@
+// The evolvability benchmark (research/evolve.h).
+#include "research/evolve.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <memory>
+
+#include "evo/breed.h"
+#include "evo/reset.h"
+
+namespace neatfx::research {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::vector<evo::EffectAsset> editor_offspring(const evo::EffectAsset& parent, size_t count, uint64_t seed) {
+    Rng rng(seed);
+    std::vector<evo::EffectAsset> out;
+    for (size_t k = 0; k < count; ++k)
+        out.push_back(evo::offspring(std::span<const evo::EffectAsset>(&parent, 1), {}, rng.next()));
+    return out;
+}
+
+std::vector<evo::EffectAsset> nine_random(fx::EffectClass cls, Rng& rng) {
+    return evo::reset_candidates(cls, fx::default_settings(cls), {}, 9, rng);
+}
+
+/// The selector: the designer's eye, the descriptor at its default resolution.
+struct Selector {
+    evo::Descriptor target;
+    double distance(const evo::EffectAsset& a, evo::Descriptor* out = nullptr) const {
+        const evo::Descriptor d = evo::describe(a.effect);
+        if (out) *out = d;
+        return evo::descriptor_distance(d, target);
+    }
+};
+
+struct Run {
+    std::vector<double> judged0, judged10, judged20;  ///< per judge
+    int made = 0, duds = 0, near = 0;
+};
+
+}  // namespace
+
+std::string_view strategy_name(Strategy s) {
+    switch (s) {
+        case Strategy::Offspring: return "offspring";
+        case Strategy::Mutation: return "mutation";
+        case Strategy::Random: return "random";
+    }
+    return "offspring";
+}
+
+bool is_dud(const evo::Descriptor& d) {
+    const evo::Snapshot& a = d.at.front();
+    const evo::Snapshot& b = d.at.back();
+    if (!d.finite) return true;
+    if (b.alive <= 0.0f) return true;                         // nothing (left) to see
+    if (b.speed < 0.02f && b.extent < 0.05f) return true;     // frozen in a point
+    if (a.alive > 0.0f && b.alive < 0.02f * a.alive) return true;  // everything gone at once
+    return false;
+}
+
+Judge descriptor_judge() {
+    auto target = std::make_shared<evo::Descriptor>();
+    auto options = [](uint64_t seed) {
+        evo::DescriptorOptions o;
+        o.max_elements = 720;
+        o.times = {1.2, 2.6};
+        o.seed = 1000 + seed;
+        return o;
+    };
+    return {"descriptor",
+            [target, options](const fx::CheckedEffect& e) { *target = evo::describe(e, options(0)); },
+            [target, options](const fx::CheckedEffect& e, uint64_t seed) {
+                return evo::descriptor_distance(evo::describe(e, options(seed)), *target);
+            }};
+}
+
+EvolveFigures measure_evolvability(const std::vector<Target>& targets, const std::vector<Judge>& judges,
+                                   const EvolveOptions& o) {
+    EvolveFigures f;
+    for (const Judge& j : judges) f.judges.push_back(j.name);
+    const auto offspring = o.offspring ? o.offspring : editor_offspring;
+    std::array<int, kStrategyCount> made{}, duds{}, near{};
+    for (size_t ti = 0; ti < targets.size(); ++ti) {
+        const Target& target = targets[ti];
+        TargetFigures tf;
+        tf.name = target.name;
+        tf.cls = target.asset.effect->cls;
+        Selector selector{evo::describe(target.asset.effect)};
+        const double selector_floor = [&] {
+            double s = 0;
+            for (uint64_t seed = 2; seed <= 4; ++seed) {
+                evo::DescriptorOptions d;
+                d.seed = seed;
+                s += evo::descriptor_distance(evo::describe(target.asset.effect, d), selector.target);
+            }
+            return s / 3;
+        }();
+        for (const Judge& j : judges) {
+            j.set_target(target.asset.effect);
+            double s = 0;
+            for (uint64_t seed = 2; seed <= 4; ++seed) s += j.distance(target.asset.effect, seed);
+            tf.floor.push_back(s / 3);
+        }
+        for (int si = 0; si < kStrategyCount; ++si) {
+            const auto strategy = static_cast<Strategy>(si);
+            std::vector<double> c10(judges.size()), c20(judges.size()), g20(judges.size());
+            for (int run = 0; run < o.seeds; ++run) {
+                Rng rng(o.seed * 7919 + ti * 104729 + static_cast<uint64_t>(run) * 31);
+                std::vector<evo::EffectAsset> nine = nine_random(tf.cls, rng);
+                auto best_of = [&](const std::vector<evo::EffectAsset>& cands, const evo::EffectAsset* keep) {
+                    const evo::EffectAsset* best = keep;
+                    double best_d = keep ? selector.distance(*keep) : std::numeric_limits<double>::infinity();
+                    for (const auto& c : cands) {
+                        const double d = selector.distance(c);
+                        if (d < best_d) best_d = d, best = &c;
+                    }
+                    return *best;
+                };
+                evo::EffectAsset pick = best_of(nine, nullptr);
+                auto judge_all = [&](const evo::EffectAsset& a, std::vector<double>& out) {
+                    out.clear();
+                    for (const Judge& j : judges) {
+                        j.set_target(target.asset.effect);
+                        out.push_back(j.distance(a.effect, 1));
+                    }
+                };
+                Run r;
+                judge_all(pick, r.judged0);
+                for (int g = 1; g <= o.generations; ++g) {
+                    std::vector<evo::EffectAsset> fresh;
+                    evo::Descriptor parent_d;
+                    selector.distance(pick, &parent_d);
+                    if (strategy == Strategy::Random) {
+                        fresh = nine_random(tf.cls, rng);
+                    } else if (strategy == Strategy::Offspring) {
+                        fresh = offspring(pick, 8, rng.next());
+                    } else {
+                        for (int k = 0; k < 8; ++k) fresh.push_back(evo::mutate(pick, {}, rng.next()));
+                    }
+                    std::vector<evo::Descriptor> shown;
+                    for (const auto& c : fresh) {
+                        evo::Descriptor d = evo::describe(c.effect);
+                        ++made[static_cast<size_t>(si)];
+                        if (is_dud(d)) ++duds[static_cast<size_t>(si)];
+                        // Near-duplicate: within half the target's noise floor of the parent or of
+                        // another candidate shown (stricter than a filter would be).
+                        bool dup = strategy != Strategy::Random && evo::descriptor_distance(d, parent_d) < 0.5 * selector_floor;
+                        for (const auto& s : shown) dup = dup || evo::descriptor_distance(d, s) < 0.5 * selector_floor;
+                        if (dup) ++near[static_cast<size_t>(si)];
+                        shown.push_back(d);
+                    }
+                    pick = best_of(fresh, &pick);
+                    if (g == 10) judge_all(pick, r.judged10);
+                    if (g == o.generations) judge_all(pick, r.judged20);
+                }
+                if (r.judged10.empty()) r.judged10 = r.judged20;
+                for (size_t j = 0; j < judges.size(); ++j) {
+                    const double span = std::max(1e-9, r.judged0[j] - tf.floor[j]);
+                    c10[j] += (r.judged0[j] - r.judged10[j]) / span / o.seeds;
+                    c20[j] += (r.judged0[j] - r.judged20[j]) / span / o.seeds;
+                    g20[j] += std::max(0.0, r.judged20[j] - tf.floor[j]) / o.seeds;
+                }
+            }
+            tf.closed10[static_cast<size_t>(si)] = c10;
+            tf.closed20[static_cast<size_t>(si)] = c20;
+            tf.gap20[static_cast<size_t>(si)] = g20;
+        }
+        f.targets.push_back(std::move(tf));
+    }
+    for (int si = 0; si < kStrategyCount; ++si) {
+        const double n = std::max(1, made[static_cast<size_t>(si)]);
+        f.duds[static_cast<size_t>(si)] = duds[static_cast<size_t>(si)] / n;
+        f.near_duplicates[static_cast<size_t>(si)] = near[static_cast<size_t>(si)] / n;
+    }
+    // Latency: a fresh parent, and one 30 generations into a session of offspring.
+    Rng rng(o.seed);
+    auto t0 = Clock::now();
+    std::vector<evo::EffectAsset> nine = nine_random(fx::EffectClass::Generic, rng);
+    f.reset_ms = ms_since(t0);
+    evo::EffectAsset parent = nine[0];
+    t0 = Clock::now();
+    std::vector<evo::EffectAsset> kids = offspring(parent, 8, rng.next());
+    f.generation_ms_fresh = ms_since(t0);
+    for (int g = 1; g < 30; ++g) {  // a designer picking some child each generation
+        parent = kids[static_cast<size_t>(g % 8)];
+        kids = offspring(parent, 8, rng.next());
+    }
+    t0 = Clock::now();
+    kids = offspring(kids[3], 8, rng.next());
+    f.generation_ms_30 = ms_since(t0);
+    return f;
+}
+
+}  // namespace neatfx::research

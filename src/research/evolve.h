@@ -1,0 +1,71 @@
+// The evolvability benchmark (`neatfx bench evolve`): a simulated designer works toward frozen
+// targets (research/targets.h) by always picking the candidate of nine whose behaviour descriptor
+// is closest, and judges say, independently, how much of the way it got. Never a timed test.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "evo/descriptor.h"
+#include "research/targets.h"
+
+namespace neatfx::research {
+
+/// How each generation's nine are made.
+enum class Strategy : uint8_t {
+    Offspring,  ///< the editor's new generation (keep the parent, eight offspring)
+    Mutation,   ///< plain mutation: the parent and eight evo::mutate children
+    Random,     ///< nine new random candidates a generation (the best so far is kept)
+};
+inline constexpr int kStrategyCount = 3;
+std::string_view strategy_name(Strategy s);
+
+/// An independent measure of how close a candidate is to the target: `distance(candidate, seed)`
+/// after `set_target(target)`; the seed is the candidate's simulation seed.
+struct Judge {
+    std::string name;
+    std::function<void(const fx::CheckedEffect&)> set_target;
+    std::function<double(const fx::CheckedEffect&, uint64_t seed)> distance;
+};
+
+/// The behaviour descriptor at the benchmark's own fixed resolution (more elements, other times
+/// and seed than the selector's), the first judge.
+Judge descriptor_judge();
+
+struct EvolveOptions {
+    int generations = 20;
+    int seeds = 3;            ///< runs per target and strategy
+    uint64_t seed = 1;
+    /// The editor's offspring of one parent (slot 0 is the parent itself, added by the caller):
+    /// `count` children; the default is the editor's operator.
+    std::function<std::vector<evo::EffectAsset>(const evo::EffectAsset& parent, size_t count, uint64_t seed)>
+        offspring;
+};
+
+struct TargetFigures {
+    std::string name;
+    fx::EffectClass cls = fx::EffectClass::Generic;
+    std::vector<double> floor;  ///< per judge: the target's distance to itself with other seeds
+    /// [strategy][judge]: mean share of the way from the best of the first nine to the floor
+    /// closed after 10 and after 20 generations, and the gap left above the floor after 20.
+    std::array<std::vector<double>, kStrategyCount> closed10, closed20, gap20;
+};
+
+struct EvolveFigures {
+    std::vector<std::string> judges;
+    std::vector<TargetFigures> targets;
+    std::array<double, kStrategyCount> duds{}, near_duplicates{};  ///< shares of the new candidates
+    double generation_ms_fresh = 0, generation_ms_30 = 0;  ///< the Offspring strategy's eight, ms
+    double reset_ms = 0;                                   ///< nine random candidates, ms
+};
+
+/// Runs the benchmark over `targets` with `judges` (the first is usually descriptor_judge()).
+EvolveFigures measure_evolvability(const std::vector<Target>& targets, const std::vector<Judge>& judges,
+                                   const EvolveOptions& options);
+
+/// A dud: nothing visible, everything gone at the later time, frozen, or not finite.
+bool is_dud(const evo::Descriptor& d);
+
+}  // namespace neatfx::research
