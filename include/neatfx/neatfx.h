@@ -143,10 +143,29 @@ NFX_API nfx_result nfx_effect_mutate(const nfx_effect* parent, uint64_t seed, fl
 
 /* A NEAT crossover child of `a` and `b` (genes aligned by their markings, which are the same for
  * the same structure in every file, so effects bred apart can be crossed), deterministic in `seed`;
- * it keeps a's settings and is not mutated. The two must have the same class and network layout,
+ * it keeps a's settings and network layout and is not mutated. The two must have the same class,
  * else NFX_ERROR_INVALID. */
 NFX_API nfx_result nfx_effect_cross(const nfx_effect* a, const nfx_effect* b, uint64_t seed,
                                     nfx_effect** out, char* err, size_t err_size);
+
+/* The editor's reset: `count` new candidates of class `cls` (an nfx_class), each with its own
+ * genes (shape, sizes, speed, life curves, inputs) and a minimal network, picked from a larger pool
+ * of random ones to be no duds and as unlike each other as possible. Deterministic in `seed`.
+ * count 1..1024, else NFX_ERROR_ARGUMENT. The caller destroys each out[i]; on failure nothing is
+ * written to `out`. */
+NFX_API nfx_result nfx_effect_reset_candidates(int cls, uint64_t seed, size_t count,
+                                               nfx_effect** out, char* err, size_t err_size);
+
+/* The editor's offspring of the selected parents (a kept parent is not among them): `count`
+ * children picked from a pool of mutants (and, with several parents, crossovers) to differ from
+ * each other and to lie about one step from their parent. `strength`: 1 is the editor's default
+ * step, below 1 finer (0.5 small change), above 1 bolder (2 large); 0 gives clones. Finite and at
+ * least 0 (at most 100), else NFX_ERROR_ARGUMENT; parents of different classes: NFX_ERROR_INVALID.
+ * Deterministic in `seed`; the same as `neatfx offspring`. count 1..1024. The caller destroys
+ * each out[i]; on failure nothing is written to `out`. */
+NFX_API nfx_result nfx_effect_offspring(const nfx_effect* const* parents, size_t parent_count,
+                                        size_t count, uint64_t seed, float strength,
+                                        nfx_effect** out, char* err, size_t err_size);
 
 /* A deep copy of `effect` (identical file content). */
 NFX_API nfx_result nfx_effect_clone(const nfx_effect* effect, nfx_effect** out, char* err,

@@ -11,17 +11,20 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <new>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "fx/effect.h"
 #include "fx/system.h"
 #include "evo/breed.h"
+#include "evo/variation.h"
 #include "io/effect_file.h"
 #include "neat/random.h"
 
@@ -245,6 +248,55 @@ nfx_result nfx_effect_cross(const nfx_effect* a, const nfx_effect* b, uint64_t s
     });
 }
 
+namespace {
+constexpr size_t kMaxCandidates = 1024;
+
+/// Hands `made` to the caller's `out` (only once all of them exist, so a failure writes nothing).
+void hand_out(std::vector<evo::EffectAsset>& made, nfx_effect** out) {
+    std::vector<std::unique_ptr<nfx_effect>> held;
+    for (auto& m : made) held.emplace_back(new_effect(std::move(m)));
+    for (size_t i = 0; i < held.size(); ++i) out[i] = held[i].release();
+}
+}  // namespace
+
+nfx_result nfx_effect_reset_candidates(int cls, uint64_t seed, size_t count, nfx_effect** out, char* err,
+                                       size_t err_size) {
+    return guard(err, err_size, NFX_ERROR_INTERNAL, [&] {
+        require(out != nullptr, "out is NULL");
+        if (cls < 0 || cls >= fx::kEffectClassCount)
+            fail(NFX_ERROR_ARGUMENT, "unknown class " + std::to_string(cls) + " (0..3: generic, beam, plane, trail)");
+        if (count < 1 || count > kMaxCandidates)
+            fail(NFX_ERROR_ARGUMENT, "count: must be 1.." + std::to_string(kMaxCandidates) + ", got " + std::to_string(count));
+        const auto c = static_cast<fx::EffectClass>(cls);
+        std::vector<evo::EffectAsset> made = evo::editor_reset(c, fx::default_settings(c), evo::BreedSettings{}, count, seed);
+        hand_out(made, out);
+    });
+}
+
+nfx_result nfx_effect_offspring(const nfx_effect* const* parents, size_t parent_count, size_t count, uint64_t seed,
+                                float strength, nfx_effect** out, char* err, size_t err_size) {
+    return guard(err, err_size, NFX_ERROR_INVALID, [&] {
+        require(parents != nullptr, "parents is NULL");
+        require(out != nullptr, "out is NULL");
+        if (parent_count < 1 || parent_count > kMaxCandidates)
+            fail(NFX_ERROR_ARGUMENT, "parent_count: must be 1.." + std::to_string(kMaxCandidates) + ", got " +
+                                         std::to_string(parent_count));
+        if (count < 1 || count > kMaxCandidates)
+            fail(NFX_ERROR_ARGUMENT, "count: must be 1.." + std::to_string(kMaxCandidates) + ", got " + std::to_string(count));
+        if (!std::isfinite(strength) || strength < 0.0f || strength > 100.0f)
+            fail(NFX_ERROR_ARGUMENT, "strength: must be finite and in [0, 100], got " + std::to_string(strength));
+        std::vector<evo::EffectAsset> ps;
+        for (size_t i = 0; i < parent_count; ++i) {
+            if (parents[i] == nullptr) fail(NFX_ERROR_ARGUMENT, "parents[" + std::to_string(i) + "] is NULL");
+            ps.push_back(parents[i]->file);
+        }
+        evo::BreedSettings settings;  // the editor's defaults
+        settings.strength = strength;
+        std::vector<evo::EffectAsset> made = evo::editor_offspring(ps, count, settings, seed);
+        hand_out(made, out);
+    });
+}
+
 nfx_result nfx_effect_clone(const nfx_effect* effect, nfx_effect** out, char* err, size_t err_size) {
     if (out) *out = nullptr;
     return guard(err, err_size, NFX_ERROR_INTERNAL, [&] {
@@ -362,25 +414,13 @@ size_t nfx_system_read_beam_points(const nfx_system* sys, size_t segments_per_be
     const size_t per_beam = segments + 1;
     const size_t beams = s.count();
     if (buf == nullptr || capacity == 0) return beams * per_beam;
-    const fx::ElementView v = s.elements();
     const fx::Vec3 origin = s.position();
-    const size_t K = std::min<size_t>(s.elements_per_owner(), 64);
     const size_t fit = std::min(beams, capacity / per_beam);
-    std::array<fx::Vec3, 64> pos, rgb, size_alpha;  // the curve's control values, per quantity
     size_t written = 0;
     for (size_t beam = 0; beam < fit; ++beam) {
-        for (size_t k = 0; k < K; ++k) {
-            const size_t e = beam * s.elements_per_owner() + k;
-            pos[k] = {v.px[e], v.py[e], v.pz[e]};
-            rgb[k] = {v.r[e], v.g[e], v.b[e]};
-            size_alpha[k] = {v.size[e], v.alpha[e], 0.0f};
-        }
         for (size_t i = 0; i < per_beam; ++i) {
-            const float t = static_cast<float>(i) / static_cast<float>(segments);
-            const fx::Vec3 q = fx::bezier_point({pos.data(), K}, t);
-            const fx::Vec3 c = fx::bezier_point({rgb.data(), K}, t);
-            const fx::Vec3 sa = fx::bezier_point({size_alpha.data(), K}, t);
-            buf[written++] = make_point(origin + q, c.x, c.y, c.z, sa.x, sa.y);
+            const fx::BeamSample b = s.beam_sample(beam, static_cast<float>(i) / static_cast<float>(segments));
+            buf[written++] = make_point(origin + b.position, b.r, b.g, b.b, b.size, b.alpha);
         }
     }
     return written;

@@ -7,6 +7,7 @@ add_executable(neatfx
   cmd_bench_evolve.cpp
   cmd_random.cpp
   cmd_mutate.cpp
+  cmd_offspring.cpp
   cmd_cross.cpp
   cmd_validate.cpp
   cmd_info.cpp

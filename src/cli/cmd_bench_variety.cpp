@@ -15,7 +15,7 @@ namespace neatfx::cli {
 namespace {
 
 struct VarietyCliOptions {
-    bool json = false;
+    bool json = false, plain = false;
     int resets = 100;
     uint64_t seed = 1;
 };
@@ -28,9 +28,11 @@ int run_bench_variety(const VarietyCliOptions& o) {
     if (!o.json)
         std::printf("%-8s %8s %7s %6s %9s %9s %9s %8s  kinds (share)\n", "class", "straight", "kinds",
                     "blobs", "distance", "colour", "popping", "ms/desc");
+    net::ThreadPool pool;
+    out["reset"] = o.plain ? "plain (evo::reset_candidates)" : "the editor's (evo::diverse_reset)";
     for (int c = 0; c < fx::kEffectClassCount; ++c) {
         const auto cls = static_cast<fx::EffectClass>(c);
-        const research::VarietyFigures f = research::measure_variety(cls, {o.resets, o.seed});
+        const research::VarietyFigures f = research::measure_variety(cls, {o.resets, o.seed, o.plain, &pool});
         nlohmann::ordered_json kinds = nlohmann::ordered_json::object();
         std::string kinds_text;
         for (int k = 0; k < evo::kMotionKindCount; ++k) {
@@ -63,6 +65,7 @@ void register_bench_variety(CLI::App& bench) {
     CLI::App* cmd = bench.add_subcommand("variety", "How different the nine of a reset are, per class");
     cmd->add_option("--resets", o->resets, "Resets per class (nine candidates each)")->check(CLI::Range(1, 100000));
     cmd->add_option("--seed", o->seed, "Seed of the first reset");
+    cmd->add_flag("--plain", o->plain, "Nine random candidates as drawn, without the reset's pool");
     cmd->add_flag("--json", o->json, "Print JSON");
     cmd->callback([o] { throw CLI::RuntimeError(run_bench_variety(*o)); });
 }

@@ -1,6 +1,6 @@
 // `neatfx grid --class C [--seed N] -o OUT.png`: the nine random candidates an editor session of
-// that class and seed starts with, rendered headless in a 3x3 contact sheet with their captions
-// (activation, generation shape, inputs): the editor's main screen without a display.
+// that class and seed starts with, as a captioned 3x3 contact sheet (the editor's main screen
+// without a display); `neatfx gallery --class C --resets N -o DIR`: one such sheet per reset.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +13,7 @@
 #include "cli/commands.h"
 #include "cli/effect_cli_util.h"
 #include "cli/render_cli_util.h"
+#include "evo/descriptor.h"
 #include "iec/session.h"
 #include "render/exports.h"
 
@@ -32,6 +33,26 @@ constexpr const char* kCmd = "grid";
 
 int fail(const std::string& message) { return fail_with(kCmd, message); }
 
+/// The sheet of a session's nine: each cell's picture at `warmup` seconds and its caption (slot,
+/// activation, shape; inputs; the motion kind the descriptor sees). "" or the error.
+std::string nine_sheet(const iec::Session& session, GlSetup& gl, int cell, double warmup, render::Image& sheet) {
+    std::vector<render::SheetCell> cells;
+    render::FrameOptions fo;
+    fo.width = fo.height = cell;
+    for (int slot = 0; slot < iec::kCandidates; ++slot) {
+        std::string error;
+        auto view = render::OffscreenEffect::create(session.candidate(slot).effect, fo, gl.renderer, &error);
+        if (!view) return "candidate " + std::to_string(slot + 1) + ": " + error;
+        const iec::Caption c = session.caption(slot);
+        const evo::MotionKind kind = evo::classify(evo::describe(session.candidate(slot).effect));
+        cells.push_back({view->frame_at(warmup),
+                         {std::to_string(slot + 1) + "  " + c.activation + " | " + c.shape, c.inputs,
+                          std::string(evo::motion_kind_name(kind))}});
+    }
+    sheet = render::contact_sheet(cells, 3, 3, 6, {16, 16, 22, 255});
+    return "";
+}
+
 int run_grid(const GridOptions& o) {
     const auto started = std::chrono::steady_clock::now();
     const auto cls = fx::class_from_name(o.cls);
@@ -46,25 +67,9 @@ int run_grid(const GridOptions& o) {
     auto gl = start_gl(kCmd);
     if (!gl) return 1;
     const iec::Session session(seed, *cls);
-    std::vector<render::SheetCell> cells;
-    render::FrameOptions fo;
-    fo.width = fo.height = o.cell;
-    {
-        ProgressBar bar("candidates");
-        for (int slot = 0; slot < iec::kCandidates; ++slot) {
-            std::string error;
-            auto view = render::OffscreenEffect::create(session.candidate(slot).effect, fo,
-                                                        gl->renderer, &error);
-            if (!view) return fail("candidate " + std::to_string(slot + 1) + ": " + error);
-            const iec::Caption c = session.caption(slot);
-            cells.push_back({view->frame_at(o.warmup),
-                             {std::to_string(slot + 1) + "  " + c.activation + " | " + c.shape,
-                              c.inputs}});
-            bar.update(slot + 1, iec::kCandidates);
-        }
-    }
+    render::Image sheet;
+    if (const std::string e = nine_sheet(session, *gl, o.cell, o.warmup, sheet); !e.empty()) return fail(e);
     print_warnings(kCmd, gl->renderer);
-    const render::Image sheet = render::contact_sheet(cells, 3, 2, 6, {16, 16, 22, 255});
     if (const std::string e = render::write_png(out, sheet); !e.empty()) return fail(e);
     std::printf("wrote %s (9 %s candidates, seed %llu, %dx%d, %.2f s)\n", o.out.c_str(),
                 o.cls.c_str(), static_cast<unsigned long long>(seed), sheet.width, sheet.height,
@@ -85,6 +90,54 @@ void register_grid(CLI::App& app) {
     cmd->add_option("--cell", o->cell, "Cell side, pixels")->capture_default_str();
     cmd->add_option("--warmup", o->warmup, "Seconds simulated before the picture")->capture_default_str();
     cmd->callback([o] { throw CLI::RuntimeError(run_grid(*o)); });
+}
+
+struct GalleryOptions {
+    std::string cls = "generic";
+    int resets = 4;
+    uint64_t seed = 1;
+    std::string dir;
+    int cell = 200;
+    double warmup = 2.5;
+};
+
+int run_gallery(const GalleryOptions& o) {
+    const auto started = std::chrono::steady_clock::now();
+    const auto cls = fx::class_from_name(o.cls);
+    if (!cls) return fail_with("gallery", "unknown class \"" + o.cls + "\"");
+    std::error_code ec;
+    std::filesystem::create_directories(o.dir, ec);
+    if (!std::filesystem::is_directory(o.dir)) return fail_with("gallery", o.dir + ": cannot make the folder");
+    auto gl = start_gl("gallery");
+    if (!gl) return 1;
+    ProgressBar bar("resets");
+    for (int r = 0; r < o.resets; ++r) {
+        const iec::Session session(o.seed + static_cast<uint64_t>(r), *cls);  // the editor's reset
+        render::Image sheet;
+        if (const std::string e = nine_sheet(session, *gl, o.cell, o.warmup, sheet); !e.empty())
+            return fail_with("gallery", e);
+        const auto path = std::filesystem::path(o.dir) / (o.cls + "_" + std::to_string(o.seed + static_cast<uint64_t>(r)) + ".png");
+        if (const std::string e = render::write_png(path, sheet); !e.empty()) return fail_with("gallery", e);
+        bar.update(r + 1, o.resets);
+    }
+    std::printf("wrote %d sheets of nine %s candidates to %s (seeds %llu..%llu, %.2f s)\n", o.resets, o.cls.c_str(),
+                o.dir.c_str(), static_cast<unsigned long long>(o.seed),
+                static_cast<unsigned long long>(o.seed + static_cast<uint64_t>(o.resets) - 1), seconds_since(started));
+    return 0;
+}
+
+void register_gallery(CLI::App& app) {
+    auto o = std::make_shared<GalleryOptions>();
+    auto* cmd = app.add_subcommand("gallery", "Render the nine of N resets of a class, one contact sheet per reset");
+    cmd->add_option("--class", o->cls, "Effect class")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"generic", "beam", "plane", "trail"}));
+    cmd->add_option("--resets", o->resets, "Resets (sheets)")->capture_default_str()->check(CLI::Range(1, 1000));
+    cmd->add_option("--seed", o->seed, "Seed of the first reset (reset k: seed + k)")->capture_default_str();
+    cmd->add_option("-o,--output", o->dir, "Output folder")->required();
+    cmd->add_option("--cell", o->cell, "Cell side, pixels")->capture_default_str()->check(CLI::Range(32, 1024));
+    cmd->add_option("--warmup", o->warmup, "Seconds simulated before the pictures")->capture_default_str();
+    cmd->callback([o] { throw CLI::RuntimeError(run_gallery(*o)); });
 }
 
 int run_default_grid() {

@@ -21,10 +21,11 @@ void register_bench_variety(CLI::App& bench);
 void register_bench_evolve(CLI::App& bench);
 
 /// Effect-file subcommands (src/cli/cmd_random.cpp, cmd_mutate.cpp, cmd_cross.cpp,
-/// cmd_validate.cpp, cmd_info.cpp): `neatfx random|mutate|cross|validate|info`.
+/// cmd_offspring.cpp, cmd_validate.cpp, cmd_info.cpp): `neatfx random|mutate|cross|offspring|validate|info`.
 void register_random(CLI::App& app);
 void register_mutate(CLI::App& app);
 void register_cross(CLI::App& app);
+void register_offspring(CLI::App& app);
 void register_validate(CLI::App& app);
 void register_info(CLI::App& app);
 
@@ -33,6 +34,8 @@ void register_info(CLI::App& app);
 void register_render(CLI::App& app);
 void register_flipbook(CLI::App& app);
 void register_grid(CLI::App& app);
+/// `neatfx gallery`: the nine of N resets of a class (src/cli/cmd_grid.cpp).
+void register_gallery(CLI::App& app);
 
 /// What `neatfx` with no subcommand does when the editor cannot open (no display): renders
 /// the nine random generic candidates of a fresh seed to candidates.png beside the executable

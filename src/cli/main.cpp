@@ -24,12 +24,14 @@ int main(int argc, char** argv) {
     neatfx::cli::register_bench(app);
     neatfx::cli::register_random(app);
     neatfx::cli::register_mutate(app);
+    neatfx::cli::register_offspring(app);
     neatfx::cli::register_cross(app);
     neatfx::cli::register_validate(app);
     neatfx::cli::register_info(app);
     neatfx::cli::register_render(app);
     neatfx::cli::register_flipbook(app);
     neatfx::cli::register_grid(app);
+    neatfx::cli::register_gallery(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::RuntimeError& e) {

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "evo/genes.h"
 #include "neat/crossover.h"
 #include "neat/markings.h"
 
@@ -47,40 +48,40 @@ void require_valid(const BreedSettings& s) {
     if (std::string err = validate_breed(s); !err.empty()) throw BreedError(err);
 }
 
-void mutate_genome(neat::Genome& genome, const BreedSettings& s, Rng& rng) {
+/// The genome and the settings genes (the genome refitted if the input set changed).
+void mutate_effect(fx::Effect& e, const BreedSettings& s, Rng& rng) {
     if (s.strength <= 0.0) return;  // strength 0: clones
     const neat::MutationSettings m = effective_mutation(s);
     if (s.refine) {
-        neat::mutate_weights(genome, m, rng);
+        neat::mutate_weights(e.genome, m, rng);
         return;
     }
-    const uint64_t before = neat::genome_hash(genome);
-    neat::mutate(genome, m, rng);
-    if (neat::genome_hash(genome) == before) neat::mutate_weights(genome, m, rng);
+    const uint64_t before = neat::genome_hash(e.genome);
+    neat::mutate(e.genome, m, rng);
+    const fx::NetworkLayout layout = fx::effect_layout(e);
+    const bool settings_changed = mutate_genes(e.settings, e.cls, s.strength, s.paper_layouts, rng);
+    const fx::NetworkLayout next = fx::effect_layout(e);
+    if (next.inputs != layout.inputs || next.outputs != layout.outputs)
+        e.genome = fit_to_layout(e.genome, next, 1.0, rng);
+    if (!settings_changed && neat::genome_hash(e.genome) == before) neat::mutate_weights(e.genome, m, rng);
 }
 
-void require_same_layout(const EffectAsset& a, const EffectAsset& b) {
+void require_same_class(const EffectAsset& a, const EffectAsset& b) {
     const fx::Effect& ea = a.effect.get();
     const fx::Effect& eb = b.effect.get();
     if (ea.cls != eb.cls)
         throw BreedError("cross: a is " + std::string(fx::class_name(ea.cls)) + ", b is " +
                          std::string(fx::class_name(eb.cls)) +
                          "; only effects of one class can be crossed");
-    const fx::NetworkLayout la = fx::effect_layout(ea), lb = fx::effect_layout(eb);
-    if (la.inputs != lb.inputs || la.outputs != lb.outputs)
-        throw BreedError("cross: the network layouts differ (a has " +
-                         std::to_string(la.inputs.size()) + " inputs and " +
-                         std::to_string(la.outputs.size()) + " outputs, b has " +
-                         std::to_string(lb.inputs.size()) + " and " +
-                         std::to_string(lb.outputs.size()) +
-                         "): the input/output options must match");
 }
 
+/// The crossover of the two genomes, fitted to a's layout.
 neat::Genome cross_genomes(const EffectAsset& a, const EffectAsset& b, Rng& rng) {
-    require_same_layout(a, b);
+    require_same_class(a, b);
     neat::CrossoverSettings cs;
     cs.feed_forward = true;
-    return neat::crossover(a.effect->genome, 0.0, b.effect->genome, 0.0, cs, rng);
+    const neat::Genome child = neat::crossover(a.effect->genome, 0.0, b.effect->genome, 0.0, cs, rng);
+    return fit_to_layout(child, fx::effect_layout(a.effect.get()), 1.0, rng);
 }
 
 std::string at(const char* what, size_t i) { return std::string(what) + "[" + std::to_string(i) + "]"; }
@@ -147,7 +148,7 @@ EffectAsset mutate(const EffectAsset& parent, const BreedSettings& settings, uin
     require_valid(settings);
     Rng rng(seed);
     fx::Effect e = parent.effect.edit();
-    mutate_genome(e.genome, settings, rng);
+    mutate_effect(e, settings, rng);
     const EffectAsset* parents[] = {&parent};
     return make_child(parent, std::move(e), parents, seed);
 }
@@ -173,7 +174,7 @@ EffectAsset offspring(std::span<const EffectAsset> parents, const BreedSettings&
     const EffectAsset& b = parents[ib];
     fx::Effect e = a.effect.edit();
     e.genome = cross_genomes(a, b, rng);
-    mutate_genome(e.genome, settings, rng);
+    mutate_effect(e, settings, rng);
     const EffectAsset* pair[] = {&a, &b};
     return make_child(a, std::move(e), pair, seed);
 }

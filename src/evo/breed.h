@@ -36,6 +36,9 @@ struct BreedSettings {
     bool refine = false;
     /// Std-dev of refine's weight step (times strength); usual 0.01-0.2.
     double refine_power = 0.05;
+    /// Keep the paper's network inputs and outputs: no mutation turns an option (Age, Rnd, T,
+    /// Size, A, corner rise) on or off, and resets draw none.
+    bool paper_layouts = false;
 
     friend bool operator==(const BreedSettings&, const BreedSettings&) = default;
 };
@@ -49,15 +52,18 @@ std::string validate_breed(const BreedSettings& settings);
 /// The neat::MutationSettings a mutation runs with (strength and refine applied).
 neat::MutationSettings effective_mutation(const BreedSettings& settings);
 
-/// A mutated child of `parent`. A mutation that changed nothing is followed by a weight mutation
-/// (nine slots are too few to waste on a copy), except at strength 0, which clones. Lineage:
+/// A mutated child of `parent`: its genome and, with their small schema rates, its settings genes
+/// (a changed input set adds or drops those inputs' nodes). A mutation that changed nothing is
+/// followed by a weight mutation (nine slots are too few to waste on a copy), except at strength
+/// 0, which clones; refine changes weights only. Lineage:
 /// parents = {parent id}, generation + 1, an id from the seed. Throws BreedError for settings
 /// validate_breed refuses.
 EffectAsset mutate(const EffectAsset& parent, const BreedSettings& settings, uint64_t seed);
 
 /// The NEAT crossover of `a` and `b` with equal fitness (matching genes drawn at random, disjoint
-/// genes from both), not mutated. The child has a's settings and metadata. Throws BreedError if
-/// the classes or network layouts differ.
+/// genes from both), not mutated. The child has a's settings, metadata and network layout (genes
+/// of inputs a lacks are dropped: effects with other input sets still cross, aligned on the
+/// inputs they share). Throws BreedError if the classes differ.
 EffectAsset cross(const EffectAsset& a, const EffectAsset& b, uint64_t seed);
 
 /// One offspring as the editor makes it: one parent is mutated; of several, a random pair of

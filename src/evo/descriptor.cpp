@@ -17,6 +17,8 @@ using fx::Vec3;
 struct Point {  // one drawn point: an element or a trail point
     Vec3 p;
     float r, g, b;
+    float alpha;
+    float size;  ///< drawn size, units
 };
 
 struct Mover {  // one element with its motion and life
@@ -25,13 +27,16 @@ struct Mover {  // one element with its motion and life
     float visibility;  ///< alpha x size / particle size, clamped to 0..1
 };
 
-/// The effect thinned so its run holds at most `cap` live elements (rates and caps scaled alike).
-fx::CheckedEffect thinned(const fx::CheckedEffect& effect, uint32_t cap) {
+/// The effect thinned so its run holds at most `cap` live elements (rates and caps scaled alike);
+/// `scale` gets the full effect's elements per element of the thinned run.
+fx::CheckedEffect thinned(const fx::CheckedEffect& effect, uint32_t cap, double* scale) {
+    *scale = 1.0;
     fx::Effect e = effect.edit();
     fx::EffectSettings& s = e.settings;
     switch (e.cls) {
         case fx::EffectClass::Beam: {
             const uint32_t beams = std::max<uint32_t>(1, cap / std::max<uint32_t>(1, s.control_points));
+            *scale = static_cast<double>(s.beams_per_system) / std::min(s.beams_per_system, beams);
             s.beams_per_system = std::min(s.beams_per_system, beams);
             break;
         }
@@ -45,6 +50,7 @@ fx::CheckedEffect thinned(const fx::CheckedEffect& effect, uint32_t cap) {
                                                    s.emission_rate * mean_ttl + s.burst_count);
             if (steady <= owners_cap) break;
             const double f = owners_cap / steady;
+            *scale = 1.0 / f;
             s.emission_rate = static_cast<float>(s.emission_rate * f);
             s.burst_count = static_cast<uint32_t>(std::ceil(s.burst_count * f));
             s.max_particles = std::max<uint32_t>(1, static_cast<uint32_t>(std::ceil(s.max_particles * f)));
@@ -97,7 +103,9 @@ int cell(float a, float b, float half) {
 
 bool inside(float a, float b, float half) { return std::fabs(a) <= half && std::fabs(b) <= half; }
 
-Snapshot snapshot(const std::vector<Point>& points, const std::vector<Mover>& movers, uint32_t max_elements) {
+/// `scale`: drawn points of the full effect per point of the thinned run.
+Snapshot snapshot(const std::vector<Point>& points, const std::vector<Mover>& movers, uint32_t max_elements,
+                  double scale) {
     Snapshot s;
     s.alive = static_cast<float>(movers.size()) / static_cast<float>(std::max<uint32_t>(1, max_elements));
     if (points.empty()) return s;
@@ -111,6 +119,8 @@ Snapshot snapshot(const std::vector<Point>& points, const std::vector<Mover>& mo
         s.colour[0] += q.r * w;
         s.colour[1] += q.g * w;
         s.colour[2] += q.b * w;
+        s.brightness += std::max(q.r, std::max(q.g, q.b)) * q.alpha * w;
+        s.coverage += std::min(1.0f, std::max(q.r, std::max(q.g, q.b))) * std::clamp(q.alpha, 0.0f, 1.0f) * q.size * q.size;
     }
     // Shape: centroid, covariance, its eigenvalues.
     double c[3] = {0, 0, 0};
@@ -130,6 +140,8 @@ Snapshot snapshot(const std::vector<Point>& points, const std::vector<Mover>& mo
     double ev[3], normal[3];
     eigen3(m, ev, normal);
     s.extent = static_cast<float>(std::sqrt(std::max(0.0, trace)));
+    const double view = std::max(1.0, 2.0 * s.extent);
+    s.coverage = static_cast<float>(std::min(1.0, s.coverage * scale / (view * view)));
     s.anisotropy = trace > 1e-12 ? static_cast<float>(ev[2] / trace) : 1.0f / 3.0f;
     s.planarity = trace > 1e-12 ? static_cast<float>(ev[0] / trace) : 1.0f / 3.0f;
     // Colour by radius third (sorted radii), and the in-plane radius spread for rings.
@@ -193,7 +205,7 @@ void gather(const fx::System& sys, std::vector<Point>& points, std::vector<Mover
             *finite = false;
             continue;
         }
-        points.push_back({p, e.r[i], e.g[i], e.b[i]});
+        points.push_back({p, e.r[i], e.g[i], e.b[i], e.alpha[i], e.size[i]});
         const size_t owner = i / per;
         const float life = std::clamp(sys.ages()[owner] / std::max(sys.ttls()[owner], 1e-6f), 0.0f, 1.0f);
         const float visibility = std::clamp(e.alpha[i] * std::min(1.0f, e.size[i] / size0), 0.0f, 1.0f);
@@ -204,7 +216,7 @@ void gather(const fx::System& sys, std::vector<Point>& points, std::vector<Mover
             for (size_t k = 0; k < sys.trail_count(o); ++k) {
                 const fx::TrailPoint t = sys.trail_point(o, k);
                 if (std::isfinite(t.position.x + t.position.y + t.position.z))
-                    points.push_back({t.position, t.r, t.g, t.b});
+                    points.push_back({t.position, t.r, t.g, t.b, t.alpha, t.size});
             }
     }
 }
@@ -236,7 +248,8 @@ std::string_view motion_kind_name(MotionKind kind) {
 
 Descriptor describe(const fx::CheckedEffect& effect, const DescriptorOptions& o) {
     Descriptor d;
-    fx::System sys(thinned(effect, o.max_elements), o.seed);
+    double scale = 1.0;
+    fx::System sys(thinned(effect, o.max_elements, &scale), o.seed);
     std::vector<Point> points;
     std::vector<Mover> movers;
     std::array<double, 3> n_age{};
@@ -244,7 +257,7 @@ Descriptor describe(const fx::CheckedEffect& effect, const DescriptorOptions& o)
         const auto steps = static_cast<uint64_t>(std::llround(o.times[k] / fx::kFixedStep));
         while (sys.steps() < steps) sys.step_fixed();
         gather(sys, points, movers, &d.finite);
-        d.at[k] = snapshot(points, movers, o.max_elements);
+        d.at[k] = snapshot(points, movers, o.max_elements, scale);
         if (k + 1 < o.times.size()) continue;
         // Life: colour and rise by age third, and who is about to vanish at full visibility.
         double young_rise = 0, old_rise = 0, near = 0, popping = 0;

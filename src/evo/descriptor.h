@@ -35,6 +35,10 @@ struct Snapshot {
     std::array<float, 3> colour{};                ///< mean rgb, 0..1
     std::array<std::array<float, 3>, 3> colour_by_radius{};  ///< rgb of the inner, middle, outer third
     float alive = 0.0f;       ///< live elements / max_elements
+    float brightness = 0.0f;  ///< mean of max(r, g, b) x alpha over the elements: how much it shows
+    /// Lit share of a view framed on the cloud (2 x extent across, at least 1 unit): the full
+    /// effect's drawn points x brightness x size^2 over that area. Below ~0.01 a cell looks empty.
+    float coverage = 0.0f;
     float extent = 0.0f;      ///< RMS distance from the centroid, units
     float anisotropy = 0.0f;  ///< share of the spatial variance along the main axis, 1/3..1
     float planarity = 0.0f;   ///< share of the variance along the thinnest axis, 0..1/3

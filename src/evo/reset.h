@@ -10,10 +10,17 @@
 
 namespace neatfx::evo {
 
-/// `count` random minimal effects of class `cls` with `settings` (layout options included), each
-/// with a hidden activation drawn from `allowed` (empty: the paper's Table I set) and a new id.
+/// A reset's minimal genome weights: uniform in +-kResetWeightRange, the bias's times
+/// kResetBiasShare (chosen by `neatfx bench variety`: docs/architecture.md, "Resets").
+inline constexpr double kResetWeightRange = 2.0;
+inline constexpr double kResetBiasShare = 0.5;
+
+/// `count` random effects of class `cls`: the designer-fixed fields of `settings`, every settings
+/// gene drawn per candidate (evo/genes.h; `paper_layouts`: the paper's inputs and outputs), and a
+/// minimal genome whose activation, drawn from `allowed` (empty: the paper's Table I set),
+/// shapes the look from the start (docs/architecture.md, "Resets"); each with a new id.
 std::vector<EffectAsset> reset_candidates(fx::EffectClass cls, const fx::EffectSettings& settings,
                                           std::span<const neat::Activation> allowed, size_t count,
-                                          Rng& rng);
+                                          Rng& rng, bool paper_layouts = false);
 
 }  // namespace neatfx::evo

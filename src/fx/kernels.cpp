@@ -19,6 +19,14 @@ HWY_INLINE hn::Vec<D> SquashTanh(D d, hn::Vec<D> x) {
     return net::HWY_NAMESPACE::ActivateT<neat::Activation::Tanh>(d, x);
 }
 
+/// f(x): tanh(x) when `squash`, else x clamped to [-1, 1] (NaN -> 0 either way).
+template <class D>
+HWY_INLINE hn::Vec<D> Bound(D d, hn::Vec<D> x, bool squash) {
+    if (squash) return SquashTanh(d, x);
+    const auto finite = hn::IfThenElseZero(hn::Eq(x, x), x);
+    return hn::Min(hn::Max(finite, hn::Set(d, -1.0f)), hn::Set(d, 1.0f));
+}
+
 /// Calls body(d, i) over full vectors of `d`, then over one-lane vectors for the remainder.
 template <class Body>
 HWY_INLINE void ForLanes(size_t n, const Body& body) {
@@ -42,24 +50,25 @@ void Distance3(const float* HWY_RESTRICT x, const float* HWY_RESTRICT y,
     });
 }
 
-void Velocity(float* HWY_RESTRICT v, float* HWY_RESTRICT p, float max_speed, float st, size_t n) {
+void Velocity(float* HWY_RESTRICT v, float* HWY_RESTRICT p, float max_speed, float st, bool squash,
+              size_t n) {
     ForLanes(n, [&](auto d, size_t i) {
-        const auto vel = hn::Mul(SquashTanh(d, hn::LoadU(d, v + i)), hn::Set(d, max_speed));
+        const auto vel = hn::Mul(Bound(d, hn::LoadU(d, v + i), squash), hn::Set(d, max_speed));
         hn::StoreU(vel, d, v + i);
         hn::StoreU(hn::Add(hn::LoadU(d, p + i), hn::Mul(hn::Set(d, st), vel)), d, p + i);
     });
 }
 
-void Unit(float* HWY_RESTRICT c, size_t n) {
+void Unit(float* HWY_RESTRICT c, bool squash, size_t n) {
     ForLanes(n, [&](auto d, size_t i) {
-        const auto t = hn::Add(SquashTanh(d, hn::LoadU(d, c + i)), hn::Set(d, 1.0f));
+        const auto t = hn::Add(Bound(d, hn::LoadU(d, c + i), squash), hn::Set(d, 1.0f));
         hn::StoreU(hn::Mul(t, hn::Set(d, 0.5f)), d, c + i);
     });
 }
 
-void Size(float* HWY_RESTRICT s, float base, size_t n) {
+void Size(float* HWY_RESTRICT s, float base, bool squash, size_t n) {
     ForLanes(n, [&](auto d, size_t i) {
-        const auto t = hn::Add(hn::Set(d, 1.0f), SquashTanh(d, hn::LoadU(d, s + i)));
+        const auto t = hn::Add(hn::Set(d, 1.0f), Bound(d, hn::LoadU(d, s + i), squash));
         hn::StoreU(hn::Mul(hn::Set(d, base), t), d, s + i);
     });
 }
@@ -91,11 +100,11 @@ void distance3(const float* x, const float* y, const float* z, float tx, float t
                float* dist, size_t n) {
     HWY_DYNAMIC_DISPATCH(Distance3)(x, y, z, tx, ty, tz, dist, n);
 }
-void velocity(float* v, float* p, float max_speed, float st, size_t n) {
-    HWY_DYNAMIC_DISPATCH(Velocity)(v, p, max_speed, st, n);
+void velocity(float* v, float* p, float max_speed, float st, bool squash, size_t n) {
+    HWY_DYNAMIC_DISPATCH(Velocity)(v, p, max_speed, st, squash, n);
 }
-void unit(float* c, size_t n) { HWY_DYNAMIC_DISPATCH(Unit)(c, n); }
-void size(float* s, float base, size_t n) { HWY_DYNAMIC_DISPATCH(Size)(s, base, n); }
+void unit(float* c, bool squash, size_t n) { HWY_DYNAMIC_DISPATCH(Unit)(c, squash, n); }
+void size(float* s, float base, bool squash, size_t n) { HWY_DYNAMIC_DISPATCH(Size)(s, base, squash, n); }
 size_t age(float* age, const float* ttl, float dt, size_t n) {
     return HWY_DYNAMIC_DISPATCH(Age)(age, ttl, dt, n);
 }

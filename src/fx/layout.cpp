@@ -30,6 +30,10 @@ constexpr std::array<PortInfo, kOutputCount> kOutputs = {{
     {"B", "Blue", "0..1", "How much blue the particle glows with."},
     {"Size", "Size", "0..2x", "Grows or shrinks the particle around its set size."},
     {"A", "Opacity", "0..1", "How opaque the particle is."},
+    {"Vr", "Outward speed", "units/s", "Moves the particle away from (or towards) the axis."},
+    {"Vs", "Burst speed", "units/s", "Moves the particle away from (or towards) the centre."},
+    {"Vt", "Swirl speed", "units/s", "Moves the particle around the axis."},
+    {"Va", "Speed along the axis", "units/s", "Moves the particle along the axis (up, or along a beam)."},
 }};
 
 std::string join(const std::vector<std::string>& names) {
@@ -69,16 +73,24 @@ neat::MinimalLayout NetworkLayout::minimal() const {
 
 NetworkLayout network_layout(EffectClass cls, const EffectSettings& s) {
     NetworkLayout l;
+    const VelocityFrame frame = s.velocity_frame;
     if (cls == EffectClass::Plane) {
         l.inputs = {Input::Px, Input::Pz, Input::Dc};
-        l.outputs = {Output::Vx, Output::Vz, Output::R, Output::G, Output::B};
+        if (frame == VelocityFrame::Cartesian) l.outputs = {Output::Vx, Output::Vz};
+        else l.outputs = {Output::Vr, Output::Vt};  // in the plane of the quads
     } else {
         l.inputs = {Input::Px, Input::Py, Input::Pz, cls == EffectClass::Beam ? Input::Dt : Input::Dc};
-        l.outputs = {Output::Vx, Output::Vy, Output::Vz, Output::R, Output::G, Output::B};
+        switch (frame) {
+            case VelocityFrame::Cartesian: l.outputs = {Output::Vx, Output::Vy, Output::Vz}; break;
+            case VelocityFrame::Cylinder: l.outputs = {Output::Vr, Output::Va, Output::Vt}; break;
+            case VelocityFrame::Sphere: l.outputs = {Output::Vs, Output::Va, Output::Vt}; break;
+        }
     }
+    l.outputs.insert(l.outputs.end(), {Output::R, Output::G, Output::B});
     if (s.input_age) l.inputs.push_back(Input::Age);
     if (s.input_random) l.inputs.push_back(Input::Rnd);
     if (s.input_time) l.inputs.push_back(Input::T);
+    if (cls == EffectClass::Plane && s.output_rise) l.outputs.push_back(Output::Vy);
     if (s.output_size) l.outputs.push_back(Output::Size);
     if (s.output_alpha) l.outputs.push_back(Output::A);
     return l;

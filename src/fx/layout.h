@@ -19,11 +19,13 @@ namespace neatfx::fx {
 
 /// What a network input reads, per element.
 enum class Input : uint8_t { Px, Py, Pz, Dc, Dt, Age, Rnd, T };
-/// What a network output drives, per element.
-enum class Output : uint8_t { Vx, Vy, Vz, R, G, B, Size, A };
+/// What a network output drives, per element. Vr, Vs, Vt, Va are the velocity in the effect's
+/// frame (settings.velocity_frame): out from the axis, out from the centre, around the axis,
+/// along the axis (the axis is vertical; a beam's runs from the system to its target).
+enum class Output : uint8_t { Vx, Vy, Vz, R, G, B, Size, A, Vr, Vs, Vt, Va };
 
 inline constexpr int kInputCount = 8;
-inline constexpr int kOutputCount = 8;
+inline constexpr int kOutputCount = 12;
 
 /// One row of the port table.
 struct PortInfo {
@@ -52,10 +54,12 @@ struct NetworkLayout {
     net::IoNames io_names() const { return {input_names(), output_names()}; }
 };
 
-/// The layout for class `cls` with the options of `s` (only the input_*/output_* flags matter):
-/// class inputs, then Age, Rnd, T; class outputs, then Size, A.
+/// The layout for class `cls` with the options of `s` (the input_*/output_* flags and the
+/// velocity frame): class inputs, then Age, Rnd, T; velocity and colour outputs, then (plane) Vy,
+/// Size, A. In the cartesian frame (the paper's):
 ///   generic, trail: Px Py Pz Dc -> Vx Vy Vz R G B;  beam: Px Py Pz Dt -> ...;
 ///   plane: Px Pz Dc -> Vx Vz R G B (corners keep a fixed y velocity).
+/// The cylinder frame has Vr Va Vt for Vx Vy Vz (plane: Vr Vt), the sphere frame Vs Va Vt.
 NetworkLayout network_layout(EffectClass cls, const EffectSettings& s);
 
 /// Empty if `genome` fits `layout` (its input, bias and output nodes are the layout's, in

@@ -52,8 +52,12 @@ std::string validate_settings(const EffectSettings& s) {
                 return std::string(f.key) + ": longer than " + std::to_string(static_cast<int>(f.hi)) + " bytes";
             continue;
         }
+        // Numbers live as floats: a bound that is not a float (0.01) is compared as the float
+        // nearest it, so clamping to a bound always validates.
         const double v = field_value(s, f);
-        if (!(v >= f.lo && v <= f.hi)) {
+        const double lo = f.type == FieldType::Number ? static_cast<float>(f.lo) : f.lo;
+        const double hi = f.type == FieldType::Number ? static_cast<float>(f.hi) : f.hi;
+        if (!(v >= lo && v <= hi)) {
             if (f.type == FieldType::Choice) {
                 std::string names;
                 for (std::string_view n : f.choices) names += (names.empty() ? "" : ", ") + std::string(n);
@@ -88,6 +92,7 @@ EffectSettings clamp_settings(EffectSettings s, EffectClass cls) {
 std::string_view class_name(EffectClass c) { return kClassNames.at(static_cast<size_t>(c)); }
 std::string_view shape_name(Shape s) { return name_at(shape_names(), static_cast<size_t>(s)); }
 std::string_view blend_name(BlendMode b) { return name_at(blend_names(), static_cast<size_t>(b)); }
+std::string_view beam_curve_name(BeamCurve c) { return name_at(beam_curve_names(), static_cast<size_t>(c)); }
 
 std::optional<EffectClass> class_from_name(std::string_view name) {
     return from_name<EffectClass>(name, kClassNames);
@@ -97,6 +102,9 @@ std::optional<Shape> shape_from_name(std::string_view name) {
 }
 std::optional<BlendMode> blend_from_name(std::string_view name) {
     return from_name<BlendMode>(name, blend_names());
+}
+std::optional<BeamCurve> beam_curve_from_name(std::string_view name) {
+    return from_name<BeamCurve>(name, beam_curve_names());
 }
 
 }  // namespace neatfx::fx

@@ -23,9 +23,20 @@ enum class Shape : uint8_t { Point, Sphere, SphereSurface, Box, Disk, Ring, Line
 /// How the renderer blends particles: additive (the paper's look, the default) or alpha.
 enum class BlendMode : uint8_t { Additive, Alpha };
 
+/// The curve a beam draws through its control points: the paper's one Bezier curve (smooth), a
+/// Catmull-Rom spline through every point (it bends where they do), or straight segments
+/// (jagged, lightning).
+enum class BeamCurve : uint8_t { Bezier, Spline, Polyline };
+
+/// What the network's velocity outputs mean (fx/layout.h): x, y and z (the paper's); out from,
+/// along and around an axis (vertical; a beam's runs to its target); or out from the centre.
+enum class VelocityFrame : uint8_t { Cartesian, Cylinder, Sphere };
+
 inline constexpr int kEffectClassCount = 4;
 inline constexpr int kShapeCount = 8;
 inline constexpr int kBlendModeCount = 2;
+inline constexpr int kBeamCurveCount = 3;
+inline constexpr int kVelocityFrameCount = 3;
 
 /// Plain data; the ranges and defaults live in the schema (fx/settings_schema.h). Value-initialised
 /// it is NOT a valid effect: start from default_settings(cls).
@@ -43,6 +54,14 @@ struct EffectSettings {
     // --- motion (paper III-C: P_t = P_{t-1} + S*V*T) ---
     float speed_scale = 0;  ///< S, dimensionless
     float max_speed = 0;    ///< units/s: velocity = max_speed * tanh(network output)
+    float gravity = 0;      ///< units/s^2: V.y -= gravity * age (negative: rises faster with age)
+    VelocityFrame velocity_frame = VelocityFrame::Cartesian;  ///< what the velocity outputs mean
+
+    // --- life (fx applies them, so read-back, exports and engines all see them) ---
+    float fade_in = 0;      ///< share of the life over which opacity rises from 0 (smoothstep)
+    float fade_out = 0;     ///< share of the life at its end over which opacity falls to 0
+    float size_start = 0;   ///< size at birth, times particle_size
+    float size_end = 0;     ///< size at death, times particle_size (linear over the life)
 
     // --- look (renderer) ---
     float particle_size = 0;  ///< billboard width, units (beam: ribbon width)
@@ -54,6 +73,7 @@ struct EffectSettings {
     uint32_t beams_per_system = 0;  ///< beams alive at once
     uint32_t control_points = 0;    ///< Bezier control points per beam
     bool beam_pin_ends = false;     ///< first/last control point stay at system/target
+    BeamCurve beam_curve = BeamCurve::Bezier;  ///< the curve through the control points
 
     // --- plane ---
     float quad_size = 0;   ///< side of the square a quad starts as (xz plane), units
@@ -70,6 +90,7 @@ struct EffectSettings {
     bool input_time = false;    ///< input "T": seconds since the system started
     bool output_size = false;   ///< output "Size": size = particle_size * (1 + f(o)), 0..2x
     bool output_alpha = false;  ///< output "A": alpha = (1 + f(o)) / 2 (else alpha is 1)
+    bool output_rise = false;   ///< plane output "Vy": each corner's own rise on top of rise_speed
 
     friend bool operator==(const EffectSettings&, const EffectSettings&) = default;
 };
@@ -95,10 +116,12 @@ EffectSettings clamp_settings(EffectSettings s, EffectClass cls = EffectClass::G
 std::string_view class_name(EffectClass c);
 std::string_view shape_name(Shape s);
 std::string_view blend_name(BlendMode b);
+std::string_view beam_curve_name(BeamCurve c);
 
 /// Inverses of the names; nullopt for an unknown name.
 std::optional<EffectClass> class_from_name(std::string_view name);
 std::optional<Shape> shape_from_name(std::string_view name);
 std::optional<BlendMode> blend_from_name(std::string_view name);
+std::optional<BeamCurve> beam_curve_from_name(std::string_view name);
 
 }  // namespace neatfx::fx

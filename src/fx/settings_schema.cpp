@@ -18,6 +18,8 @@ using G = Group;
 constexpr std::array<std::string_view, kShapeCount> kShapeNames = {
     "point", "sphere", "sphere_surface", "box", "disk", "ring", "line", "cone"};
 constexpr std::array<std::string_view, kBlendModeCount> kBlendNames = {"additive", "alpha"};
+constexpr std::array<std::string_view, kBeamCurveCount> kBeamCurveNames = {"bezier", "spline", "polyline"};
+constexpr std::array<std::string_view, kVelocityFrameCount> kFrameNames = {"cartesian", "cylinder", "sphere"};
 
 constexpr uint8_t kEmitters = class_bit(EffectClass::Generic) | class_bit(EffectClass::Plane) |
                               class_bit(EffectClass::Trail);
@@ -30,13 +32,37 @@ int get_shape(const S& s) { return static_cast<int>(s.shape); }
 void set_shape(S& s, int v) { s.shape = static_cast<Shape>(v); }
 int get_blend(const S& s) { return static_cast<int>(s.blend); }
 void set_blend(S& s, int v) { s.blend = static_cast<BlendMode>(v); }
+int get_frame(const S& s) { return static_cast<int>(s.velocity_frame); }
+void set_frame(S& s, int v) { s.velocity_frame = static_cast<VelocityFrame>(v); }
+int get_beam_curve(const S& s) { return static_cast<int>(s.beam_curve); }
+void set_beam_curve(S& s, int v) { s.beam_curve = static_cast<BeamCurve>(v); }
+
+/// The columns every row has.
+SettingField row(std::string_view key, F type, std::string_view unit, double lo, double hi,
+                 std::array<double, 4> def, G group, uint8_t classes, double step,
+                 std::string_view format, std::string_view label, std::string_view tooltip,
+                 GeneSpec gene) {
+    SettingField f;
+    f.key = key;
+    f.type = type;
+    f.unit = unit;
+    f.lo = lo;
+    f.hi = hi;
+    f.defaults = def;
+    f.group = group;
+    f.classes = classes;
+    f.ui_step = step;
+    f.format = format;
+    f.label = label;
+    f.tooltip = tooltip;
+    f.gene = gene;
+    return f;
+}
 
 SettingField count(std::string_view key, uint32_t S::*m, double lo, double hi,
                    std::array<double, 4> def, G group, uint8_t classes, double step,
                    std::string_view label, std::string_view tooltip, GeneSpec gene = {}) {
-    SettingField f{.key = key, .type = F::Count, .unit = "", .lo = lo, .hi = hi, .defaults = def,
-                   .group = group, .classes = classes, .ui_step = step, .format = "%.0f",
-                   .label = label, .tooltip = tooltip, .gene = gene};
+    SettingField f = row(key, F::Count, "", lo, hi, def, group, classes, step, "%.0f", label, tooltip, gene);
     f.count = m;
     return f;
 }
@@ -45,9 +71,7 @@ SettingField number(std::string_view key, float S::*m, std::string_view unit, do
                     double hi, std::array<double, 4> def, G group, uint8_t classes, double step,
                     std::string_view format, std::string_view label, std::string_view tooltip,
                     GeneSpec gene = {}) {
-    SettingField f{.key = key, .type = F::Number, .unit = unit, .lo = lo, .hi = hi,
-                   .defaults = def, .group = group, .classes = classes, .ui_step = step,
-                   .format = format, .label = label, .tooltip = tooltip, .gene = gene};
+    SettingField f = row(key, F::Number, unit, lo, hi, def, group, classes, step, format, label, tooltip, gene);
     f.number = m;
     return f;
 }
@@ -56,9 +80,7 @@ SettingField component(std::string_view key, Vec3 S::*v, float Vec3::*c, std::st
                        double lo, double hi, std::array<double, 4> def, G group, uint8_t classes,
                        double step, std::string_view label, std::string_view tooltip,
                        GeneSpec gene = {}) {
-    SettingField f{.key = key, .type = F::Number, .unit = unit, .lo = lo, .hi = hi,
-                   .defaults = def, .group = group, .classes = classes, .ui_step = step,
-                   .format = "%.2f", .label = label, .tooltip = tooltip, .gene = gene};
+    SettingField f = row(key, F::Number, unit, lo, hi, def, group, classes, step, "%.2f", label, tooltip, gene);
     f.vec = v;
     f.component = c;
     return f;
@@ -66,20 +88,17 @@ SettingField component(std::string_view key, Vec3 S::*v, float Vec3::*c, std::st
 
 SettingField flag(std::string_view key, bool S::*m, G group, uint8_t classes,
                   std::string_view label, std::string_view tooltip, GeneSpec gene = {}) {
-    SettingField f{.key = key, .type = F::Flag, .unit = "", .lo = 0, .hi = 1, .defaults = all(0),
-                   .group = group, .classes = classes, .ui_step = 1, .format = "",
-                   .label = label, .tooltip = tooltip, .gene = gene};
+    SettingField f = row(key, F::Flag, "", 0, 1, all(0), group, classes, 1, "", label, tooltip, gene);
     f.flag = m;
     return f;
 }
 
 SettingField choice(std::string_view key, int (*get)(const S&), void (*set)(S&, int),
                     std::span<const std::string_view> names, double def, G group,
-                    std::string_view label, std::string_view tooltip, GeneSpec gene = {}) {
-    SettingField f{.key = key, .type = F::Choice, .unit = "", .lo = 0,
-                   .hi = static_cast<double>(names.size() - 1), .defaults = all(def),
-                   .group = group, .classes = kAllClasses, .ui_step = 1, .format = "",
-                   .label = label, .tooltip = tooltip, .gene = gene};
+                    std::string_view label, std::string_view tooltip, GeneSpec gene = {},
+                    uint8_t classes = kAllClasses) {
+    SettingField f = row(key, F::Choice, "", 0, static_cast<double>(names.size() - 1), all(def),
+                         group, classes, 1, "", label, tooltip, gene);
     f.get_choice = get;
     f.set_choice = set;
     f.choices = names;
@@ -87,14 +106,20 @@ SettingField choice(std::string_view key, int (*get)(const S&), void (*set)(S&, 
 }
 
 /// Gene helpers: a number drawn in [lo, hi] and stepped by `step` with probability `rate`.
-constexpr GeneSpec gene(double lo, double hi, double step, double rate, bool log_scale = false) {
-    return {true, lo, hi, step, rate, log_scale};
+constexpr GeneSpec gene(double lo, double hi, double step, double rate, bool log_scale = false,
+                        double keep_default = 0.0) {
+    return {true, lo, hi, step, rate, log_scale, keep_default};
 }
+
+/// A gene drawn with the emission pattern (a stream or bursts: evo/genes.cpp), never on its own.
+constexpr GeneSpec kPatternGene = gene(0, 0, 0, 0);
 
 const std::vector<SettingField>& schema_table() {
   static const std::vector<SettingField> table = [] {
-    const GeneSpec size_gene = gene(0.05, 1.0, 0.25, 0.15, true);
-    const GeneSpec input_gene = gene(0, 0.3, 0, 0.02);  // on in 30% of resets, rarely flipped
+    const GeneSpec size_gene = gene(0.15, 2.0, 0.25, 0.15, true);
+    // Inputs: a reset turns each on with its probability; a mutation rarely flips one.
+    const GeneSpec age_gene = gene(0, 0.5, 0, 0.02), random_gene = gene(0, 0.6, 0, 0.02),
+                   time_gene = gene(0, 0.4, 0, 0.02);
     return std::vector<SettingField>{
         // --- Emission --------------------------------------------------------------------
         count("max_particles", &S::max_particles, 1, 4000000, {2000, 2000, 500, 500}, G::Emission,
@@ -105,10 +130,11 @@ const std::vector<SettingField>& schema_table() {
                "New particles per second; fractions carry over to the next frame.",
                gene(40, 600, 0.3, 0.1, true)),
         count("burst_count", &S::burst_count, 0, 4000000, all(0), G::Emission, kEmitters, 1,
-              "Burst size", "Extra particles emitted at once at the start, and at every burst."),
+              "Burst size", "Extra particles emitted at once at the start, and at every burst.",
+              kPatternGene),
         number("burst_interval", &S::burst_interval, "s", 0, 3600, all(0), G::Emission, kEmitters,
                0.01, "%.2f s", "Time between bursts",
-               "Seconds from one burst to the next; 0 bursts once, at the start."),
+               "Seconds from one burst to the next; 0 bursts once, at the start.", kPatternGene),
         number("ttl_min", &S::ttl_min, "s", 0.01, 3600, all(1.5), G::Emission, kAllClasses, 0.02,
                "%.2f s", "Lifetime (shortest)",
                "How long the shortest-lived particles live, in seconds.",
@@ -137,6 +163,27 @@ const std::vector<SettingField>& schema_table() {
         number("max_speed", &S::max_speed, "units/s", 0, 1000, all(2), G::Motion, kAllClasses,
                0.02, "%.2f u/s", "Top speed",
                "The fastest a particle can move before Speed: velocity = top speed x tanh(output)."),
+        choice("velocity_frame", get_frame, set_frame, kFrameNames, 0, G::Motion, "Motion frame",
+               "What the network's velocity means: cartesian moves along x, y and z; cylinder "
+               "moves out from, along and around an axis (swirls, vortices); sphere moves out "
+               "from the centre (bursts).", gene(0, kVelocityFrameCount - 1, 0, 0.03)),
+        number("gravity", &S::gravity, "units/s2", -50, 50, all(0), G::Motion, kAllClasses, 0.02,
+               "%.2f u/s2", "Gravity",
+               "Pulls particles down more the older they get, so jets fall back like fountains "
+               "(negative: they float up like smoke).", gene(-1.5, 6, 0.4, 0.06, false, 0.4)),
+        // --- Life --------------------------------------------------------------------------
+        number("fade_in", &S::fade_in, "", 0, 0.5, all(0.12), G::Life, kAllClasses, 0.005, "%.2f",
+               "Fade in", "Share of each particle's life over which it fades in from nothing.",
+               gene(0.02, 0.3, 0.04, 0.08)),
+        number("fade_out", &S::fade_out, "", 0, 1, all(0.45), G::Life, kAllClasses, 0.005, "%.2f",
+               "Fade out", "Share of each particle's life at its end over which it fades away "
+               "(0: it vanishes at once).", gene(0.2, 0.8, 0.08, 0.08)),
+        number("size_start", &S::size_start, "", 0, 4, all(0.7), G::Life, kAllClasses, 0.01, "%.2f",
+               "Size at birth", "How big a particle is when it appears, times the particle size.",
+               gene(0.2, 1.6, 0.2, 0.08, true)),
+        number("size_end", &S::size_end, "", 0, 4, all(1.3), G::Life, kAllClasses, 0.01, "%.2f",
+               "Size at death", "How big a particle is when it dies, times the particle size; "
+               "it grows or shrinks evenly over its life.", gene(0.1, 2.5, 0.2, 0.08, true)),
         // --- Look ------------------------------------------------------------------------
         number("particle_size", &S::particle_size, "units", 0, 100, all(0.3), G::Look, kAllClasses,
                0.002, "%.3f", "Particle size", "Width of each particle sprite (beam: ribbon width).",
@@ -144,11 +191,9 @@ const std::vector<SettingField>& schema_table() {
         choice("blend", get_blend, set_blend, kBlendNames, 0, G::Look, "Blend",
                "Additive glows where particles overlap; alpha layers them like paint."),
         [] {
-            SettingField f{.key = "texture", .type = F::Text, .unit = "", .lo = 0, .hi = 4096,
-                           .defaults = all(0), .group = G::Look, .classes = kAllClasses,
-                           .ui_step = 0, .format = "", .label = "Texture",
-                           .tooltip = "An image file for each particle, relative to the effect "
-                                      "file; empty uses the built-in soft glow."};
+            SettingField f = row("texture", F::Text, "", 0, 4096, all(0), G::Look, kAllClasses, 0, "",
+                                 "Texture", "An image file for each particle, relative to the effect "
+                                            "file; empty uses the built-in soft glow.", {});
             f.text = &S::texture;
             return f;
         }(),
@@ -166,6 +211,9 @@ const std::vector<SettingField>& schema_table() {
               "Bend points", "Points along each beam that the network moves; more bend more."),
         flag("beam_pin_ends", &S::beam_pin_ends, G::Beam, kBeam, "Pin ends",
              "Keep each beam's first point at the effect and its last at the target."),
+        choice("beam_curve", get_beam_curve, set_beam_curve, kBeamCurveNames, 0, G::Beam, "Beam shape",
+               "bezier: one smooth curve; spline: bends through every point; polyline: straight "
+               "segments, jagged like lightning.", gene(0, kBeamCurveCount - 1, 0, 0.06), kBeam),
         // --- Plane -----------------------------------------------------------------------
         number("quad_size", &S::quad_size, "units", 0.001, 100, all(0.4), G::Plane, kPlane, 0.01,
                "%.2f", "Quad size", "Side of the square each quad starts as."),
@@ -180,18 +228,18 @@ const std::vector<SettingField>& schema_table() {
                "Trail point size", "Size of a new trail point, as a fraction of the particle's."),
         // --- Network ---------------------------------------------------------------------
         flag("input_age", &S::input_age, G::Network, kAllClasses, "Input: age",
-             "The network also sees how far through its life each particle is (changes the "
-             "network: applies from the next reset).", input_gene),
+             "The network also sees how far through its life each particle is.", age_gene),
         flag("input_random", &S::input_random, G::Network, kAllClasses, "Input: random",
-             "The network also sees a random number fixed per particle (from the next reset).",
-             input_gene),
+             "The network also sees a random number fixed per particle.", random_gene),
         flag("input_time", &S::input_time, G::Network, kAllClasses, "Input: time",
-             "The network also sees the seconds since the effect started (from the next reset).",
-             input_gene),
+             "The network also sees the seconds since the effect started.", time_gene),
         flag("output_size", &S::output_size, G::Network, kAllClasses, "Output: size",
-             "The network also sets each particle's size (from the next reset)."),
+             "The network also sets each particle's size."),
         flag("output_alpha", &S::output_alpha, G::Network, kAllClasses, "Output: opacity",
-             "The network also sets each particle's opacity (from the next reset)."),
+             "The network also sets each particle's opacity."),
+        flag("output_rise", &S::output_rise, G::Network, kPlane, "Output: corner rise",
+             "The network also lifts each corner of a quad on its own, so quads ripple and "
+             "tumble.", gene(0, 0.35, 0, 0.03)),
     };
   }();
   return table;
@@ -201,7 +249,7 @@ const std::vector<SettingField>& schema_table() {
 
 std::string_view group_name(Group g) {
     static constexpr std::array<std::string_view, kGroupCount> kNames = {
-        "Emission", "Motion", "Look", "Beam", "Plane", "Trail", "Network"};
+        "Emission", "Motion", "Life", "Look", "Beam", "Plane", "Trail", "Network"};
     return kNames.at(static_cast<size_t>(g));
 }
 
@@ -241,5 +289,7 @@ void set_field_value(EffectSettings& s, const SettingField& f, double v) {
 
 std::span<const std::string_view> shape_names() { return kShapeNames; }
 std::span<const std::string_view> blend_names() { return kBlendNames; }
+std::span<const std::string_view> beam_curve_names() { return kBeamCurveNames; }
+std::span<const std::string_view> velocity_frame_names() { return kFrameNames; }
 
 }  // namespace neatfx::fx

@@ -22,8 +22,8 @@ enum class FieldType : uint8_t {
 };
 
 /// Where the editor shows a field.
-enum class Group : uint8_t { Emission, Motion, Look, Beam, Plane, Trail, Network };
-inline constexpr int kGroupCount = 7;
+enum class Group : uint8_t { Emission, Motion, Life, Look, Beam, Plane, Trail, Network };
+inline constexpr int kGroupCount = 8;
 std::string_view group_name(Group g);
 
 /// Bit of class `c` in SettingField::classes.
@@ -31,16 +31,18 @@ constexpr uint8_t class_bit(EffectClass c) { return static_cast<uint8_t>(1u << s
 inline constexpr uint8_t kAllClasses = 0x0F;
 
 /// How a per-candidate gene is drawn by a reset and varied in offspring. Number and Count: a
-/// reset draws uniformly in [reset_lo, reset_hi] (on a log scale when `log_scale`), a mutation
-/// adds a gaussian step of `step` (log units when log_scale) with probability `rate`. Flag: a
-/// reset sets it with probability reset_hi, a mutation flips it with probability `rate`. Choice:
-/// a reset draws an index in [reset_lo, reset_hi], a mutation redraws with probability `rate`.
+/// reset keeps the class default with probability `keep_default`, else draws uniformly in
+/// [reset_lo, reset_hi] (on a log scale when `log_scale`); a mutation adds a gaussian step of
+/// `step` (log units when log_scale) with probability `rate`. Flag: a reset sets it with
+/// probability reset_hi, a mutation flips it with probability `rate`. Choice: a reset draws an
+/// index in [reset_lo, reset_hi], a mutation redraws with probability `rate`.
 struct GeneSpec {
     bool gene = false;  ///< false: designer-fixed (the same for all nine and the next reset)
     double reset_lo = 0.0, reset_hi = 0.0;
     double step = 0.0;
     double rate = 0.0;
     bool log_scale = false;
+    double keep_default = 0.0;
 };
 
 struct SettingField {
@@ -85,5 +87,7 @@ void set_field_value(EffectSettings& s, const SettingField& f, double v);
 /// The names of the choices (shapes, blend modes) as the schema lists them.
 std::span<const std::string_view> shape_names();
 std::span<const std::string_view> blend_names();
+std::span<const std::string_view> beam_curve_names();
+std::span<const std::string_view> velocity_frame_names();
 
 }  // namespace neatfx::fx

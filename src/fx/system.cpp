@@ -11,12 +11,16 @@
 
 #include "fx/shapes.h"
 #include "fx/system_scratch.h"
+#include "net/activation.h"
 
 namespace neatfx::fx {
 
 System::System(const CheckedEffect& effect, uint64_t seed, Vec3 position)
     : effect_(effect.get()), position_(position), rng_(seed) {
     layout_ = effect_layout(effect_);
+    const EffectSettings& s = effect_.settings;
+    squash_ = !net::within_unit(effect_.genome.output_activation);
+    curves_ = s.fade_in > 0.0f || s.fade_out > 0.0f || s.size_start != 1.0f || s.size_end != 1.0f;
     nets_.push_back(std::make_unique<net::BatchedNetwork>(
         net::compile(effect_.genome, layout_.io_names())));
     allocate();

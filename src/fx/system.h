@@ -36,6 +36,14 @@ struct ElementView {
     std::span<const float> random;      ///< the owner's random constant, -1..1
 };
 
+/// A point on a beam's curve, as the renderer and the C API draw it.
+struct BeamSample {
+    Vec3 position;   ///< system space
+    float r, g, b;   ///< colour, each 0..1
+    float size;      ///< ribbon width at this point, units
+    float alpha;     ///< 0..1
+};
+
 /// One trail point, as the renderer draws it.
 struct TrailPoint {
     Vec3 position;        ///< system space
@@ -98,7 +106,10 @@ public:
 
     /// Beam: control point k of beam `beam` (system space).
     Vec3 control_point(size_t beam, size_t k) const;
-    /// Beam: the point at t in [0, 1] of the beam's Bezier curve over its control points.
+    /// Beam: the point at t in [0, 1] of the beam's curve (settings().beam_curve) through its
+    /// control points, with the colour, size and alpha blended along the same curve.
+    BeamSample beam_sample(size_t beam, float t) const;
+    /// Beam: beam_sample(beam, t).position.
     Vec3 beam_point(size_t beam, float t) const;
     /// Beam: the target, system space (= settings().beam_target).
     Vec3 beam_target() const { return effect_.settings.beam_target; }
@@ -130,6 +141,9 @@ private:
     void spawn(size_t count_to_add);
     void init_owner(size_t o);
     void update_chunk(size_t chunk, size_t thread);
+    void apply_frame(size_t e0, size_t n, float st);  ///< turns a frame's velocity into x, y, z
+    void apply_life(size_t o0, size_t n, float st);   ///< gravity over the chunk's elements
+    void apply_curves(size_t o0, size_t n);         ///< fade and size over life
     void resolve_deaths(size_t num_chunks);
     void move_owner(size_t from, size_t to);
     float* col(Col c) { return cols_[c].data(); }
@@ -150,6 +164,8 @@ private:
     double emit_accumulator_ = 0.0;
     double next_burst_ = 0.0;
     float trail_life_ = 0.0f;
+    bool curves_ = false;  ///< the life curves change something (else the columns stay as set)
+    bool squash_ = true;   ///< outputs bounded by tanh (else their activation keeps them in [-1, 1])
 
     std::array<AlignedVector<float>, kCols> cols_;  ///< per element
     std::vector<AlignedVector<float>> state_;     ///< per element, one per network state slot
@@ -182,5 +198,9 @@ void step_systems(std::span<System* const> systems, double dt, net::ThreadPool* 
 /// The point at t in [0, 1] of the Bezier curve with these control points (de Casteljau;
 /// at most 64 points). Empty span: the origin.
 Vec3 bezier_point(std::span<const Vec3> control, float t);
+
+/// The point at t in [0, 1] of the curve of kind `curve` through these points: the Bezier curve,
+/// a uniform Catmull-Rom spline through every point, or straight segments (at most 64 points).
+Vec3 curve_point(BeamCurve curve, std::span<const Vec3> points, float t);
 
 }  // namespace neatfx::fx

@@ -20,11 +20,41 @@ Vec3 System::control_point(size_t beam, size_t k) const {
     return {cols_[Px][e], cols_[Py][e], cols_[Pz][e]};
 }
 
-Vec3 System::beam_point(size_t beam, float t) const {
-    std::array<Vec3, 64> pts;
-    const size_t K = std::min<size_t>(per_owner_, pts.size());
-    for (size_t k = 0; k < K; ++k) pts[k] = control_point(beam, k);
-    return bezier_point(std::span<const Vec3>(pts.data(), K), t);
+BeamSample System::beam_sample(size_t beam, float t) const {
+    std::array<Vec3, 64> pos, rgb, size_alpha;  // the curve's control values, per quantity
+    const size_t K = std::min<size_t>(per_owner_, pos.size());
+    for (size_t k = 0; k < K; ++k) {
+        const size_t e = beam * per_owner_ + k;
+        pos[k] = {cols_[Px][e], cols_[Py][e], cols_[Pz][e]};
+        rgb[k] = {cols_[R][e], cols_[G][e], cols_[B][e]};
+        size_alpha[k] = {cols_[Size][e], cols_[Alpha][e], 0.0f};
+    }
+    const BeamCurve curve = effect_.settings.beam_curve;
+    const Vec3 p = curve_point(curve, {pos.data(), K}, t);
+    const Vec3 c = curve_point(curve, {rgb.data(), K}, t);
+    const Vec3 sa = curve_point(curve, {size_alpha.data(), K}, t);
+    // A spline can overshoot its points: colours and alpha stay in 0..1, sizes non-negative.
+    return {p, std::clamp(c.x, 0.0f, 1.0f), std::clamp(c.y, 0.0f, 1.0f), std::clamp(c.z, 0.0f, 1.0f),
+            std::max(sa.x, 0.0f), std::clamp(sa.y, 0.0f, 1.0f)};
+}
+
+Vec3 System::beam_point(size_t beam, float t) const { return beam_sample(beam, t).position; }
+
+Vec3 curve_point(BeamCurve curve, std::span<const Vec3> points, float t) {
+    const size_t n = std::min<size_t>(points.size(), 64);
+    if (curve == BeamCurve::Bezier || n < 2) return bezier_point(points.first(n), t);
+    const float x = std::clamp(t, 0.0f, 1.0f) * static_cast<float>(n - 1);
+    const size_t i = std::min<size_t>(static_cast<size_t>(x), n - 2);
+    const float u = x - static_cast<float>(i);
+    const Vec3 p1 = points[i], p2 = points[i + 1];
+    if (curve == BeamCurve::Polyline) return lerp(p1, p2, u);
+    // Catmull-Rom (uniform), the ends repeated.
+    const Vec3 p0 = i > 0 ? points[i - 1] : p1;
+    const Vec3 p3 = i + 2 < n ? points[i + 2] : p2;
+    const float u2 = u * u, u3 = u2 * u;
+    const float w0 = -0.5f * u3 + u2 - 0.5f * u, w1 = 1.5f * u3 - 2.5f * u2 + 1.0f;
+    const float w2 = -1.5f * u3 + 2.0f * u2 + 0.5f * u, w3 = 0.5f * u3 - 0.5f * u2;
+    return p0 * w0 + p1 * w1 + p2 * w2 + p3 * w3;
 }
 
 Vec3 bezier_point(std::span<const Vec3> control, float t) {

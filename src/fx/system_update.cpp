@@ -82,9 +82,13 @@ void System::update_chunk(size_t chunk, size_t thread) {
     size_t no = 0;
     for (const Output port : layout_.outputs) {
         switch (port) {
-            case Output::Vx: out[no++] = vx; break;
-            case Output::Vy: out[no++] = vy; break;
-            case Output::Vz: out[no++] = vz; break;
+            case Output::Vx:
+            case Output::Vr:
+            case Output::Vs: out[no++] = vx; break;  // the frame's first velocity, x in storage
+            case Output::Vy:
+            case Output::Va: out[no++] = vy; break;
+            case Output::Vz:
+            case Output::Vt: out[no++] = vz; break;
             case Output::R: out[no++] = cr; break;
             case Output::G: out[no++] = cg; break;
             case Output::B: out[no++] = cb; break;
@@ -101,21 +105,33 @@ void System::update_chunk(size_t chunk, size_t thread) {
 
     // --- bounded outputs and P += S*V*T ---
     const float st = static_cast<float>(static_cast<double>(s.speed_scale) * kFixedStep);
-    kernels::velocity(vx, px, s.max_speed, st, n);
-    kernels::velocity(vz, pz, s.max_speed, st, n);
+    // Cartesian velocity moves at once; another frame's is bounded here (a step of 0) and turned
+    // into x, y, z and moved by apply_frame.
+    const bool cartesian = s.velocity_frame == VelocityFrame::Cartesian;
+    const float move = cartesian ? st : 0.0f;
+    kernels::velocity(vx, px, s.max_speed, move, squash_, n);
+    kernels::velocity(vz, pz, s.max_speed, move, squash_, n);
     if (cls == EffectClass::Plane) {
         // The fixed y velocity: every corner adds the same float to the same y, so the four
-        // corners of a quad keep exactly equal y (coplanar) for ever.
+        // corners of a quad keep exactly equal y (coplanar) for ever, unless the network lifts
+        // each corner itself (output_rise: warped quads).
         const float dy = st * s.rise_speed;
+        if (layout_.has(Output::Vy)) {
+            kernels::velocity(vy, py, s.max_speed, st, squash_, n);
+            for (size_t i = 0; i < n; ++i) vy[i] += s.rise_speed;
+        }
         for (size_t i = 0; i < n; ++i) py[i] += dy;
     } else {
-        kernels::velocity(vy, py, s.max_speed, st, n);
+        kernels::velocity(vy, py, s.max_speed, move, squash_, n);
     }
-    kernels::unit(cr, n);
-    kernels::unit(cg, n);
-    kernels::unit(cb, n);
-    if (layout_.has(Output::Size)) kernels::size(col(Size) + e0, s.particle_size, n);
-    if (layout_.has(Output::A)) kernels::unit(col(Alpha) + e0, n);
+    if (!cartesian) apply_frame(e0, n, st);
+    apply_life(o0, n, st);
+    kernels::unit(cr, squash_, n);
+    kernels::unit(cg, squash_, n);
+    kernels::unit(cb, squash_, n);
+    if (layout_.has(Output::Size)) kernels::size(col(Size) + e0, s.particle_size, squash_, n);
+    if (layout_.has(Output::A)) kernels::unit(col(Alpha) + e0, squash_, n);
+    apply_curves(o0, n);
     if (cls == EffectClass::Beam && s.beam_pin_ends) {
         for (size_t b = 0; b < n; b += E) {
             const size_t last = b + E - 1;
@@ -153,6 +169,85 @@ void System::update_chunk(size_t chunk, size_t thread) {
         const float* sz = col(Size) + e0;
         float* tsz = trail_[TSize].data() + row;
         for (size_t i = 0; i < n; ++i) tsz[i] = sz[i] * s.trail_size;
+    }
+}
+
+void System::apply_frame(size_t e0, size_t n, float st) {
+    // (first, along, around) -> x, y, z: first is out from the axis (cylinder) or the centre
+    // (sphere); the axis is vertical, or a beam's direction to its target.
+    const EffectSettings& s = effect_.settings;
+    Vec3 axis{0.0f, 1.0f, 0.0f};
+    if (effect_.cls == EffectClass::Beam) {
+        const float len = length(s.beam_target);
+        if (len > 1e-6f) axis = s.beam_target * (1.0f / len);
+    }
+    const Vec3 fallback = std::fabs(axis.y) < 0.9f ? cross(axis, Vec3{0, 1, 0}) : Vec3{1, 0, 0};
+    const bool sphere = s.velocity_frame == VelocityFrame::Sphere && effect_.cls != EffectClass::Plane;
+    const bool plane = effect_.cls == EffectClass::Plane;
+    float* __restrict px = col(Px) + e0;
+    float* __restrict py = col(Py) + e0;
+    float* __restrict pz = col(Pz) + e0;
+    float* __restrict vx = col(Vx) + e0;
+    float* __restrict vy = col(Vy) + e0;
+    float* __restrict vz = col(Vz) + e0;
+    for (size_t i = 0; i < n; ++i) {
+        const Vec3 p{px[i], py[i], pz[i]};
+        const Vec3 radial = p - axis * dot(p, axis);
+        const float r = length(radial);
+        const Vec3 out = r > 1e-6f ? radial * (1.0f / r) : fallback;
+        const Vec3 around = cross(axis, out);
+        Vec3 first = out;
+        if (sphere) {
+            const float d = length(p);
+            first = d > 1e-6f ? p * (1.0f / d) : axis;
+        }
+        const float along = plane ? 0.0f : vy[i];
+        const Vec3 v = first * vx[i] + axis * along + around * vz[i];
+        vx[i] = v.x;
+        vz[i] = v.z;
+        px[i] += st * v.x;
+        pz[i] += st * v.z;
+        if (!plane) {
+            vy[i] = v.y;
+            py[i] += st * v.y;
+        }
+    }
+}
+
+void System::apply_life(size_t o0, size_t n, float st) {
+    // Gravity: V.y -= g * age, so P.y moves by S * T * that too (all corners of a quad alike).
+    const float g = effect_.settings.gravity;
+    if (g == 0.0f) return;
+    const size_t E = per_owner_, e0 = o0 * E;
+    float* __restrict vy = col(Vy) + e0;
+    float* __restrict py = col(Py) + e0;
+    for (size_t i = 0; i < n; ++i) {
+        const float fall = g * age_[o0 + i / E];
+        vy[i] -= fall;
+        py[i] -= st * fall;
+    }
+}
+
+void System::apply_curves(size_t o0, size_t n) {
+    // Life curves (docs/architecture.md, "Life"): opacity fades in and out with smoothsteps,
+    // size goes linearly from size_start to size_end times the base (particle_size, or the
+    // Size output's), so nothing pops at the end of its life.
+    const EffectSettings& s = effect_.settings;
+    if (!curves_) return;
+    const size_t E = per_owner_, e0 = o0 * E;
+    float* __restrict alpha = col(Alpha) + e0;
+    float* __restrict size = col(Size) + e0;
+    const bool net_alpha = layout_.has(Output::A), net_size = layout_.has(Output::Size);
+    auto smooth = [](float x) { return x * x * (3.0f - 2.0f * x); };
+    for (size_t i = 0; i < n; ++i) {
+        const size_t o = o0 + i / E;
+        const float life = std::clamp(age_[o] / ttl_[o], 0.0f, 1.0f);
+        float a = 1.0f;
+        if (s.fade_in > 0.0f && life < s.fade_in) a *= smooth(life / s.fade_in);
+        if (s.fade_out > 0.0f && life > 1.0f - s.fade_out) a *= smooth((1.0f - life) / s.fade_out);
+        alpha[i] = (net_alpha ? alpha[i] : 1.0f) * a;
+        const float grow = s.size_start + (s.size_end - s.size_start) * life;
+        size[i] = (net_size ? size[i] : s.particle_size) * grow;
     }
 }
 

@@ -7,24 +7,16 @@
 
 #include "fx/effect.h"
 #include "fx/layout.h"
+#include "evo/genes.h"
 #include "evo/reset.h"
+#include "evo/variation.h"
+#include "fx/settings_schema.h"
 #include "io/effect_file.h"
 #include "neat/activation.h"
 
 namespace neatfx::iec {
 
 namespace {
-
-/// The session settings with the layout options (extra inputs/outputs) of `own`.
-fx::EffectSettings for_candidate(const fx::EffectSettings& session, const fx::EffectSettings& own) {
-    fx::EffectSettings s = session;
-    s.input_age = own.input_age;
-    s.input_random = own.input_random;
-    s.input_time = own.input_time;
-    s.output_size = own.output_size;
-    s.output_alpha = own.output_alpha;
-    return s;
-}
 
 /// Well-formed UTF-8 (RFC 3629) without control characters, at most `max_bytes`: other bytes
 /// become '?', and a cut never splits a character. Keeps labels safe to write as JSON.
@@ -62,12 +54,13 @@ std::string_view origin_name(Origin o) {
         case Origin::Random: return "random";
         case Origin::Offspring: return "offspring";
         case Origin::Seed: return "seed";
+        case Origin::Edit: return "edit";
     }
     return "random";
 }
 
 std::optional<Origin> origin_from_name(std::string_view name) {
-    for (Origin o : {Origin::Random, Origin::Offspring, Origin::Seed})
+    for (Origin o : {Origin::Random, Origin::Offspring, Origin::Seed, Origin::Edit})
         if (origin_name(o) == name) return o;
     return std::nullopt;
 }
@@ -88,8 +81,8 @@ Session::Session(uint64_t seed, fx::EffectClass cls) {
 }
 
 std::array<evo::EffectAsset, kCandidates> Session::random_candidates() {
-    std::vector<evo::EffectAsset> fresh = evo::reset_candidates(
-        state_.cls, state_.settings, state_.evolution.mutation.allowed_activations, kCandidates, state_.rng);
+    std::vector<evo::EffectAsset> fresh =
+        evo::editor_reset(state_.cls, state_.settings, state_.evolution, kCandidates, state_.rng.next(), pool_);
     std::array<evo::EffectAsset, kCandidates> out;
     std::move(fresh.begin(), fresh.end(), out.begin());
     return out;
@@ -97,20 +90,51 @@ std::array<evo::EffectAsset, kCandidates> Session::random_candidates() {
 
 std::array<evo::EffectAsset, kCandidates> Session::breed(std::span<const evo::EffectAsset> parents,
                                                          bool keep_first) {
-    // The session settings apply to offspring (the parents' layout options stay): set them on the
-    // parents once, and the offspring inherit them.
-    std::vector<evo::EffectAsset> adjusted(parents.begin(), parents.end());
-    for (auto& p : adjusted) {
-        fx::Effect e = p.effect.edit();
-        e.settings = for_candidate(state_.settings, e.settings);
-        p.effect = fx::CheckedEffect::check_or_throw(std::move(e));  // checked settings, kept layout
-    }
+    // A candidate is a whole effect: offspring inherit their parents' settings (and mutate their
+    // genes), and a kept parent is exactly the candidate that was picked.
     std::array<evo::EffectAsset, kCandidates> out;
     size_t slot = 0;
-    if (keep_first) out[slot++] = adjusted[0];
-    for (; slot < out.size(); ++slot)
-        out[slot] = evo::offspring(adjusted, state_.evolution, state_.rng.next());
+    if (keep_first) out[slot++] = parents[0];
+    std::vector<evo::EffectAsset> kids =
+        evo::editor_offspring(parents, out.size() - slot, state_.evolution, state_.rng.next(), pool_);
+    for (auto& k : kids) out[slot++] = std::move(k);
     return out;
+}
+
+void Session::sync_fixed_settings() {
+    // The designer-fixed settings of the generation on screen become those of the next reset.
+    const fx::Effect& e = cur().candidates[0].effect.get();
+    if (e.cls != state_.cls) return;
+    for (const fx::SettingField& f : fx::settings_schema()) {
+        if (evo::is_gene(f)) continue;
+        if (f.type == fx::FieldType::Text) state_.settings.*f.text = e.settings.*f.text;
+        else fx::set_field_value(state_.settings, f, fx::field_value(e.settings, f));
+    }
+}
+
+std::string Session::edit(std::span<const int> slots, const fx::EffectSettings& values,
+                          evo::SettingsPart part, const std::string& what) {
+    if (std::string err = fx::validate_settings(values); !err.empty()) return "settings." + err;
+    if (state_.generations.size() >= kMaxGenerations)
+        return "this session holds the most generations it can; open the effect in a new session";
+    Generation g = cur();
+    g.parent = state_.current;
+    g.origin = Origin::Edit;
+    g.bred_from.clear();
+    g.source = clean_text(what, kMaxSourceBytes);
+    bool changed_any = false;
+    for (const int slot : slots) {
+        if (slot < 0 || slot >= kCandidates) return no_slot(slot);
+        evo::EffectAsset& c = g.candidates[static_cast<size_t>(slot)];
+        std::string err;
+        auto next = evo::with_settings(c.effect, values, part, state_.rng, &err);
+        if (!next) return err;
+        changed_any = changed_any || !(*next == c.effect);
+        c.effect = std::move(*next);
+    }
+    if (!changed_any) return "";
+    push_generation(std::move(g));
+    return "";
 }
 
 void Session::move_to(int index) {
@@ -118,6 +142,7 @@ void Session::move_to(int index) {
     if (state_.undo.size() > kMaxUndo) state_.undo.erase(state_.undo.begin());
     state_.redo.clear();
     state_.current = index;
+    sync_fixed_settings();
     changed();
 }
 
@@ -192,6 +217,7 @@ std::string Session::undo() {
     state_.redo.push_back(state_.current);
     state_.current = state_.undo.back();
     state_.undo.pop_back();
+    sync_fixed_settings();
     changed();
     return "";
 }
@@ -202,6 +228,7 @@ std::string Session::redo() {
     if (state_.undo.size() > kMaxUndo) state_.undo.erase(state_.undo.begin());
     state_.current = state_.redo.back();
     state_.redo.pop_back();
+    sync_fixed_settings();
     changed();
     return "";
 }
@@ -259,20 +286,17 @@ std::string Session::set_class(fx::EffectClass cls) {
 }
 
 std::string Session::set_settings(const fx::EffectSettings& settings) {
-    if (std::string err = fx::validate_settings(settings); !err.empty()) return "settings." + err;
-    std::array<fx::CheckedEffect, kCandidates> next;
-    for (size_t k = 0; k < next.size(); ++k) {  // settings valid and layout kept: cannot fail
-        fx::Effect e = cur().candidates[k].effect.edit();
-        e.settings = for_candidate(settings, e.settings);
-        std::string err;
-        auto checked = fx::CheckedEffect::check(std::move(e), &err);
-        if (!checked) return err;
-        next[k] = std::move(*checked);
-    }
-    state_.settings = settings;
-    for (size_t k = 0; k < next.size(); ++k) cur().candidates[k].effect = std::move(next[k]);
-    changed();
+    static constexpr int kAll[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+    const uint64_t before = revision_;
+    if (std::string err = edit(kAll, settings, evo::SettingsPart::Fixed, "settings of all nine"); !err.empty())
+        return err;
+    if (revision_ != before || cur().candidates[0].effect->cls == state_.cls) sync_fixed_settings();
     return "";
+}
+
+std::string Session::edit_candidates(std::span<const int> slots, const fx::EffectSettings& values,
+                                     const std::string& what) {
+    return edit(slots, values, evo::SettingsPart::Genes, what);
 }
 
 std::string Session::set_evolution(const EvolutionSettings& evolution) {
@@ -321,6 +345,7 @@ std::string Session::label(int index) const {
     switch (g.origin) {
         case Origin::Random: return head + " (random)";
         case Origin::Seed: return head + " (opened " + (g.source.empty() ? "effect" : g.source) + ")";
+        case Origin::Edit: return head + " (edited from " + std::to_string(g.parent) + (g.source.empty() ? "" : ": " + g.source) + ")";
         case Origin::Offspring: break;
     }
     std::string s = head + " (from " + std::to_string(g.parent);

@@ -16,6 +16,9 @@
 #include "fx/settings.h"
 #include "evo/asset.h"
 #include "evo/breed.h"
+#include "evo/genes.h"
+#include "evo/variation.h"
+#include "net/thread_pool.h"
 #include "neat/random.h"
 
 namespace neatfx::iec {
@@ -40,6 +43,7 @@ enum class Origin : uint8_t {
     Random,     ///< reset (or the session's first generation): nine random minimal effects
     Offspring,  ///< new_generation: bred from `bred_from` slots of the parent generation
     Seed,       ///< load_effect_as_seed: an opened effect in slot 0 and eight mutants of it
+    Edit,       ///< a settings edit: the parent's nine with some settings changed (`source` says which)
 };
 
 /// Stable lower-case names ("random", "offspring", "seed") and their inverse.
@@ -48,18 +52,20 @@ std::optional<Origin> origin_from_name(std::string_view name);
 
 /// One node of the generation tree.
 struct Generation {
-    int parent = -1;             ///< index of the generation bred from; -1 for a root (Random, Seed)
+    int parent = -1;             ///< index of the generation bred (or edited) from; -1 for a root
     Origin origin = Origin::Random;
     std::vector<int> bred_from;  ///< Offspring: the parent's slots selected, in selection order
     std::array<evo::EffectAsset, kCandidates> candidates;
     std::vector<int> selection;  ///< slots selected in this generation now, in click order
-    std::string source;          ///< Seed: the opened effect's name or file; else ""
+    std::string source;          ///< Seed: the opened effect's name or file; Edit: what changed
 };
 
 /// Everything a session is; what the session file stores. Session::restore checks it.
 struct SessionState {
     fx::EffectClass cls = fx::EffectClass::Generic;  ///< class of reset's new candidates
-    fx::EffectSettings settings;                     ///< settings of new candidates and offspring
+    /// The designer-fixed settings (texture, blend, budget, target, ...) of the next reset, kept
+    /// equal to the generation on screen's; its gene fields are unused (each candidate draws its own).
+    fx::EffectSettings settings;
     EvolutionSettings evolution;
     std::vector<Generation> generations;  ///< the tree; a parent always precedes its children
     int current = 0;                  ///< index of the generation on screen
@@ -131,11 +137,15 @@ public:
     // --- settings -------------------------------------------------------------------------
     /// The class for the next reset (the current candidates keep theirs).
     std::string set_class(fx::EffectClass cls);
-    /// New settings (checked by fx::validate_settings). They apply at once to the current nine
-    /// candidates (except the layout options input_*/output_*, which each candidate keeps, since
-    /// its genome was evolved with them), and to every later offspring and reset; layout
-    /// options take effect at the next reset.
+    /// The designer-fixed fields of `settings` (texture, blend, budget, target, view-like fields;
+    /// checked by fx::validate_settings) for all nine and the next reset, as one edit: a new
+    /// generation (Origin::Edit) the undo of which restores the old ones. Genes are ignored.
     std::string set_settings(const fx::EffectSettings& settings);
+    /// The gene fields of `values` (shape, sizes, emission, lifetimes, speed, life curves,
+    /// inputs, ...) for the candidates in `slots`, as one edit (`what` names it in the history);
+    /// a changed input set refits their genomes. The other candidates keep theirs.
+    std::string edit_candidates(std::span<const int> slots, const fx::EffectSettings& values,
+                                const std::string& what = "");
     /// New evolution settings (checked by evo::validate_breed), used by later new_generation.
     std::string set_evolution(const EvolutionSettings& evolution);
 
@@ -157,6 +167,10 @@ public:
     const fx::EffectSettings& settings() const { return state_.settings; }
     const EvolutionSettings& evolution() const { return state_.evolution; }
 
+    /// Threads for simulating the candidate pools of new generations and resets (the editor's;
+    /// nullptr: this thread). Not part of the session's state: results do not depend on it.
+    void set_thread_pool(net::ThreadPool* pool) { pool_ = pool; }
+
     // --- persistence --------------------------------------------------------------------------
     /// Everything, with the RNG state; what save_session writes.
     const SessionState& state() const { return state_; }
@@ -176,6 +190,9 @@ private:
     std::array<evo::EffectAsset, kCandidates> breed(std::span<const evo::EffectAsset> parents,
                                                     bool keep_first);
     void push_generation(Generation g);
+    std::string edit(std::span<const int> slots, const fx::EffectSettings& values, evo::SettingsPart part,
+                     const std::string& what);
+    void sync_fixed_settings();  ///< state_.settings' fixed fields from the generation on screen
     void move_to(int index);  ///< current = index, pushing the old one onto undo, clearing redo
     Generation& cur() { return state_.generations[static_cast<size_t>(state_.current)]; }
     const Generation& cur() const { return state_.generations[static_cast<size_t>(state_.current)]; }
@@ -183,6 +200,7 @@ private:
 
     SessionState state_;
     uint64_t revision_ = 0, saved_revision_ = 0;
+    net::ThreadPool* pool_ = nullptr;  ///< describes breeding pools in parallel (not session state)
 };
 
 }  // namespace neatfx::iec

@@ -14,12 +14,6 @@ namespace {
 
 std::string at(const char* what, size_t i) { return std::string(what) + "[" + std::to_string(i) + "]"; }
 
-bool same_layout(const fx::Effect& a, const fx::Effect& b) {
-    if (a.cls != b.cls) return false;
-    const fx::NetworkLayout la = fx::effect_layout(a), lb = fx::effect_layout(b);
-    return la.inputs == lb.inputs && la.outputs == lb.outputs;
-}
-
 std::string check_slots(const std::vector<int>& slots, const std::string& where) {
     std::array<bool, kCandidates> seen{};
     for (size_t k = 0; k < slots.size(); ++k) {
@@ -47,16 +41,17 @@ std::string Session::restore(SessionState st) {
         const std::string w = at("generations", i);
         if (g.parent < -1 || g.parent >= static_cast<int>(i))
             return w + ".parent: " + std::to_string(g.parent) + " is not -1 or an earlier generation";
-        if ((g.origin == Origin::Offspring) != (g.parent >= 0))
-            return w + ".parent: offspring have a parent generation, random and seed roots do not";
+        const bool has_parent = g.origin == Origin::Offspring || g.origin == Origin::Edit;
+        if (has_parent != (g.parent >= 0))
+            return w + ".parent: offspring and edits have a parent generation, random and seed roots do not";
         if (g.origin == Origin::Offspring && g.bred_from.empty()) return w + ".bred_from: empty";
         if (g.origin != Origin::Offspring && !g.bred_from.empty()) return w + ".bred_from: only offspring have one";
         if (std::string err = check_slots(g.bred_from, w + ".bred_from"); !err.empty()) return err;
         if (std::string err = check_slots(g.selection, w + ".selection"); !err.empty()) return err;
         if (g.source.size() > kMaxSourceBytes) return w + ".source: longer than " + std::to_string(kMaxSourceBytes) + " bytes";
         for (size_t k = 0; k < g.candidates.size(); ++k) {  // each a CheckedEffect already
-            if (!same_layout(g.candidates[k].effect.get(), g.candidates[0].effect.get()))
-                return w + "." + at("candidates", k) + ": class or network layout differs from candidates[0]";
+            if (g.candidates[k].effect->cls != g.candidates[0].effect->cls)
+                return w + "." + at("candidates", k) + ": class differs from candidates[0]";
         }
     }
     if (st.current < 0 || static_cast<size_t>(st.current) >= n)

@@ -219,13 +219,23 @@ void check_names(const json& j, const std::string& where, const std::vector<std:
 
 // --- versions -------------------------------------------------------------------------------
 
-/// Version 1 -> 2: content-derived markings (neat/markings.h). Input, bias and output nodes get
+/// Version 1 -> 2: the settings of version 2 that version 1 lacked, at the values that keep the
+/// effect's look; and content-derived markings (neat/markings.h). Input, bias and output nodes get
 /// the ids of their names (network.inputs / outputs give the names, genome order the columns),
 /// hidden nodes are renamed into the namespace `salt`, every innovation is recomputed from its
 /// endpoints, and the genome is written as genome version 2. An object whose network or genome
 /// is malformed is left for from_current to refuse with its usual message.
 void migrate_1_to_2(json& j, std::optional<uint64_t> salt) {
     j["format"]["version"] = 2;
+    // Settings version 2 added with defaults that change the look (life curves): a version-1
+    // effect had none, so it gets the values that keep it as it was.
+    if (const auto settings = j.find("settings"); settings != j.end() && settings->is_object()) {
+        for (const auto& [key, value] : {std::pair<const char*, json>{"fade_in", 0.0}, {"fade_out", 0.0},
+                                         {"size_start", 1.0}, {"size_end", 1.0}, {"gravity", 0.0},
+                                         {"beam_curve", "bezier"}, {"output_rise", false},
+                                         {"velocity_frame", "cartesian"}})
+            (*settings)[key] = value;
+    }
     const auto net = j.find("network");
     const auto genome_it = j.find("genome");
     if (net == j.end() || genome_it == j.end() || !net->is_object()) return;

@@ -25,6 +25,11 @@ inline float sanitize_input(float x) {
 /// Costs one indirect call plus the one-lane maths (~5-20 ns). Always finite, |result| <= 64.
 float activate(neat::Activation a, float x);
 
+/// True if `a` never leaves [-1, 1] (identity, tangent and abs do).
+constexpr bool within_unit(neat::Activation a) {
+    return a != neat::Activation::Identity && a != neat::Activation::Tangent && a != neat::Activation::Abs;
+}
+
 /// Vector form over a span: out[i] = activate(a, in[i]); in and out may be the same span.
 void activate_span(neat::Activation a, std::span<const float> in, std::span<float> out);
 

@@ -85,28 +85,16 @@ void build_beams(const fx::System& system, const glm::vec3& eye, int segments, f
                  bool cross_section, std::vector<MeshVertex>& out) {
     if (system.effect_class() != fx::EffectClass::Beam) return;
     const glm::vec3 origin = to_glm(system.position());
-    const fx::ElementView e = system.elements();
-    const size_t k_count = system.elements_per_owner();
     segments = std::clamp(segments, 1, 4096);
     std::vector<RibbonPoint> points(size_t(segments) + 1);
-    std::vector<glm::vec4> colours(k_count), work(k_count);
     for (size_t beam = 0; beam < system.count(); ++beam) {
-        for (size_t k = 0; k < k_count; ++k) {
-            const size_t i = beam * k_count + k;
-            colours[k] = {e.r[i], e.g[i], e.b[i], e.alpha[i]};
-        }
         for (int s = 0; s <= segments; ++s) {
             const float t = float(s) / float(segments);
-            work = colours;  // de Casteljau on the colours: the curve's own blend
-            for (size_t level = k_count; level-- > 1;) {
-                for (size_t j = 0; j < level; ++j) work[j] = glm::mix(work[j], work[j + 1], t);
-            }
+            const fx::BeamSample b = system.beam_sample(beam, t);  // the curve and its blend
             // Soft ends: alpha eases in and out over the first and last 6% of the curve.
             const float end = std::min(t, 1.0f - t) / 0.06f;
             const float fade = end >= 1.0f ? 1.0f : end * end * (3.0f - 2.0f * end);
-            glm::vec4 colour = work[0];
-            colour.a *= fade;
-            points[size_t(s)] = {origin + to_glm(system.beam_point(beam, t)), colour, width};
+            points[size_t(s)] = {origin + to_glm(b.position), glm::vec4(b.r, b.g, b.b, b.alpha * fade), width};
         }
         append_ribbon(out, points, eye, cross_section);
     }

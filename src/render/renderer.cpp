@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <system_error>
 #include <utility>
@@ -13,19 +14,73 @@
 namespace neatfx::render {
 
 struct Renderer::Gl {
-    ShaderProgram billboard, mesh;
+    ShaderProgram billboard, mesh, tonemap;
     GLuint billboard_vao = 0, quad_vbo = 0, instance_vbo = 0;
-    GLuint mesh_vao = 0, mesh_vbo = 0;
+    GLuint mesh_vao = 0, mesh_vbo = 0, empty_vao = 0;
     std::vector<BillboardInstance> billboards;  // reused every frame
     std::vector<MeshVertex> vertices;
+    // The HDR buffer additive effects are drawn into (multisampled like the target when it is),
+    // and its single-sampled texture the tone-mapping pass reads.
+    GLuint hdr_fbo = 0, hdr_rb = 0, hdr_resolve_fbo = 0, hdr_texture = 0;
+    int hdr_width = 0, hdr_height = 0, hdr_samples = 0;
+
+    void release_hdr() {
+        const GLuint fbos[] = {hdr_fbo, hdr_resolve_fbo};
+        glDeleteFramebuffers(2, fbos);
+        glDeleteRenderbuffers(1, &hdr_rb);
+        glDeleteTextures(1, &hdr_texture);
+        hdr_fbo = hdr_rb = hdr_resolve_fbo = hdr_texture = 0;
+        hdr_width = hdr_height = hdr_samples = 0;
+    }
+    /// The HDR buffers at this size and sample count; false if GL cannot make them.
+    bool ensure_hdr(int w, int h, int samples) {
+        if (hdr_texture && w == hdr_width && h == hdr_height && samples == hdr_samples) return true;
+        release_hdr();
+        glGenTextures(1, &hdr_texture);
+        glBindTexture(GL_TEXTURE_2D, hdr_texture);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, w, h, 0, GL_RGBA, GL_FLOAT, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        glGenFramebuffers(1, &hdr_resolve_fbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, hdr_resolve_fbo);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, hdr_texture, 0);
+        bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+        if (ok && samples > 1) {
+            glGenRenderbuffers(1, &hdr_rb);
+            glBindRenderbuffer(GL_RENDERBUFFER, hdr_rb);
+            glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA16F, w, h);
+            glGenFramebuffers(1, &hdr_fbo);
+            glBindFramebuffer(GL_FRAMEBUFFER, hdr_fbo);
+            glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, hdr_rb);
+            ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+            glBindRenderbuffer(GL_RENDERBUFFER, 0);
+        }
+        glBindTexture(GL_TEXTURE_2D, 0);
+        if (!ok || glGetError() != GL_NO_ERROR) {
+            release_hdr();
+            return false;
+        }
+        hdr_width = w;
+        hdr_height = h;
+        hdr_samples = samples;
+        return true;
+    }
 
     ~Gl() {
+        release_hdr();
         const GLuint buffers[] = {quad_vbo, instance_vbo, mesh_vbo};
         glDeleteBuffers(3, buffers);
-        const GLuint arrays[] = {billboard_vao, mesh_vao};
-        glDeleteVertexArrays(2, arrays);
+        const GLuint arrays[] = {billboard_vao, mesh_vao, empty_vao};
+        glDeleteVertexArrays(3, arrays);
     }
 };
+
+float tone_curve(float m) {
+    if (!(m > kToneKnee)) return m;
+    return kToneKnee + (1.0f - kToneKnee) * (1.0f - std::exp(-(m - kToneKnee) / (1.0f - kToneKnee)));
+}
 
 namespace {
 
@@ -70,6 +125,9 @@ std::optional<Renderer> Renderer::create(std::string* error) {
     if (!g.billboard.valid()) return std::nullopt;
     g.mesh = ShaderProgram::build(kMeshVertexShader, kParticleFragmentShader, error);
     if (!g.mesh.valid()) return std::nullopt;
+    g.tonemap = ShaderProgram::build(kToneMapVertexShader, kToneMapFragmentShader, error);
+    if (!g.tonemap.valid()) return std::nullopt;
+    glGenVertexArrays(1, &g.empty_vao);  // the tone-mapping triangle has no vertex buffer
 
     // Billboards: a static unit quad (two triangles) plus the per-instance buffer.
     static constexpr float kQuad[] = {-0.5f, -0.5f, 0.5f, -0.5f, 0.5f,  0.5f,
@@ -172,6 +230,20 @@ void Renderer::draw(const fx::System& system, const OrbitCamera& camera, const R
         draw_mesh(GL_LINES, false);
     }
 
+    // Additive light goes into the HDR buffer and is tone-mapped onto the target at the end.
+    GLint target_fbo = 0, viewport[4] = {0, 0, width, height}, samples = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_fbo);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    glGetIntegerv(GL_SAMPLES, &samples);
+    const bool hdr = style.tone_map && blend == fx::BlendMode::Additive &&
+                     g.ensure_hdr(viewport[2], viewport[3], samples > 1 ? samples : 0);
+    if (hdr) {
+        glBindFramebuffer(GL_FRAMEBUFFER, g.hdr_fbo ? g.hdr_fbo : g.hdr_resolve_fbo);
+        glViewport(0, 0, viewport[2], viewport[3]);
+        glClearColor(0, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT);
+    }
+
     const TextureEntry& tex = texture_for(system, style);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, tex.texture.id());
@@ -206,6 +278,25 @@ void Renderer::draw(const fx::System& system, const OrbitCamera& camera, const R
                      g.billboards.data(), GL_STREAM_DRAW);
         glDrawArraysInstanced(GL_TRIANGLES, 0, 6, GLsizei(g.billboards.size()));
         ++draw_calls_;
+    }
+    if (hdr) {
+        if (g.hdr_fbo) {  // resolve the samples
+            glBindFramebuffer(GL_READ_FRAMEBUFFER, g.hdr_fbo);
+            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.hdr_resolve_fbo);
+            glBlitFramebuffer(0, 0, viewport[2], viewport[3], 0, 0, viewport[2], viewport[3],
+                              GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        }
+        glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target_fbo));
+        glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+        glUseProgram(g.tonemap.id());
+        glUniform1i(g.tonemap.uniform("u_hdr"), 0);
+        glUniform1f(g.tonemap.uniform("u_knee"), kToneKnee);
+        glBindTexture(GL_TEXTURE_2D, g.hdr_texture);
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // light adds; coverage composites
+        glBindVertexArray(g.empty_vao);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
     }
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);

@@ -32,7 +32,19 @@ struct RenderStyle {
     glm::vec4 grid_colour{0.5f, 0.55f, 0.6f, 0.35f};  ///< rgb 0..1, alpha 0..1
     /// Folder the effect's texture path is relative to (the effect file's folder).
     std::filesystem::path texture_dir;
+    /// Additive effects are drawn into a float buffer and tone-mapped (tone_curve), so dense
+    /// areas keep their colour instead of clipping to white. false: drawn straight into the target.
+    bool tone_map = true;
 };
+
+/// Where the tone curve leaves the identity, 0..1 of full brightness.
+inline constexpr float kToneKnee = 0.6f;
+
+/// The tone curve applied to the largest channel m of an additive effect's summed light (each
+/// pixel's colour is scaled by T(m) / m, keeping its hue): T(m) = m up to kToneKnee, then
+/// k + (1 - k)(1 - e^{-(m - k)/(1 - k)}), continuous with slope 1 and approaching 1. Engines
+/// exporting an effect apply the same (docs/architecture.md, "Rendering").
+float tone_curve(float m);
 
 class Renderer {
 public:
@@ -58,7 +70,8 @@ public:
     /// texture's once; the list is emptied.
     std::vector<std::string> take_warnings();
 
-    /// Draw calls issued by the last draw() (for tests: billboards are one call per system).
+    /// Draw calls of the effect's geometry in the last draw() (for tests: billboards are one call
+    /// per system; the tone-mapping pass is not counted).
     int last_draw_calls() const { return draw_calls_; }
 
 private:

@@ -63,6 +63,31 @@ void main() {
 }
 )glsl";
 
+const char* const kToneMapVertexShader = R"glsl(
+#version 330 core
+out vec2 v_uv;
+void main() {
+    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));  // 0,0  2,0  0,2
+    v_uv = p;
+    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
+)glsl";
+
+const char* const kToneMapFragmentShader = R"glsl(
+#version 330 core
+in vec2 v_uv;
+uniform sampler2D u_hdr;
+uniform float u_knee;
+out vec4 o_colour;
+void main() {
+    vec4 c = texture(u_hdr, v_uv);
+    float m = max(c.r, max(c.g, c.b));
+    float t = m <= u_knee ? m : u_knee + (1.0 - u_knee) * (1.0 - exp(-(m - u_knee) / (1.0 - u_knee)));
+    vec3 rgb = m > 0.0 ? c.rgb * (t / m) : vec3(0.0);
+    o_colour = vec4(rgb, min(c.a, 1.0));  // rgb <= t <= min(m, 1) <= min(alpha, 1): premultiplied
+}
+)glsl";
+
 namespace {
 
 unsigned compile(GLenum type, const char* source, std::string* error) {

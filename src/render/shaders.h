@@ -16,6 +16,12 @@ extern const char* const kMeshVertexShader;
 /// colour divided by the interpolated q.
 extern const char* const kParticleFragmentShader;
 
+/// Tone-mapping pass: a fullscreen triangle (from gl_VertexID) that reads the additive HDR
+/// buffer u_hdr (premultiplied, linear, unbounded) and writes c * T(m) / m with m the largest
+/// channel and T the curve of render/renderer.h (tone_curve), knee u_knee.
+extern const char* const kToneMapVertexShader;
+extern const char* const kToneMapFragmentShader;
+
 /// A linked GL program; move-only; deletes the program when destroyed. Needs a current context.
 class ShaderProgram {
 public:

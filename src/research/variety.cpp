@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "evo/reset.h"
+#include "evo/variation.h"
 
 namespace neatfx::research {
 
@@ -15,9 +16,10 @@ VarietyFigures measure_variety(fx::EffectClass cls, const VarietyOptions& o) {
     double describe_s = 0, pair_sum = 0;
     int pairs = 0;
     for (int r = 0; r < o.resets; ++r) {
-        Rng rng(o.seed + static_cast<uint64_t>(r));
-        const std::vector<evo::EffectAsset> nine =
-            evo::reset_candidates(cls, fx::default_settings(cls), {}, 9, rng);
+        // The editor's reset (iec::Session::reset): a pool of random candidates, duds out, spread.
+        const std::vector<evo::EffectAsset> nine = o.plain
+            ? [&] { Rng rng(o.seed + static_cast<uint64_t>(r)); return evo::reset_candidates(cls, fx::default_settings(cls), {}, 9, rng); }()
+            : evo::diverse_reset(cls, fx::default_settings(cls), {}, 9, false, {}, o.seed + static_cast<uint64_t>(r), o.pool);
         std::vector<evo::Descriptor> d;
         std::set<evo::MotionKind> kinds;
         for (const auto& c : nine) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "evo/descriptor.h"
+#include "net/thread_pool.h"
 #include "fx/settings.h"
 
 namespace neatfx::research {
@@ -13,6 +14,8 @@ namespace neatfx::research {
 struct VarietyOptions {
     int resets = 100;        ///< resets per class, each of nine candidates
     uint64_t seed = 1;       ///< the first reset's seed; reset r uses seed + r
+    bool plain = false;      ///< nine straight from evo::reset_candidates, not the editor's pool
+    net::ThreadPool* pool = nullptr;  ///< for the reset's pool
 };
 
 struct VarietyFigures {

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <set>
+#include <cstdint>
 #include <string>
 #include <thread>
 #include <vector>
@@ -514,6 +516,77 @@ TEST(CApi, AGamesMutateAndCrossAreTheEditorsAndTheClis) {
     EXPECT_EQ(to_text(mutated.get()), cli_mutated);
     EXPECT_EQ(to_text(crossed.get()), cli_crossed);
     fs::remove_all(dir);
+}
+
+std::string file_text(const fs::path& path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+TEST(CApi, AGamesOffspringAreTheClisAndSoTheEditors) {
+    // nfx_effect_offspring is `neatfx offspring`, which is the editor's new generation
+    // (tests/iec/test_session_breeding.cpp): one operator everywhere.
+    Effect a = random_effect(NFX_CLASS_GENERIC, 7), b = random_effect(NFX_CLASS_GENERIC, 8);
+    const fs::path dir = temp_dir();
+    char err[512];
+    const std::string pa = (dir / "a.neatfx").string(), pb = (dir / "b.neatfx").string();
+    ASSERT_EQ(nfx_effect_save_file(a.get(), pa.c_str(), err, sizeof err), NFX_OK) << err;
+    ASSERT_EQ(nfx_effect_save_file(b.get(), pb.c_str(), err, sizeof err), NFX_OK) << err;
+    const std::string cmd = std::string(NEATFX_BINARY) + " offspring " + pa + " " + pb +
+                            " --count 4 --seed 43 --strength 0.5 -o " + (dir / "kids").string() + " > /dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const nfx_effect* parents[] = {a.get(), b.get()};
+    nfx_effect* out[4] = {};
+    ASSERT_EQ(nfx_effect_offspring(parents, 2, 4, 43, 0.5f, out, err, sizeof err), NFX_OK) << err;
+    std::set<std::string> distinct;
+    for (int k = 0; k < 4; ++k) {
+        Effect kid(out[k]);
+        ASSERT_NE(kid, nullptr);
+        EXPECT_EQ(to_text(kid.get()), file_text(dir / "kids" / ("offspring_" + std::to_string(k + 1) + ".neatfx")));
+        distinct.insert(to_text(kid.get()));
+    }
+    EXPECT_EQ(distinct.size(), 4u);
+    fs::remove_all(dir);
+}
+
+TEST(CApi, ResetCandidatesAreOfTheClassDeterministicAndDistinct) {
+    char err[512];
+    nfx_effect* first[9] = {};
+    nfx_effect* again[9] = {};
+    ASSERT_EQ(nfx_effect_reset_candidates(NFX_CLASS_TRAIL, 12, 9, first, err, sizeof err), NFX_OK) << err;
+    ASSERT_EQ(nfx_effect_reset_candidates(NFX_CLASS_TRAIL, 12, 9, again, err, sizeof err), NFX_OK) << err;
+    std::set<std::string> distinct;
+    for (int k = 0; k < 9; ++k) {
+        Effect x(first[k]), y(again[k]);
+        EXPECT_EQ(to_text(x.get()), to_text(y.get()));
+        EXPECT_NE(to_text(x.get()).find("\"class\": \"trail\""), std::string::npos);
+        distinct.insert(to_text(x.get()));
+    }
+    EXPECT_EQ(distinct.size(), 9u);
+}
+
+TEST(CApi, OffspringAndResetRefuseBadArgumentsAndWriteNothing) {
+    Effect a = random_effect(NFX_CLASS_GENERIC, 1), beam = random_effect(NFX_CLASS_BEAM, 2);
+    nfx_effect* sentinel = reinterpret_cast<nfx_effect*>(uintptr_t{0x1});
+    nfx_effect* out[2] = {sentinel, sentinel};
+    char err[512];
+    const nfx_effect* one[] = {a.get()};
+    const nfx_effect* mixed[] = {a.get(), beam.get()};
+    const nfx_effect* with_null[] = {a.get(), nullptr};
+    EXPECT_EQ(nfx_effect_offspring(one, 1, 2, 1, NAN, out, err, sizeof err), NFX_ERROR_ARGUMENT);
+    EXPECT_NE(std::string(err).find("strength"), std::string::npos) << err;
+    EXPECT_EQ(nfx_effect_offspring(one, 1, 2, 1, -0.5f, out, err, sizeof err), NFX_ERROR_ARGUMENT);
+    EXPECT_EQ(nfx_effect_offspring(one, 1, 0, 1, 1.0f, out, err, sizeof err), NFX_ERROR_ARGUMENT);
+    EXPECT_EQ(nfx_effect_offspring(one, 1, size_t{1} << 40, 1, 1.0f, out, err, sizeof err), NFX_ERROR_ARGUMENT);
+    EXPECT_EQ(nfx_effect_offspring(with_null, 2, 2, 1, 1.0f, out, err, sizeof err), NFX_ERROR_ARGUMENT);
+    EXPECT_EQ(nfx_effect_offspring(nullptr, 1, 2, 1, 1.0f, out, err, sizeof err), NFX_ERROR_ARGUMENT);
+    EXPECT_EQ(nfx_effect_offspring(mixed, 2, 2, 1, 1.0f, out, err, sizeof err), NFX_ERROR_INVALID);
+    EXPECT_NE(std::string(err).find("class"), std::string::npos) << err;
+    EXPECT_EQ(nfx_effect_reset_candidates(9, 1, 2, out, err, sizeof err), NFX_ERROR_ARGUMENT);
+    EXPECT_EQ(nfx_effect_reset_candidates(NFX_CLASS_BEAM, 1, 0, out, err, sizeof err), NFX_ERROR_ARGUMENT);
+    EXPECT_EQ(nfx_effect_reset_candidates(NFX_CLASS_BEAM, 1, 2, nullptr, err, sizeof err), NFX_ERROR_ARGUMENT);
+    EXPECT_EQ(out[0], sentinel);
+    EXPECT_EQ(out[1], sentinel);
 }
 
 }  // namespace

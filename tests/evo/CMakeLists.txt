@@ -1,5 +1,6 @@
-add_executable(test_evo test_breed.cpp)
+add_executable(test_evo test_breed.cpp test_descriptor.cpp test_genes.cpp test_variation.cpp)
 target_compile_options(test_evo PRIVATE ${NEATFX_WARNINGS})
 target_include_directories(test_evo PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_evo PRIVATE NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(test_evo PRIVATE neatfx_core GTest::gtest_main)
 gtest_discover_tests(test_evo DISCOVERY_TIMEOUT 60)

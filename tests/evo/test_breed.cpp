@@ -62,7 +62,7 @@ TEST(Breed, AMutationThatChangedNothingIsRetriedSoNoChildIsACopy) {
     int copies = 0;
     for (uint64_t seed = 0; seed < 400; ++seed) {
         const EffectAsset parent = fresh(fx::EffectClass::Generic, seed);
-        if (mutate(parent, {}, seed * 7 + 1).effect->genome == parent.effect->genome) ++copies;
+        if (mutate(parent, {}, seed * 7 + 1).effect == parent.effect) ++copies;
     }
     EXPECT_EQ(copies, 0);
 }
@@ -97,7 +97,7 @@ TEST(Breed, StrengthScalesTheWeightStepAndTheStructuralRates) {
 
 TEST(Breed, StrengthZeroClonesTheGenomeAndStrongMutationGrowsIt) {
     const EffectAsset parent = sample_effect(fx::EffectClass::Trail, 3);
-    EXPECT_EQ(mutate(parent, at_strength(0.0), 9).effect->genome, parent.effect->genome);
+    EXPECT_EQ(mutate(parent, at_strength(0.0), 9).effect, parent.effect);
     EffectAsset f = parent;
     for (uint64_t s = 0; s < 30; ++s) f = mutate(f, at_strength(10.0), s);
     EXPECT_GT(f.effect->genome.num_hidden(), parent.effect->genome.num_hidden());
@@ -117,14 +117,20 @@ TEST(Breed, CrossGivesAValidChildOfBothParents) {
     EXPECT_EQ(cross(a, b, 3), child);
 }
 
-TEST(Breed, CrossRefusesDifferentClassesAndLayouts) {
+TEST(Breed, CrossRefusesDifferentClassesButCrossesDifferentInputSets) {
     const EffectAsset beam = sample_effect(fx::EffectClass::Beam, 6);
     const EffectAsset plane = sample_effect(fx::EffectClass::Plane, 6);
     EXPECT_NE(error_of_cross(beam, plane).find("cross: a is beam, b is plane"), std::string::npos)
         << error_of_cross(beam, plane);
+    // A wider layout (Age, T, A on) crossed with the paper's: the child has a's layout, and the
+    // genes between the ports both have come from either parent, aligned.
     const EffectAsset wide = sample_effect(fx::EffectClass::Beam, 7, 2, /*options=*/true);
-    EXPECT_NE(error_of_cross(beam, wide).find("cross: the network layouts differ"), std::string::npos)
-        << error_of_cross(beam, wide);
+    for (const auto& [a, b] : {std::pair{&beam, &wide}, std::pair{&wide, &beam}}) {
+        const EffectAsset child = cross(*a, *b, 3);
+        EXPECT_EQ(fx::check_effect(child.effect.get()), "");
+        EXPECT_EQ(fx::effect_layout(child.effect.get()).inputs, fx::effect_layout(a->effect.get()).inputs);
+        EXPECT_EQ(child.effect->settings, a->effect->settings);
+    }
 }
 
 TEST(Breed, OffspringOfSeveralParentsCrossesTwoDistinctOnesThenMutates) {

@@ -2,6 +2,7 @@ add_executable(test_fx
   test_effect.cpp
   test_shapes.cpp
   test_generic.cpp
+  test_life.cpp
   test_beam.cpp
   test_plane.cpp
   test_trail.cpp

@@ -27,6 +27,8 @@ EffectSettings echo_settings() {
     s.shape_size = {1.5f, 1.0f, 0.5f};
     s.max_speed = 2.0f;
     s.speed_scale = 1.5f;
+    s.fade_in = s.fade_out = 0.0f;  // no life curves: the columns are the network's alone
+    s.size_start = s.size_end = 1.0f;
     return s;
 }
 

@@ -21,6 +21,8 @@ EffectSettings trail_settings() {
     s.trail_interval = 0.05f;  // every 3 internal steps
     s.trail_size = 0.5f;
     s.shape = Shape::Sphere;
+    s.fade_in = s.fade_out = 0.0f;  // no life curves: the columns are the network's alone
+    s.size_start = s.size_end = 1.0f;
     return s;
 }
 

@@ -82,7 +82,7 @@ TEST(Session, NewGenerationGivesNineValidOffspringOfTheSelectedParent) {
         EXPECT_EQ(c.effect->cls, parent.effect->cls);
         EXPECT_EQ(c.lineage.parents, std::vector<std::string>{parent.lineage.id});
         EXPECT_EQ(c.lineage.generation, 1u);
-        EXPECT_NE(neat::genome_hash(c.effect->genome), neat::genome_hash(parent.effect->genome)) << k;
+        EXPECT_NE(c.effect, parent.effect) << k;
     }
 }
 
@@ -106,96 +106,143 @@ TEST(Session, KeepParentOffMakesAllNineOffspring) {
     for (const auto& c : s.candidates()) {
         EXPECT_NE(c.lineage.id, parent.lineage.id);
         EXPECT_EQ(c.lineage.parents, std::vector<std::string>{parent.lineage.id});
-        EXPECT_NE(neat::genome_hash(c.effect->genome), neat::genome_hash(parent.effect->genome));
+        EXPECT_NE(c.effect, parent.effect);
     }
+}
+
+/// The ids of `g`'s input and output nodes.
+std::set<neat::NodeId> ports(const neat::Genome& g) {
+    std::set<neat::NodeId> out;
+    for (const auto& n : g.nodes)
+        if (n.kind == neat::NodeKind::Input || n.kind == neat::NodeKind::Output) out.insert(n.id);
+    return out;
+}
+
+/// For each hidden node of `g` that `parent` lacks, the connection it split: the one (a, b) of
+/// `g` with edges a -> h -> b and h == split_node_id(innovation of (a, b), 0).
+std::map<neat::NodeId, neat::Innovation> new_splits(const neat::Genome& g, const neat::Genome& parent) {
+    std::map<neat::NodeId, neat::Innovation> out;
+    for (const auto& into : g.connections)
+        for (const auto& from : g.connections) {
+            const neat::NodeId h = into.out;
+            if (from.in != h || parent.node_index(h) >= 0) continue;
+            const neat::Innovation split = neat::connection_innovation(into.in, from.out);
+            if (g.connection_index(split) >= 0 && h == neat::split_node_id(split, 0)) out[h] = split;
+        }
+    return out;
 }
 
 TEST(Session, OffspringSplittingTheSameConnectionShareTheNodeIdAndInnovations) {
     // Over a few sessions of plane offspring (20 connections to split, 8 offspring each), every
-    // split of one connection gives one node and one pair of innovations; different splits differ.
-    size_t shared = 0;
+    // new node is named by the connection it split: one split, one node id and one pair of
+    // innovations, whichever offspring made it; different splits differ.
+    size_t splits = 0, shared = 0;
     for (uint64_t seed = 4; seed < 10; ++seed) {
         Session s(seed, fx::EffectClass::Plane);
         ASSERT_EQ(s.set_evolution(with_add_node_always(s)), "");
         s.select(0);
         const neat::Genome parent = s.candidate(0).effect->genome;
         s.new_generation();
-        std::map<neat::Innovation, std::array<uint64_t, 3>> by_split;  // split -> node, in->new, new->out
-        std::set<neat::NodeId> nodes;
+        std::map<neat::Innovation, int> seen;  // split connection -> offspring that made it
         for (int k = 1; k < kCandidates; ++k) {
             const neat::Genome& g = s.candidate(k).effect->genome;
-            const auto hidden = hidden_ids(g);
-            ASSERT_EQ(hidden.size(), 1u) << k;  // add node with probability 1 on a minimal parent
-            const neat::NodeId h = *hidden.begin();
-            neat::Innovation split = 0, a = 0, b = 0;
-            for (const auto& c : g.connections) {
-                if (!c.enabled) split = c.innovation;
-                if (c.out == h) a = c.innovation;
-                if (c.in == h) b = c.innovation;
+            const auto made = new_splits(g, parent);
+            if (ports(g) == ports(parent))  // (a port that goes takes or renames its edges)
+                EXPECT_EQ(made.size(), hidden_ids(g).size()) << "a new node not named by its split, offspring " << k;
+            for (const auto& [h, split] : made) {
+                for (const auto& c : g.connections) {
+                    if (c.out == h) {
+                        EXPECT_EQ(c.innovation, neat::connection_innovation(c.in, h));
+                    }
+                    if (c.in == h) {
+                        EXPECT_EQ(c.innovation, neat::connection_innovation(h, c.out));
+                    }
+                }
+                ++splits;
+                shared += seen[split]++ > 0;
             }
-            const auto [it, fresh] = by_split.try_emplace(split, std::array<uint64_t, 3>{h, a, b});
-            EXPECT_EQ(it->second, (std::array<uint64_t, 3>{h, a, b})) << "offspring " << k;
-            if (fresh) {
-                EXPECT_TRUE(nodes.insert(h).second) << "two splits got one node id";
-            } else {
-                ++shared;
-            }
-            EXPECT_EQ(h, neat::split_node_id(split, 0));  // the first split of that connection
-            EXPECT_LT(parent.node_index(h), 0);
         }
     }
+    EXPECT_GT(splits, 12u) << "add node at probability 1 split too few connections";
     EXPECT_GT(shared, 0u) << "no two offspring split the same connection in these sessions";
 }
 
-TEST(Session, AllNineSplittingTheOnlyConnectionGetTheSameMarkingsInEveryGeneration) {
+TEST(Session, AllOffspringSplittingTheOnlyConnectionGetTheSameMarkingsInEveryGeneration) {
     Session s(5);
     ASSERT_EQ(s.set_evolution(with_add_node_always(s)), "");
     ASSERT_EQ(s.load_effect_as_seed(testing::one_connection_effect(fx::EffectClass::Generic, 9)), "");
-    std::set<neat::NodeId> nodes;
-    std::set<std::set<neat::Innovation>> genes;
-    for (int k = 1; k < kCandidates; ++k) {
-        nodes.insert(*hidden_ids(s.candidate(k).effect->genome).begin());
-        genes.insert(innovations(s.candidate(k).effect->genome));
-    }
-    EXPECT_EQ(nodes.size(), 1u);
-    EXPECT_EQ(genes.size(), 1u);
+    const neat::Genome seed = s.candidate(0).effect->genome;
+    neat::Innovation only = 0;
+    for (const auto& c : seed.connections)
+        if (c.enabled) only = c.innovation;
+    const neat::NodeId expected = neat::split_node_id(only, 0);
+    const auto check = [&](const char* when) {
+        int split = 0;
+        for (int k = 1; k < kCandidates; ++k) {
+            const neat::Genome& g = s.candidate(k).effect->genome;
+            const auto made = new_splits(g, seed);
+            if (ports(g) == ports(seed))
+                EXPECT_EQ(made.size(), hidden_ids(g).size()) << when << ", offspring " << k;
+            for (const auto& [h, from] : made)
+                if (from == only) {
+                    ++split;
+                    EXPECT_EQ(h, expected) << when << ", offspring " << k;
+                }
+        }
+        EXPECT_GE(split, 2) << when;
+    };
+    check("first generation");
     // The same split in a later generation is the same structure: the same markings again
     // (markings come from content, neat/markings.h, not from when the mutation happened).
     s.select(0);  // the seed, kept unchanged
     s.new_generation();
-    EXPECT_EQ(hidden_ids(s.candidate(1).effect->genome), nodes);
-    EXPECT_EQ(innovations(s.candidate(8).effect->genome), *genes.begin());
+    check("second generation");
 }
 
-TEST(Session, SeveralSelectedParentsAreCrossedSoOffspringHoldGenesOfBoth) {
+TEST(Session, SeveralSelectedParentsGiveCrossoversAndMutantsOfEach) {
     Session s(6);
     s.set_evolution(with_add_node_always(s));
     s.select(0);
     s.new_generation();
     int a = -1, b = -1;  // two offspring with different hidden nodes
     for (int k = 1; k < kCandidates && b < 0; ++k)
-        for (int m = k + 1; m < kCandidates && b < 0; ++m)
-            if (hidden_ids(s.candidate(k).effect->genome) != hidden_ids(s.candidate(m).effect->genome)) a = k, b = m;
+        for (int m = k + 1; m < kCandidates && b < 0; ++m) {
+            const auto ha = hidden_ids(s.candidate(k).effect->genome), hb = hidden_ids(s.candidate(m).effect->genome);
+            if (ha.size() == 1 && hb.size() == 1 && ha != hb) a = k, b = m;
+        }
     ASSERT_GE(b, 0);
     const neat::NodeId ha = *hidden_ids(s.candidate(a).effect->genome).begin();
     const neat::NodeId hb = *hidden_ids(s.candidate(b).effect->genome).begin();
     const std::string ida = s.candidate(a).lineage.id, idb = s.candidate(b).lineage.id;
-    s.set_evolution(EvolutionSettings{});  // default rates: crossover, then ordinary mutation
+    s.set_evolution(EvolutionSettings{});  // default rates
     s.select(a);
     s.select(b, /*additive=*/true);
     ASSERT_EQ(s.new_generation(), "");
     EXPECT_EQ(s.label(2), "Gen 2 (from 1, 2 parents)");
     EXPECT_EQ(s.candidate(0).lineage.id, ida);  // the first selected parent is kept
+    int crossed = 0, of_a = 0, of_b = 0;
     for (int k = 1; k < kCandidates; ++k) {
         const auto& c = s.candidate(k);
         const auto hidden = hidden_ids(c.effect->genome);
-        EXPECT_TRUE(hidden.count(ha) && hidden.count(hb)) << "offspring " << k;
-        EXPECT_EQ(std::set<std::string>(c.lineage.parents.begin(), c.lineage.parents.end()),
-                  (std::set<std::string>{ida, idb}));
+        const std::set<std::string> parents(c.lineage.parents.begin(), c.lineage.parents.end());
+        if (parents == std::set<std::string>{ida, idb}) {
+            ++crossed;
+            EXPECT_TRUE(hidden.count(ha) && hidden.count(hb)) << "crossover " << k << " lacks a parent's node";
+        } else if (parents == std::set<std::string>{ida}) {
+            ++of_a;
+            EXPECT_TRUE(hidden.count(ha)) << k;
+        } else {
+            EXPECT_EQ(parents, std::set<std::string>{idb}) << k;
+            ++of_b;
+            EXPECT_TRUE(hidden.count(hb)) << k;
+        }
         EXPECT_EQ(c.lineage.generation, 2u);
         EXPECT_EQ(fx::check_effect(c.effect.get()), "");
         EXPECT_FALSE(neat::has_cycle(c.effect->genome));
     }
+    EXPECT_GE(crossed, 1);
+    EXPECT_GE(of_a, 1);
+    EXPECT_GE(of_b, 1);
 }
 
 TEST(Session, ResetGivesNineFreshMinimalCandidatesOfTheChosenClassAsANewRoot) {
@@ -335,28 +382,88 @@ TEST(Session, StrengthZeroGivesClonesOfTheParent) {
     for (const auto& c : s.candidates()) EXPECT_EQ(neat::genome_hash(c.effect->genome), parent);
 }
 
-TEST(Session, SettingsApplyToTheCurrentCandidatesAndOffspringAndLayoutOptionsAtTheNextReset) {
+TEST(Session, FixedSettingsApplyToAllNineAsOneUndoableEditAndToTheNextReset) {
     Session s(14);
     fx::EffectSettings st = s.settings();
-    st.ttl_min = 0.5f;
-    st.shape = fx::Shape::Ring;
-    st.input_age = true;
+    st.blend = fx::BlendMode::Alpha;
+    st.texture = "spark.png";
+    st.max_particles = 800;
     ASSERT_EQ(s.set_settings(st), "");
+    ASSERT_EQ(s.generation_count(), 2);
+    EXPECT_EQ(s.generation(1).origin, Origin::Edit);
+    EXPECT_EQ(s.label(1), "Gen 1 (edited from 0: settings of all nine)");
     for (const auto& c : s.candidates()) {
-        EXPECT_EQ(c.effect->settings.ttl_min, 0.5f);
-        EXPECT_EQ(c.effect->settings.shape, fx::Shape::Ring);
-        EXPECT_FALSE(c.effect->settings.input_age);  // its genome was made without the input
-        EXPECT_EQ(fx::check_effect(c.effect.get()), "");
+        EXPECT_EQ(c.effect->settings.blend, fx::BlendMode::Alpha);
+        EXPECT_EQ(c.effect->settings.texture, "spark.png");
+        EXPECT_EQ(c.effect->settings.max_particles, 800u);
     }
-    EXPECT_EQ(s.caption(0).shape, "ring");
-    s.select(0);
-    s.new_generation();
-    EXPECT_EQ(s.candidate(5).effect->settings.shape, fx::Shape::Ring);
-    EXPECT_FALSE(s.candidate(5).effect->settings.input_age);
-    s.reset();
-    EXPECT_TRUE(s.candidate(5).effect->settings.input_age);
-    EXPECT_EQ(s.candidate(5).effect->genome.num_inputs(), 5);
-    EXPECT_EQ(s.caption(5).inputs, "Px Py Pz Dc Age");
+    ASSERT_EQ(s.undo(), "");  // one edit, one undo step: the settings it had
+    EXPECT_EQ(s.candidate(4).effect->settings.blend, fx::BlendMode::Additive);
+    EXPECT_EQ(s.settings().blend, fx::BlendMode::Additive);  // and the next reset's
+    ASSERT_EQ(s.redo(), "");
+    ASSERT_EQ(s.reset(), "");
+    for (const auto& c : s.candidates()) EXPECT_EQ(c.effect->settings.texture, "spark.png");
+}
+
+TEST(Session, GenesAreEditedPerCandidateAndHistoryKeepsEachGenerationsSettings) {
+    Session s(24);
+    const evo::EffectAsset before2 = s.candidate(2), before3 = s.candidate(3);
+    fx::EffectSettings st = s.candidate(2).effect->settings;
+    st.shape = fx::Shape::Ring;
+    st.ttl_min = 0.5f;
+    st.ttl_max = std::max(st.ttl_max, 0.5f);
+    st.input_age = !st.input_age;
+    const int slots[] = {2};
+    ASSERT_EQ(s.edit_candidates(slots, st, "shape of 3"), "");
+    EXPECT_EQ(s.generation_count(), 2);
+    EXPECT_EQ(s.candidate(2).effect->settings.shape, fx::Shape::Ring);
+    EXPECT_EQ(s.candidate(2).effect->settings.input_age, st.input_age);
+    EXPECT_EQ(s.candidate(2).effect->genome.num_inputs(), before2.effect->genome.num_inputs() + (st.input_age ? 1 : -1));
+    EXPECT_EQ(fx::check_effect(s.candidate(2).effect.get()), "");
+    EXPECT_EQ(s.candidate(3), before3);  // the others keep theirs
+    EXPECT_EQ(s.caption(2).shape, "ring");
+    s.undo();
+    EXPECT_EQ(s.candidate(2), before2);
+    s.go_to(1);
+    EXPECT_EQ(s.candidate(2).effect->settings.shape, fx::Shape::Ring);
+}
+
+TEST(Session, OffspringInheritTheirParentsSettingsAndTheKeptParentIsThePick) {
+    Session s(25);
+    s.select(6);
+    const evo::EffectAsset parent = s.candidate(6);
+    fx::EffectSettings other = s.settings();
+    other.blend = fx::BlendMode::Alpha;  // a later change of the next reset's settings...
+    s.set_settings(other);
+    s.undo();  // ... undone: the pick is as it was
+    s.select(6);
+    ASSERT_EQ(s.new_generation(), "");
+    EXPECT_EQ(s.candidate(0), parent);
+    for (int k = 1; k < kCandidates; ++k) {
+        const fx::EffectSettings& c = s.candidate(k).effect->settings;
+        EXPECT_EQ(c.max_particles, parent.effect->settings.max_particles);
+        EXPECT_EQ(c.blend, parent.effect->settings.blend);
+        // Genes mutate with small probabilities: most of each child's are its parent's.
+        int genes = 0, same = 0;
+        for (const fx::SettingField& f : fx::settings_schema()) {
+            if (!evo::is_gene(f) || f.type == fx::FieldType::Text) continue;
+            ++genes;
+            same += fx::field_value(c, f) == fx::field_value(parent.effect->settings, f);
+        }
+        EXPECT_GE(2 * same, genes) << "offspring " << k << " kept " << same << " of " << genes << " genes";
+    }
+}
+
+TEST(Session, AResetDrawsEachCandidatesOwnGenes) {
+    Session s(26);
+    std::set<int> shapes;
+    std::set<float> sizes;
+    for (const auto& c : s.candidates()) {
+        shapes.insert(static_cast<int>(c.effect->settings.shape));
+        sizes.insert(c.effect->settings.particle_size);
+    }
+    EXPECT_GE(shapes.size(), 3u);
+    EXPECT_EQ(sizes.size(), 9u);
 }
 
 TEST(Session, MisuseReturnsAMessageAndChangesNothing) {
@@ -421,14 +528,22 @@ TEST(Session, OpenEffectSeedsARootWithTheFileAndEightOffspring) {
     std::filesystem::remove_all(dir);
 }
 
-TEST(Session, CaptionsNameTheActivationShapeAndInputs) {
+TEST(Session, CaptionsNameEachCandidatesOwnActivationShapeAndInputs) {
     const Session s(18, fx::EffectClass::Plane);
-    const Caption c = s.caption(2);
-    EXPECT_EQ(c.activation, neat::activation_name(s.candidate(2).effect->genome.hidden_activation));
-    EXPECT_EQ(c.shape, "sphere");
-    EXPECT_EQ(c.inputs, "Px Pz Dc");
-    EXPECT_EQ(c.structure, "0 hidden, 20 connections");
-    EXPECT_EQ(c.text(), c.activation + " | sphere | Px Pz Dc");
+    std::set<std::string> texts;
+    for (int k = 0; k < kCandidates; ++k) {
+        const Caption c = s.caption(k);
+        const fx::Effect& e = s.candidate(k).effect.get();
+        EXPECT_EQ(c.activation, neat::activation_name(e.genome.hidden_activation));
+        EXPECT_EQ(c.shape, fx::shape_name(e.settings.shape));
+        std::string inputs;
+        for (const auto& n : fx::effect_layout(e).input_names()) inputs += (inputs.empty() ? "" : " ") + n;
+        EXPECT_EQ(c.inputs, inputs);
+        EXPECT_EQ(c.structure, "0 hidden, " + std::to_string(e.genome.num_enabled_connections()) + " connections");
+        EXPECT_EQ(c.text(), c.activation + " | " + c.shape + " | " + c.inputs);
+        texts.insert(c.text());
+    }
+    EXPECT_GE(texts.size(), 5u);  // the nine differ in kind, and their captions say so
 }
 
 TEST(Session, EveryChangeBumpsTheRevisionAndMarkSavedClearsDirty) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "evo/breed.h"
+#include "evo/variation.h"
 #include "iec/session.h"
 #include "io/effect_file.h"
 #include "session_test_util.h"
@@ -68,28 +69,29 @@ TEST(SessionBreeding, TwoSessionsNeverUseOneMarkingForTwoStructuresAndCrossAlign
             if (ca.innovation == cb.innovation) shared_by_marking.insert(ca.innovation);
         }
     EXPECT_EQ(shared_by_endpoints, shared_by_marking);
-    EXPECT_GE(shared_by_marking.size(), 30u);  // at least the minimal genome's (4 + 1) x 6
+    EXPECT_GE(shared_by_marking.size(), 12u);  // the genes between the ports both have
     const evo::EffectAsset child = evo::cross(a.candidate(0), b.candidate(0), 9);
     EXPECT_EQ(fx::check_effect(child.effect.get()), "");
     for (const neat::Innovation inno : shared_by_marking)
         EXPECT_GE(child.effect->genome.connection_index(inno), 0) << "a shared gene lost";
 }
 
-TEST(SessionBreeding, TheSessionsChildIsTheModelsChildForTheSameParentAndSeed) {
+TEST(SessionBreeding, TheSessionsOffspringAreTheModelsForTheSameParentAndSeed) {
     Session s(7, fx::EffectClass::Beam);
     s.select(3);
-    Rng rng = s.state().rng;  // the generator new_generation draws its per-slot seeds from
+    Rng rng = s.state().rng;  // the generator new_generation draws the operator's seed from
     ASSERT_EQ(s.new_generation(), "");
-    const evo::EffectAsset& parent = s.candidate(0);  // kept: the parent with the session's settings
-    for (int slot = 1; slot < kCandidates; ++slot) {
-        const uint64_t seed = rng.next();
-        EXPECT_EQ(evo::mutate(parent, s.evolution(), seed), s.candidate(slot)) << "slot " << slot;
-    }
+    const evo::EffectAsset& parent = s.candidate(0);  // kept: the pick itself
+    const std::vector<evo::EffectAsset> kids =
+        evo::editor_offspring(std::span(&parent, 1), kCandidates - 1, s.evolution(), rng.next());
+    ASSERT_EQ(kids.size(), static_cast<size_t>(kCandidates - 1));
+    for (int slot = 1; slot < kCandidates; ++slot)
+        EXPECT_EQ(kids[static_cast<size_t>(slot - 1)], s.candidate(slot)) << "slot " << slot;
 }
 
-TEST(SessionBreeding, TheCliChildIsTheSessionsChildAtTheDefaultSettings) {
-    // `neatfx mutate --seed N` and the session's new generation give the same file for the same
-    // parent, seed and (default) evolution settings.
+TEST(SessionBreeding, TheCliOffspringAreTheSessionsAtTheDefaultSettings) {
+    // `neatfx offspring --seed N` and the session's new generation give the same files for the
+    // same parent, seed and (default) evolution settings.
     const auto dir = testing::temp_dir("cli_child");
     Session s(8, fx::EffectClass::Trail);
     s.select(5);
@@ -97,13 +99,13 @@ TEST(SessionBreeding, TheCliChildIsTheSessionsChildAtTheDefaultSettings) {
     ASSERT_EQ(s.new_generation(), "");
     ASSERT_EQ(s.evolution(), EvolutionSettings{});
     ASSERT_EQ(s.save_candidate(0, dir / "parent.neatfx"), "");
-    rng.next();  // slot 1's seed
-    const uint64_t seed = rng.next();  // slot 2's
-    const std::string cmd = std::string(NEATFX_BINARY) + " mutate " + (dir / "parent.neatfx").string() +
-                            " --seed " + std::to_string(seed) + " -o " + (dir / "child.neatfx").string() +
-                            " > /dev/null";
+    const uint64_t seed = rng.next();
+    const std::string cmd = std::string(NEATFX_BINARY) + " offspring " + (dir / "parent.neatfx").string() +
+                            " --seed " + std::to_string(seed) + " -o " + (dir / "kids").string() + " > /dev/null";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    EXPECT_EQ(io::load_effect(dir / "child.neatfx"), s.candidate(2));
+    for (int slot = 1; slot < kCandidates; ++slot)
+        EXPECT_EQ(io::load_effect(dir / "kids" / ("offspring_" + std::to_string(slot) + ".neatfx")), s.candidate(slot))
+            << "slot " << slot;
     std::filesystem::remove_all(dir);
 }
 

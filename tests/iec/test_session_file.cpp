@@ -172,24 +172,21 @@ TEST(SessionFile, CachedTextReusesTheGenerationsThatDidNotChangeAndRedoesTheCurr
     EXPECT_EQ(cache.text(s), session_to_text(s));
     EXPECT_EQ(cache.reused(), 4u);  // all but the current one
 
+    // An edit is a new generation: every earlier one is reused, and the new one is written.
     ASSERT_EQ(s.go_to(1), "");
-    fx::EffectSettings st = s.settings();
+    fx::EffectSettings st = s.candidate(0).effect->settings;
     st.particle_size = 2.5f;
-    ASSERT_EQ(s.set_settings(st), "");
+    const int first[] = {0};
+    ASSERT_EQ(s.edit_candidates(first, st, "size"), "");
+    ASSERT_EQ(s.generation_count(), 6);
     std::string text = cache.text(s);
-    EXPECT_EQ(cache.reused(), 4u);
-    EXPECT_DOUBLE_EQ(saved_particle_size(text, 1), 2.5);
+    EXPECT_EQ(cache.reused(), 5u);
+    EXPECT_DOUBLE_EQ(saved_particle_size(text, 5), 2.5);
+    EXPECT_EQ(static_cast<float>(saved_particle_size(text, 1)), s.generation(1).candidates[0].effect->settings.particle_size);
     EXPECT_EQ(text, session_to_text(s));
-
-    // 0.0 and -0.0 compare equal; the current generation is written as it is all the same.
-    st.particle_size = 0.0f;
-    ASSERT_EQ(s.set_settings(st), "");
-    (void)cache.text(s);
-    st.particle_size = -0.0f;
-    ASSERT_EQ(s.set_settings(st), "");
-    text = cache.text(s);
-    EXPECT_EQ(text, session_to_text(s));
-    EXPECT_TRUE(std::signbit(saved_particle_size(text, 1)));
+    // An edit that changes nothing adds nothing.
+    ASSERT_EQ(s.edit_candidates(first, st, "size"), "");
+    EXPECT_EQ(s.generation_count(), 6);
 }
 
 TEST(SessionFile, SavingThroughACacheWritesTheWholeText) {
@@ -255,9 +252,9 @@ TEST(SessionFile, BadFieldsAreRefusedWithTheFieldNamed) {
         {"generations[0].candidates: expected an array of 9", [](json& j) { j["generations"][0]["candidates"].erase(0); }},
         {"generations[1].candidates[3]: genome.connections[0].weight", [](json& j) { j["generations"][1]["candidates"][3]["genome"]["connections"][0]["weight"] = "heavy"; }},
         {"generations[1].candidates[3]: network.inputs", [](json& j) { j["generations"][1]["candidates"][3]["class"] = "plane"; }},
-        {"generations[1].candidates[3]: class or network layout differs", [](json& j) { j["generations"][1]["candidates"][3]["class"] = "trail"; }},
+        {"generations[1].candidates[3]: class differs from candidates[0]", [](json& j) { j["generations"][1]["candidates"][3]["class"] = "trail"; }},
         {"generations[2].parent: 5 is not -1 or an earlier", [](json& j) { j["generations"][2]["parent"] = 5; }},
-        {"generations[1].parent: offspring have a parent", [](json& j) { j["generations"][1]["parent"] = -1; }},
+        {"generations[1].parent: offspring and edits have a parent", [](json& j) { j["generations"][1]["parent"] = -1; }},
         {"generations[1].origin: expected random", [](json& j) { j["generations"][1]["origin"] = "magic"; }},
         {"generations[1].selection[0]: expected an integer in [0, 8]", [](json& j) { j["generations"][1]["selection"] = {9}; }},
         {"generations[1].selection[1]: slot 2 twice", [](json& j) { j["generations"][1]["selection"] = {2, 2}; }},
@@ -319,7 +316,7 @@ TEST(SessionFile, RestoreRefusesAnInconsistentStateAndKeepsTheOldOne) {
     st = scripted_session(36).state();
     Rng rng(1);
     st.generations[2].candidates[4].effect = fx::random_effect(fx::EffectClass::Plane, rng);
-    EXPECT_EQ(s.restore(st), "generations[2].candidates[4]: class or network layout differs from candidates[0]");
+    EXPECT_EQ(s.restore(st), "generations[2].candidates[4]: class differs from candidates[0]");
     EXPECT_EQ(s.generation_count(), 1);
     EXPECT_EQ(s.restore(scripted_session(36).state()), "");
     EXPECT_EQ(s.generation_count(), scripted_session(36).generation_count());

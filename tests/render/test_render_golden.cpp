@@ -187,9 +187,10 @@ TEST(RenderTarget, ReadsBackTopRowFirst) {
     EXPECT_EQ(img.pixel(7, 5)[0], 0);
 }
 
-// Files of the first format (tests/io/data/v1/) migrate as they load and must still look the way
-// they did: the goldens v1_*.png were rendered by the build before the migration existed (`neatfx
-// render FILE --size 128x128 --warmup 2`), and the settings below are that command's.
+// Files of the first format (tests/io/data/v1/) migrate as they load and must still run as they
+// did: the goldens v1_*.png were rendered by the build before the migration existed (`neatfx
+// render FILE --size 128x128 --warmup 2`), and the settings below are that command's, with the
+// renderer's later tone mapping off (it changes how every effect looks, not the effect).
 TEST(RenderLook, StoredVersionOneFilesLookAsTheyDidBeforeTheMigration) {
     NEATFX_REQUIRE_GL();
     const std::filesystem::path data = std::filesystem::path(NEATFX_SOURCE_DIR) / "tests/io/data/v1";
@@ -202,6 +203,7 @@ TEST(RenderLook, StoredVersionOneFilesLookAsTheyDidBeforeTheMigration) {
         o.width = o.height = 128;
         o.background = glm::vec4(5.0f / 255.0f, 5.0f / 255.0f, 10.0f / 255.0f, 1.0f);
         o.style.texture_dir = data;
+        o.style.tone_map = false;
         const Image now = render_at(asset.effect, o, 2.0);
         expect_matches_golden(now, "v1_" + entry.path().stem().string(), 8, 0.05);
     }

@@ -1,0 +1,180 @@
+// Settings genes (evo/genes.h).
+#include "evo/genes.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fx/settings_schema.h"
+#include "neat/markings.h"
+
+namespace neatfx::evo {
+
+namespace {
+
+/// A setting that changes the network's ports (fx/layout.h): the extra inputs and outputs and
+/// the velocity frame (whose outputs are Vr, Vs, ... instead of the paper's Vx Vy Vz).
+bool is_layout_option(const fx::SettingField& f) {
+    return f.key.rfind("input_", 0) == 0 || f.key.rfind("output_", 0) == 0 || f.key == "velocity_frame";
+}
+
+/// A gene that a reset or mutation may touch for this class.
+bool touches(const fx::SettingField& f, fx::EffectClass cls, bool paper_layouts) {
+    return f.gene.gene && f.applies_to(cls) && !(paper_layouts && is_layout_option(f));
+}
+
+double draw_number(const fx::SettingField& f, const fx::GeneSpec& g, Rng& rng) {
+    if (g.log_scale) {
+        const double lo = std::log(std::max(g.reset_lo, 1e-6)), hi = std::log(std::max(g.reset_hi, 1e-6));
+        return std::exp(rng.uniform(lo, hi));
+    }
+    (void)f;
+    return rng.uniform(g.reset_lo, g.reset_hi);
+}
+
+/// ttl_max >= ttl_min after independent draws or steps.
+void keep_consistent(fx::EffectSettings& s) {
+    if (s.ttl_max < s.ttl_min) std::swap(s.ttl_max, s.ttl_min);
+}
+
+}  // namespace
+
+void draw_genes(fx::EffectSettings& s, fx::EffectClass cls, bool paper_layouts, Rng& rng) {
+    const size_t c = static_cast<size_t>(cls);
+    for (const fx::SettingField& f : fx::settings_schema()) {
+        if (!touches(f, cls, paper_layouts)) continue;
+        const fx::GeneSpec& g = f.gene;
+        switch (f.type) {
+            case fx::FieldType::Count:
+            case fx::FieldType::Number:
+                fx::set_field_value(s, f, rng.chance(g.keep_default) ? f.defaults[c] : draw_number(f, g, rng));
+                break;
+            case fx::FieldType::Flag: fx::set_field_value(s, f, rng.chance(g.reset_hi) ? 1.0 : 0.0); break;
+            case fx::FieldType::Choice: {
+                const auto lo = static_cast<uint64_t>(g.reset_lo), hi = static_cast<uint64_t>(g.reset_hi);
+                fx::set_field_value(s, f, static_cast<double>(lo + rng.below(hi - lo + 1)));
+                break;
+            }
+            case fx::FieldType::Text: break;
+        }
+    }
+    // Particles born at one point of a fixed velocity field all follow one path: a point spawn
+    // (or a line) gets the per-particle random input, so its particles fan out.
+    if (!paper_layouts && (s.shape == fx::Shape::Point || s.shape == fx::Shape::Line)) s.input_random = true;
+    // The emission pattern: a stream, or bursts of a share of the budget every second or two.
+    if (cls != fx::EffectClass::Beam) {
+        if (rng.chance(0.25)) {
+            s.burst_count = std::max<uint32_t>(1, static_cast<uint32_t>(s.max_particles * rng.uniform(0.2, 0.5)));
+            s.burst_interval = static_cast<float>(rng.uniform(0.8, 2.2));
+            s.emission_rate = 0.0f;
+        } else {
+            s.burst_count = 0;
+            s.burst_interval = 0.0f;
+        }
+    }
+    keep_consistent(s);
+}
+
+bool mutate_genes(fx::EffectSettings& s, fx::EffectClass cls, double strength, bool paper_layouts, Rng& rng) {
+    bool changed = false;
+    for (const fx::SettingField& f : fx::settings_schema()) {
+        if (!touches(f, cls, paper_layouts) || !rng.chance(std::min(1.0, f.gene.rate * strength))) continue;
+        const fx::GeneSpec& g = f.gene;
+        const double before = fx::field_value(s, f);
+        double v = before;
+        switch (f.type) {
+            case fx::FieldType::Count:
+            case fx::FieldType::Number:
+                if (g.log_scale) v = std::max(before, 1e-6) * std::exp(rng.normal() * g.step * strength);
+                else v = before + rng.normal() * g.step * strength;
+                v = std::clamp(v, f.lo, f.hi);
+                break;
+            case fx::FieldType::Flag: v = before != 0.0 ? 0.0 : 1.0; break;
+            case fx::FieldType::Choice: {
+                const auto lo = static_cast<uint64_t>(g.reset_lo), hi = static_cast<uint64_t>(g.reset_hi);
+                v = static_cast<double>(lo + rng.below(hi - lo + 1));
+                break;
+            }
+            case fx::FieldType::Text: break;
+        }
+        fx::set_field_value(s, f, v);
+        changed = changed || fx::field_value(s, f) != before;
+    }
+    keep_consistent(s);
+    return changed;
+}
+
+bool is_gene(const fx::SettingField& field) { return field.gene.gene; }
+
+std::optional<fx::CheckedEffect> with_settings(const fx::CheckedEffect& effect, const fx::EffectSettings& values,
+                                               SettingsPart part, Rng& rng, std::string* error) {
+    fx::Effect e = effect.edit();
+    const fx::NetworkLayout before = fx::effect_layout(e);
+    for (const fx::SettingField& f : fx::settings_schema()) {
+        if (is_gene(f) != (part == SettingsPart::Genes)) continue;
+        if (f.type == fx::FieldType::Text) e.settings.*f.text = values.*f.text;
+        else fx::set_field_value(e.settings, f, fx::field_value(values, f));
+    }
+    const fx::NetworkLayout after = fx::effect_layout(e);
+    if (after.inputs != before.inputs || after.outputs != before.outputs)
+        e.genome = fit_to_layout(e.genome, after, 1.0, rng);
+    return fx::CheckedEffect::check(std::move(e), error);
+}
+
+neat::Genome fit_to_layout(const neat::Genome& genome, const fx::NetworkLayout& layout,
+                           double weight_range, Rng& rng) {
+    const neat::MinimalLayout want = layout.minimal();
+    const neat::NodeId bias = neat::io_node_id(neat::NodeKind::Bias, "bias");
+    neat::Genome out;
+    out.hidden_activation = genome.hidden_activation;
+    out.output_activation = genome.output_activation;
+    out.per_node_activation = genome.per_node_activation;
+    auto activation_of = [&](neat::NodeId id, neat::Activation fallback) {
+        const int i = genome.node_index(id);
+        return i >= 0 ? genome.nodes[static_cast<size_t>(i)].activation : fallback;
+    };
+    std::vector<neat::NodeId> fresh_inputs;
+    for (const neat::NodeId id : want.inputs) {
+        if (genome.node_index(id) < 0) fresh_inputs.push_back(id);
+        out.add_node({id, neat::NodeKind::Input, activation_of(id, genome.hidden_activation)});
+    }
+    out.add_node({bias, neat::NodeKind::Bias, activation_of(bias, genome.hidden_activation)});
+    for (const neat::NodeId id : want.outputs)
+        out.add_node({id, neat::NodeKind::Output, activation_of(id, genome.output_activation)});
+    for (const auto& n : genome.nodes)
+        if (n.kind == neat::NodeKind::Hidden) out.add_node(n);
+    // An output that goes (a velocity frame's Vx, say) hands its edges to an output that comes
+    // (the new frame's Vr), in port order, so the network behind it is kept.
+    std::vector<neat::NodeId> gone, fresh_outputs;
+    for (const auto& n : genome.nodes)
+        if (n.kind == neat::NodeKind::Output && out.node_index(n.id) < 0) gone.push_back(n.id);
+    for (const neat::NodeId id : want.outputs)
+        if (genome.node_index(id) < 0) fresh_outputs.push_back(id);
+    auto renamed = [&](neat::NodeId id) {
+        for (size_t k = 0; k < gone.size() && k < fresh_outputs.size(); ++k)
+            if (gone[k] == id) return fresh_outputs[k];
+        return id;
+    };
+    for (const auto& c : genome.connections) {
+        neat::ConnectionGene d = c;
+        d.out = renamed(c.out);
+        d.innovation = neat::connection_innovation(d.in, d.out);
+        const bool in_ok = out.node_index(d.in) >= 0, out_ok = out.node_index(d.out) >= 0;
+        if (in_ok && out_ok && out.connection_index(d.innovation) < 0) out.add_connection(d);
+    }
+    for (const neat::NodeId in : fresh_inputs)
+        for (const neat::NodeId o : want.outputs)
+            if (out.connection_index(neat::connection_innovation(in, o)) < 0)
+                out.add_connection({neat::connection_innovation(in, o), in, o, rng.uniform(-weight_range, weight_range), true});
+    // An output that comes with none to take over from starts minimal: every input and the bias.
+    for (size_t k = gone.size(); k < fresh_outputs.size(); ++k) {
+        std::vector<neat::NodeId> sources = want.inputs;
+        sources.push_back(bias);
+        for (const neat::NodeId in : sources)
+            if (out.connection_index(neat::connection_innovation(in, fresh_outputs[k])) < 0)
+                out.add_connection({neat::connection_innovation(in, fresh_outputs[k]), in, fresh_outputs[k],
+                                    rng.uniform(-weight_range, weight_range), true});
+    }
+    return out;
+}
+
+}  // namespace neatfx::evo

@@ -1,0 +1,208 @@
+// Guided variation (evo/variation.h).
+#include "evo/variation.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "evo/reset.h"
+
+namespace neatfx::evo {
+
+namespace {
+
+/// Describes every candidate, on the pool's threads when there is one.
+std::vector<Descriptor> describe_all(const std::vector<EffectAsset>& cands, net::ThreadPool* pool) {
+    std::vector<Descriptor> out(cands.size());
+    if (pool && pool->size() > 1) {
+        pool->run(cands.size(), [&](size_t i, size_t) { out[i] = describe(cands[i].effect); });
+    } else {
+        for (size_t i = 0; i < cands.size(); ++i) out[i] = describe(cands[i].effect);
+    }
+    return out;
+}
+
+/// Greedy farthest-point picks: each next pick is the candidate whose nearest already-chosen
+/// neighbour (the `anchors` count as chosen) is farthest, weighted by how close its step from
+/// its parent is to the target (`step_score`, 0..1, 1 = on target; all 1 for resets) and by its
+/// motion kind: a kind already shown weighs half per time shown, a blob a quarter and a straight
+/// line (over 85% of the spread along one axis) a half (far-apart picks alone favour outliers,
+/// which are mostly straight jets and blobs). Every group in `group` (e.g. the mutants of one
+/// parent) gets a pick before any gets a second, while there are picks to give.
+std::vector<size_t> spread_picks(const std::vector<Descriptor>& d, const std::vector<bool>& ok,
+                                 const std::vector<double>& step_score, const std::vector<const Descriptor*>& anchors,
+                                 const std::vector<size_t>& group, size_t count) {
+    const size_t groups = group.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
+    std::vector<bool> covered(groups, false);
+    size_t uncovered = 0;  // groups with a good candidate and no pick yet
+    for (size_t g = 0; g < groups; ++g)
+        for (size_t i = 0; i < d.size(); ++i)
+            if (ok[i] && group[i] == g) {
+                ++uncovered;
+                break;
+            }
+    std::vector<double> nearest(d.size(), std::numeric_limits<double>::infinity());
+    for (size_t i = 0; i < d.size(); ++i)
+        for (const Descriptor* a : anchors) nearest[i] = std::min(nearest[i], descriptor_distance(d[i], *a));
+    std::vector<size_t> picks;
+    std::vector<bool> taken(d.size(), false);
+    std::vector<MotionKind> kind(d.size());
+    for (size_t i = 0; i < d.size(); ++i) kind[i] = classify(d[i]);
+    std::array<int, kMotionKindCount> shown{};
+    while (picks.size() < count) {
+        size_t best = d.size();
+        double best_score = -1.0;
+        for (size_t i = 0; i < d.size(); ++i) {
+            if (taken[i] || !ok[i]) continue;
+            if (uncovered > 0 && covered[group[i]]) continue;
+            const double spread = std::isinf(nearest[i]) ? 1e6 : nearest[i];
+            const auto k = static_cast<size_t>(kind[i]);
+            const double kind_weight = std::ldexp(kind[i] == MotionKind::Blob ? 0.25 : 1.0, -shown[k]) *
+                                       (d[i].at.back().anisotropy > 0.85f ? 0.5 : 1.0);
+            const double score = spread * step_score[i] * kind_weight;
+            if (score > best_score) best_score = score, best = i;
+        }
+        if (best == d.size()) break;
+        taken[best] = true;
+        ++shown[static_cast<size_t>(kind[best])];
+        if (uncovered > 0 && !covered[group[best]]) covered[group[best]] = true, --uncovered;
+        picks.push_back(best);
+        for (size_t i = 0; i < d.size(); ++i) nearest[i] = std::min(nearest[i], descriptor_distance(d[i], d[best]));
+    }
+    return picks;
+}
+
+}  // namespace
+
+const char* dud_reason(const Descriptor& d, const DudThresholds& t) {
+    const Snapshot& a = d.at.front();
+    const Snapshot& b = d.at.back();
+    if (!d.finite) return "not finite";
+    if (b.alive < t.min_alive) return "nothing to see";
+    if (std::max(b.speed, b.extent) < t.min_motion) return "frozen";
+    if (a.alive > 0.0f && b.alive < 0.05f * a.alive) return "everything gone at once";
+    if (std::max(a.brightness, b.brightness) < t.min_brightness) return "too dark to see";
+    if (b.coverage < t.min_coverage) return "too faint to see";
+    return "";
+}
+
+double noise_floor(const fx::CheckedEffect& effect) {
+    DescriptorOptions other;
+    other.seed = 2;
+    return descriptor_distance(describe(effect), describe(effect, other));
+}
+
+std::vector<EffectAsset> diverse_offspring(std::span<const EffectAsset> parents, size_t count,
+                                           const BreedSettings& breed, const VariationOptions& o,
+                                           uint64_t seed, net::ThreadPool* pool) {
+    if (parents.empty()) throw BreedError("offspring: no parent");
+    if (!(o.step > 0.0) || !std::isfinite(o.step)) throw BreedError("offspring: step must be finite and > 0");
+    Rng rng(seed);
+    // The pool: mutants of each parent in turn, and (with several parents) crossovers of random
+    // pairs, each at a strength spread log-uniformly around the designer's, so the behaviour
+    // steps cover the target from both sides.
+    std::vector<EffectAsset> cands;
+    std::vector<size_t> parent_of;  // the parent a candidate's step is measured from
+    std::vector<size_t> group;      // the mutants of parent p are group p, the crossovers group P
+    const size_t n = std::max(o.pool, count);
+    for (size_t k = 0; k < n; ++k) {
+        BreedSettings b = breed;
+        b.strength = std::clamp(breed.strength * std::exp(rng.uniform(std::log(0.35), std::log(2.5))) * o.step, 0.02, 100.0);
+        const bool cross = parents.size() > 1 && k % 3 == 2;
+        if (cross) {
+            cands.push_back(offspring(parents, b, rng.next()));
+            size_t from = 0;
+            for (size_t p = 0; p < parents.size(); ++p)
+                if (!cands.back().lineage.parents.empty() && parents[p].lineage.id == cands.back().lineage.parents[0]) from = p;
+            parent_of.push_back(from);
+            group.push_back(parents.size());
+        } else {
+            const size_t p = k % parents.size();
+            cands.push_back(mutate(parents[p], b, rng.next()));
+            parent_of.push_back(p);
+            group.push_back(p);
+        }
+    }
+    const std::vector<Descriptor> d = describe_all(cands, pool);
+    std::vector<Descriptor> pd;
+    std::vector<double> floor;
+    for (const auto& p : parents) {
+        pd.push_back(describe(p.effect));
+        floor.push_back(std::max(noise_floor(p.effect), 1e-3));
+    }
+    std::vector<bool> ok(d.size());
+    std::vector<double> score(d.size());
+    for (size_t i = 0; i < d.size(); ++i) {
+        const size_t p = parent_of[i];
+        const double step = descriptor_distance(d[i], pd[p]);
+        const double target = kStepFloors * o.step * floor[p];
+        ok[i] = *dud_reason(d[i]) == '\0' && step > floor[p];  // no duds, no copies of the parent
+        score[i] = std::exp(-std::pow(std::log(step / target), 2) / 0.5);  // 1 on target
+    }
+    std::vector<const Descriptor*> anchors;
+    for (const auto& x : pd) anchors.push_back(&x);
+    std::vector<size_t> picks = spread_picks(d, ok, score, anchors, group, count);
+    // Not enough good ones (a parent whose every mutant is a dud): fill with the best of the rest.
+    for (size_t i = 0; picks.size() < count && i < cands.size(); ++i)
+        if (std::find(picks.begin(), picks.end(), i) == picks.end()) picks.push_back(i);
+    std::vector<EffectAsset> out;
+    for (size_t i : picks) out.push_back(std::move(cands[i]));
+    return out;
+}
+
+std::vector<EffectAsset> diverse_reset(fx::EffectClass cls, const fx::EffectSettings& settings,
+                                       std::span<const neat::Activation> allowed, size_t count,
+                                       bool paper_layouts, const VariationOptions& o, uint64_t seed,
+                                       net::ThreadPool* pool) {
+    Rng rng(seed);
+    // Pools until `count` are no duds (a class or a set of activations that makes many duds gets
+    // up to kMaxPools pools; after that the picks are filled with the rest).
+    constexpr int kMaxPools = 4;
+    std::vector<EffectAsset> cands;
+    std::vector<Descriptor> d;
+    std::vector<bool> ok;
+    size_t good = 0;
+    for (int round = 0; round < kMaxPools && good < count; ++round) {
+        std::vector<EffectAsset> more =
+            reset_candidates(cls, settings, allowed, std::max(o.pool, count), rng, paper_layouts);
+        const std::vector<Descriptor> dm = describe_all(more, pool);
+        for (size_t i = 0; i < more.size(); ++i) {
+            cands.push_back(std::move(more[i]));
+            d.push_back(dm[i]);
+            ok.push_back(*dud_reason(dm[i]) == '\0');
+            good += ok.back();
+        }
+    }
+    std::vector<size_t> picks = spread_picks(d, ok, std::vector<double>(d.size(), 1.0), {}, {}, count);
+    for (size_t i = 0; picks.size() < count && i < cands.size(); ++i)
+        if (std::find(picks.begin(), picks.end(), i) == picks.end()) picks.push_back(i);
+    std::vector<EffectAsset> out;
+    for (size_t i : picks) out.push_back(std::move(cands[i]));
+    return out;
+}
+
+std::vector<EffectAsset> editor_offspring(std::span<const EffectAsset> parents, size_t count,
+                                          const BreedSettings& breed, uint64_t seed, net::ThreadPool* pool) {
+    if (std::string err = validate_breed(breed); !err.empty()) throw BreedError(err);
+    if (breed.strength <= 0.0) {  // clones, as evo::offspring makes them at strength 0
+        Rng rng(seed);
+        std::vector<EffectAsset> out;
+        for (size_t k = 0; k < count; ++k) out.push_back(offspring(parents, breed, rng.next()));
+        return out;
+    }
+    BreedSettings b = breed;
+    b.strength = 1.0;  // the step is the variation's; the pool spreads the mutation strength
+    VariationOptions o;
+    o.step = breed.strength;
+    return diverse_offspring(parents, count, b, o, seed, pool);
+}
+
+std::vector<EffectAsset> editor_reset(fx::EffectClass cls, const fx::EffectSettings& settings,
+                                      const BreedSettings& breed, size_t count, uint64_t seed,
+                                      net::ThreadPool* pool) {
+    return diverse_reset(cls, settings, breed.mutation.allowed_activations, count, breed.paper_layouts, {}, seed, pool);
+}
+
+}  // namespace neatfx::evo

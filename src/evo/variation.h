@@ -1,0 +1,70 @@
+// Guided variation: the nine a designer sees are chosen, not just drawn. A pool of mutants and
+// crossovers (or of random candidates, for a reset) is simulated and described; duds and near-
+// copies are rejected; the picks spread out, each about a chosen behaviour step from its parent
+// (docs/architecture.md, "Guided variation"). Deterministic in the seed.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "evo/breed.h"
+#include "evo/descriptor.h"
+#include "net/thread_pool.h"
+
+namespace neatfx::evo {
+
+/// What makes a dud, by the descriptor: not finite, nothing left to see at the later time,
+/// frozen in a point, everything gone at once, too dark, or too faint (little of its view lit).
+struct DudThresholds {
+    float min_alive = 0.01f;       ///< live share at the later snapshot
+    float min_brightness = 0.05f;  ///< max(r, g, b) x alpha, mean over the elements
+    float min_motion = 0.03f;      ///< speed (units/s) or extent (units), whichever is larger
+    float min_coverage = 0.06f;    ///< Snapshot::coverage at the later snapshot
+};
+
+/// "" if `d` is fine, else why it is a dud ("nothing to see", "frozen", ...).
+const char* dud_reason(const Descriptor& d, const DudThresholds& t = {});
+
+/// The behaviour distance between an effect and itself run with another seed (the noise floor
+/// that any step must clear to be seen as a change).
+double noise_floor(const fx::CheckedEffect& effect);
+
+/// One behaviour step of strength 1, in noise floors of the parent (chosen with `neatfx bench
+/// evolve`: docs/architecture.md).
+inline constexpr double kStepFloors = 3.0;
+
+struct VariationOptions {
+    size_t pool = 40;  ///< candidates simulated per call (more: better picks, slower)
+    /// Behaviour step in units of kStepFloors x the parent's noise floor: 0.5 small, 1 medium,
+    /// 2 large; "surprise me" 4. Must be finite and > 0.
+    double step = 1.0;
+};
+
+/// `count` offspring of `parents` (one: mutants; several: crossovers and mutants of each), picked
+/// from the pool to lie about `options.step` from their parent and apart from each other; a
+/// kept parent is not among them. `breed` gives the rates (its strength is varied in the pool).
+std::vector<EffectAsset> diverse_offspring(std::span<const EffectAsset> parents, size_t count,
+                                           const BreedSettings& breed, const VariationOptions& options,
+                                           uint64_t seed, net::ThreadPool* pool = nullptr);
+
+/// `count` random candidates of class `cls` (evo::reset_candidates' draws) picked from a pool to
+/// be no duds and as unlike each other as possible.
+std::vector<EffectAsset> diverse_reset(fx::EffectClass cls, const fx::EffectSettings& settings,
+                                       std::span<const neat::Activation> allowed, size_t count,
+                                       bool paper_layouts, const VariationOptions& options, uint64_t seed,
+                                       net::ThreadPool* pool = nullptr);
+
+/// The editor's offspring, which the CLI and the C API share: `count` children of `parents` at
+/// the designer's strength `breed.strength` (0: clones; 1: the default step; 0.5 small, 2 large
+/// change), picked by diverse_offspring from a pool of the default size.
+std::vector<EffectAsset> editor_offspring(std::span<const EffectAsset> parents, size_t count,
+                                          const BreedSettings& breed, uint64_t seed, net::ThreadPool* pool = nullptr);
+
+/// The editor's reset: `count` random candidates of class `cls` by diverse_reset, with the
+/// allowed activations and layouts of `breed`.
+std::vector<EffectAsset> editor_reset(fx::EffectClass cls, const fx::EffectSettings& settings,
+                                      const BreedSettings& breed, size_t count, uint64_t seed,
+                                      net::ThreadPool* pool = nullptr);
+
+}  // namespace neatfx::evo
