@@ -172,6 +172,7 @@ void App::load_or_create_session() {
     if (std::filesystem::exists(session_path, ec)) {
         try {
             session = iec::load_session(session_path);
+            session.set_thread_pool(&pool);
             info("Reopened " + session_path.string());
             return;
         } catch (const std::exception& e) {
@@ -187,7 +188,7 @@ void App::load_or_create_session() {
         }
     }
     const uint64_t seed = options.seed ? *options.seed : (uint64_t{std::random_device{}()} << 32) ^ std::random_device{}();
-    session = iec::Session(seed, fx::EffectClass::Generic);
+    session = iec::Session(seed, fx::EffectClass::Generic, &pool);
     try {
         iec::save_session(session_path, session, save_cache_);
         session.mark_saved();

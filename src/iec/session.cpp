@@ -69,7 +69,7 @@ std::string Caption::text() const { return activation + " | " + shape + " | " + 
 
 // --- construction and breeding ---------------------------------------------------------------
 
-Session::Session(uint64_t seed, fx::EffectClass cls) {
+Session::Session(uint64_t seed, fx::EffectClass cls, net::ThreadPool* pool) : pool_(pool) {
     state_.cls = static_cast<int>(cls) < fx::kEffectClassCount ? cls : fx::EffectClass::Generic;
     state_.settings = fx::default_settings(state_.cls);
     state_.rng.reseed(seed);

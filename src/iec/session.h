@@ -96,7 +96,9 @@ class Session {
 public:
     /// A session whose first generation (index 0, not undoable) is nine random minimal
     /// candidates of class `cls` with default_settings(cls); all randomness comes from `seed`.
-    explicit Session(uint64_t seed = 1, fx::EffectClass cls = fx::EffectClass::Generic);
+    /// `pool` (optional, as set_thread_pool) describes the reset's pool in parallel.
+    explicit Session(uint64_t seed = 1, fx::EffectClass cls = fx::EffectClass::Generic,
+                     net::ThreadPool* pool = nullptr);
 
     // --- selection (in the current generation) --------------------------------------------
     /// Selects slot `slot` (0..8): alone, or added to the selection when `additive` (ctrl/shift).
