@@ -37,6 +37,10 @@ void register_grid(CLI::App& app);
 /// `neatfx gallery`: the nine of N resets of a class (src/cli/cmd_grid.cpp).
 void register_gallery(CLI::App& app);
 
+/// `neatfx export glsl|godot|unity|unreal`: generated shader code for the GPU and game engines
+/// (src/cli/cmd_export.cpp).
+void register_export(CLI::App& app);
+
 /// What `neatfx` with no subcommand does when the editor cannot open (no display): renders
 /// the nine random generic candidates of a fresh seed to candidates.png beside the executable
 /// (build/candidates.png) and says where. Returns the exit code.

@@ -4,6 +4,7 @@
 add_library(neatfx_export STATIC
   background.cpp
   export.cpp
+  godot.cpp
 )
 target_compile_options(neatfx_export PRIVATE ${NEATFX_WARNINGS})
-target_link_libraries(neatfx_export PUBLIC neatfx_render neatfx_core Threads::Threads)
+target_link_libraries(neatfx_export PUBLIC neatfx_render neatfx_shader neatfx_core Threads::Threads)

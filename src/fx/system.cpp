@@ -79,8 +79,7 @@ void System::restart(uint64_t seed) {
     time_ = 0.0;
     steps_ = 0;
     accumulator_ = 0.0;
-    emit_accumulator_ = 0.0;
-    next_burst_ = 0.0;
+    emission_ = {};
     trail_head_ = 0;
     trail_drops_ = 0;
     trail_clock_ = 0.0;
@@ -145,18 +144,21 @@ void System::step_fixed(net::ThreadPool* pool) {
     time_ = static_cast<double>(steps_) * kFixedStep;
 }
 
+size_t EmissionClock::due(const EffectSettings& s, double time) {
+    size_t want = 0;
+    if (s.burst_count > 0 && time >= next_burst - 1e-9) {
+        want += s.burst_count;
+        next_burst = s.burst_interval > 0.0f ? next_burst + s.burst_interval : std::numeric_limits<double>::infinity();
+    }
+    accumulator += static_cast<double>(s.emission_rate) * kFixedStep;
+    const double whole = std::floor(accumulator + 1e-9);
+    accumulator = std::max(0.0, accumulator - whole);
+    return want + static_cast<size_t>(whole);
+}
+
 void System::emit() {
     if (effect_.cls == EffectClass::Beam) return;
-    const EffectSettings& s = effect_.settings;
-    size_t want = 0;
-    if (s.burst_count > 0 && time_ >= next_burst_ - 1e-9) {
-        want += s.burst_count;
-        next_burst_ = s.burst_interval > 0.0f ? next_burst_ + s.burst_interval : std::numeric_limits<double>::infinity();
-    }
-    emit_accumulator_ += static_cast<double>(s.emission_rate) * kFixedStep;
-    const double whole = std::floor(emit_accumulator_ + 1e-9);
-    emit_accumulator_ = std::max(0.0, emit_accumulator_ - whole);
-    want += static_cast<size_t>(whole);
+    const size_t want = emission_.due(effect_.settings, time_);
     spawn(std::min(want, capacity_ - count_));  // beyond the cap is dropped, not banked
 }
 

@@ -26,6 +26,15 @@ inline constexpr double kFixedStep = 1.0 / 60.0;
 /// step(dt) runs at most this many internal steps per call; longer stalls drop the excess.
 inline constexpr int kMaxStepsPerCall = 15;
 
+/// The emission clock of a system: how many owners are due at each internal step (bursts, and the
+/// rate with its fractions carried over). fx::System and the GPU path (render/gpu_system.h) share it.
+struct EmissionClock {
+    double accumulator = 0.0;  ///< fraction of an owner carried to the next step
+    double next_burst = 0.0;   ///< seconds, time of the next burst
+    /// Owners due in the internal step that starts at `time` seconds, before any cap.
+    size_t due(const EffectSettings& s, double time);
+};
+
 /// Read-only spans over the live elements' columns (length element_count()), system space.
 struct ElementView {
     std::span<const float> px, py, pz;  ///< position relative to the system, units
@@ -161,8 +170,7 @@ private:
     double time_ = 0.0;
     uint64_t steps_ = 0;
     double accumulator_ = 0.0;
-    double emit_accumulator_ = 0.0;
-    double next_burst_ = 0.0;
+    EmissionClock emission_;
     float trail_life_ = 0.0f;
     bool curves_ = false;  ///< the life curves change something (else the columns stay as set)
     bool squash_ = true;   ///< outputs bounded by tanh (else their activation keeps them in [-1, 1])

@@ -126,8 +126,8 @@ uint64_t System::state_hash() const {
     f.value(steps_);
     f.value(time_);
     f.value(accumulator_);
-    f.value(emit_accumulator_);
-    f.value(next_burst_);
+    f.value(emission_.accumulator);
+    f.value(emission_.next_burst);
     f.value(position_);
     f.value(rng_.s);
     const size_t n = element_count();

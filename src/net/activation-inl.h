@@ -13,6 +13,7 @@
 #include "hwy/contrib/math/math-inl.h"
 #include "hwy/highway.h"
 #include "neat/activation.h"
+#include "net/activation.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace neatfx::net::HWY_NAMESPACE {
@@ -35,20 +36,14 @@ HWY_INLINE V SanitizeInput(D d, V x) {
 /// (expm1 + division), whose error bound (4 ulp) is about the same.
 template <class D, class V = hn::Vec<D>>
 HWY_INLINE V TanhRational(D d, V x) {
-    const V c = hn::Set(d, 9.1f);  // r(9.1f) == 1 exactly, with FMA and without
+    const V c = hn::Set(d, kTanhClamp);  // r(9.1f) == 1 exactly, with FMA and without
     const V one = hn::Set(d, 1.0f);
     x = hn::Min(hn::Max(x, hn::Neg(c)), c);
     const V u = hn::Mul(x, x);
-    V p = hn::MulAdd(u, hn::Set(d, 1.7952518256378321647e-11f),
-                     hn::Set(d, -1.2672383141549607717e-8f));
-    p = hn::MulAdd(u, p, hn::Set(d, 9.2353241880215458535e-6f));
-    p = hn::MulAdd(u, p, hn::Set(d, 0.0029176197470009914136f));
-    p = hn::MulAdd(u, p, hn::Set(d, 0.12916472948685393444f));
-    p = hn::MulAdd(u, p, hn::Set(d, 0.99999997565918688041f));
-    V q = hn::MulAdd(u, hn::Set(d, 0.00022764234672520107639f),
-                     hn::Set(d, 0.023750790844873225461f));
-    q = hn::MulAdd(u, q, hn::Set(d, 0.46249767884388396828f));
-    q = hn::MulAdd(u, q, one);
+    V p = hn::MulAdd(u, hn::Set(d, kTanhP[0]), hn::Set(d, kTanhP[1]));
+    for (int k = 2; k < 6; ++k) p = hn::MulAdd(u, p, hn::Set(d, kTanhP[k]));
+    V q = hn::MulAdd(u, hn::Set(d, kTanhQ[0]), hn::Set(d, kTanhQ[1]));
+    for (int k = 2; k < 4; ++k) q = hn::MulAdd(u, q, hn::Set(d, kTanhQ[k]));
     const V t = hn::Div(hn::Mul(x, p), q);
     return hn::Min(hn::Max(t, hn::Neg(one)), one);
 }

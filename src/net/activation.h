@@ -15,6 +15,16 @@ inline constexpr float kInputLimit = 64.0f;   ///< inputs are clamped to +-this 
 inline constexpr float kTangentLimit = 4.0f;  ///< tangent output clamped to +-this
 inline constexpr float kSigmoidSlope = 4.9f;  ///< NEAT's steepened sigmoid slope (2002 paper)
 
+/// Our tanh: x P(x^2) / Q(x^2) on x clamped to +-kTanhClamp, the result clamped to [-1, 1]
+/// (net/activation-inl.h, TanhRational; the shader generator writes the same function).
+/// Coefficients highest power first: P has degree 5 in u = x^2, Q degree 3 (Q's constant is 1).
+inline constexpr float kTanhClamp = 9.1f;
+inline constexpr float kTanhP[6] = {1.7952518256378321647e-11f, -1.2672383141549607717e-8f,
+                                    9.2353241880215458535e-6f,  0.0029176197470009914136f,
+                                    0.12916472948685393444f,    0.99999997565918688041f};
+inline constexpr float kTanhQ[4] = {0.00022764234672520107639f, 0.023750790844873225461f,
+                                    0.46249767884388396828f, 1.0f};
+
 /// NaN -> 0, then clamp to [-kInputLimit, kInputLimit] (+-Inf and +-1e30 become +-64).
 inline float sanitize_input(float x) {
     if (!(x == x)) return 0.0f;

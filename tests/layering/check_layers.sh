@@ -24,12 +24,12 @@ io        neat net fx evo
 research  neat net fx evo io
 # the C API, the game runtime: the core only
 capi      public neat net fx evo io
-# OpenGL drawing, EGL contexts: the core only
-render    neat net fx evo io
 # shader generator over the model; never GL
-shader    neat net fx evo
-# image exports over render and the core
-export    neat net fx evo io render
+shader    neat net fx
+# OpenGL drawing, EGL contexts, the GPU simulation: the core and the generated shaders
+render    neat net fx evo io shader
+# image and engine exports over render, shader and the core
+export    neat net fx evo io shader render
 # the evolution session, no GUI: the core only
 iec       neat net fx evo io
 # the editor: all but cli

@@ -1,0 +1,90 @@
+// `neatfx export glsl|unity|unreal FILE -o OUT` (one generated source file) and `neatfx export
+// godot FILE -o DIR` (a Godot 3 scene and its files): the effect in a game engine or on the GPU,
+// its network still live. Back ends: src/shader/; the Godot scene: src/export/godot.h.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "cli/commands.h"
+#include "cli/render_cli_util.h"
+#include "export/godot.h"
+#include "io/atomic_write.h"
+#include "shader/generate.h"
+
+namespace neatfx::cli {
+
+namespace {
+
+struct ExportOptions {
+    std::string input, out;
+    uint32_t seed = 1;
+    std::string size = "512x512";
+    std::string camera;
+};
+
+int run_single(shader::Backend backend, const ExportOptions& o) {
+    const std::string cmd = "export " + std::string(shader::backend_name(backend));
+    auto file = load_for_render(cmd.c_str(), o.input);
+    if (!file) return 1;
+    if (const std::string bad = check_output_path(o.out); !bad.empty()) return fail_with(cmd.c_str(), bad);
+    try {
+        const std::string source = shader::generate(file->effect, backend, o.seed);
+        if (const std::string err = io::write_file_atomic(o.out, source); !err.empty())
+            return fail_with(cmd.c_str(), err);
+    } catch (const shader::GenerateError& e) {
+        return fail_with(cmd.c_str(), o.input + ": " + e.what());
+    }
+    std::printf("wrote %s\n", o.out.c_str());
+    return 0;
+}
+
+int run_godot(const ExportOptions& o) {
+    constexpr const char* kCmd = "export godot";
+    auto file = load_for_render(kCmd, o.input);
+    if (!file) return 1;
+    exports::GodotRequest request;
+    request.folder = o.out;
+    request.seed = o.seed;
+    request.texture_dir = std::filesystem::path(o.input).parent_path();
+    const auto size = parse_size(o.size);
+    if (!size) return fail_with(kCmd, "--size \"" + o.size + "\": expected WxH, each side 1..8192 pixels");
+    request.width = size->first;
+    request.height = size->second;
+    if (!o.camera.empty()) {
+        request.camera = parse_camera(o.camera);
+        if (!request.camera) return fail_with(kCmd, "--camera \"" + o.camera + "\": expected yaw,pitch,dist (dist > 0)");
+    }
+    const exports::GodotResult r = exports::export_godot(file->effect, request);
+    for (const std::string& w : r.warnings) std::fprintf(stderr, "neatfx %s: warning: %s\n", kCmd, w.c_str());
+    if (!r.error.empty()) return fail_with(kCmd, o.input + ": " + r.error);
+    for (const std::string& f : r.files) std::printf("wrote %s\n", f.c_str());
+    return 0;
+}
+
+}  // namespace
+
+void register_export(CLI::App& app) {
+    auto* group = app.add_subcommand("export", "Export an effect to a game engine or the GPU as generated shader code");
+    group->require_subcommand(1);
+    for (int b = 0; b < shader::kBackendCount; ++b) {
+        const auto backend = static_cast<shader::Backend>(b);
+        auto o = std::make_shared<ExportOptions>();
+        const bool godot = backend == shader::Backend::Godot;
+        static const char* const kHelp[] = {
+            "GLSL 4.3 compute shader of the GPU simulation (OUT: a .comp file)",
+            "Godot 3 scene: a Particles node with the generated shaders (OUT: a folder, made if missing)",
+            "HLSL for Unity VFX Graph Custom HLSL blocks (OUT: a .hlsl file)",
+            "HLSL for Unreal Niagara Custom HLSL nodes (OUT: a .hlsl file)"};
+        auto* cmd = group->add_subcommand(std::string(shader::backend_name(backend)), kHelp[b]);
+        cmd->add_option("file", o->input, "Effect file (.neatfx)")->required();
+        cmd->add_option("-o,--output", o->out, godot ? "Output folder" : "Output file")->required();
+        cmd->add_option("--seed", o->seed, "Seed of the particles' random draws")->capture_default_str();
+        if (godot) {
+            cmd->add_option("--size", o->size, "Preview window WxH, pixels")->capture_default_str();
+            cmd->add_option("--camera", o->camera, "Preview camera yaw,pitch,dist (default: auto-framed as neatfx render)");
+        }
+        cmd->callback([o, backend, godot] { throw CLI::RuntimeError(godot ? run_godot(*o) : run_single(backend, *o)); });
+    }
+}
+
+}  // namespace neatfx::cli

@@ -1,0 +1,25 @@
+// The back ends behind shader::generate (shader/generate.h), one file each; internal to shader/.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "fx/effect.h"
+#include "shader/effect_code.h"
+
+namespace neatfx::shader {
+
+/// The header comment every generated file starts with (`comment` is "//"): what made it, the
+/// class, network and layout, and every setting the code reads, by its schema row.
+std::string file_header(const fx::Effect& effect, const std::string& what, const Settings& used);
+
+std::string generate_glsl(const fx::Effect& effect, uint32_t seed);
+std::string generate_godot(const fx::Effect& effect, uint32_t seed);
+std::string generate_unity(const fx::Effect& effect, uint32_t seed);
+std::string generate_unreal(const fx::Effect& effect, uint32_t seed);
+
+/// What Godot 3's Particles node cannot do for these settings ("" when it can): a stream and
+/// bursts at once, bursts closer than the longest life, an effect that emits nothing.
+std::string godot_emission_problem(const fx::EffectSettings& s);
+
+}  // namespace neatfx::shader

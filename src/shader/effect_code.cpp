@@ -1,0 +1,223 @@
+// The shared parts of generated effect code (shader/effect_code.h), line for line the update of
+// fx/system_update.cpp for one element and the spawn of fx/system.cpp and fx/shapes.cpp.
+#include "shader/effect_code.h"
+
+#include <algorithm>
+#include <array>
+
+#include "net/activation.h"
+#include "shader/literal.h"
+#include "shader/network.h"
+
+namespace neatfx::shader {
+
+using fx::Input;
+using fx::Output;
+
+std::string Settings::get(std::string_view key) {
+    const fx::SettingField* f = fx::find_setting(key);
+    if (f == nullptr || f->type != fx::FieldType::Number)
+        throw GenerateError("the generator reads an unknown number setting \"" + std::string(key) + "\"");
+    if (std::find(used.begin(), used.end(), f) == used.end()) used.push_back(f);
+    if (named) return parameter_name(*f);
+    return literal(static_cast<float>(fx::field_value(*values, *f)), "settings." + std::string(key));
+}
+
+std::string parameter_name(const fx::SettingField& field) { return "nfx_" + identifier(field.key); }
+
+std::string parameter_comment(const fx::SettingField& field, const fx::EffectSettings& values) {
+    const std::string key(field.key);
+    std::string c = key + " = " + literal(static_cast<float>(fx::field_value(values, field)), key);
+    if (!field.unit.empty()) c += " " + std::string(field.unit);
+    return c + " (" + literal(static_cast<float>(field.lo), key) + ".." +
+           literal(static_cast<float>(field.hi), key) + "): " + std::string(field.label);
+}
+
+net::Program effect_program(const fx::Effect& effect) {
+    return net::compile(effect.genome, fx::effect_layout(effect).io_names());
+}
+
+std::string unsupported_effect(const fx::Effect& effect, bool trail_heads) {
+    switch (effect.cls) {
+        case fx::EffectClass::Generic: break;
+        case fx::EffectClass::Trail:
+            if (!trail_heads) return "the trail class (trail points dropped behind every particle)";
+            break;
+        case fx::EffectClass::Beam: return "the beam class (curves through moving control points)";
+        case fx::EffectClass::Plane: return "the plane class (quads of four coupled corners)";
+    }
+    if (effect_program(effect).num_state_slots > 0)
+        return "recurrent connections (per-particle network state)";
+    return {};
+}
+
+void write_hash(Writer& w, const std::string& state) {
+    const std::string k = uint_literal(73244475u), s16 = uint_literal(16);
+    w.line(state + " = ((" + state + " >> " + s16 + ") ^ " + state + ") * " + k + ";");
+    w.line(state + " = ((" + state + " >> " + s16 + ") ^ " + state + ") * " + k + ";");
+    w.line(state + " = (" + state + " >> " + s16 + ") ^ " + state + ";");
+}
+
+void write_random(Writer& w, const std::string& out, const std::string& state) {
+    write_hash(w, state);
+    w.line("float " + out + " = float(" + state + " >> " + uint_literal(8) + ") * " +
+           literal(1.0f / 16777216.0f, "2^-24") + ";");
+}
+
+void write_spawn(Writer& w, Settings& s, const fx::Effect& effect, const std::string& state) {
+    const std::string v3 = w.vec(3);
+    const std::string two_pi = literal(6.2831853f, "2 pi"), third = literal(1.0f / 3.0f, "1/3");
+    write_random(w, "u_ttl", state);
+    w.line("float ttl = " + s.get("ttl_min") + " + (" + s.get("ttl_max") + " - " + s.get("ttl_min") +
+           ") * u_ttl;");
+    write_random(w, "u_rnd", state);
+    w.line("float rnd = u_rnd * 2.0 - 1.0;");
+    const std::string sx = s.get("shape_size.x"), sy = s.get("shape_size.y"), sz = s.get("shape_size.z");
+    auto draws = [&](int n) {
+        for (int k = 0; k < n; ++k) write_random(w, "u_s" + std::to_string(k), state);
+    };
+    auto direction = [&] {  // uniform on the unit sphere (Archimedes), as fx/shapes.cpp
+        w.line("float dir_z = u_s0 * 2.0 - 1.0;");
+        w.line("float dir_phi = " + two_pi + " * u_s1;");
+        w.line("float dir_r = sqrt(max(0.0, 1.0 - dir_z * dir_z));");
+        w.line(v3 + " dir = " + v3 + "(dir_r * cos(dir_phi), dir_r * sin(dir_phi), dir_z);");
+    };
+    w.line("// generation shape: " + std::string(fx::shape_name(effect.settings.shape)));
+    switch (effect.settings.shape) {
+        case fx::Shape::Point: w.line(v3 + " p = " + v3 + "(0.0, 0.0, 0.0);"); break;
+        case fx::Shape::Sphere:
+            draws(3);
+            direction();
+            w.line(v3 + " p = dir * (" + sx + " * pow(u_s2, " + third + "));");
+            break;
+        case fx::Shape::SphereSurface:
+            draws(2);
+            direction();
+            w.line(v3 + " p = dir * " + sx + ";");
+            break;
+        case fx::Shape::Box:
+            draws(3);
+            w.line(v3 + " p = " + v3 + "(" + sx + " * (u_s0 * 2.0 - 1.0), " + sy + " * (u_s1 * 2.0 - 1.0), " +
+                   sz + " * (u_s2 * 2.0 - 1.0));");
+            break;
+        case fx::Shape::Disk:
+            draws(2);
+            w.line("float disk_r = " + sx + " * sqrt(u_s0);");
+            w.line("float disk_phi = " + two_pi + " * u_s1;");
+            w.line(v3 + " p = " + v3 + "(disk_r * cos(disk_phi), 0.0, disk_r * sin(disk_phi));");
+            break;
+        case fx::Shape::Ring:
+            draws(1);
+            w.line("float ring_phi = " + two_pi + " * u_s0;");
+            w.line(v3 + " p = " + v3 + "(" + sx + " * cos(ring_phi), 0.0, " + sx + " * sin(ring_phi));");
+            break;
+        case fx::Shape::Line:
+            draws(1);
+            w.line(v3 + " p = " + v3 + "(" + sx + ", " + sy + ", " + sz + ") * (u_s0 * 2.0 - 1.0);");
+            break;
+        case fx::Shape::Cone:
+            draws(3);
+            w.line("float cone_h = pow(u_s0, " + third + ");");
+            w.line("float cone_r = " + sx + " * cone_h * sqrt(u_s1);");
+            w.line("float cone_phi = " + two_pi + " * u_s2;");
+            w.line(v3 + " p = " + v3 + "(cone_r * cos(cone_phi), " + sy + " * cone_h, cone_r * sin(cone_phi));");
+            break;
+    }
+}
+
+void write_update(Writer& w, Settings& s, const fx::Effect& effect, const net::Program& program) {
+    const fx::NetworkLayout layout = fx::effect_layout(effect);
+    const std::string v3 = w.vec(3), v4 = w.vec(4);
+    std::vector<std::string> inputs;
+    for (const Input port : layout.inputs) {
+        switch (port) {
+            case Input::Px: inputs.push_back("p.x"); break;
+            case Input::Py: inputs.push_back("p.y"); break;
+            case Input::Pz: inputs.push_back("p.z"); break;
+            case Input::Dc: inputs.push_back("length(p)"); break;
+            case Input::Dt:
+                inputs.push_back("length(p - " + v3 + "(" + s.get("beam_target.x") + ", " +
+                                 s.get("beam_target.y") + ", " + s.get("beam_target.z") + "))");
+                break;
+            case Input::Age: inputs.push_back("age / ttl"); break;
+            case Input::Rnd: inputs.push_back("rnd"); break;
+            case Input::T: inputs.push_back("time"); break;
+        }
+    }
+    w.line("// the network: " + std::to_string(program.nodes.size()) + " computed nodes, " +
+           std::to_string(program.num_edges()) + " connections");
+    const std::vector<std::string> outs = write_network(w, program, inputs);
+    std::array<std::string, fx::kOutputCount> o;
+    for (size_t k = 0; k < layout.outputs.size(); ++k) o[static_cast<size_t>(layout.outputs[k])] = outs[k];
+
+    // f bounds an output: tanh when the output activation can leave [-1, 1], else a clamp.
+    const bool squash = !net::within_unit(effect.genome.output_activation);
+    w.line(std::string("// bounded outputs: f = ") + (squash ? "tanh" : "clamp to [-1, 1]") + ", NaN -> 0");
+    auto bound = [&](Output port, const std::string& name) {
+        const std::string x = nan_to_zero(o[static_cast<size_t>(port)]);
+        if (squash) write_tanh(w, name, x, name + "_");
+        else w.line("float " + name + " = clamp(" + x + ", -1.0, 1.0);");
+    };
+    const std::string ms = s.get("max_speed");
+    w.line("float st = " + s.get("speed_scale") + " * dt;");
+    if (effect.settings.velocity_frame == fx::VelocityFrame::Cartesian) {
+        bound(Output::Vx, "f_vx");
+        bound(Output::Vy, "f_vy");
+        bound(Output::Vz, "f_vz");
+        w.line(v3 + " v = " + v3 + "(f_vx * " + ms + ", f_vy * " + ms + ", f_vz * " + ms + ");");
+    } else {  // (out, along, around) -> x, y, z about the vertical axis
+        const bool sphere = effect.settings.velocity_frame == fx::VelocityFrame::Sphere;
+        bound(sphere ? Output::Vs : Output::Vr, "f_first");
+        bound(Output::Va, "f_along");
+        bound(Output::Vt, "f_around");
+        w.line(v3 + " axis = " + v3 + "(0.0, 1.0, 0.0);");
+        w.line(v3 + " radial = p - axis * dot(p, axis);");
+        w.line("float radial_len = length(radial);");
+        w.line(v3 + " out_dir = radial_len > 1.0e-06 ? radial * (1.0 / radial_len) : " + v3 + "(1.0, 0.0, 0.0);");
+        w.line(v3 + " around = cross(axis, out_dir);");
+        if (sphere) {
+            w.line("float centre_len = length(p);");
+            w.line(v3 + " first = centre_len > 1.0e-06 ? p * (1.0 / centre_len) : axis;");
+        } else {
+            w.line(v3 + " first = out_dir;");
+        }
+        w.line(v3 + " v = first * (f_first * " + ms + ") + axis * (f_along * " + ms + ") + around * (f_around * " + ms + ");");
+    }
+    w.line("p += st * v;");
+    w.line("// gravity: V.y -= g * age");
+    w.line("float fall = " + s.get("gravity") + " * age;");
+    w.line("v.y -= fall;");
+    w.line("p.y -= st * fall;");
+    bound(Output::R, "f_r");
+    bound(Output::G, "f_g");
+    bound(Output::B, "f_b");
+    const std::string ps = s.get("particle_size");
+    if (layout.has(Output::Size)) {
+        bound(Output::Size, "f_size");
+        w.line("float size = " + ps + " * (1.0 + f_size);");
+    } else {
+        w.line("float size = " + ps + ";");
+    }
+    if (layout.has(Output::A)) {
+        bound(Output::A, "f_a");
+        w.line("float alpha = (f_a + 1.0) * 0.5;");
+    } else {
+        w.line("float alpha = 1.0;");
+    }
+    w.line("// life curves: smoothstep fade in and out, size linear from size_start to size_end");
+    const std::string fi = s.get("fade_in"), fo = s.get("fade_out");
+    w.line("float life = clamp(age / ttl, 0.0, 1.0);");
+    w.line("float fade = 1.0;");
+    w.line("if (" + fi + " > 0.0 && life < " + fi + ") {");
+    w.line("    float fade_x = life / " + fi + ";");
+    w.line("    fade *= fade_x * fade_x * (3.0 - 2.0 * fade_x);");
+    w.line("}");
+    w.line("if (" + fo + " > 0.0 && life > 1.0 - " + fo + ") {");
+    w.line("    float fade_x = (1.0 - life) / " + fo + ";");
+    w.line("    fade *= fade_x * fade_x * (3.0 - 2.0 * fade_x);");
+    w.line("}");
+    w.line("size *= " + s.get("size_start") + " + (" + s.get("size_end") + " - " + s.get("size_start") + ") * life;");
+    w.line(v4 + " colour = " + v4 + "((f_r + 1.0) * 0.5, (f_g + 1.0) * 0.5, (f_b + 1.0) * 0.5, alpha * fade);");
+}
+
+}  // namespace neatfx::shader

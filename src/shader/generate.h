@@ -1,0 +1,69 @@
+// The shader generator: an effect's compiled network and update rule as source code for a GPU or
+// a game engine, always generated, never kept by hand. Back ends: a GLSL 4.3 compute shader (the
+// GPU simulation of render/gpu_system.h), Godot 3 particle shaders, and HLSL for Unity's VFX
+// Graph and Unreal's Niagara. What each can express and why: docs/architecture.md ("Generated
+// shaders"); the engine guides are in docs/engines/.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "fx/effect.h"
+#include "net/program.h"
+#include "shader/literal.h"
+
+namespace neatfx::shader {
+
+enum class Backend : uint8_t {
+    Glsl,     ///< GLSL 4.3 compute shader stepping particles in buffers (render/gpu_system.h)
+    Godot,    ///< Godot 3 (GLES3) `shader_type particles;` for a Particles node's ShaderMaterial
+    Unity,    ///< HLSL functions for Custom HLSL blocks of Unity's VFX Graph (Init and Update)
+    Unreal,   ///< HLSL bodies for Custom HLSL nodes of Unreal Niagara scratch-pad modules
+};
+inline constexpr int kBackendCount = 4;
+
+/// "glsl", "godot", "unity", "unreal".
+std::string_view backend_name(Backend backend);
+std::optional<Backend> backend_from_name(std::string_view name);
+
+/// "" if `backend` can express `effect`, else what it lacks, naming the feature
+/// ("godot: the beam class (curves through moving control points): Godot 3's Particles node
+/// has no trails, ribbons or quads").
+std::string unsupported(const fx::CheckedEffect& effect, Backend backend);
+
+/// The source for `effect`, seeding its spawn draws with `seed`. Throws GenerateError with the
+/// message of unsupported(), or naming a value that cannot be written.
+std::string generate(const fx::CheckedEffect& effect, Backend backend, uint32_t seed = 1);
+
+/// The contract between the GLSL back end and render/gpu_system.cpp: buffer bindings, the
+/// particle record (four vec4: position + size, colour + alpha, velocity + age, then time to
+/// live, random constant, alive 0/1 and one spare), the passes and the uniform names.
+namespace glsl {
+inline constexpr int kLocalSize = 64;          ///< invocations per work group
+inline constexpr int kParticleBinding = 0;     ///< std430 buffer of Particle records
+inline constexpr int kFreeBinding = 1;         ///< std430 { uint count; uint slots[]; }
+inline constexpr int kRecordFloats = 16;       ///< floats per Particle record (64 bytes)
+inline constexpr int kPassEmit = 0;            ///< u_emit new particles into free slots
+inline constexpr int kPassCommit = 1;          ///< one invocation: count -= the slots taken
+inline constexpr int kPassUpdate = 2;          ///< one step of every live particle
+}  // namespace glsl
+
+/// A GLSL 4.3 compute shader for tests: reads `program.num_inputs` floats per sample from
+/// binding 0, runs the generated network code and writes `num_outputs` floats per sample to
+/// binding 1; uniform uint u_count samples.
+std::string glsl_network_kernel(const net::Program& program);
+
+/// Godot 3 draw pass (`shader_type spatial;`): camera-facing billboards sized by the particle
+/// transform, the texture `glow` times COLOR, blended additively or by alpha; colours are
+/// converted to linear light unless the uniform `display_colours` is set (the preview scene,
+/// whose viewport keeps 3D linear).
+std::string godot_draw_shader(fx::BlendMode blend);
+
+/// Godot 3 canvas shader of the preview scene: neatfx's tone curve (render/renderer.h,
+/// tone_curve) with knee `knee` over the HDR viewport's additive light, added to `background`
+/// (rgb 0..1); with `tone_map` false it only shows the viewport (drawn over its background).
+std::string godot_tone_shader(float knee, bool tone_map, fx::Vec3 background);
+
+}  // namespace neatfx::shader
