@@ -8,6 +8,7 @@ add_executable(neatfx
   cmd_random.cpp
   cmd_mutate.cpp
   cmd_offspring.cpp
+  cmd_evolve_to.cpp
   cmd_cross.cpp
   cmd_validate.cpp
   cmd_info.cpp

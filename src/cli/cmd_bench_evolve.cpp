@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -27,6 +28,7 @@ struct EvolveCliOptions {
     bool json = false, no_render = false;
     int seeds = 3, generations = 20;
     uint64_t seed = 1;
+    double strength = 1.0;
     std::string targets = std::string(NEATFX_SOURCE_DIR) + "/bench/targets";
     std::string write_targets;
 };
@@ -120,6 +122,7 @@ int run_bench_evolve(const EvolveCliOptions& o) {
     eo.generations = o.generations;
     eo.seeds = o.seeds;
     eo.seed = o.seed;
+    eo.strength = o.strength;
     const research::EvolveFigures f = research::measure_evolvability(targets, judges, eo);
 
     nlohmann::ordered_json out = nlohmann::ordered_json::object();
@@ -152,13 +155,20 @@ int run_bench_evolve(const EvolveCliOptions& o) {
     for (int s = 0; s < research::kStrategyCount; ++s)
         rates[std::string(research::strategy_name(static_cast<research::Strategy>(s)))] = {
             {"duds", f.duds[static_cast<size_t>(s)]}, {"near_duplicates", f.near_duplicates[static_cast<size_t>(s)]}};
+    nlohmann::ordered_json latency = nlohmann::ordered_json::object();
+    for (int c = 0; c < fx::kEffectClassCount; ++c) {
+        const auto i = static_cast<size_t>(c);
+        latency[std::string(fx::class_name(static_cast<fx::EffectClass>(c)))] = {
+            {"reset", f.reset_ms[i]}, {"new_generation_fresh", f.generation_ms_fresh[i]},
+            {"new_generation_after_30", f.generation_ms_30[i]}};
+    }
+    latency["threads"] = std::thread::hardware_concurrency();
     out["overall"] = {{"closed_after_10", per_strategy(mean10, f.judges)},
                       {"closed_after_20", per_strategy(mean20, f.judges)},
                       {"gap_after_20", per_strategy(gap, f.judges)},
                       {"gap_offspring_over_random", ratio},
                       {"candidates", rates},
-                      {"latency_ms", {{"reset", f.reset_ms}, {"new_generation_fresh", f.generation_ms_fresh},
-                                      {"new_generation_after_30", f.generation_ms_30}}}};
+                      {"latency_ms", latency}};
     if (o.json) {
         std::printf("%s\n", out.dump(2).c_str());
         return 0;
@@ -175,8 +185,12 @@ int run_bench_evolve(const EvolveCliOptions& o) {
                     mean20[2][j], ratio[f.judges[j]].get<double>());
     std::printf("duds %.3f %.3f %.3f, near-duplicates %.3f %.3f %.3f (offspring, mutation, random)\n", f.duds[0],
                 f.duds[1], f.duds[2], f.near_duplicates[0], f.near_duplicates[1], f.near_duplicates[2]);
-    std::printf("latency: reset %.2f ms, new generation %.2f ms fresh, %.2f ms after 30 generations\n", f.reset_ms,
-                f.generation_ms_fresh, f.generation_ms_30);
+    for (int c = 0; c < fx::kEffectClassCount; ++c) {
+        const auto i = static_cast<size_t>(c);
+        std::printf("latency %-8s reset %6.1f ms, new generation %6.1f ms fresh, %6.1f ms after 30 generations\n",
+                    std::string(fx::class_name(static_cast<fx::EffectClass>(c))).c_str(), f.reset_ms[i],
+                    f.generation_ms_fresh[i], f.generation_ms_30[i]);
+    }
     return 0;
 }
 
@@ -190,6 +204,8 @@ void register_bench_evolve(CLI::App& bench) {
     cmd->add_option("--seed", o->seed, "Seed of the first run");
     cmd->add_option("--targets", o->targets, "Folder of the target files")->capture_default_str();
     cmd->add_option("--write-targets", o->write_targets, "Write the targets' files to DIR and exit");
+    cmd->add_option("--strength", o->strength, "The designer's strength for the offspring (1: the editor's default)")
+        ->check(CLI::Range(0.01, 100.0));
     cmd->add_flag("--no-render", o->no_render, "Judge by the descriptor only (no OpenGL)");
     cmd->add_flag("--json", o->json, "Print JSON");
     cmd->callback([o] { throw CLI::RuntimeError(run_bench_evolve(*o)); });

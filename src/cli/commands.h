@@ -26,6 +26,8 @@ void register_random(CLI::App& app);
 void register_mutate(CLI::App& app);
 void register_cross(CLI::App& app);
 void register_offspring(CLI::App& app);
+/// `neatfx evolve-to` (src/cli/cmd_evolve_to.cpp).
+void register_evolve_to(CLI::App& app);
 void register_validate(CLI::App& app);
 void register_info(CLI::App& app);
 

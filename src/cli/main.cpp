@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
     neatfx::cli::register_random(app);
     neatfx::cli::register_mutate(app);
     neatfx::cli::register_offspring(app);
+    neatfx::cli::register_evolve_to(app);
     neatfx::cli::register_cross(app);
     neatfx::cli::register_validate(app);
     neatfx::cli::register_info(app);

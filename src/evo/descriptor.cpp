@@ -19,6 +19,7 @@ struct Point {  // one drawn point: an element or a trail point
     float r, g, b;
     float alpha;
     float size;  ///< drawn size, units
+    float weight = 1.0f;  ///< drawn points it stands for (trail points are subsampled)
 };
 
 struct Mover {  // one element with its motion and life
@@ -56,6 +57,14 @@ fx::CheckedEffect thinned(const fx::CheckedEffect& effect, uint32_t cap, double*
             s.max_particles = std::max<uint32_t>(1, static_cast<uint32_t>(std::ceil(s.max_particles * f)));
             break;
         }
+    }
+    // The System allocates for max_particles: no more than the run can have alive at once (the
+    // stream over the longest life, and every burst that can overlap), so the cap never binds
+    // sooner than it did and a large budget costs no allocation.
+    if (e.cls != fx::EffectClass::Beam) {
+        const double bursts = s.burst_interval > 0.0f ? std::ceil(s.ttl_max / s.burst_interval) + 1.0 : 1.0;
+        const double most = s.emission_rate * s.ttl_max + s.burst_count * bursts;
+        s.max_particles = static_cast<uint32_t>(std::clamp(std::ceil(most * 1.1) + 8.0, 1.0, static_cast<double>(s.max_particles)));
     }
     return fx::CheckedEffect::check_or_throw(std::move(e));
 }
@@ -120,7 +129,7 @@ Snapshot snapshot(const std::vector<Point>& points, const std::vector<Mover>& mo
         s.colour[1] += q.g * w;
         s.colour[2] += q.b * w;
         s.brightness += std::max(q.r, std::max(q.g, q.b)) * q.alpha * w;
-        s.coverage += std::min(1.0f, std::max(q.r, std::max(q.g, q.b))) * std::clamp(q.alpha, 0.0f, 1.0f) * q.size * q.size;
+        s.coverage += std::min(1.0f, std::max(q.r, std::max(q.g, q.b))) * std::clamp(q.alpha, 0.0f, 1.0f) * q.size * q.size * q.weight;
     }
     // Shape: centroid, covariance, its eigenvalues.
     double c[3] = {0, 0, 0};
@@ -190,6 +199,9 @@ Snapshot snapshot(const std::vector<Point>& points, const std::vector<Mover>& mo
     return s;
 }
 
+/// Trail points a snapshot reads at most (a subsample beyond; the cost of trails' descriptors).
+constexpr size_t kMaxTrailPoints = 1200;
+
 /// The drawn points and the moving elements of `sys` now (system space, velocities with S).
 void gather(const fx::System& sys, std::vector<Point>& points, std::vector<Mover>& movers, bool* finite) {
     points.clear();
@@ -212,11 +224,15 @@ void gather(const fx::System& sys, std::vector<Point>& points, std::vector<Mover
         movers.push_back({p, v, life, visibility});
     }
     if (sys.effect_class() == fx::EffectClass::Trail) {
+        // Every stride-th trail point, so the snapshot reads at most about kMaxTrailPoints.
+        size_t total = 0;
+        for (size_t o = 0; o < sys.count(); ++o) total += sys.trail_count(o);
+        const size_t stride = std::max<size_t>(1, (total + kMaxTrailPoints - 1) / kMaxTrailPoints);
         for (size_t o = 0; o < sys.count(); ++o)
-            for (size_t k = 0; k < sys.trail_count(o); ++k) {
+            for (size_t k = o % stride; k < sys.trail_count(o); k += stride) {
                 const fx::TrailPoint t = sys.trail_point(o, k);
                 if (std::isfinite(t.position.x + t.position.y + t.position.z))
-                    points.push_back({t.position, t.r, t.g, t.b, t.alpha, t.size});
+                    points.push_back({t.position, t.r, t.g, t.b, t.alpha, t.size, static_cast<float>(stride)});
             }
     }
 }

@@ -13,8 +13,11 @@ namespace neatfx::evo {
 
 namespace {
 
+/// The picks' target steps run from 1/kStepLadder to kStepLadder times the strength's step.
+constexpr double kStepLadder = 3.0;
+
 /// Describes every candidate, on the pool's threads when there is one.
-std::vector<Descriptor> describe_all(const std::vector<EffectAsset>& cands, net::ThreadPool* pool) {
+std::vector<Descriptor> describe_all(std::span<const EffectAsset> cands, net::ThreadPool* pool) {
     std::vector<Descriptor> out(cands.size());
     if (pool && pool->size() > 1) {
         pool->run(cands.size(), [&](size_t i, size_t) { out[i] = describe(cands[i].effect); });
@@ -26,14 +29,16 @@ std::vector<Descriptor> describe_all(const std::vector<EffectAsset>& cands, net:
 
 /// Greedy farthest-point picks: each next pick is the candidate whose nearest already-chosen
 /// neighbour (the `anchors` count as chosen) is farthest, weighted by how close its step from
-/// its parent is to the target (`step_score`, 0..1, 1 = on target; all 1 for resets) and by its
+/// its parent (`rel_step`, in units of the target step; empty for resets) is to the pick's rung of
+/// a ladder from 1/kStepLadder to kStepLadder times the target (some subtle, some bold), and by its
 /// motion kind: a kind already shown weighs half per time shown, a blob a quarter and a straight
 /// line (over 85% of the spread along one axis) a half (far-apart picks alone favour outliers,
 /// which are mostly straight jets and blobs). Every group in `group` (e.g. the mutants of one
-/// parent) gets a pick before any gets a second, while there are picks to give.
+/// parent) gets a pick before any gets a second, while there are picks to give. A candidate
+/// within `min_gap` of a pick (or an anchor) is a near-copy and never picked.
 std::vector<size_t> spread_picks(const std::vector<Descriptor>& d, const std::vector<bool>& ok,
-                                 const std::vector<double>& step_score, const std::vector<const Descriptor*>& anchors,
-                                 const std::vector<size_t>& group, size_t count) {
+                                 const std::vector<double>& rel_step, const std::vector<const Descriptor*>& anchors,
+                                 const std::vector<size_t>& group, double min_gap, size_t count) {
     const size_t groups = group.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
     std::vector<bool> covered(groups, false);
     size_t uncovered = 0;  // groups with a good candidate and no pick yet
@@ -55,13 +60,19 @@ std::vector<size_t> spread_picks(const std::vector<Descriptor>& d, const std::ve
         size_t best = d.size();
         double best_score = -1.0;
         for (size_t i = 0; i < d.size(); ++i) {
-            if (taken[i] || !ok[i]) continue;
+            if (taken[i] || !ok[i] || nearest[i] < min_gap) continue;
             if (uncovered > 0 && covered[group[i]]) continue;
             const double spread = std::isinf(nearest[i]) ? 1e6 : nearest[i];
             const auto k = static_cast<size_t>(kind[i]);
             const double kind_weight = std::ldexp(kind[i] == MotionKind::Blob ? 0.25 : 1.0, -shown[k]) *
                                        (d[i].at.back().anisotropy > 0.85f ? 0.5 : 1.0);
-            const double score = spread * step_score[i] * kind_weight;
+            double step_score = 1.0;  // 1 on the pick's rung of the ladder
+            if (!rel_step.empty()) {
+                const double j = count > 1 ? 2.0 * static_cast<double>(picks.size()) / static_cast<double>(count - 1) - 1.0 : 0.0;
+                const double rung = std::exp(std::log(kStepLadder) * j);
+                step_score = std::exp(-std::pow(std::log(rel_step[i] / rung), 2) / 0.5);
+            }
+            const double score = spread * step_score * kind_weight;
             if (score > best_score) best_score = score, best = i;
         }
         if (best == d.size()) break;
@@ -73,6 +84,12 @@ std::vector<size_t> spread_picks(const std::vector<Descriptor>& d, const std::ve
     }
     return picks;
 }
+
+/// Refine (weights only) steps this share of the strength's step: small, still above the floor.
+constexpr double kRefineStep = 0.5;
+
+/// Resets: two picks closer than this (a typical noise floor, bench/targets) are near-copies.
+constexpr double kResetGap = 0.1;
 
 }  // namespace
 
@@ -100,53 +117,71 @@ std::vector<EffectAsset> diverse_offspring(std::span<const EffectAsset> parents,
     if (parents.empty()) throw BreedError("offspring: no parent");
     if (!(o.step > 0.0) || !std::isfinite(o.step)) throw BreedError("offspring: step must be finite and > 0");
     Rng rng(seed);
-    // The pool: mutants of each parent in turn, and (with several parents) crossovers of random
-    // pairs, each at a strength spread log-uniformly around the designer's, so the behaviour
-    // steps cover the target from both sides.
-    std::vector<EffectAsset> cands;
-    std::vector<size_t> parent_of;  // the parent a candidate's step is measured from
-    std::vector<size_t> group;      // the mutants of parent p are group p, the crossovers group P
-    const size_t n = std::max(o.pool, count);
-    for (size_t k = 0; k < n; ++k) {
-        BreedSettings b = breed;
-        b.strength = std::clamp(breed.strength * std::exp(rng.uniform(std::log(0.35), std::log(2.5))) * o.step, 0.02, 100.0);
-        const bool cross = parents.size() > 1 && k % 3 == 2;
-        if (cross) {
-            cands.push_back(offspring(parents, b, rng.next()));
-            size_t from = 0;
-            for (size_t p = 0; p < parents.size(); ++p)
-                if (!cands.back().lineage.parents.empty() && parents[p].lineage.id == cands.back().lineage.parents[0]) from = p;
-            parent_of.push_back(from);
-            group.push_back(parents.size());
-        } else {
-            const size_t p = k % parents.size();
-            cands.push_back(mutate(parents[p], b, rng.next()));
-            parent_of.push_back(p);
-            group.push_back(p);
-        }
-    }
-    const std::vector<Descriptor> d = describe_all(cands, pool);
     std::vector<Descriptor> pd;
     std::vector<double> floor;
     for (const auto& p : parents) {
         pd.push_back(describe(p.effect));
         floor.push_back(std::max(noise_floor(p.effect), 1e-3));
     }
-    std::vector<bool> ok(d.size());
-    std::vector<double> score(d.size());
-    for (size_t i = 0; i < d.size(); ++i) {
-        const size_t p = parent_of[i];
-        const double step = descriptor_distance(d[i], pd[p]);
-        const double target = kStepFloors * o.step * floor[p];
-        ok[i] = *dud_reason(d[i]) == '\0' && step > floor[p];  // no duds, no copies of the parent
-        score[i] = std::exp(-std::pow(std::log(step / target), 2) / 0.5);  // 1 on target
+    // The pool: mutants of each parent in turn, and (with several parents) crossovers of random
+    // pairs, each at a strength spread log-uniformly around the designer's, so the behaviour
+    // steps cover the target from both sides. A pool with too few that show a change (small
+    // weight-only steps of refine) is followed by one at twice the strength, up to kMaxPools.
+    constexpr int kMaxPools = 3;
+    std::vector<EffectAsset> cands;
+    std::vector<size_t> parent_of;  // the parent a candidate's step is measured from
+    std::vector<size_t> group;      // the mutants of parent p are group p, the crossovers group P
+    std::vector<Descriptor> d;
+    std::vector<bool> ok;
+    std::vector<double> rel, step;
+    size_t good = 0;
+    const size_t n = std::max(o.pool, count);
+    for (int round = 0; round < kMaxPools && good < count; ++round) {
+        const size_t first = cands.size();
+        for (size_t k = 0; k < n; ++k) {
+            BreedSettings b = breed;
+            const double spread = std::exp(rng.uniform(std::log(0.2), std::log(4.0)));
+            b.strength = std::clamp(std::ldexp(breed.strength * spread * o.step, round), 0.02, 100.0);
+            const bool cross = parents.size() > 1 && k % 3 == 2;
+            if (cross) {
+                cands.push_back(offspring(parents, b, rng.next()));
+                size_t from = 0;
+                for (size_t p = 0; p < parents.size(); ++p)
+                    if (!cands.back().lineage.parents.empty() && parents[p].lineage.id == cands.back().lineage.parents[0]) from = p;
+                parent_of.push_back(from);
+                group.push_back(parents.size());
+            } else {
+                const size_t p = k % parents.size();
+                cands.push_back(mutate(parents[p], b, rng.next()));
+                parent_of.push_back(p);
+                group.push_back(p);
+            }
+        }
+        const std::vector<Descriptor> more = describe_all(std::span(cands).subspan(first), pool);
+        for (size_t i = first; i < cands.size(); ++i) {
+            d.push_back(more[i - first]);
+            const size_t p = parent_of[i];
+            step.push_back(descriptor_distance(d[i], pd[p]));
+            ok.push_back(*dud_reason(d[i]) == '\0' && step[i] > floor[p]);  // no duds, no copies
+            rel.push_back(step[i] / (kStepFloors * o.step * floor[p]));
+            good += ok.back();
+        }
     }
     std::vector<const Descriptor*> anchors;
     for (const auto& x : pd) anchors.push_back(&x);
-    std::vector<size_t> picks = spread_picks(d, ok, score, anchors, group, count);
-    // Not enough good ones (a parent whose every mutant is a dud): fill with the best of the rest.
-    for (size_t i = 0; picks.size() < count && i < cands.size(); ++i)
-        if (std::find(picks.begin(), picks.end(), i) == picks.end()) picks.push_back(i);
+    double gap = 0;  // the smallest parent noise floor: closer than that is a copy
+    for (double x : floor) gap = gap == 0 ? x : std::min(gap, x);
+    std::vector<size_t> picks = spread_picks(d, ok, rel, anchors, group, gap, count);
+    // Not enough good ones (a parent whose every mutant is a dud): fill with the rest, the ones
+    // that are no dud first, each kind by its step from the parent, largest first.
+    std::vector<size_t> rest;
+    for (size_t i = 0; i < cands.size(); ++i)
+        if (std::find(picks.begin(), picks.end(), i) == picks.end()) rest.push_back(i);
+    std::stable_sort(rest.begin(), rest.end(), [&](size_t a, size_t b) {
+        const bool da = *dud_reason(d[a]) != '\0', db = *dud_reason(d[b]) != '\0';
+        return da != db ? db : step[a] > step[b];
+    });
+    for (size_t i = 0; picks.size() < count && i < rest.size(); ++i) picks.push_back(rest[i]);
     std::vector<EffectAsset> out;
     for (size_t i : picks) out.push_back(std::move(cands[i]));
     return out;
@@ -175,7 +210,7 @@ std::vector<EffectAsset> diverse_reset(fx::EffectClass cls, const fx::EffectSett
             good += ok.back();
         }
     }
-    std::vector<size_t> picks = spread_picks(d, ok, std::vector<double>(d.size(), 1.0), {}, {}, count);
+    std::vector<size_t> picks = spread_picks(d, ok, std::vector<double>(d.size(), 1.0), {}, {}, kResetGap, count);
     for (size_t i = 0; picks.size() < count && i < cands.size(); ++i)
         if (std::find(picks.begin(), picks.end(), i) == picks.end()) picks.push_back(i);
     std::vector<EffectAsset> out;
@@ -195,7 +230,7 @@ std::vector<EffectAsset> editor_offspring(std::span<const EffectAsset> parents, 
     BreedSettings b = breed;
     b.strength = 1.0;  // the step is the variation's; the pool spreads the mutation strength
     VariationOptions o;
-    o.step = breed.strength;
+    o.step = breed.strength * (breed.refine ? kRefineStep : 1.0);
     return diverse_offspring(parents, count, b, o, seed, pool);
 }
 

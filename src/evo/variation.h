@@ -57,7 +57,8 @@ std::vector<EffectAsset> diverse_reset(fx::EffectClass cls, const fx::EffectSett
 
 /// The editor's offspring, which the CLI and the C API share: `count` children of `parents` at
 /// the designer's strength `breed.strength` (0: clones; 1: the default step; 0.5 small, 2 large
-/// change), picked by diverse_offspring from a pool of the default size.
+/// change; refine: weights only, at half that step), picked by diverse_offspring from a pool of
+/// the default size.
 std::vector<EffectAsset> editor_offspring(std::span<const EffectAsset> parents, size_t count,
                                           const BreedSettings& breed, uint64_t seed, net::ThreadPool* pool = nullptr);
 

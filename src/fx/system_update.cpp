@@ -221,10 +221,12 @@ void System::apply_life(size_t o0, size_t n, float st) {
     const size_t E = per_owner_, e0 = o0 * E;
     float* __restrict vy = col(Vy) + e0;
     float* __restrict py = col(Py) + e0;
-    for (size_t i = 0; i < n; ++i) {
-        const float fall = g * age_[o0 + i / E];
-        vy[i] -= fall;
-        py[i] -= st * fall;
+    for (size_t o = o0, i = 0; o < o0 + n / E; ++o) {
+        const float fall = g * age_[o];
+        for (size_t k = 0; k < E; ++k, ++i) {
+            vy[i] -= fall;
+            py[i] -= st * fall;
+        }
     }
 }
 
@@ -239,15 +241,20 @@ void System::apply_curves(size_t o0, size_t n) {
     float* __restrict size = col(Size) + e0;
     const bool net_alpha = layout_.has(Output::A), net_size = layout_.has(Output::Size);
     auto smooth = [](float x) { return x * x * (3.0f - 2.0f * x); };
-    for (size_t i = 0; i < n; ++i) {
-        const size_t o = o0 + i / E;
+    // x_in = life / fade_in and x_out = (1 - life) / fade_out, each capped at 1 (1 throughout
+    // when that fade is off), without branches in the loop.
+    const float in_scale = s.fade_in > 0.0f ? 1.0f / s.fade_in : 0.0f, in_bias = s.fade_in > 0.0f ? 0.0f : 1.0f;
+    const float out_scale = s.fade_out > 0.0f ? 1.0f / s.fade_out : 0.0f, out_bias = s.fade_out > 0.0f ? 0.0f : 1.0f;
+    const float grow0 = s.size_start, grow1 = s.size_end - s.size_start;
+    for (size_t o = o0, i = 0; o < o0 + n / E; ++o) {
         const float life = std::clamp(age_[o] / ttl_[o], 0.0f, 1.0f);
-        float a = 1.0f;
-        if (s.fade_in > 0.0f && life < s.fade_in) a *= smooth(life / s.fade_in);
-        if (s.fade_out > 0.0f && life > 1.0f - s.fade_out) a *= smooth((1.0f - life) / s.fade_out);
-        alpha[i] = (net_alpha ? alpha[i] : 1.0f) * a;
-        const float grow = s.size_start + (s.size_end - s.size_start) * life;
-        size[i] = (net_size ? size[i] : s.particle_size) * grow;
+        const float a = smooth(std::min(1.0f, life * in_scale + in_bias)) *
+                        smooth(std::min(1.0f, (1.0f - life) * out_scale + out_bias));
+        const float grow = grow0 + grow1 * life;
+        for (size_t k = 0; k < E; ++k, ++i) {
+            alpha[i] = (net_alpha ? alpha[i] : 1.0f) * a;
+            size[i] = (net_size ? size[i] : s.particle_size) * grow;
+        }
     }
 }
 

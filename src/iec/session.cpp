@@ -16,10 +16,6 @@
 
 namespace neatfx::iec {
 
-namespace {
-
-/// Well-formed UTF-8 (RFC 3629) without control characters, at most `max_bytes`: other bytes
-/// become '?', and a cut never splits a character. Keeps labels safe to write as JSON.
 std::string clean_text(const std::string& in, size_t max_bytes) {
     std::string out;
     const auto byte = [&](size_t i) { return i < in.size() ? static_cast<unsigned char>(in[i]) : 0u; };
@@ -44,6 +40,9 @@ std::string clean_text(const std::string& in, size_t max_bytes) {
     }
     return out;
 }
+
+namespace {
+
 
 std::string no_slot(int slot) { return "no candidate " + std::to_string(slot) + " (slots are 0..8)"; }
 
@@ -89,14 +88,16 @@ std::array<evo::EffectAsset, kCandidates> Session::random_candidates() {
 }
 
 std::array<evo::EffectAsset, kCandidates> Session::breed(std::span<const evo::EffectAsset> parents,
-                                                         bool keep_first) {
+                                                         bool keep_first, Steer steer) {
     // A candidate is a whole effect: offspring inherit their parents' settings (and mutate their
     // genes), and a kept parent is exactly the candidate that was picked.
     std::array<evo::EffectAsset, kCandidates> out;
     size_t slot = 0;
     if (keep_first) out[slot++] = parents[0];
-    std::vector<evo::EffectAsset> kids =
-        evo::editor_offspring(parents, out.size() - slot, state_.evolution, state_.rng.next(), pool_);
+    evo::BreedSettings b = state_.evolution;
+    if (steer == Steer::MoreLikeThis) b.strength /= 3.0;
+    if (steer == Steer::SurpriseMe) b.strength *= 4.0;
+    std::vector<evo::EffectAsset> kids = evo::editor_offspring(parents, out.size() - slot, b, state_.rng.next(), pool_);
     for (auto& k : kids) out[slot++] = std::move(k);
     return out;
 }
@@ -179,7 +180,7 @@ void Session::clear_selection() {
     changed();
 }
 
-std::string Session::new_generation() {
+std::string Session::new_generation(Steer steer) {
     if (cur().selection.empty()) return "select a candidate first";
     if (state_.generations.size() >= kMaxGenerations)
         return "this session holds the most generations it can; open the effect in a new session";
@@ -189,7 +190,7 @@ std::string Session::new_generation() {
     g.parent = state_.current;
     g.origin = Origin::Offspring;
     g.bred_from = cur().selection;
-    g.candidates = breed(parents, state_.evolution.keep_parent);
+    g.candidates = breed(parents, state_.evolution.keep_parent, steer);
     push_generation(std::move(g));
     return "";
 }
@@ -350,6 +351,7 @@ std::string Session::label(int index) const {
     }
     std::string s = head + " (from " + std::to_string(g.parent);
     if (g.bred_from.size() > 1) s += ", " + std::to_string(g.bred_from.size()) + " parents";
+    if (!g.source.empty()) s += ", " + g.source;  // "toward fire" (evolve_toward)
     return s + ")";
 }
 

@@ -92,6 +92,20 @@ struct HistoryEntry {
     bool current = false;
 };
 
+/// Well-formed UTF-8 (RFC 3629) without control characters, at most `max_bytes`: other bytes
+/// become '?', and a cut never splits a character. Keeps labels safe to write as JSON.
+std::string clean_text(const std::string& in, size_t max_bytes);
+
+/// How far a new generation moves from its parents, on top of the strength control.
+enum class Steer : uint8_t {
+    AsSet,        ///< the strength control's step
+    MoreLikeThis, ///< a third of it: variations close to the pick
+    SurpriseMe,   ///< four times it: far jumps
+};
+
+/// The most generations one evolve_toward run adds.
+inline constexpr int kMaxEvolveGenerations = 200;
+
 class Session {
 public:
     /// A session whose first generation (index 0, not undoable) is nine random minimal
@@ -110,13 +124,20 @@ public:
 
     // --- generations ------------------------------------------------------------------------
     /// Nine offspring of the selected candidates, as a new child of the current generation
-    /// (which becomes current, with an empty selection). One parent: NEAT mutation. Several:
-    /// each offspring is the NEAT crossover of a random pair of distinct parents, then mutated
-    /// (evo::offspring, one seed per slot from the session generator). keep_parent puts the first
-    /// selected parent, unchanged, in slot 0. Offspring take the session settings (except the
-    /// layout options, which stay their parent's).
-    /// "select a candidate first" when nothing is selected.
-    std::string new_generation();
+    /// (which becomes current, with an empty selection): keep_parent puts the first selected
+    /// parent, exactly as picked, in slot 0, and evo::editor_offspring gives the rest (mutants
+    /// of each parent and, with several, crossovers; picked to differ, at the strength's step;
+    /// docs/architecture.md, "Guided variation"). `steer` scales that step: MoreLikeThis explores
+    /// near the pick, SurpriseMe jumps far. "select a candidate first" when nothing is selected.
+    std::string new_generation(Steer steer = Steer::AsSet);
+    /// Evolves the nine toward `target` for `generations` generations (1..kMaxEvolveGenerations),
+    /// as a simulated designer would: each generation's candidate closest to it by the behaviour
+    /// descriptor is picked (and selected) and bred; a target of another class starts from a
+    /// reset of its class. The run is one branch of the tree, labelled "toward `name`", and one
+    /// undo step goes back to where it started. `closest` (optional) gets the distance of the
+    /// closest candidate after each generation. A sentence on misuse, else "".
+    std::string evolve_toward(const fx::CheckedEffect& target, int generations, const std::string& name,
+                              std::vector<double>* closest = nullptr);
     /// Nine new random minimal candidates of class cls() and settings(), as a new root.
     std::string reset();
     /// Makes generation `index` current (any past one; new_generation from there branches).
@@ -190,7 +211,7 @@ public:
 private:
     std::array<evo::EffectAsset, kCandidates> random_candidates();
     std::array<evo::EffectAsset, kCandidates> breed(std::span<const evo::EffectAsset> parents,
-                                                    bool keep_first);
+                                                    bool keep_first, Steer steer = Steer::AsSet);
     void push_generation(Generation g);
     std::string edit(std::span<const int> slots, const fx::EffectSettings& values, evo::SettingsPart part,
                      const std::string& what);

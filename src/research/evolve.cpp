@@ -8,6 +8,8 @@
 
 #include "evo/breed.h"
 #include "evo/reset.h"
+#include "evo/variation.h"
+#include "net/thread_pool.h"
 
 namespace neatfx::research {
 
@@ -19,16 +21,22 @@ double ms_since(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-std::vector<evo::EffectAsset> editor_offspring(const evo::EffectAsset& parent, size_t count, uint64_t seed) {
-    Rng rng(seed);
-    std::vector<evo::EffectAsset> out;
-    for (size_t k = 0; k < count; ++k)
-        out.push_back(evo::offspring(std::span<const evo::EffectAsset>(&parent, 1), {}, rng.next()));
-    return out;
+/// The pool the editor describes its breeding pools on (one thread per core).
+net::ThreadPool& shared_pool() {
+    static net::ThreadPool pool;
+    return pool;
 }
 
+std::vector<evo::EffectAsset> editor_offspring(const evo::EffectAsset& parent, size_t count, uint64_t seed,
+                                              double strength) {
+    evo::BreedSettings b;
+    b.strength = strength;
+    return evo::editor_offspring(std::span<const evo::EffectAsset>(&parent, 1), count, b, seed, &shared_pool());
+}
+
+/// The editor's reset: the first nine of every run, and the Random strategy's nine.
 std::vector<evo::EffectAsset> nine_random(fx::EffectClass cls, Rng& rng) {
-    return evo::reset_candidates(cls, fx::default_settings(cls), {}, 9, rng);
+    return evo::editor_reset(cls, fx::default_settings(cls), {}, 9, rng.next(), &shared_pool());
 }
 
 /// The selector: the designer's eye, the descriptor at its default resolution.
@@ -87,7 +95,10 @@ EvolveFigures measure_evolvability(const std::vector<Target>& targets, const std
                                    const EvolveOptions& o) {
     EvolveFigures f;
     for (const Judge& j : judges) f.judges.push_back(j.name);
-    const auto offspring = o.offspring ? o.offspring : editor_offspring;
+    const auto offspring = o.offspring ? o.offspring
+                                       : [&o](const evo::EffectAsset& p, size_t n, uint64_t seed) {
+                                             return editor_offspring(p, n, seed, o.strength);
+                                         };
     std::array<int, kStrategyCount> made{}, duds{}, near{};
     for (size_t ti = 0; ti < targets.size(); ++ti) {
         const Target& target = targets[ti];
@@ -181,22 +192,26 @@ EvolveFigures measure_evolvability(const std::vector<Target>& targets, const std
         f.duds[static_cast<size_t>(si)] = duds[static_cast<size_t>(si)] / n;
         f.near_duplicates[static_cast<size_t>(si)] = near[static_cast<size_t>(si)] / n;
     }
-    // Latency: a fresh parent, and one 30 generations into a session of offspring.
-    Rng rng(o.seed);
-    auto t0 = Clock::now();
-    std::vector<evo::EffectAsset> nine = nine_random(fx::EffectClass::Generic, rng);
-    f.reset_ms = ms_since(t0);
-    evo::EffectAsset parent = nine[0];
-    t0 = Clock::now();
-    std::vector<evo::EffectAsset> kids = offspring(parent, 8, rng.next());
-    f.generation_ms_fresh = ms_since(t0);
-    for (int g = 1; g < 30; ++g) {  // a designer picking some child each generation
-        parent = kids[static_cast<size_t>(g % 8)];
-        kids = offspring(parent, 8, rng.next());
+    // Latency per class: a reset, a fresh parent's offspring, and one 30 generations into a
+    // session of offspring.
+    for (int c = 0; c < fx::kEffectClassCount; ++c) {
+        const auto cls = static_cast<fx::EffectClass>(c);
+        Rng rng(o.seed + static_cast<uint64_t>(c));
+        auto t0 = Clock::now();
+        std::vector<evo::EffectAsset> nine = nine_random(cls, rng);
+        f.reset_ms[static_cast<size_t>(c)] = ms_since(t0);
+        evo::EffectAsset parent = nine[0];
+        t0 = Clock::now();
+        std::vector<evo::EffectAsset> kids = offspring(parent, 8, rng.next());
+        f.generation_ms_fresh[static_cast<size_t>(c)] = ms_since(t0);
+        for (int g = 1; g < 30; ++g) {  // a designer picking some child each generation
+            parent = kids[static_cast<size_t>(g % 8)];
+            kids = offspring(parent, 8, rng.next());
+        }
+        t0 = Clock::now();
+        kids = offspring(kids[3], 8, rng.next());
+        f.generation_ms_30[static_cast<size_t>(c)] = ms_since(t0);
     }
-    t0 = Clock::now();
-    kids = offspring(kids[3], 8, rng.next());
-    f.generation_ms_30 = ms_since(t0);
     return f;
 }
 

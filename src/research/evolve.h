@@ -38,6 +38,7 @@ struct EvolveOptions {
     int generations = 20;
     int seeds = 3;            ///< runs per target and strategy
     uint64_t seed = 1;
+    double strength = 1.0;  ///< the designer's strength control for the Offspring strategy
     /// The editor's offspring of one parent (slot 0 is the parent itself, added by the caller):
     /// `count` children; the default is the editor's operator.
     std::function<std::vector<evo::EffectAsset>(const evo::EffectAsset& parent, size_t count, uint64_t seed)>
@@ -57,8 +58,9 @@ struct EvolveFigures {
     std::vector<std::string> judges;
     std::vector<TargetFigures> targets;
     std::array<double, kStrategyCount> duds{}, near_duplicates{};  ///< shares of the new candidates
-    double generation_ms_fresh = 0, generation_ms_30 = 0;  ///< the Offspring strategy's eight, ms
-    double reset_ms = 0;                                   ///< nine random candidates, ms
+    /// Per class, ms on this machine's cores: the Offspring strategy's eight for a fresh parent
+    /// and for one 30 generations in, and the editor's reset.
+    std::array<double, fx::kEffectClassCount> generation_ms_fresh{}, generation_ms_30{}, reset_ms{};
 };
 
 /// Runs the benchmark over `targets` with `judges` (the first is usually descriptor_judge()).

@@ -2,6 +2,7 @@ add_executable(test_iec
   test_session.cpp
   test_session_breeding.cpp
   test_session_file.cpp
+  test_session_evolve.cpp
   test_autosave.cpp
 )
 target_compile_options(test_iec PRIVATE ${NEATFX_WARNINGS})

@@ -2,6 +2,7 @@
 // redo, branching, seeding from a file, settings, refine mode, determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -10,6 +11,8 @@
 #include "iec/session.h"
 #include "iec/session_file.h"
 #include "evo/breed.h"
+#include "evo/descriptor.h"
+#include "evo/variation.h"
 #include "io/effect_file.h"
 #include "neat/markings.h"
 #include "session_test_util.h"
@@ -338,11 +341,12 @@ TEST(Session, GoToAnEarlierGenerationThenNewGenerationBranchesTheTree) {
     EXPECT_NE(s.go_to(-1), "");
 }
 
-TEST(Session, RefineModeChangesWeightsOnlyInSmallSteps) {
+TEST(Session, RefineModeChangesWeightsOnlyInSmallStepsThatStillShow) {
     Session s(12);
     s.select(0);
     s.set_evolution(with_add_node_always(s));
     s.new_generation();  // a parent with a hidden node
+    Session plain = s;   // the same parent bred without refine, for comparison
     EvolutionSettings e = with_add_node_always(s);
     e.mutation.add_connection_prob = 1.0;
     e.mutation.activation_change_prob = 1.0;
@@ -350,16 +354,22 @@ TEST(Session, RefineModeChangesWeightsOnlyInSmallSteps) {
     e.refine = true;  // overrides every structural rate
     ASSERT_EQ(s.set_evolution(e), "");
     s.select(3);
-    const neat::Genome parent = s.candidate(3).effect->genome;
+    plain.select(3);
+    const evo::EffectAsset parent = s.candidate(3);
+    const neat::Genome& pg = parent.effect->genome;
+    const evo::Descriptor pd = evo::describe(parent.effect);
+    const double floor = evo::noise_floor(parent.effect);
     s.new_generation();
+    plain.new_generation();
+    std::vector<double> refined, ordinary;
     for (int k = 1; k < kCandidates; ++k) {
         const neat::Genome& g = s.candidate(k).effect->genome;
-        ASSERT_EQ(g.nodes.size(), parent.nodes.size());
-        ASSERT_EQ(g.connections.size(), parent.connections.size());
-        EXPECT_EQ(g.hidden_activation, parent.hidden_activation);
+        ASSERT_EQ(g.nodes.size(), pg.nodes.size());
+        ASSERT_EQ(g.connections.size(), pg.connections.size());
+        EXPECT_EQ(g.hidden_activation, pg.hidden_activation);
         double largest = 0.0;
         for (size_t i = 0; i < g.connections.size(); ++i) {
-            const auto &c = g.connections[i], &p = parent.connections[i];
+            const auto &c = g.connections[i], &p = pg.connections[i];
             EXPECT_EQ(c.innovation, p.innovation);
             EXPECT_EQ(c.in, p.in);
             EXPECT_EQ(c.out, p.out);
@@ -367,8 +377,14 @@ TEST(Session, RefineModeChangesWeightsOnlyInSmallSteps) {
             largest = std::max(largest, std::abs(c.weight - p.weight));
         }
         EXPECT_GT(largest, 0.0) << k;
-        EXPECT_LT(largest, 0.4) << k;  // refine_power 0.05: eight standard deviations
+        const double step = evo::descriptor_distance(evo::describe(s.candidate(k).effect), pd);
+        EXPECT_GT(step, floor) << "offspring " << k << " cannot be told from its parent";
+        refined.push_back(step);
+        ordinary.push_back(evo::descriptor_distance(evo::describe(plain.candidate(k).effect), pd));
     }
+    std::sort(refined.begin(), refined.end());
+    std::sort(ordinary.begin(), ordinary.end());
+    EXPECT_LT(refined[4], ordinary[4]);  // the median step is smaller
 }
 
 TEST(Session, StrengthZeroGivesClonesOfTheParent) {
