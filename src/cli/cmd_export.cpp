@@ -1,4 +1,4 @@
-// `neatfx export glsl|unity|unreal FILE -o OUT` (one generated source file) and `neatfx export
+// `neatfx export glsl|vfxgraph|niagara FILE -o OUT` (one generated source file) and `neatfx export
 // godot FILE -o DIR` (a Godot 3 scene and its files): the effect in a game engine or on the GPU,
 // its network still live. Back ends: src/shader/; the Godot scene: src/export/godot.h.
 #include <cstdio>
@@ -71,7 +71,7 @@ void register_export(CLI::App& app) {
         auto o = std::make_shared<ExportOptions>();
         const bool godot = backend == shader::Backend::Godot;
         static const char* const kHelp[] = {
-            "GLSL 4.3 compute shader of the GPU simulation (OUT: a .comp file)",
+            "GLSL 4.3 compute shader stepping particle records in buffers (OUT: a .comp file)",
             "Godot 3 scene: a Particles node with the generated shaders (OUT: a folder, made if missing)",
             "HLSL for Unity VFX Graph Custom HLSL blocks (OUT: a .hlsl file)",
             "HLSL for Unreal Niagara Custom HLSL nodes (OUT: a .hlsl file)"};

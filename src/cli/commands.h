@@ -39,7 +39,7 @@ void register_grid(CLI::App& app);
 /// `neatfx gallery`: the nine of N resets of a class (src/cli/cmd_grid.cpp).
 void register_gallery(CLI::App& app);
 
-/// `neatfx export glsl|godot|unity|unreal`: generated shader code for the GPU and game engines
+/// `neatfx export glsl|godot|vfxgraph|niagara`: generated shader code for the GPU and game engines
 /// (src/cli/cmd_export.cpp).
 void register_export(CLI::App& app);
 

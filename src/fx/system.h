@@ -27,7 +27,8 @@ inline constexpr double kFixedStep = 1.0 / 60.0;
 inline constexpr int kMaxStepsPerCall = 15;
 
 /// The emission clock of a system: how many owners are due at each internal step (bursts, and the
-/// rate with its fractions carried over). fx::System and the GPU path (render/gpu_system.h) share it.
+/// rate with its fractions carried over): fx::System's, and the one a host of the generated GLSL
+/// compute shader (shader/generate.h) uses to set its u_emit.
 struct EmissionClock {
     double accumulator = 0.0;  ///< fraction of an owner carried to the next step
     double next_burst = 0.0;   ///< seconds, time of the next burst

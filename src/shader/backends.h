@@ -15,8 +15,8 @@ std::string file_header(const fx::Effect& effect, const std::string& what, const
 
 std::string generate_glsl(const fx::Effect& effect, uint32_t seed);
 std::string generate_godot(const fx::Effect& effect, uint32_t seed);
-std::string generate_unity(const fx::Effect& effect, uint32_t seed);
-std::string generate_unreal(const fx::Effect& effect, uint32_t seed);
+std::string generate_vfxgraph(const fx::Effect& effect, uint32_t seed);
+std::string generate_niagara(const fx::Effect& effect, uint32_t seed);
 
 /// What Godot 3's Particles node cannot do for these settings ("" when it can): a stream and
 /// bursts at once, bursts closer than the longest life, an effect that emits nothing.

@@ -10,7 +10,7 @@ namespace neatfx::shader {
 
 namespace {
 
-constexpr std::array<std::string_view, kBackendCount> kNames = {"glsl", "godot", "unity", "unreal"};
+constexpr std::array<std::string_view, kBackendCount> kNames = {"glsl", "godot", "vfxgraph", "niagara"};
 
 /// The engine feature each back end lacks for the classes it refuses.
 constexpr std::array<std::string_view, kBackendCount> kLacks = {
@@ -31,7 +31,7 @@ std::optional<Backend> backend_from_name(std::string_view name) {
 }
 
 std::string unsupported(const fx::CheckedEffect& effect, Backend backend) {
-    const bool engines = backend == Backend::Unity || backend == Backend::Unreal;
+    const bool engines = backend == Backend::VfxGraph || backend == Backend::Niagara;
     const std::string name(backend_name(backend));
     if (std::string missing = unsupported_effect(effect.get(), engines); !missing.empty()) {
         if (missing.rfind("recurrent", 0) == 0) return name + ": " + missing + " cannot be generated";
@@ -47,8 +47,8 @@ std::string generate(const fx::CheckedEffect& effect, Backend backend, uint32_t 
     switch (backend) {
         case Backend::Glsl: return generate_glsl(effect.get(), seed);
         case Backend::Godot: return generate_godot(effect.get(), seed);
-        case Backend::Unity: return generate_unity(effect.get(), seed);
-        case Backend::Unreal: return generate_unreal(effect.get(), seed);
+        case Backend::VfxGraph: return generate_vfxgraph(effect.get(), seed);
+        case Backend::Niagara: return generate_niagara(effect.get(), seed);
     }
     throw GenerateError("unknown back end");
 }

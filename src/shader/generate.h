@@ -1,6 +1,6 @@
 // The shader generator: an effect's compiled network and update rule as source code for a GPU or
 // a game engine, always generated, never kept by hand. Back ends: a GLSL 4.3 compute shader (the
-// GPU simulation of render/gpu_system.h), Godot 3 particle shaders, and HLSL for Unity's VFX
+// step of particle records in buffers), Godot 3 particle shaders, and HLSL for Unity's VFX
 // Graph and Unreal's Niagara. What each can express and why: docs/architecture.md ("Generated
 // shaders"); the engine guides are in docs/engines/.
 #pragma once
@@ -17,14 +17,14 @@
 namespace neatfx::shader {
 
 enum class Backend : uint8_t {
-    Glsl,     ///< GLSL 4.3 compute shader stepping particles in buffers (render/gpu_system.h)
+    Glsl,     ///< GLSL 4.3 compute shader stepping particle records in buffers (glsl:: below)
     Godot,    ///< Godot 3 (GLES3) `shader_type particles;` for a Particles node's ShaderMaterial
-    Unity,    ///< HLSL functions for Custom HLSL blocks of Unity's VFX Graph (Init and Update)
-    Unreal,   ///< HLSL bodies for Custom HLSL nodes of Unreal Niagara scratch-pad modules
+    VfxGraph, ///< HLSL functions for Custom HLSL blocks of Unity's VFX Graph (Init and Update)
+    Niagara,  ///< HLSL bodies for Custom HLSL nodes of Unreal Niagara scratch-pad modules
 };
 inline constexpr int kBackendCount = 4;
 
-/// "glsl", "godot", "unity", "unreal".
+/// "glsl", "godot", "vfxgraph", "niagara": the names of `neatfx export`.
 std::string_view backend_name(Backend backend);
 std::optional<Backend> backend_from_name(std::string_view name);
 
@@ -37,7 +37,7 @@ std::string unsupported(const fx::CheckedEffect& effect, Backend backend);
 /// message of unsupported(), or naming a value that cannot be written.
 std::string generate(const fx::CheckedEffect& effect, Backend backend, uint32_t seed = 1);
 
-/// The contract between the GLSL back end and render/gpu_system.cpp: buffer bindings, the
+/// The contract between the GLSL back end and the code that runs it: buffer bindings, the
 /// particle record (four vec4: position + size, colour + alpha, velocity + age, then time to
 /// live, random constant, alive 0/1 and one spare), the passes and the uniform names.
 namespace glsl {

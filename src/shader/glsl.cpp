@@ -1,6 +1,6 @@
-// The GLSL 4.3 back end: the GPU simulation's compute shader (passes emit, commit, update over a
-// buffer of particle records and a list of free slots; render/gpu_system.cpp drives it) and the
-// network kernel the equivalence test runs.
+// The GLSL 4.3 back end: a compute shader stepping particles (passes emit, commit, update over a
+// buffer of particle records and a list of free slots; the contract is glsl:: in
+// shader/generate.h) and the network kernel over sample arrays.
 #include <string>
 
 #include "fx/system.h"
@@ -72,7 +72,7 @@ std::string generate_glsl(const fx::Effect& effect, uint32_t seed) {
 
     Writer w{Dialect::Glsl, {}, 0};
     w.line("#version 430");
-    w.text += file_header(effect, "neatfx GPU simulation: GLSL 4.3 compute shader (render/gpu_system.h)", s);
+    w.text += file_header(effect, "neatfx particle step: GLSL 4.3 compute shader (bindings and passes: shader/generate.h, glsl::)", s);
     buffers(w);
     w.line("void main() {");
     w.text += body.text;

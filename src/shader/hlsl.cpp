@@ -1,7 +1,7 @@
 // The HLSL back ends: Unity VFX Graph Custom HLSL blocks (Init and Update functions over
 // VFXAttributes) and Unreal Niagara Custom HLSL node bodies (spawn and update, on the node's
 // pins). Both convert between the engine's axes and neatfx's (right-handed, y up) and turn the
-// colours into linear light. docs/engines/unity.md and unreal.md say how to wire them.
+// colours into linear light. docs/engines/vfxgraph.md and niagara.md say how to wire them.
 #include <algorithm>
 #include <string>
 
@@ -54,7 +54,7 @@ void merge(Settings& into, const Settings& s) {
 
 }  // namespace
 
-std::string generate_unity(const fx::Effect& effect, uint32_t seed) {
+std::string generate_vfxgraph(const fx::Effect& effect, uint32_t seed) {
     const net::Program program = effect_program(effect);
     Settings used{&effect.settings, true, {}};
     const std::string init = with_constants(effect, [&](Writer& w, Settings& s) {
@@ -87,7 +87,7 @@ std::string generate_unity(const fx::Effect& effect, uint32_t seed) {
         merge(used, s);
     });
     Writer w{Dialect::Hlsl, {}, 0};
-    w.text += file_header(effect, "neatfx for Unity VFX Graph: Custom HLSL blocks (docs/engines/unity.md)", used);
+    w.text += file_header(effect, "neatfx for Unity VFX Graph: Custom HLSL blocks (docs/engines/vfxgraph.md)", used);
     w.line("// Units: neatfx units are metres; neatfx is right-handed with y up, so z flips here.");
     w.line("// Age and death stay the Update context's (Age Particles, Reap Particles); turn its Update");
     w.line("// Position off: NeatfxUpdate moves the particles (P += S V T).");
@@ -108,7 +108,7 @@ std::string generate_unity(const fx::Effect& effect, uint32_t seed) {
     return w.text;
 }
 
-std::string generate_unreal(const fx::Effect& effect, uint32_t seed) {
+std::string generate_niagara(const fx::Effect& effect, uint32_t seed) {
     const net::Program program = effect_program(effect);
     Settings used{&effect.settings, true, {}};
     // Niagara positions: centimetres (UnitScale per neatfx unit), z up; neatfx: y up. Swapping
@@ -138,7 +138,7 @@ std::string generate_unreal(const fx::Effect& effect, uint32_t seed) {
         merge(used, s);
     });
     Writer w{Dialect::Hlsl, {}, 0};
-    w.text += file_header(effect, "neatfx for Unreal Niagara: Custom HLSL node bodies (docs/engines/unreal.md)", used);
+    w.text += file_header(effect, "neatfx for Unreal Niagara: Custom HLSL node bodies (docs/engines/niagara.md)", used);
     w.line("// Each function below is one Custom HLSL node of a scratch-pad module: make the node's");
     w.line("// inputs and outputs as the parameters say (same names and types), then paste the lines");
     w.line("// between BEGIN and END into it. The functions only exist so that the bodies compile here.");

@@ -1,0 +1,181 @@
+// The shader generator: every back end's text for a checked-in effect equals its golden (text
+// made by the generator itself), the literals and identifiers are always valid, settings reach
+// the code, and what a back end cannot express is refused with the feature named.
+//
+// Goldens: tests/shader/golden/. Refresh them on purpose after a deliberate change of the
+// generated code with NEATFX_UPDATE_GOLDENS=1 build/tests/shader/test_shader, then read the diff.
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "io/effect_file.h"
+#include "neat/random.h"
+#include "shader/generate.h"
+#include "shader/literal.h"
+
+namespace neatfx::shader {
+namespace {
+
+const std::filesystem::path kDir = NEATFX_SHADER_TEST_DIR;
+
+fx::CheckedEffect load(const std::string& name) { return io::load_effect(kDir / "effects" / name).effect; }
+
+std::string read_text(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+fx::CheckedEffect edited(const fx::CheckedEffect& effect, void (*change)(fx::Effect&)) {
+    fx::Effect e = effect.edit();
+    change(e);
+    return fx::CheckedEffect::check_or_throw(std::move(e));
+}
+
+struct GoldenCase {
+    Backend backend;
+    const char* effect;
+    const char* golden;
+};
+
+class ShaderGolden : public ::testing::TestWithParam<GoldenCase> {};
+
+TEST_P(ShaderGolden, GeneratedTextEqualsItsGolden) {
+    const GoldenCase c = GetParam();
+    const std::string text = generate(load(c.effect), c.backend, 1);
+    const std::filesystem::path golden = kDir / "golden" / c.golden;
+    if (std::getenv("NEATFX_UPDATE_GOLDENS") != nullptr) {
+        std::ofstream(golden, std::ios::binary) << text;
+        GTEST_SKIP() << "rewrote " << golden;
+    }
+    ASSERT_TRUE(std::filesystem::exists(golden)) << golden << " is missing (NEATFX_UPDATE_GOLDENS=1 makes it)";
+    EXPECT_EQ(text, read_text(golden)) << "the generated " << backend_name(c.backend) << " code changed; if on "
+                                       << "purpose, refresh with NEATFX_UPDATE_GOLDENS=1 and read the diff";
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, ShaderGolden,
+                         ::testing::Values(GoldenCase{Backend::Glsl, "evolved.neatfx", "evolved.comp"},
+                                           GoldenCase{Backend::Godot, "evolved.neatfx", "evolved.shader"},
+                                           GoldenCase{Backend::VfxGraph, "evolved.neatfx", "evolved_vfxgraph.hlsl"},
+                                           GoldenCase{Backend::Niagara, "evolved.neatfx", "evolved_niagara.hlsl"}),
+                         [](const auto& info) { return std::string(backend_name(info.param.backend)); });
+
+TEST(ShaderLiteral, FloatsReadBackExactlyWithADotAndNoSuffix) {
+    const float values[] = {0.0f, 1.0f, -2.5f, 0.1f, 1e-7f, 3e8f, 1.17549435e-38f, 1e-45f, 3.4028235e38f,
+                            -0.0f, 123456.789f, 0.99999997565918688041f};
+    for (const float x : values) {
+        const std::string s = literal(x, "x");
+        EXPECT_NE(s.find('.'), std::string::npos) << s;
+        EXPECT_EQ(s.find(','), std::string::npos) << s;
+        EXPECT_EQ(s.find_first_of("fFnNiI"), std::string::npos) << s;
+        float back = 0.0f;
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), back);
+        EXPECT_EQ(ec, std::errc()) << s;
+        EXPECT_EQ(end, s.data() + s.size()) << s;
+        EXPECT_EQ(back, x) << s;
+    }
+    EXPECT_EQ(literal(1.0f, "x"), "1.0");
+    EXPECT_EQ(literal(-2.5e-7f, "x"), "-2.5e-07");
+}
+
+TEST(ShaderLiteral, NanAndInfinityAreRefusedByName) {
+    for (const float x : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                          -std::numeric_limits<float>::infinity()}) {
+        try {
+            (void)literal(x, "genome: a connection weight");
+            FAIL() << "no error for " << x;
+        } catch (const GenerateError& e) {
+            EXPECT_STREQ(e.what(), "genome: a connection weight: not a finite number");
+        }
+    }
+}
+
+TEST(ShaderLiteral, IdentifiersAreAlwaysValid) {
+    EXPECT_EQ(identifier("Dc"), "Dc");
+    EXPECT_EQ(identifier("2x"), "_2x");
+    EXPECT_EQ(identifier("shape_size.x"), "shape_size_x");
+    EXPECT_EQ(identifier(""), "_");
+    EXPECT_EQ(identifier("a-b c"), "a_b_c");
+}
+
+TEST(ShaderGenerate, EverySupportedBackendNamesNoNanAndUsesTheSettings) {
+    const fx::CheckedEffect e = load("evolved.neatfx");
+    for (int b = 0; b < kBackendCount; ++b) {
+        const std::string text = generate(e, Backend(b), 1);
+        // No NaN or infinity in the code (isnan() is the guard every bound starts with); comments
+        // may name them.
+        std::string code;
+        std::istringstream lines(text);
+        for (std::string line; std::getline(lines, line);) code += line.substr(0, line.find("//")) + "\n";
+        const std::regex bad("(^|[^A-Za-z_])(nan|inf|infinity)([^A-Za-z_]|$)", std::regex::icase);
+        EXPECT_FALSE(std::regex_search(code, bad)) << backend_name(Backend(b));
+        EXPECT_NE(text.find("isnan("), std::string::npos) << backend_name(Backend(b));
+        EXPECT_NE(text.find("max_speed"), std::string::npos) << backend_name(Backend(b));
+    }
+    // A setting's value reaches the GLSL literals (settings are literals there, parameters elsewhere).
+    const fx::CheckedEffect faster = edited(e, [](fx::Effect& x) { x.settings.max_speed = 7.25f; });
+    EXPECT_EQ(generate(e, Backend::Glsl).find("7.25"), std::string::npos);
+    EXPECT_NE(generate(faster, Backend::Glsl).find("7.25"), std::string::npos);
+    EXPECT_NE(generate(faster, Backend::Godot).find("uniform float nfx_max_speed : hint_range(0.0, 1000.0) = 7.25;"),
+              std::string::npos);
+    // The seed reaches the spawn draws.
+    EXPECT_NE(generate(e, Backend::Glsl, 1), generate(e, Backend::Glsl, 2));
+}
+
+TEST(ShaderGenerate, TheNetworkIsWrittenFromTheProgram) {
+    const fx::CheckedEffect e = load("evolved.neatfx");
+    const std::string text = generate(e, Backend::Glsl);
+    // A changed weight changes exactly that literal.
+    const fx::CheckedEffect w = edited(e, [](fx::Effect& x) { x.genome.connections[0].weight = 1.8125f; });
+    EXPECT_EQ(text.find("(1.8125)"), std::string::npos);
+    EXPECT_NE(generate(w, Backend::Glsl).find("(1.8125)"), std::string::npos);
+    // A disabled connection is gone.
+    const fx::CheckedEffect off = edited(w, [](fx::Effect& x) { x.genome.connections[0].enabled = false; });
+    EXPECT_EQ(generate(off, Backend::Glsl).find("(1.8125)"), std::string::npos);
+}
+
+TEST(ShaderGenerate, ClassesABackendCannotExpressAreRefusedByName) {
+    Rng rng(3);
+    const fx::CheckedEffect beam = fx::random_effect(fx::EffectClass::Beam, rng);
+    const fx::CheckedEffect plane = fx::random_effect(fx::EffectClass::Plane, rng);
+    const fx::CheckedEffect trail = fx::random_effect(fx::EffectClass::Trail, rng);
+    for (int b = 0; b < kBackendCount; ++b) {
+        EXPECT_NE(unsupported(beam, Backend(b)).find("the beam class"), std::string::npos);
+        EXPECT_NE(unsupported(plane, Backend(b)).find("the plane class"), std::string::npos);
+        EXPECT_THROW((void)generate(beam, Backend(b)), GenerateError);
+    }
+    EXPECT_EQ(unsupported(trail, Backend::Godot),
+              "godot: the trail class (trail points dropped behind every particle): Godot 3's Particles node "
+              "has no trails, ribbons or quads");
+    EXPECT_EQ(unsupported(trail, Backend::VfxGraph), "");  // the heads; the engine draws the trail
+}
+
+TEST(ShaderGenerate, GodotRefusesEmissionItsParticlesNodeCannotDo) {
+    const fx::CheckedEffect e = load("evolved.neatfx");
+    EXPECT_EQ(unsupported(e, Backend::Godot), "");
+    const fx::CheckedEffect both = edited(e, [](fx::Effect& x) {
+        x.settings.emission_rate = 50.0f;
+        x.settings.burst_count = 20;
+    });
+    EXPECT_NE(unsupported(both, Backend::Godot).find("a stream and bursts at once"), std::string::npos);
+    EXPECT_EQ(unsupported(both, Backend::Glsl), "");
+    const fx::CheckedEffect close = edited(e, [](fx::Effect& x) {
+        x.settings.emission_rate = 0.0f;
+        x.settings.burst_count = 20;
+        x.settings.burst_interval = 0.5f;
+        x.settings.ttl_max = 2.0f;
+    });
+    EXPECT_NE(unsupported(close, Backend::Godot).find("burst_interval < ttl_max"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace neatfx::shader

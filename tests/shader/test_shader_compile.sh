@@ -1,0 +1,61 @@
+#!/bin/sh
+# Compiles what `neatfx export` generates for several effects: the GLSL 4.3 compute shader with
+# glslangValidator, the VFX Graph and Niagara HLSL with its HLSL front end (-D) against stand-ins
+# for the engines' attribute structs and pins (tests/shader/stand_ins/). This checks syntax and
+# types only, not the engines' behaviour.
+# Usage: test_shader_compile.sh NEATFX SCRATCH_DIR
+set -u
+neatfx=$1
+dir=$2
+here=$(dirname "$0")
+. "$here/../expect.sh"   # fail, expect CODE CMD..., contains TEXT
+
+validate() {  # validate FILE ARGS...: glslangValidator must accept FILE
+    source_file=$1; shift
+    glslangValidator "$@" "$source_file" >"$dir/glslang.out" 2>&1 ||
+        { cat "$dir/glslang.out"; fail "glslangValidator $* $source_file"; }
+}
+
+effects="$here/effects/evolved.neatfx"
+for a in tanh sine step gaussian; do
+    for seed in 1 2; do
+        expect 0 "$neatfx" random --class generic --seed $seed --activation $a -o "$dir/g_${a}_$seed.neatfx"
+        effects="$effects $dir/g_${a}_$seed.neatfx"
+    done
+    # hidden nodes and other activations: strong mutations
+    expect 0 "$neatfx" mutate "$dir/g_${a}_1.neatfx" --seed 5 --strength 6 -o "$dir/m1_$a.neatfx"
+    expect 0 "$neatfx" mutate "$dir/m1_$a.neatfx" --seed 6 --strength 6 -o "$dir/m2_$a.neatfx"
+    effects="$effects $dir/m2_$a.neatfx"
+done
+expect 0 "$neatfx" random --class trail --seed 4 -o "$dir/trail.neatfx"
+for f in $effects; do
+    b=$(basename "$f" .neatfx)
+    expect 0 "$neatfx" export glsl "$f" -o "$dir/$b.comp"
+    contains "wrote $dir/$b.comp"
+    validate "$dir/$b.comp" -S comp
+done
+for f in $effects "$dir/trail.neatfx"; do
+    b=$(basename "$f" .neatfx)
+    expect 0 "$neatfx" export vfxgraph "$f" -o "$dir/${b}_vfx.hlsl"
+    cat "$here/stand_ins/vfxgraph_before.hlsl" "$dir/${b}_vfx.hlsl" "$here/stand_ins/vfxgraph_after.hlsl" >"$dir/${b}_vfx_test.hlsl"
+    validate "$dir/${b}_vfx_test.hlsl" -D -S comp -e main -V -o "$dir/${b}_vfx.spv"
+    expect 0 "$neatfx" export niagara "$f" -o "$dir/${b}_niagara.hlsl"
+    cat "$dir/${b}_niagara.hlsl" "$here/stand_ins/niagara_after.hlsl" >"$dir/${b}_niagara_test.hlsl"
+    validate "$dir/${b}_niagara_test.hlsl" -D -S comp -e main -V -o "$dir/${b}_niagara.spv"
+done
+
+# The stand-ins are strict: a generated file with a type error fails the same check.
+sed 's/float3 p = float3(rel.x, rel.y, -rel.z);/float3 p = rel.xyzw;/' "$dir/evolved_vfx_test.hlsl" >"$dir/broken.hlsl"
+cmp -s "$dir/evolved_vfx_test.hlsl" "$dir/broken.hlsl" && fail "the negative control did not change the file"
+glslangValidator -D -S comp -e main -V -o "$dir/broken.spv" "$dir/broken.hlsl" >/dev/null 2>&1 && fail "a type error compiled"
+
+# Classes the back ends cannot express: a clear error, no file.
+expect 0 "$neatfx" random --class beam --seed 4 -o "$dir/beam.neatfx"
+expect 1 "$neatfx" export glsl "$dir/beam.neatfx" -o "$dir/beam.comp"
+contains "the beam class"
+[ -e "$dir/beam.comp" ] && fail "a refused export wrote a file"
+expect 1 "$neatfx" export niagara "$dir/beam.neatfx" -o "$dir/beam.hlsl"
+contains "niagara: the beam class"
+expect 1 "$neatfx" export vfxgraph "$here/effects/evolved.neatfx" -o "$dir/no/such/dir/x.hlsl"
+contains "x.hlsl"
+[ "$failures" = 0 ]
