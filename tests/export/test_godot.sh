@@ -4,7 +4,8 @@
 # FRAMES frames and quits. The picture must be near neatfx's own render of the same effect from
 # the same camera at the same time (image_distance: 16x16 cell means), and a different effect's
 # render (the negative control) must be far from it.
-# Usage: test_godot.sh NEATFX IMAGE_DISTANCE EFFECT CONTROL_EFFECT WORK_DIR
+# Usage: test_godot.sh NEATFX IMAGE_DISTANCE EFFECT CONTROL_EFFECT WORK_DIR (bench/targets/burst.neatfx
+# beside CONTROL_EFFECT is one of the extra effects run at the end)
 set -u
 NEATFX=$1
 DISTANCE=$2
@@ -29,7 +30,7 @@ fail() {
   done
   exit 1
 }
-for tool in Xvfb godot3 timeout; do
+for tool in Xvfb godot3 timeout jq; do
   command -v "$tool" >/dev/null || fail "$tool is not installed (scripts/setup installs it)"
 done
 
@@ -55,13 +56,15 @@ for _ in $(seq 1 100); do
 done
 [ -e "/tmp/.X11-unix/X$DISP" ] || fail "Xvfb :$DISP did not open its socket"
 
-# godot_picture EFFECT NAME: exports EFFECT, runs its preview in Godot, leaves $WORK/NAME.png.
+# godot_picture EFFECT NAME [FRAMES]: exports EFFECT, runs its preview in Godot for FRAMES frames
+# (default $FRAMES), leaves $WORK/NAME.png; fails on any error Godot reports (a shader that does
+# not compile, a scene that does not load).
 godot_picture() {
-  local dir=$WORK/$2
+  local dir=$WORK/$2 frames=${3:-$FRAMES}
   "$NEATFX" export godot "$1" -o "$dir" --size ${SIZE}x$SIZE --camera $CAMERA >"$WORK/export.log" 2>&1 ||
     fail "neatfx export godot $1: $(cat "$WORK/export.log")"
   cat >"$dir/capture.gd" <<GD
-# The test's main loop: the preview scene for $FRAMES frames, then the window to a PNG.
+# The test's main loop: the preview scene for $frames frames, then the window to a PNG.
 extends SceneTree
 
 var frames = 0
@@ -71,7 +74,7 @@ func _initialize():
 
 func _idle(_delta):
 	frames += 1
-	if frames == $FRAMES:
+	if frames == $frames:
 		var image = get_root().get_texture().get_data()
 		image.flip_y()
 		image.save_png("$WORK/$2.png")
@@ -106,4 +109,23 @@ other=$(distance "$WORK/godot.png" "$WORK/control.png")
 echo "godot vs neatfx: $same; godot vs the control effect: $other (the same effect: < $LIMIT)"
 awk -v d="$same" -v t="$LIMIT" 'BEGIN { exit !(d < t) }' || fail "Godot's picture is $same from neatfx's (want < $LIMIT)"
 awk -v d="$other" -v t="$LIMIT" 'BEGIN { exit !(d >= t) }' || fail "the control effect passes as the same ($other < $LIMIT)"
-echo "ok"
+# More networks and settings through Godot's shader compiler: activations, hidden nodes, input T
+# (effect.gd), bursts, alpha blending. Each must load and run without an error.
+"$NEATFX" random --class generic --seed 3 --activation gaussian -o "$WORK/r.neatfx" >/dev/null || fail "neatfx random"
+"$NEATFX" offspring "$WORK/r.neatfx" --count 9 --seed 5 --strength 4 -o "$WORK/off" >/dev/null || fail "neatfx offspring"
+"$NEATFX" random --class generic --seed 4 --activation step -o "$WORK/step.neatfx" >/dev/null || fail "neatfx random"
+jq '.settings.blend = "alpha"' "$EFFECT" >"$WORK/alpha.neatfx" || fail "jq"
+extra="$WORK/step.neatfx $WORK/alpha.neatfx $(dirname "$CONTROL")/burst.neatfx"
+for f in "$WORK"/off/*.neatfx; do
+  "$NEATFX" export godot "$f" -o "$WORK/probe" >/dev/null 2>&1 && extra="$extra $f"   # Godot refuses some emissions
+done
+n=0
+for f in $extra; do
+  n=$((n + 1))
+  godot_picture "$f" "extra_$n" 3
+done
+grep -q "explosiveness = 1.0" "$WORK"/extra_3/effect.tscn || fail "the burst effect is not one burst in Godot"
+grep -q "blend_mix" "$WORK"/extra_2/nfx_draw.shader || fail "the alpha effect does not blend by alpha in Godot"
+[ "$n" -ge 5 ] || fail "only $n extra effects could be exported to Godot"
+grep -l "effect.gd" "$WORK"/extra_*/effect.tscn >/dev/null 2>&1 || fail "no extra effect reads input T (effect.gd untested)"
+echo "ok: $n more effects ran in Godot"

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <ostream>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -46,6 +47,8 @@ struct GoldenCase {
     const char* effect;
     const char* golden;
 };
+
+void PrintTo(const GoldenCase& c, std::ostream* os) { *os << backend_name(c.backend) << " " << c.golden; }
 
 class ShaderGolden : public ::testing::TestWithParam<GoldenCase> {};
 

@@ -58,4 +58,18 @@ expect 1 "$neatfx" export niagara "$dir/beam.neatfx" -o "$dir/beam.hlsl"
 contains "niagara: the beam class"
 expect 1 "$neatfx" export vfxgraph "$here/effects/evolved.neatfx" -o "$dir/no/such/dir/x.hlsl"
 contains "x.hlsl"
+expect 1 "$neatfx" export godot "$dir/beam.neatfx" -o "$dir/beam_godot"
+contains "godot: the beam class"
+[ -e "$dir/beam_godot" ] && fail "a refused Godot export made its folder"
+expect 1 "$neatfx" export godot "$dir/trail.neatfx" -o "$dir/trail_godot"
+contains "godot: the trail class"
+expect 1 "$neatfx" export godot "$here/effects/evolved.neatfx" -o "$dir/no/such/dir"
+contains "$dir/no/such/dir: not a folder and cannot be made"
+: >"$dir/a_file"
+expect 1 "$neatfx" export godot "$here/effects/evolved.neatfx" -o "$dir/a_file"
+contains "not a folder"
+expect 0 "$neatfx" export godot "$here/effects/evolved.neatfx" -o "$dir/godot"
+for f in effect.tscn preview.tscn project.godot nfx_particles.shader nfx_draw.shader nfx_preview.shader particle.tres README.md; do
+    [ -s "$dir/godot/$f" ] || fail "export godot did not write $f"
+done
 [ "$failures" = 0 ]
