@@ -22,3 +22,13 @@ add_test(NAME cli_render
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cli.sh $<TARGET_FILE:neatfx>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_render)
 set_tests_properties(cli_render PROPERTIES TIMEOUT 180)
+
+# The generated network as a GLSL 4.3 compute shader on the headless context (llvmpipe here)
+# against the CPU reference. Release pass only, like the Godot test.
+if(NOT NEATFX_SANITIZE)
+  add_executable(test_gpu_network test_gpu_network.cpp)
+  target_compile_options(test_gpu_network PRIVATE ${NEATFX_WARNINGS})
+  target_compile_definitions(test_gpu_network PRIVATE NEATFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+  target_link_libraries(test_gpu_network PRIVATE neatfx_render neatfx_shader neatfx_core PkgConfig::EPOXY GTest::gtest_main)
+  gtest_discover_tests(test_gpu_network DISCOVERY_TIMEOUT 60)
+endif()
