@@ -37,6 +37,27 @@ void write_linear(Writer& w, const std::string& out) {
            "step(0.04045, colour.rgb));  // sRGB -> linear light");
 }
 
+/// Where an engine keeps what neatfx's step reads: the particle's position relative to the system
+/// in neatfx's axes, its age and time to live (s), its id (uint), the effect's time and the step (s).
+struct EngineReads {
+    std::string rel, p, age, ttl, id, time, dt;
+};
+
+/// Declares neatfx's p, age, ttl, rnd, time and dt from `r`, writes the step (shader::write_update)
+/// and the colour in linear light as `linear_rgb`; the caller writes the results back.
+void write_engine_step(Writer& w, Settings& s, const fx::Effect& effect, const net::Program& program, uint32_t seed,
+                       const EngineReads& r) {
+    w.line("float3 rel = " + r.rel + ";");
+    w.line("float3 p = " + r.p + ";");
+    w.line("float age = " + r.age + ";");
+    w.line("float ttl = " + r.ttl + ";");
+    write_rnd(w, r.id, seed);
+    w.line("float time = " + r.time + ";");
+    w.line("float dt = " + r.dt + ";");
+    write_update(w, s, effect, program);
+    write_linear(w, "linear_rgb");
+}
+
 /// A body and the constants it reads: `body` fills the writer from `depth` on.
 template <class Body>
 std::string with_constants(const fx::Effect& effect, Body body) {
@@ -70,17 +91,11 @@ std::string generate_vfxgraph(const fx::Effect& effect, uint32_t seed) {
         merge(used, s);
     });
     const std::string update = with_constants(effect, [&](Writer& w, Settings& s) {
-        w.line("float3 rel = attributes.position - systemPosition;");
-        w.line("float3 p = float3(rel.x, rel.y, -rel.z);");
-        w.line("float age = attributes.age;");
-        w.line("float ttl = attributes.lifetime;");
-        write_rnd(w, "attributes.particleId", seed);
-        w.line("float time = effectTime;");
-        w.line("float dt = deltaTime;");
-        write_update(w, s, effect, program);
+        write_engine_step(w, s, effect, program, seed,
+                          {"attributes.position - systemPosition", "float3(rel.x, rel.y, -rel.z)", "attributes.age",
+                           "attributes.lifetime", "attributes.particleId", "effectTime", "deltaTime"});
         w.line("attributes.position = systemPosition + float3(p.x, p.y, -p.z);");
         w.line("attributes.velocity = float3(v.x, v.y, -v.z) * " + s.get("speed_scale") + ";");
-        write_linear(w, "linear_rgb");
         w.line("attributes.color = linear_rgb;");
         w.line("attributes.alpha = colour.a;");
         w.line("attributes.size = size;");
@@ -122,17 +137,11 @@ std::string generate_niagara(const fx::Effect& effect, uint32_t seed) {
         merge(used, s);
     });
     const std::string update = with_constants(effect, [&](Writer& w, Settings& s) {
-        w.line("float3 rel = (Position - SystemPosition) / UnitScale;");
-        w.line("float3 p = float3(rel.x, rel.z, rel.y);");
-        w.line("float age = Age;");
-        w.line("float ttl = Lifetime;");
-        write_rnd(w, "asuint(UniqueID)", seed);
-        w.line("float time = EffectTime;");
-        w.line("float dt = DeltaTime;");
-        write_update(w, s, effect, program);
+        write_engine_step(w, s, effect, program, seed,
+                          {"(Position - SystemPosition) / UnitScale", "float3(rel.x, rel.z, rel.y)", "Age", "Lifetime",
+                           "asuint(UniqueID)", "EffectTime", "DeltaTime"});
         w.line("OutPosition = SystemPosition + float3(p.x, p.z, p.y) * UnitScale;");
         w.line("OutVelocity = float3(v.x, v.z, v.y) * (" + s.get("speed_scale") + " * UnitScale);");
-        write_linear(w, "linear_rgb");
         w.line("OutColor = float4(linear_rgb, colour.a);");
         w.line("OutSpriteSize = float2(size, size) * UnitScale;");
         merge(used, s);

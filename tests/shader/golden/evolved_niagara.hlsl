@@ -171,9 +171,9 @@ void NeatfxUpdate(in float3 Position, in float Age, in float Lifetime, in int Un
     }
     size *= nfx_size_start + (nfx_size_end - nfx_size_start) * life;
     float4 colour = float4((f_r + 1.0) * 0.5, (f_g + 1.0) * 0.5, (f_b + 1.0) * 0.5, alpha * fade);
+    float3 linear_rgb = lerp(colour.rgb / 12.92, pow((colour.rgb + 0.055) / 1.055, 2.4), step(0.04045, colour.rgb));  // sRGB -> linear light
     OutPosition = SystemPosition + float3(p.x, p.z, p.y) * UnitScale;
     OutVelocity = float3(v.x, v.z, v.y) * (nfx_speed_scale * UnitScale);
-    float3 linear_rgb = lerp(colour.rgb / 12.92, pow((colour.rgb + 0.055) / 1.055, 2.4), step(0.04045, colour.rgb));  // sRGB -> linear light
     OutColor = float4(linear_rgb, colour.a);
     OutSpriteSize = float2(size, size) * UnitScale;
 // END NeatfxUpdate

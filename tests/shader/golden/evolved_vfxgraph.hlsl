@@ -170,9 +170,9 @@ void NeatfxUpdate(inout VFXAttributes attributes, in float3 systemPosition, in f
     }
     size *= nfx_size_start + (nfx_size_end - nfx_size_start) * life;
     float4 colour = float4((f_r + 1.0) * 0.5, (f_g + 1.0) * 0.5, (f_b + 1.0) * 0.5, alpha * fade);
+    float3 linear_rgb = lerp(colour.rgb / 12.92, pow((colour.rgb + 0.055) / 1.055, 2.4), step(0.04045, colour.rgb));  // sRGB -> linear light
     attributes.position = systemPosition + float3(p.x, p.y, -p.z);
     attributes.velocity = float3(v.x, v.y, -v.z) * nfx_speed_scale;
-    float3 linear_rgb = lerp(colour.rgb / 12.92, pow((colour.rgb + 0.055) / 1.055, 2.4), step(0.04045, colour.rgb));  // sRGB -> linear light
     attributes.color = linear_rgb;
     attributes.alpha = colour.a;
     attributes.size = size;
