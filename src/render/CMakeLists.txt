@@ -12,6 +12,7 @@ add_library(neatfx_render STATIC
   camera.cpp
   exports.cpp
   geometry.cpp
+  gpu_system.cpp
   gif.cpp
   gl_context.cpp
   image.cpp
@@ -23,5 +24,5 @@ add_library(neatfx_render STATIC
   texture.cpp
 )
 target_compile_options(neatfx_render PRIVATE ${NEATFX_WARNINGS})
-target_link_libraries(neatfx_render PUBLIC neatfx_core glm::glm nlohmann_json::nlohmann_json
+target_link_libraries(neatfx_render PUBLIC neatfx_core neatfx_shader glm::glm nlohmann_json::nlohmann_json
                       PRIVATE PkgConfig::EPOXY PkgConfig::EGL PkgConfig::STB GIF::GIF)

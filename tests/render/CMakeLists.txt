@@ -26,9 +26,10 @@ set_tests_properties(cli_render PROPERTIES TIMEOUT 180)
 # The generated network as a GLSL 4.3 compute shader on the headless context (llvmpipe here)
 # against the CPU reference. Release pass only, like the Godot test.
 if(NOT NEATFX_SANITIZE)
-  add_executable(test_gpu_network test_gpu_network.cpp)
+  add_executable(test_gpu_network test_gpu_network.cpp test_gpu_system.cpp)
   target_compile_options(test_gpu_network PRIVATE ${NEATFX_WARNINGS})
-  target_compile_definitions(test_gpu_network PRIVATE NEATFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+  target_compile_definitions(test_gpu_network PRIVATE NEATFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                             NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(test_gpu_network PRIVATE neatfx_render neatfx_shader neatfx_core PkgConfig::EPOXY GTest::gtest_main)
   gtest_discover_tests(test_gpu_network DISCOVERY_TIMEOUT 60)
 endif()
