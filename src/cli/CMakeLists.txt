@@ -13,6 +13,7 @@ add_executable(neatfx
   cmd_validate.cpp
   cmd_info.cpp
   cmd_export.cpp
+  cmd_bench_gpu.cpp
   cmd_render.cpp
   cmd_flipbook.cpp
   cmd_grid.cpp
@@ -21,5 +22,5 @@ add_executable(neatfx
 target_compile_options(neatfx PRIVATE ${NEATFX_WARNINGS})
 target_link_libraries(neatfx PRIVATE neatfx_core neatfx_research neatfx_render neatfx_shader neatfx_export neatfx_iec neatfx_app CLI11::CLI11 nlohmann_json::nlohmann_json)
 # `neatfx bench` finds bench/genomes in the source tree by default.
-set_source_files_properties(cmd_bench.cpp cmd_bench_sim.cpp cmd_bench_evolve.cpp PROPERTIES COMPILE_DEFINITIONS NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_source_files_properties(cmd_bench.cpp cmd_bench_sim.cpp cmd_bench_evolve.cpp cmd_bench_gpu.cpp PROPERTIES COMPILE_DEFINITIONS NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(neatfx PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

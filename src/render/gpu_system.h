@@ -1,7 +1,7 @@
 // The GPU simulation of a generic effect: the generated GLSL 4.3 compute shader (shader/,
 // Backend::Glsl) steps particle records held in a buffer, with neatfx's fixed 1/60 s step and
-// emission clock. Needs a current OpenGL 4.3 context. Drawing from the buffer, `render --gpu` and
-// `bench gpu` are not built yet (docs/architecture.md, "Generated shaders").
+// emission clock. Needs a current OpenGL 4.3 context. `neatfx bench gpu` measures it; drawing from
+// the buffer and `render --gpu` are not built yet (docs/architecture.md, "Generated shaders").
 #pragma once
 
 #include <cstdint>
@@ -34,6 +34,8 @@ public:
 
     /// Runs one internal step (1/60 s): emission, then every live particle's update.
     void step_fixed();
+    /// Waits until the GPU has run every step issued (glFinish): for timing.
+    void finish() const;
     double time() const { return time_; }  ///< seconds simulated
     /// The live particles (reads the buffer back: for tests and measurements, not for drawing).
     std::vector<GpuParticle> read_live() const;

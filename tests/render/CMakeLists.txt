@@ -33,3 +33,12 @@ if(NOT NEATFX_SANITIZE)
   target_link_libraries(test_gpu_network PRIVATE neatfx_render neatfx_shader neatfx_core PkgConfig::EPOXY GTest::gtest_main)
   gtest_discover_tests(test_gpu_network DISCOVERY_TIMEOUT 60)
 endif()
+
+# `neatfx bench gpu --json` runs and reports both paths (a smoke test: it checks the report's
+# shape and that both rates are positive, never a speed).
+if(NOT NEATFX_SANITIZE)
+  add_test(NAME cli_bench_gpu
+           COMMAND sh -c "out=$(\"$1\" bench gpu --json --particles 1000,3000 --seconds 0.01) && echo \"$out\" | jq -e '.benchmark == \"gpu\" and (.results | length == 2) and all(.results[]; .gpu_updates_per_s > 0 and .cpu_updates_per_s > 0 and .gpu_steps >= 1)'"
+                   sh $<TARGET_FILE:neatfx>)
+  set_tests_properties(cli_bench_gpu PROPERTIES TIMEOUT 120)
+endif()
