@@ -10,9 +10,7 @@
 
 namespace neatfx::render {
 
-namespace {
-
-GLuint compile_compute(const std::string& source, std::string* error) {
+unsigned compile_compute_program(const std::string& source, std::string* error) {
     const GLuint sh = glCreateShader(GL_COMPUTE_SHADER);
     const char* text = source.c_str();
     glShaderSource(sh, 1, &text, nullptr);
@@ -40,8 +38,6 @@ GLuint compile_compute(const std::string& source, std::string* error) {
     return p;
 }
 
-}  // namespace
-
 std::optional<GpuSystem> GpuSystem::create(const fx::CheckedEffect& effect, uint32_t seed, std::string* error) {
     std::string why;
     if (epoxy_gl_version() < 43) {
@@ -50,7 +46,7 @@ std::optional<GpuSystem> GpuSystem::create(const fx::CheckedEffect& effect, uint
         GpuSystem g;
         g.effect_ = effect;
         g.capacity_ = effect->settings.max_particles;
-        g.program_ = compile_compute(shader::generate(effect, shader::Backend::Glsl, seed), &why);
+        g.program_ = compile_compute_program(shader::generate(effect, shader::Backend::Glsl, seed), &why);
         if (g.program_ != 0) {
             std::vector<float> records(size_t(g.capacity_) * shader::glsl::kRecordFloats, 0.0f);  // all dead
             std::vector<uint32_t> free(size_t(g.capacity_) + 1);

@@ -22,6 +22,10 @@ struct GpuParticle {
     float age, ttl;    ///< seconds
 };
 
+/// Compiles and links a compute shader (a current OpenGL 4.3 context); 0 with the compiler's log
+/// in *error on failure. The caller owns the program (glDeleteProgram).
+unsigned compile_compute_program(const std::string& source, std::string* error);
+
 class GpuSystem {
 public:
     /// Compiles the effect's shader and allocates max_particles records; nullopt with the reason

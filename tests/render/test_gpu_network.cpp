@@ -13,6 +13,7 @@
 #include "evo/breed.h"
 #include "neat/random.h"
 #include "net/reference.h"
+#include "render/gpu_system.h"
 #include "render_test_util.h"
 #include "shader/generate.h"
 
@@ -22,37 +23,9 @@ namespace {
 constexpr float kTolerance = 2e-4f;   ///< largest |GPU - CPU| of an output
 constexpr size_t kSamples = 8192;
 
-GLuint compute_program(const std::string& source, std::string* log) {
-    const GLuint sh = glCreateShader(GL_COMPUTE_SHADER);
-    const char* text = source.c_str();
-    glShaderSource(sh, 1, &text, nullptr);
-    glCompileShader(sh);
-    GLint ok = 0;
-    glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
-    char buf[4096] = {};
-    if (!ok) {
-        glGetShaderInfoLog(sh, sizeof buf, nullptr, buf);
-        *log = buf;
-        glDeleteShader(sh);
-        return 0;
-    }
-    const GLuint p = glCreateProgram();
-    glAttachShader(p, sh);
-    glLinkProgram(p);
-    glDeleteShader(sh);
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        glGetProgramInfoLog(p, sizeof buf, nullptr, buf);
-        *log = buf;
-        glDeleteProgram(p);
-        return 0;
-    }
-    return p;
-}
-
 /// The program's outputs for `in` (num_inputs floats per sample) from the generated kernel.
 std::vector<float> run_on_gpu(const net::Program& program, const std::vector<float>& in, std::string* log) {
-    const GLuint p = compute_program(shader::glsl_network_kernel(program), log);
+    const GLuint p = compile_compute_program(shader::glsl_network_kernel(program), log);
     if (p == 0) return {};
     const size_t n = in.size() / program.num_inputs;
     GLuint buf[2];
