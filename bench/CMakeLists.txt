@@ -18,3 +18,9 @@ add_executable(neatfx_bench_session bench_session.cpp)
 target_compile_options(neatfx_bench_session PRIVATE ${NEATFX_WARNINGS})
 target_link_libraries(neatfx_bench_session PRIVATE neatfx_iec benchmark::benchmark)
 set_target_properties(neatfx_bench_session PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The behaviour descriptor guided variation runs per pool candidate, per class on one core.
+add_executable(neatfx_bench_descriptor bench_descriptor.cpp)
+target_compile_options(neatfx_bench_descriptor PRIVATE ${NEATFX_WARNINGS})
+target_link_libraries(neatfx_bench_descriptor PRIVATE neatfx_core benchmark::benchmark)
+set_target_properties(neatfx_bench_descriptor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
