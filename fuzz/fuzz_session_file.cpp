@@ -38,6 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (cache.text(s) != session_to_text(s)) std::abort();
     for (const auto& c : s.candidates())
         if (!neatfx::fx::check_effect(c.effect.get()).empty()) std::abort();
-    if (!Session().restore(s.state()).empty()) std::abort();
+    std::string err;
+    if (!Session::restored(s.state(), &err)) std::abort();
     return 0;
 }

@@ -201,6 +201,9 @@ public:
     /// before children, one layout per generation, ...). Returns "" or "field.path: what is
     /// wrong"; on error nothing changes.
     std::string restore(SessionState state);
+    /// A session holding `state`, checked as restore() checks it, with no reset drawn first
+    /// (loading a file simulates nothing). nullopt and `*error` set when restore() refuses it.
+    static std::optional<Session> restored(SessionState state, std::string* error);
 
     /// Grows by one with every change of state (actions, settings); starts at 0.
     uint64_t revision() const { return revision_; }
@@ -209,6 +212,8 @@ public:
     void mark_saved() { saved_revision_ = revision_; }
 
 private:
+    struct Unset {};
+    explicit Session(Unset) {}  ///< no generation yet: only for restored()
     std::array<evo::EffectAsset, kCandidates> random_candidates();
     std::array<evo::EffectAsset, kCandidates> breed(std::span<const evo::EffectAsset> parents,
                                                     bool keep_first, Steer steer = Steer::AsSet);

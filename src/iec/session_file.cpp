@@ -299,9 +299,10 @@ Session session_from_json(const json& j) {
     st.current = static_cast<int>(get_int(j["current"], "current", 0, std::max<int64_t>(0, n - 1)));
     st.undo = get_ints(j["undo"], "undo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
     st.redo = get_ints(j["redo"], "redo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
-    Session session;
-    if (std::string err = session.restore(std::move(st)); !err.empty()) throw SessionFileError(err);
-    return session;
+    std::string err;
+    std::optional<Session> session = Session::restored(std::move(st), &err);
+    if (!session) throw SessionFileError(err);
+    return std::move(*session);
 }
 
 std::string session_to_text(const Session& session) { return dump(session_to_json(session)) + "\n"; }

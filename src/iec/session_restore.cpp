@@ -29,6 +29,14 @@ std::string check_slots(const std::vector<int>& slots, const std::string& where)
 
 // --- restore -------------------------------------------------------------------------------------
 
+std::optional<Session> Session::restored(SessionState state, std::string* error) {
+    Session s{Unset{}};
+    std::string err = s.restore(std::move(state));
+    if (error) *error = err;
+    if (!err.empty()) return std::nullopt;
+    return s;
+}
+
 std::string Session::restore(SessionState st) {
     if (static_cast<int>(st.cls) >= fx::kEffectClassCount) return "class: unknown class";
     if (std::string err = fx::validate_settings(st.settings); !err.empty()) return "settings." + err;

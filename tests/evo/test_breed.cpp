@@ -68,18 +68,22 @@ TEST(Breed, AMutationThatChangedNothingIsRetriedSoNoChildIsACopy) {
 }
 
 TEST(Breed, StrengthScalesTheWeightStepAndTheStructuralRates) {
-    // Mean |weight change| per child and the share of children that grow, at 0.1 and at 1.
+    // Mean |weight change| per child and the share of children that grow, at 0.1 and at 1 (with
+    // the paper's ports, so no input-set gene adds or drops connections).
     auto measure = [](double strength, double* step, double* grown) {
         double dw = 0.0;
         int n = 0, grew = 0;
+        BreedSettings b = at_strength(strength);
+        b.paper_layouts = true;
         for (uint64_t seed = 0; seed < 300; ++seed) {
             const EffectAsset parent = fresh(fx::EffectClass::Generic, seed);
-            const EffectAsset child = mutate(parent, at_strength(strength), seed + 1000);
+            const EffectAsset child = mutate(parent, b, seed + 1000);
             const auto& pc = parent.effect->genome.connections;
             const auto& cc = child.effect->genome.connections;
             if (cc.size() != pc.size()) ++grew;
             for (const auto& c : pc) {
                 const int k = child.effect->genome.connection_index(c.innovation);
+                ASSERT_GE(k, 0) << "seed " << seed << ": a mutation dropped a connection";
                 dw += std::fabs(cc[static_cast<size_t>(k)].weight - c.weight);
                 ++n;
             }

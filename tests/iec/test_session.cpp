@@ -150,8 +150,9 @@ TEST(Session, OffspringSplittingTheSameConnectionShareTheNodeIdAndInnovations) {
         for (int k = 1; k < kCandidates; ++k) {
             const neat::Genome& g = s.candidate(k).effect->genome;
             const auto made = new_splits(g, parent);
-            if (ports(g) == ports(parent))  // (a port that goes takes or renames its edges)
+            if (ports(g) == ports(parent)) {  // (a port that goes takes or renames its edges)
                 EXPECT_EQ(made.size(), hidden_ids(g).size()) << "a new node not named by its split, offspring " << k;
+            }
             for (const auto& [h, split] : made) {
                 for (const auto& c : g.connections) {
                     if (c.out == h) {
@@ -184,8 +185,9 @@ TEST(Session, AllOffspringSplittingTheOnlyConnectionGetTheSameMarkingsInEveryGen
         for (int k = 1; k < kCandidates; ++k) {
             const neat::Genome& g = s.candidate(k).effect->genome;
             const auto made = new_splits(g, seed);
-            if (ports(g) == ports(seed))
+            if (ports(g) == ports(seed)) {
                 EXPECT_EQ(made.size(), hidden_ids(g).size()) << when << ", offspring " << k;
+            }
             for (const auto& [h, from] : made)
                 if (from == only) {
                     ++split;

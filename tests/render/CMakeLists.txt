@@ -21,4 +21,7 @@ gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
 add_test(NAME cli_render
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cli.sh $<TARGET_FILE:neatfx>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_render)
-set_tests_properties(cli_render PROPERTIES TIMEOUT 180)
+# LeakSanitizer's tracer can crash (signal 11) at the exit of a process whose llvmpipe threads
+# are still winding down (seen once under load, after a successful `grid`), as with GLX in
+# tests/app; leaks are checked by the in-process tests above, which keep their EGL display.
+set_tests_properties(cli_render PROPERTIES TIMEOUT 180 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
