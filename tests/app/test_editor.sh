@@ -130,12 +130,27 @@ capture() {
 rect_args() {  # rect_args JSON JQ_PATH_TO_LIST_OF_RECTS
   jq -r "$2 | map(\"\(.[0]|floor),\(.[1]|floor),\(.[2]|floor),\(.[3]|floor)\") | join(\" \")" "$1"
 }
-check_nine_cells() {  # check_nine_cells CAPTURE (no .png)
-  # shellcheck disable=SC2046
-  local out; out=$("$REGIONS" "$1.png" $(rect_args "$1.json" '.cell_images'))
-  echo "$out" | sed 's/^/   cell: /'
-  local lit; lit=$(echo "$out" | awk '$2 > 0.002 { n++ } END { print n + 0 }')
-  [ "$lit" -eq 9 ] || fail "$1.png: $lit of 9 cells show an effect"
+# check_nine_cells NAME: every candidate shows an effect. A cell counts once it is lit (over 0.2%
+# of its pixels) in one of up to 8 captures about half a second apart: an effect that emits in
+# bursts can be dark between two of them, but none of the nine may stay dark throughout.
+check_nine_cells() {
+  local seen=(0 0 0 0 0 0 0 0 0) shot out lit i k
+  for shot in 1 2 3 4 5 6 7 8; do
+    k=$(capture "$1-$shot")
+    # shellcheck disable=SC2046
+    out=$("$REGIONS" "$k.png" $(rect_args "$k.json" '.cell_images'))
+    echo "$out" | sed "s/^/   $1 $shot, cell: /"
+    i=0
+    while read -r _ frac _; do
+      awk -v f="$frac" 'BEGIN { exit !(f > 0.002) }' && seen[i]=1
+      i=$((i + 1))
+    done <<< "$out"
+    lit=0
+    for i in 0 1 2 3 4 5 6 7 8; do lit=$((lit + seen[i])); done
+    [ "$lit" -eq 9 ] && return 0
+    sleep 0.5
+  done
+  fail "$1: only $lit of 9 cells showed an effect in 8 captures"
 }
 
 # --- 1. a fresh session: click, N, double-click (zoom), Esc, Ctrl+Z -----------------------------
@@ -143,8 +158,7 @@ note "editor on :$DISP, session $SESSION"
 start_editor "$WORK/cap1"
 wait_for "the session file" session_is '.generations | length == 1'
 wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
-GRID=$(capture grid)
-check_nine_cells "$GRID"
+check_nine_cells grid
 
 read -r X Y < <(cell_xy 1)
 note "click candidate 2 at $X,$Y"
@@ -251,8 +265,7 @@ start_editor "$WORK/cap2"
 state_is '.current == 0 and .generations == 2 and .selection == [1]' >/dev/null \
   || fail "reopened in another state: $(jq -c '{current, generations, selection}' "$CAP/state.json")"
 wait_for "nine live candidates after reopening" state_is '[.particles[] | select(. > 0)] | length == 9'
-REOPENED=$(capture reopened)
-check_nine_cells "$REOPENED"
+check_nine_cells reopened
 
 note "N from generation 0 (a branch), kill -9 at once after the autosave"
 xdotool key n
@@ -264,4 +277,4 @@ session_is '.generations[2].parent == 0 and .generations[2].bred_from == [1] and
 start_editor "$WORK/cap3"
 state_is '.current == 2 and .generations == 3' >/dev/null || fail "reopened after the branch: $(cat "$CAP/state.json")"
 kill_editor
-note "ok: screenshots in $WORK (grid.png, zoom.png, exporting.png, cancelled.png, reopened.png)"
+note "ok: screenshots in $WORK (grid-1.png, zoom.png, exporting.png, cancelled.png, reopened-1.png, ...)"
