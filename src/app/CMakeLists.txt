@@ -41,16 +41,18 @@ if(NEATFX_SANITIZE)
 endif()
 
 # The pure parts (no GL, no ImGui) in a library of their own, so unit tests link nothing else.
-add_library(neatfx_app_core STATIC network_graph.cpp)
+add_library(neatfx_app_core STATIC frame_rate.cpp network_graph.cpp preferences.cpp settings_edit.cpp words.cpp)
 target_compile_options(neatfx_app_core PRIVATE ${NEATFX_WARNINGS})
-target_link_libraries(neatfx_app_core PUBLIC neatfx_core)
+target_link_libraries(neatfx_app_core PUBLIC neatfx_core nlohmann_json::nlohmann_json)
 
 add_library(neatfx_app STATIC
   app.cpp
   candidates.cpp
   gl_target.cpp
   history_panel.cpp
+  input.cpp
   main_screen.cpp
+  number_field.cpp
   settings_panel.cpp
   style.cpp
   test_hooks.cpp

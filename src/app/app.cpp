@@ -14,8 +14,10 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include "app/input.h"
 #include "app/style.h"
 #include "iec/session_file.h"
+#include "render/offscreen.h"
 
 namespace neatfx::app {
 
@@ -26,13 +28,6 @@ std::filesystem::path data_home() {
     if (const char* h = std::getenv("HOME"); h != nullptr && *h != '\0') return std::filesystem::path(h) / ".local/share";
     return {};
 }
-
-/// Seconds two presses may be apart (and pixels) to make a double click.
-constexpr double kDoubleClickTime = 0.45;
-constexpr float kDoubleClickDistance = 8.0f;
-/// The candidates' brightness (RenderStyle::intensity): a little above 1 so that small
-/// additive particles read as glowing at cell size.
-constexpr float kDefaultGlow = 1.6f;
 
 }  // namespace
 
@@ -57,58 +52,7 @@ bool display_available() {
     return true;
 }
 
-/// GLFW callbacks around ImGui's own. ImGui 1.86 samples key state once per frame, so a press
-/// and release inside one frame (xdotool, a fast typist, a slow frame) would be lost: the key
-/// callback forwards presses at once and holds back the release of a key pressed during the same
-/// frame until after the next ImGui::NewFrame. Presses are also queued for the editor's
-/// shortcuts, and mouse presses (with their times, for double clicks) for the grid.
-struct AppCallbacks {
-    static App* of(GLFWwindow* w) { return static_cast<App*>(glfwGetWindowUserPointer(w)); }
-    static void key(GLFWwindow* w, int key, int scancode, int action, int mods) {
-        App* app = of(w);
-        if (action == GLFW_PRESS || action == GLFW_REPEAT) app->key_queue_.push_back({key, mods});
-        if (action == GLFW_PRESS) app->pressed_this_frame_.push_back(key);
-        if (action == GLFW_RELEASE &&
-            std::find(app->pressed_this_frame_.begin(), app->pressed_this_frame_.end(), key) != app->pressed_this_frame_.end()) {
-            app->deferred_releases_.push_back({key, scancode, mods});
-            return;
-        }
-        ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
-    }
-    /// Delivers the held-back releases (call before glfwPollEvents, after the frame).
-    static void flush(App& app) {
-        auto releases = std::move(app.deferred_releases_);
-        app.deferred_releases_.clear();
-        app.pressed_this_frame_.clear();
-        for (const auto& r : releases) ImGui_ImplGlfw_KeyCallback(app.window_, r[0], r[1], GLFW_RELEASE, r[2]);
-    }
-    static void character(GLFWwindow* w, unsigned c) { of(w)->char_queue_.push_back(c); }
-    static void mouse(GLFWwindow* w, int button, int action, int mods) {
-        if (action != GLFW_PRESS) return;
-        App* app = of(w);
-        double x = 0, y = 0;
-        glfwGetCursorPos(w, &x, &y);
-        App::Click c;
-        c.x = static_cast<float>(x);
-        c.y = static_cast<float>(y);
-        c.button = button;
-        c.ctrl = (mods & GLFW_MOD_CONTROL) != 0;
-        c.shift = (mods & GLFW_MOD_SHIFT) != 0;
-        const double now = glfwGetTime();
-        c.double_click = button == 0 && now - app->last_press_time_ < kDoubleClickTime &&
-                         std::abs(c.x - app->last_press_x_) < kDoubleClickDistance &&
-                         std::abs(c.y - app->last_press_y_) < kDoubleClickDistance;
-        if (button == 0) {
-            // A third press starts a new pair.
-            app->last_press_time_ = c.double_click ? -1.0 : now;
-            app->last_press_x_ = c.x;
-            app->last_press_y_ = c.y;
-        }
-        app->click_queue_.push_back(c);
-    }
-};
-
-App::App(AppOptions o) : options(std::move(o)) { style.intensity = kDefaultGlow; }
+App::App(AppOptions o) : options(std::move(o)) {}
 
 App::~App() {
     export_job.reset();  // cancels and joins a running export
@@ -125,7 +69,13 @@ App::~App() {
 }
 
 bool App::start(std::string* err) {
+    prefs_path = preferences_path();
+    std::string warning;
+    prefs = saved_prefs_ = load_preferences(prefs_path, &warning);
+    frame_rate.adaptive = prefs.adaptive_quality;
+    if (options.quality >= 0) frame_rate.fix_level(options.quality);
     load_or_create_session();
+    if (!warning.empty()) error(warning);
     glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "neatfx: GLFW error %d: %s\n", code, text); });
     if (glfwInit() != GLFW_TRUE) {
         *err = "cannot initialise GLFW (no display?)";
@@ -149,8 +99,7 @@ bool App::start(std::string* err) {
         *err = "renderer: " + rerr;
         return false;
     }
-    // Char and mouse: ours first, ImGui's backend chains to them. Keys: ours after, forwarding.
-    glfwSetCharCallback(window_, &AppCallbacks::character);
+    // Mouse: ours first, ImGui's backend chains to it. Keys and characters: ours after, forwarding.
     glfwSetMouseButtonCallback(window_, &AppCallbacks::mouse);
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -158,7 +107,7 @@ bool App::start(std::string* err) {
     io.IniFilename = nullptr;  // the layout is fixed; write nothing into the working folder
     apply_style();
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
-    glfwSetKeyCallback(window_, &AppCallbacks::key);
+    AppCallbacks::install(window_);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     imgui_ready_ = true;
     set_title();
@@ -231,7 +180,12 @@ void App::sync_candidates() {
     synced_current_ = session.current();
     const std::string before = candidates[zoom_slot].key;
     candidates.sync(session);
-    if (candidates[zoom_slot].key != before) zoom_camera = zoom_home();
+    if (candidates[zoom_slot].key != before) zoom_reframe = true;
+}
+
+Rect last_item_rect() {
+    const ImVec2 lo = ImGui::GetItemRectMin(), size = ImGui::GetItemRectSize();
+    return {lo.x, lo.y, size.x, size.y};
 }
 
 // --- actions ---------------------------------------------------------------------------------
@@ -250,8 +204,21 @@ void App::select(int slot, bool additive) {
 
 void App::new_generation() {
     const size_t parents = session.selection().size();
-    report(session.new_generation(), parents > 1 ? "New generation: crossover of " + std::to_string(parents) + " parents"
-                                                 : "New generation from the selected candidate");
+    const std::string result = session.new_generation();
+    if (result.empty()) prefs.hint_done = true;  // the first-run hint has done its job
+    report(result, parents > 1 ? "New generation: crossover of " + std::to_string(parents) + " parents"
+                               : "New generation from the selected candidate");
+}
+
+void App::toggle_star(int slot) {
+    if (slot < 0) slot = target_slot();
+    if (slot < 0) return error("select a candidate to star it (click it), or zoom into one");
+    const int g = session.current();
+    if (session.favourite(g, slot) != nullptr) {
+        report(session.unstar(g, slot), "Star removed from candidate " + std::to_string(slot + 1));
+    } else {
+        report(session.star(g, slot), "Candidate " + std::to_string(slot + 1) + " is a favourite: name it in the Stars tab");
+    }
 }
 void App::reset() { report(session.reset(), "Reset: nine new random candidates"); }
 void App::undo() { report(session.can_undo() ? session.undo() : "nothing to undo"); }
@@ -260,17 +227,19 @@ void App::go_to(int generation) { report(session.go_to(generation), "Back at " +
 
 void App::zoom(int slot) {
     zoom_slot = std::clamp(slot, 0, iec::kCandidates - 1);
-    zoom_camera = zoom_home();
+    zoom_reframe = true;
     mode = Mode::Zoom;
 }
 
-render::OrbitCamera App::zoom_home() const {
-    // The cell's framing, pulled back when the zoom view is narrower than a cell, so that what
-    // filled the cell's width still fits.
-    render::OrbitCamera cam = candidates[zoom_slot].home;
-    const float aspect = effect_rect.h > 0 ? effect_rect.w / effect_rect.h : 1.0f;
-    cam.distance *= std::max(1.0f, kCellAspect / std::max(aspect, 0.1f));
-    return cam;
+render::OrbitCamera App::zoom_home(float aspect) {
+    const std::string& key = candidates[zoom_slot].key;
+    if (zoom_home_cache_.key != key || std::abs(zoom_home_cache_.aspect - aspect) > 1e-3f) {
+        zoom_home_cache_.key = key;
+        zoom_home_cache_.aspect = aspect;
+        zoom_home_cache_.camera = render::auto_frame(session.candidate(zoom_slot).effect, kCandidateSeed, kFov,
+                                                     std::clamp(aspect, 0.2f, 5.0f));
+    }
+    return zoom_home_cache_.camera;
 }
 void App::unzoom() { mode = Mode::Grid; }
 
@@ -333,57 +302,6 @@ void App::poll_export() {
 
 // --- the frame ---------------------------------------------------------------------------------
 
-void App::handle_keys() {
-    ImGuiIO& io = ImGui::GetIO();
-    auto keys = std::move(key_queue_);
-    auto chars = std::move(char_queue_);
-    key_queue_.clear();
-    char_queue_.clear();
-    for (unsigned c : chars) {
-        if (c == '?' && !io.WantTextInput) show_help = !show_help;
-    }
-    for (auto [key, mods] : keys) {
-        if (key == GLFW_KEY_F12) {
-            capture_requested_ = true;
-            continue;
-        }
-        if (key == GLFW_KEY_F1) {
-            show_help = !show_help;
-            continue;
-        }
-        if (io.WantTextInput) continue;  // typing in a field
-        const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
-        const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
-        if (ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) {
-            continue;  // a dialog has the keyboard (its own Esc / Enter handling)
-        }
-        if (ctrl) {
-            if (key == GLFW_KEY_Z && !shift) undo();
-            else if (key == GLFW_KEY_Y || (key == GLFW_KEY_Z && shift)) redo();
-            else if (key == GLFW_KEY_S) toolbar.RequestSave(*this);
-            else if (key == GLFW_KEY_O) toolbar.RequestOpen(*this);
-            else if (key == GLFW_KEY_E) toolbar.RequestExport(*this);
-            continue;
-        }
-        switch (key) {
-            case GLFW_KEY_N: new_generation(); break;
-            case GLFW_KEY_R: reset(); break;
-            case GLFW_KEY_Z:
-            case GLFW_KEY_ENTER:
-            case GLFW_KEY_KP_ENTER:
-                if (mode == Mode::Grid) zoom(target_slot() < 0 ? 0 : target_slot());
-                break;
-            case GLFW_KEY_ESCAPE:
-                if (show_help) show_help = false;
-                else unzoom();
-                break;
-            case GLFW_KEY_SPACE: paused = !paused; break;
-            case GLFW_KEY_PERIOD: step_once = true; break;
-            default: break;
-        }
-    }
-}
-
 void App::frame_ui() {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(vp->WorkPos);
@@ -392,33 +310,38 @@ void App::frame_ui() {
     ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
     ImGui::Begin("##editor", nullptr,
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoBringToFrontOnFocus |
-                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollWithMouse);
+                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollWithMouse |
+                     ImGuiWindowFlags_NoBackground);  // the clear colour is its background: one layer less to fill
     ImGui::PopStyleVar(2);
+    field_rects.clear();
     toolbar.Draw(*this);
 
     const float side = std::clamp(vp->WorkSize.x * 0.27f, 280.0f, 380.0f);
     const float status_h = ImGui::GetFrameHeightWithSpacing();
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     ImGui::BeginChild("##stage", ImVec2(avail.x - side - ImGui::GetStyle().ItemSpacing.x, avail.y - status_h), false,
-                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoBackground);
     if (mode == Mode::Grid) main_screen.Draw(*this);
     else zoom_view.Draw(*this);
     ImGui::EndChild();
     ImGui::SameLine();
-    ImGui::BeginChild("##side", ImVec2(0, avail.y - status_h), false, ImGuiWindowFlags_AlwaysUseWindowPadding);
+    // The side panel: its tabs stay in place, the content under them scrolls.
+    ImGui::BeginChild("##side", ImVec2(0, avail.y - status_h), false,
+                      ImGuiWindowFlags_AlwaysUseWindowPadding | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
     if (ImGui::BeginTabBar("##tabs")) {
-        if (ImGui::BeginTabItem("Effect")) {
-            settings_panel.Draw(*this);
+        auto tab = [&](const char* name, const char* help, auto&& draw) {
+            const bool open = ImGui::BeginTabItem(name);
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", help);
+            if (!open) return;
+            side_tab = name;
+            ImGui::BeginChild("##tab_content", ImVec2(0, 0), false);
+            draw();
+            ImGui::EndChild();
             ImGui::EndTabItem();
-        }
-        if (ImGui::BeginTabItem("Evolution")) {
-            settings_panel.DrawEvolution(*this);
-            ImGui::EndTabItem();
-        }
-        if (ImGui::BeginTabItem("History")) {
-            history_panel.Draw(*this);
-            ImGui::EndTabItem();
-        }
+        };
+        tab("Effect", "The selected candidate's settings, and those shared by all nine", [&] { settings_panel.Draw(*this); });
+        tab("Evolve", "How offspring are made from the candidates you pick", [&] { settings_panel.DrawEvolution(*this); });
+        tab("History", "Every generation so far, as a tree: click one to go back to it", [&] { history_panel.Draw(*this); });
         ImGui::EndTabBar();
     }
     ImGui::EndChild();
@@ -446,13 +369,16 @@ void App::draw_imgui_frame() {
     int w = 0, h = 0;
     glfwGetFramebufferSize(window_, &w, &h);
     glViewport(0, 0, w, h);
-    glClearColor(0.06f, 0.06f, 0.08f, 1.0f);
+    const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+    glClearColor(bg.x, bg.y, bg.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
 int App::run() {
     double last = glfwGetTime();
+    // --bench-frames: frames drawn before the timed ones (the nine built, the level settled).
+    const uint64_t bench_warmup = options.bench_frames > 0 ? 90 : 0;
     while (!glfwWindowShouldClose(window_)) {
         AppCallbacks::flush(*this);
         glfwPollEvents();
@@ -460,13 +386,10 @@ int App::run() {
         click_queue_.clear();
         const double now = glfwGetTime();
         const double dt = std::min(now - last, 0.1);
+        if (frame > 0) frame_rate.add(now - last, now);
+        if (frame == bench_warmup) frame_rate.clear_history();
         last = now;
-        ++fps_frames_;
-        if (now - fps_since_ >= 0.5) {
-            fps = fps_frames_ / (now - fps_since_);
-            fps_frames_ = 0;
-            fps_since_ = now;
-        }
+        fps = frame_rate.fps();
 
         sync_candidates();
         poll_export();
@@ -477,6 +400,7 @@ int App::run() {
         }
         step_once = false;
 
+        AppCallbacks::deliver_held(*this);
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
@@ -484,8 +408,9 @@ int App::run() {
         draw_imgui_frame();
 
         ++frame;
+        const bool bench_done = options.bench_frames > 0 && frame >= bench_warmup + uint64_t(options.bench_frames) + 1;
         const bool last_frame = (options.frames > 0 && frame >= static_cast<uint64_t>(options.frames)) ||
-                                glfwWindowShouldClose(window_);
+                                glfwWindowShouldClose(window_) || bench_done;
         if (!options.test_capture.empty()) {
             if (capture_requested_) {
                 char name[32];
@@ -497,10 +422,12 @@ int App::run() {
         capture_requested_ = false;
         glfwSwapBuffers(window_);
         autosave();
+        save_prefs_if_changed();
         set_title();
         if (!options.test_capture.empty()) write_test_state();
         if (last_frame) break;
     }
+    if (options.bench_frames > 0) print_bench();
     if (export_job) {  // closing the editor cancels the export (one already writing completes)
         export_job->cancel();
         export_job->wait();
@@ -517,6 +444,43 @@ int App::run() {
         return 1;
     }
     return 0;
+}
+
+render::RenderStyle App::view_style() const {
+    render::RenderStyle st;
+    st.intensity = prefs.glow;
+    st.ground_grid = prefs.ground_grid;
+    st.grid_spacing = prefs.grid_spacing;
+    st.tone_map = frame_rate.level() < 1;
+    return st;
+}
+
+void App::save_prefs_if_changed() {
+    if (options.quality < 0) prefs.adaptive_quality = frame_rate.adaptive;
+    if (prefs == saved_prefs_ || ImGui::IsAnyItemActive()) return;
+    if (const std::string e = save_preferences(prefs_path, prefs); !e.empty()) error("preferences: " + e);
+    saved_prefs_ = prefs;  // a failing disk is reported once per change, not every frame
+}
+
+void App::print_bench() const {
+    const FrameStats st = frame_stats(frame_rate.history());
+    const char* gl_renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    int w = 0, h = 0;
+    glfwGetWindowSize(window_, &w, &h);
+    const Rect& c = cell_image_rects[0];
+    if (options.bench_json) {
+        std::printf("{\"frames\": %zu, \"mean_ms\": %.2f, \"median_ms\": %.2f, \"p95_ms\": %.2f, \"max_ms\": %.2f, "
+                    "\"fps\": %.1f, \"quality_level\": %d, \"quality\": \"%s\", \"adaptive\": %s, "
+                    "\"window\": [%d, %d], \"cell\": [%d, %d], \"particles\": %zu, \"renderer\": \"%s\"}\n",
+                    st.frames, st.mean_ms, st.median_ms, st.p95_ms, st.max_ms, st.fps, frame_rate.level(),
+                    quality_name(frame_rate.level()), frame_rate.adaptive ? "true" : "false", w, h, int(c.w), int(c.h),
+                    candidates.particle_count(), gl_renderer != nullptr ? gl_renderer : "?");
+    } else {
+        std::printf("%zu frames: mean %.2f ms, median %.2f ms, p95 %.2f ms (%.1f fps), quality %s, window %dx%d, "
+                    "cells %dx%d, %zu particles, %s\n",
+                    st.frames, st.mean_ms, st.median_ms, st.p95_ms, st.fps, quality_name(frame_rate.level()), w, h,
+                    int(c.w), int(c.h), candidates.particle_count(), gl_renderer != nullptr ? gl_renderer : "?");
+    }
 }
 
 int run_editor(const AppOptions& options) {

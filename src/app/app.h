@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,7 +16,10 @@
 
 #include "app/candidates.h"
 #include "app/history_panel.h"
+#include "app/frame_rate.h"
 #include "app/main_screen.h"
+#include "app/number_field.h"
+#include "app/preferences.h"
 #include "app/settings_panel.h"
 #include "app/toolbar.h"
 #include "app/zoom_view.h"
@@ -36,6 +40,9 @@ struct AppOptions {
     int frames = 0;                      ///< --frames N: quit after N frames; 0 = never
     std::optional<uint64_t> seed;        ///< seed of a new session; default from the OS
     int width = 1280, height = 800;      ///< initial window size, pixels
+    int bench_frames = 0;                ///< --bench-frames N: time N frames, print, quit
+    bool bench_json = false;             ///< --json: the bench report as JSON
+    int quality = -1;                    ///< --quality LEVEL: drawn at that level (frame_rate.h); -1 adapts
 };
 
 /// $XDG_DATA_HOME/neatfx/session.json, else ~/.local/share/neatfx/session.json, else
@@ -43,6 +50,14 @@ struct AppOptions {
 std::filesystem::path default_session_path();
 /// The folder Save/Open/Export default to: $XDG_DATA_HOME/neatfx/effects (as above).
 std::filesystem::path default_effects_dir();
+
+/// Where panels were drawn this frame, window pixels (for --test-capture's state.json).
+struct Rect {
+    float x = 0, y = 0, w = 0, h = 0;
+};
+
+/// The last ImGui item's rectangle, window pixels (for --test-capture's state.json).
+Rect last_item_rect();
 
 /// True when $DISPLAY or $WAYLAND_DISPLAY is set and GLFW can initialise (it is terminated again).
 bool display_available();
@@ -60,10 +75,7 @@ struct StatusMessage {
     double until = 0.0;  ///< glfwGetTime() after which it fades
 };
 
-/// Where panels were drawn this frame, window pixels (for --test-capture's state.json).
-struct Rect {
-    float x = 0, y = 0, w = 0, h = 0;
-};
+
 
 class App {
 public:
@@ -85,10 +97,14 @@ public:
     void redo();
     void go_to(int generation);
     void zoom(int slot);
-    /// The zoom view's "reset view" pose for the zoomed candidate.
-    render::OrbitCamera zoom_home() const;
+    /// The zoom view's "reset view" pose for the zoomed candidate: its own framing for a view
+    /// of aspect `aspect` (width / height), so the effect fills the view (cached).
+    render::OrbitCamera zoom_home(float aspect);
     void unzoom();
     void restart_all();
+    /// Stars candidate `slot` of the generation on screen, or removes its star (-1: the
+    /// target slot); favourites are listed in the Stars tab.
+    void toggle_star(int slot = -1);
     void save_effect(const std::filesystem::path& path, const std::string& name);
     void open_effect(const std::filesystem::path& path);
     /// Shows `result` (an iec action's "" or message) as an error, or `ok` when it is empty.
@@ -102,6 +118,19 @@ public:
     void start_export(int slot, exports::Request request);
     /// Asks the running export to stop (it writes nothing).
     void cancel_export();
+
+    /// True while the keyboard belongs to a text field, a dialog, or one about to open: no
+    /// shortcut fires then.
+    bool keyboard_taken() const;
+    /// Typed characters are held back from ImGui (a dialog is opening and its field has no
+    /// focus yet) until release_typing(); nothing typed fast is lost or taken for a shortcut.
+    void hold_typing();
+    /// The held characters go to the focused field at the start of the next frame.
+    void release_typing();
+    /// Drops held characters (the dialog closed before its field took them).
+    void drop_typing();
+    /// The number field being typed into (number_field.h).
+    NumberTyping typing;
 
     /// A mouse press on the window this frame (GLFW callback queue: presses shorter than a
     /// frame are never lost, and a double click is detected by press times, not frames).
@@ -123,22 +152,31 @@ public:
 
     Mode mode = Mode::Grid;
     int zoom_slot = 0;
-    render::OrbitCamera zoom_camera;  ///< the zoom view's own camera (starts at the cell's)
+    render::OrbitCamera zoom_camera;  ///< the zoom view's own camera (starts at zoom_home)
+    bool zoom_reframe = true;         ///< the zoom view sets zoom_camera to zoom_home on its next frame
     GlTarget zoom_target;
 
     bool paused = false;
     bool step_once = false;
     float playback_speed = 1.0f;
-    glm::vec4 background{0.02f, 0.02f, 0.035f, 1.0f};
-    render::RenderStyle style;  ///< how candidates are drawn (view only: glow, ground grid)
+    Preferences prefs;             ///< view options, hint, folders (preferences.h); saved on change
+    std::filesystem::path prefs_path;
+    FrameRate frame_rate;          ///< frame times and the quality level they chose
+    /// How candidates are drawn now: the view preferences and the quality level.
+    render::RenderStyle view_style() const;
     bool show_help = false;
+    std::string side_tab;  ///< the side panel's open tab this frame ("Effect", ...)
     StatusMessage status;
     double fps = 0.0;
     uint64_t frame = 0;
 
     Rect cell_rects[iec::kCandidates];  ///< the grid's cells this frame (image and caption)
     Rect cell_image_rects[iec::kCandidates];  ///< the live effect part of each cell
+    Rect star_rects[iec::kCandidates];  ///< each cell's star (click: favourite)
+    Rect hint_rect;                     ///< the first-run hint, when shown
+    Rect help_rect;                     ///< the key help window, when shown
     Rect effect_rect, graph_rect;       ///< the zoom view's effect and network this frame
+    std::map<std::string, Rect> field_rects;  ///< settings fields drawn this frame, by schema key
 
     Toolbar toolbar;
     MainScreen main_screen;
@@ -168,6 +206,10 @@ private:
     /// Renders this frame's ImGui draw data over the window's cleared framebuffer (no swap).
     void draw_imgui_frame();
     void handle_keys();
+    /// Writes the preferences file when they changed and no control is being dragged.
+    void save_prefs_if_changed();
+    /// Prints the --bench-frames report.
+    void print_bench() const;
     /// Queues the session for the background writer when it changed (or the last write failed,
     /// every two seconds; at exit at once).
     void autosave(bool at_exit = false);
@@ -189,13 +231,15 @@ private:
     iec::AutosaveWriter save_writer_;   ///< and writes on a worker thread
     bool save_retry_ = false;           ///< the last queued write failed
     int capture_count_ = 0;
-    int fps_frames_ = 0;
-    double fps_since_ = 0.0;
     std::string last_state_;
     std::string title_;
     /// Key presses (GLFW key, mods) and typed characters since the last frame.
     std::vector<std::pair<int, int>> key_queue_;
     std::vector<unsigned> char_queue_;
+    std::vector<unsigned> held_chars_;  ///< typed while a dialog was opening (hold_typing)
+    bool holding_typing_ = false, flush_held_ = false;
+    double holding_since_ = 0.0;
+    Preferences saved_prefs_;
     std::vector<Click> click_queue_;
     std::vector<int> pressed_this_frame_;               ///< keys pressed since the last NewFrame
     std::vector<std::array<int, 3>> deferred_releases_;  ///< key, scancode, mods
@@ -203,6 +247,11 @@ private:
     float last_press_x_ = -1e9f, last_press_y_ = -1e9f;
     bool capture_requested_ = false;
     uint64_t export_started_frame_ = 0;
+    struct {
+        std::string key;
+        float aspect = 0.0f;
+        render::OrbitCamera camera;
+    } zoom_home_cache_;
 };
 
 }  // namespace neatfx::app

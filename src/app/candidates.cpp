@@ -1,6 +1,8 @@
 /// Building, stepping and drawing the nine candidate systems (candidates.h).
 #include "app/candidates.h"
 
+#include <algorithm>
+#include <cmath>
 #include <exception>
 #include <vector>
 
@@ -11,12 +13,30 @@
 
 namespace neatfx::app {
 
-namespace {
+render::OrbitCamera shared_framing(std::span<const render::OrbitCamera> cameras) {
+    render::OrbitCamera out;
+    if (cameras.empty()) return out;
+    out = cameras[0];
+    glm::vec3 centre(0.0f);
+    for (const auto& c : cameras) centre += c.target;
+    centre /= static_cast<float>(cameras.size());
+    // An effect whose centre is off the shared one by r needs about r / tan(fov / 2) more room.
+    const float spread = 1.0f / std::tan(glm::radians(out.fov_deg) * 0.5f);
+    float distance = 0.0f;
+    for (const auto& c : cameras) distance = std::max(distance, c.distance + glm::length(c.target - centre) * spread);
+    out.target = centre;
+    out.distance = distance;
+    out.far_plane = std::max(out.far_plane, distance * 4.0f);
+    return out;
+}
 
-/// Field of view of every candidate camera, degrees.
-constexpr float kFov = 45.0f;
-
-}  // namespace
+float fitted_grid_spacing(float distance) {
+    const float want = std::max(distance, 1e-3f) / 6.0f;
+    const float decade = std::pow(10.0f, std::floor(std::log10(want)));
+    for (float m : {1.0f, 2.0f, 5.0f})
+        if (m * decade >= want * 0.7f) return m * decade;
+    return 10.0f * decade;
+}
 
 int Candidates::sync(const iec::Session& session) {
     std::vector<int> changed;
@@ -37,14 +57,21 @@ int Candidates::sync(const iec::Session& session) {
             v.system.emplace(effect, kCandidateSeed);
             const uint64_t warm = render::steps_for_time(kWarmupSeconds);
             while (v.system->steps() < warm) v.system->step_fixed();
-            v.home = render::auto_frame(effect, kCandidateSeed, kFov, kCellAspect);
-            v.camera = v.home;
+            v.own = render::auto_frame(effect, kCandidateSeed, kFov, kCellAspect);
+            v.camera = v.own;
         } catch (const std::exception& e) {
             v.system.reset();
             v.error = e.what();
         }
     });
     return static_cast<int>(changed.size());
+}
+
+void Candidates::apply_framing(bool shared) {
+    std::vector<render::OrbitCamera> own;
+    for (const auto& v : views_) own.push_back(v.own);
+    const render::OrbitCamera one = shared_framing(own);
+    for (auto& v : views_) v.camera = shared ? one : v.own;
 }
 
 void Candidates::step(double dt) {
@@ -77,7 +104,10 @@ unsigned Candidates::render(int slot, int width, int height, const glm::vec4& ba
     target.bind();
     renderer.clear(background);
     if (v.system) {
-        renderer.draw(*v.system, camera != nullptr ? *camera : v.camera, style, target.width(), target.height());
+        const render::OrbitCamera& cam = camera != nullptr ? *camera : v.camera;
+        render::RenderStyle st = style;
+        if (st.grid_spacing <= 0.0f) st.grid_spacing = fitted_grid_spacing(cam.distance);
+        renderer.draw(*v.system, cam, st, target.width(), target.height());
     }
     GlTarget::unbind();
     return target.texture();

@@ -1,11 +1,13 @@
 // The nine live candidates on screen: for each slot of the session's current generation a
-// running fx::System, its own orbit camera (auto-framed when the candidate appears, then moved
-// by the designer in zoom mode) and the texture it is rendered into. Rebuilt only for the slots
-// whose effect changed (a new generation, undo, a settings edit), all nine stepped together
-// every frame through fx::step_systems on one ThreadPool.
+// running fx::System, its framing and the texture it is rendered into. The framing is a pure
+// function of the effect (render::auto_frame of it and kCandidateSeed), or with one camera for
+// all nine of the generation's nine, so a generation looks the same after undo, redo and a
+// visit from the history. Rebuilt only for the slots whose effect changed, all nine stepped
+// together every frame through fx::step_systems on one ThreadPool.
 #pragma once
 
 #include <array>
+#include <span>
 #include <optional>
 #include <string>
 
@@ -20,6 +22,17 @@
 
 namespace neatfx::app {
 
+/// Field of view of every candidate camera, degrees.
+inline constexpr float kFov = 45.0f;
+
+/// One camera that shows every one of `cameras` (all with the same fov, yaw and pitch): their
+/// centres' mean, far enough back for the farthest.
+render::OrbitCamera shared_framing(std::span<const render::OrbitCamera> cameras);
+
+/// Units between floor-grid lines for a camera at `distance`: 1, 2 or 5 times a power of ten,
+/// about a sixth of the distance.
+float fitted_grid_spacing(float distance);
+
 /// The seed every candidate's System runs with, so a candidate looks the same each time.
 inline constexpr uint64_t kCandidateSeed = 1;
 /// Simulated seconds a rebuilt candidate is run ahead, so it appears already flowing.
@@ -31,8 +44,8 @@ struct CandidateView {
     std::optional<fx::System> system;  ///< empty when the effect cannot run (error says why)
     std::string error;
     std::string key;                   ///< the effect's JSON text: rebuilt when it changes
-    render::OrbitCamera home;          ///< the auto-framed pose ("reset view")
-    render::OrbitCamera camera;        ///< what is drawn with
+    render::OrbitCamera own;           ///< the effect's own auto-framed pose
+    render::OrbitCamera camera;        ///< what the cell is drawn with (own, or the shared one)
     GlTarget target;                   ///< its cell's texture
 };
 
@@ -43,6 +56,8 @@ public:
     /// Rebuilds the slots whose effect differs from `session`'s current candidates (the nine in
     /// parallel on the pool: construct, warm up, auto-frame). Returns how many were rebuilt.
     int sync(const iec::Session& session);
+    /// Every cell's camera: its own framing, or one camera that frames all nine alike.
+    void apply_framing(bool shared);
     /// Steps every live system by `dt` seconds of frame time (one step_systems call).
     void step(double dt);
     /// One internal step of each system (the Step button).

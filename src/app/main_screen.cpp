@@ -1,4 +1,4 @@
-/// The 3x3 grid of live candidates with captions (main_screen.h).
+/// The 3x3 grid of live candidates with captions, stars and the first-run hint (main_screen.h).
 #include "app/main_screen.h"
 
 #include <algorithm>
@@ -9,16 +9,61 @@
 
 #include "app/app.h"
 #include "app/style.h"
+#include "app/words.h"
+#include "fx/layout.h"
 
 namespace neatfx::app {
 
 namespace {
 
 constexpr float kGap = 8.0f;
+constexpr float kStarRadius = 9.0f;
 
 ImU32 col(const ImVec4& c, float alpha = 1.0f) { return ImGui::GetColorU32(ImVec4(c.x, c.y, c.z, c.w * alpha)); }
 
 bool inside(const App::Click& c, ImVec2 a, ImVec2 b) { return c.x >= a.x && c.x < b.x && c.y >= a.y && c.y < b.y; }
+
+float text_width(const std::string& s) { return ImGui::CalcTextSize(s.c_str()).x; }
+
+/// The caption's hover text: every detail in words.
+std::string caption_details(const App& app, int slot) {
+    const fx::Effect& e = app.session.candidate(slot).effect.get();
+    const neat::Activation a = e.genome.hidden_activation;
+    std::string t = "Candidate " + std::to_string(slot + 1) + "\n";
+    t += "Function: " + spaced(neat::activation_name(a)) + " (" + std::string(activation_look(a)) + ")";
+    if (e.genome.per_node_activation) t += ", per node";
+    t += "\n  " + std::string(activation_help(a)) + "\n";
+    t += "Spawn shape: " + spaced(fx::shape_name(e.settings.shape)) + "\n";
+    t += "The network sees " + inputs_phrase(fx::effect_layout(e)) + "\n";
+    t += std::to_string(e.genome.num_hidden()) + " hidden nodes, " + std::to_string(e.genome.num_enabled_connections()) +
+         " links";
+    return t;
+}
+
+void draw_hint(App& app, MainScreen& screen, ImVec2 origin, ImVec2 avail) {
+    screen.hint.clear();
+    if (app.prefs.hint_done || app.mode != Mode::Grid) return;
+    screen.hint = app.session.selection().empty()
+                      ? "Click the effect you like, then press N"
+                      : "Now press N (or New generation) for nine variations of it";
+    const char* more = app.session.selection().empty() ? "Ctrl-click several to cross them.  F1: every key."
+                                                       : "Pick again any time; Ctrl+Z goes back.";
+    ImGui::PushFont(bold_font());
+    const ImVec2 ts = ImGui::CalcTextSize(screen.hint.c_str());
+    ImGui::PopFont();
+    const ImVec2 ms = ImGui::CalcTextSize(more);
+    const float w = std::max(ts.x, ms.x) + 36.0f, h = ts.y + ms.y + 26.0f;
+    const ImVec2 c(origin.x + avail.x * 0.5f, origin.y + avail.y * 0.5f);
+    const ImVec2 p0(c.x - w * 0.5f, c.y - h * 0.5f), p1(c.x + w * 0.5f, c.y + h * 0.5f);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddRectFilled(p0, p1, IM_COL32(12, 14, 22, 225), 8.0f);
+    dl->AddRect(p0, p1, col(kColourAccent, 0.9f), 8.0f, 0, 2.0f);
+    ImGui::PushFont(bold_font());
+    dl->AddText(ImVec2(c.x - ts.x * 0.5f, p0.y + 9.0f), col(kColourAccent), screen.hint.c_str());
+    ImGui::PopFont();
+    dl->AddText(ImVec2(c.x - ms.x * 0.5f, p0.y + 15.0f + ts.y), col(kColourCaption, 0.9f), more);
+    app.hint_rect = {p0.x, p0.y, w, h};
+}
 
 }  // namespace
 
@@ -33,6 +78,7 @@ void MainScreen::Draw(App& app) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const bool hovered_window = ImGui::IsWindowHovered() && !ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId);
     const ImVec2 mouse = ImGui::GetMousePos();
+    const render::RenderStyle style = app.view_style();
 
     for (int slot = 0; slot < iec::kCandidates; ++slot) {
         const int row = slot / 3, column = slot % 3;
@@ -43,9 +89,11 @@ void MainScreen::Draw(App& app) {
         app.cell_image_rects[slot] = {p0.x, p0.y, cell_w, image_h};
 
         // The live effect, rendered into its own texture at the cell's pixel size.
-        const unsigned tex = app.candidates.render(slot, static_cast<int>(cell_w), static_cast<int>(image_h), app.background,
-                                                   app.style, *app.renderer);
-        dl->AddRectFilled(p0, p1, ImGui::GetColorU32(ImVec4(0.045f, 0.045f, 0.06f, 1.0f)), 6.0f);
+        const unsigned tex = app.candidates.render(slot, static_cast<int>(cell_w), static_cast<int>(image_h),
+                                                   app.prefs.background, style, *app.renderer);
+        // The caption strip only: the picture covers the rest (a software renderer fills every layer).
+        dl->AddRectFilled(ImVec2(p0.x, img1.y), p1, ImGui::GetColorU32(ImVec4(0.045f, 0.045f, 0.06f, 1.0f)), 6.0f,
+                          ImDrawFlags_RoundCornersBottom);
         if (tex != 0) {
             dl->AddImageRounded(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(tex)), p0, img1, ImVec2(0, 1), ImVec2(1, 0),
                                 IM_COL32_WHITE, 6.0f, ImDrawFlags_RoundCornersTop);
@@ -55,32 +103,46 @@ void MainScreen::Draw(App& app) {
             dl->AddText(ImVec2(p0.x + 10, p0.y + 10), col(kColourError), "cannot run this candidate");
         }
 
-        // Caption (paper Fig. 4a): activation, generation shape, inputs; the network's size.
-        const iec::Caption cap = app.session.caption(slot);
-        const float tx = p0.x + 10.0f, ty = img1.y + 5.0f;
+        // Caption (paper Fig. 4a) in words: function, spawn shape; what the network sees.
+        const fx::Effect& e = app.session.candidate(slot).effect.get();
+        const float tx = p0.x + 10.0f, ty = img1.y + 5.0f, room = cell_w - 20.0f;
+        const std::string act = spaced(neat::activation_name(e.genome.hidden_activation));
         ImGui::PushFont(bold_font());
-        dl->AddText(ImVec2(tx, ty), col(kColourActivation), cap.activation.c_str());
-        const float aw = ImGui::CalcTextSize(cap.activation.c_str()).x;
+        dl->AddText(ImVec2(tx, ty), col(kColourActivation), act.c_str());
+        const float aw = ImGui::CalcTextSize(act.c_str()).x;
         ImGui::PopFont();
-        const std::string shape = "  " + cap.shape;
-        dl->AddText(ImVec2(tx + aw, ty), col(kColourCaption), shape.c_str());
-        dl->AddText(ImVec2(tx, ty + line + 2.0f), col(kColourCaption, 0.85f), cap.inputs.c_str());
-        const float sw = ImGui::CalcTextSize(cap.structure.c_str()).x;
-        dl->AddText(ImVec2(p1.x - 10.0f - sw, ty + line + 2.0f), col(kColourCaption, 0.5f), cap.structure.c_str());
+        const std::string rest = fit_text("  " + std::string(activation_look(e.genome.hidden_activation)) + "  |  " +
+                                              spaced(fx::shape_name(e.settings.shape)),
+                                          room - aw, text_width);
+        dl->AddText(ImVec2(tx + aw, ty), col(kColourCaption), rest.c_str());
+        const std::string sees = fit_text("sees " + inputs_phrase(fx::effect_layout(e)), room, text_width);
+        dl->AddText(ImVec2(tx, ty + line + 2.0f), col(kColourCaption, 0.75f), sees.c_str());
+        if (hovered_window && mouse.x >= p0.x && mouse.x < p1.x && mouse.y >= img1.y && mouse.y < p1.y)
+            ImGui::SetTooltip("%s", caption_details(app, slot).c_str());
 
-        // Slot number, selection and hover.
+        // Slot number, star, selection and hover.
         const std::string number = std::to_string(slot + 1);
         dl->AddText(ImVec2(p0.x + 8, p0.y + 6), col(ImVec4(1, 1, 1, 0.35f)), number.c_str());
         const auto sel = app.session.selection();
         const auto it = std::find(sel.begin(), sel.end(), slot);
         const bool hovered = hovered_window && mouse.x >= p0.x && mouse.x < p1.x && mouse.y >= p0.y && mouse.y < p1.y;
+        const ImVec2 star_c(p1.x - kStarRadius - 8.0f, p0.y + kStarRadius + 7.0f);
+        const ImVec2 star0(star_c.x - kStarRadius - 4, star_c.y - kStarRadius - 4), star1(star_c.x + kStarRadius + 4, star_c.y + kStarRadius + 4);
+        const bool starred = app.session.favourite(app.session.current(), slot) != nullptr;
+        app.star_rects[slot] = {star0.x, star0.y, star1.x - star0.x, star1.y - star0.y};
+        const bool star_hot = hovered && mouse.x >= star0.x && mouse.x < star1.x && mouse.y >= star0.y && mouse.y < star1.y;
+        if (starred || hovered) {
+            draw_star(dl, star_c, kStarRadius, starred ? col(kColourStar) : col(ImVec4(1, 1, 1, star_hot ? 0.9f : 0.45f)), starred);
+            if (star_hot) ImGui::SetTooltip(starred ? "A favourite (Stars tab): click to remove the star" : "Mark as a favourite (F)");
+        }
         if (it != sel.end()) {
             dl->AddRect(ImVec2(p0.x - 1, p0.y - 1), ImVec2(p1.x + 1, p1.y + 1), col(kColourAccent), 7.0f, 0, 3.0f);
             if (sel.size() > 1) {
                 const std::string order = "parent " + std::to_string(it - sel.begin() + 1);
                 const float w = ImGui::CalcTextSize(order.c_str()).x;
-                dl->AddRectFilled(ImVec2(p1.x - w - 18, p0.y + 6), ImVec2(p1.x - 6, p0.y + 8 + line), col(kColourAccent, 0.85f), 4.0f);
-                dl->AddText(ImVec2(p1.x - w - 12, p0.y + 7), IM_COL32(20, 20, 20, 255), order.c_str());
+                const float right = p1.x - 2 * kStarRadius - 16.0f;
+                dl->AddRectFilled(ImVec2(right - w - 12, p0.y + 6), ImVec2(right, p0.y + 8 + line), col(kColourAccent, 0.85f), 4.0f);
+                dl->AddText(ImVec2(right - w - 6, p0.y + 7), IM_COL32(20, 20, 20, 255), order.c_str());
             }
         } else if (hovered) {
             dl->AddRect(p0, p1, col(ImVec4(1, 1, 1, 0.25f)), 6.0f, 0, 1.5f);
@@ -90,11 +152,13 @@ void MainScreen::Draw(App& app) {
         if (hovered_window) {
             for (const App::Click& c : app.clicks) {
                 if (c.button != 0 || !inside(c, p0, p1)) continue;
-                if (c.double_click) app.zoom(slot);
+                if (inside(c, star0, star1)) app.toggle_star(slot);
+                else if (c.double_click) app.zoom(slot);
                 else app.select(slot, c.ctrl || c.shift);
             }
         }
     }
+    draw_hint(app, *this, origin, avail);
     ImGui::Dummy(avail);
 }
 

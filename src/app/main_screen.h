@@ -1,8 +1,11 @@
 // The main screen (paper Fig. 4a): the nine candidates in a 3x3 grid, each live in its own
-// texture with its caption underneath (activation, generation shape, inputs, network size).
-// Click selects (highlighted), ctrl/shift-click adds to or removes from the selection,
-// double-click zooms.
+// texture with its caption underneath in words (function and its look, spawn shape, what the
+// network sees; details on hover). Click selects, ctrl/shift-click adds to or removes from the
+// selection, double-click zooms, the star in a cell's corner marks a favourite. Until the
+// designer's first new generation a hint over the grid says what to do.
 #pragma once
+
+#include <string>
 
 namespace neatfx::app {
 
@@ -10,6 +13,8 @@ class App;
 
 struct MainScreen {
     void Draw(App& app);
+    /// The first-run hint shown this frame ("" when none), for --test-capture.
+    std::string hint;
 };
 
 }  // namespace neatfx::app

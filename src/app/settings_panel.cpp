@@ -1,14 +1,18 @@
-/// The settings panel: session effect settings, evolution settings, view (settings_panel.h).
+/// The settings panel: a candidate's genes, the shared settings, evolution (settings_panel.h).
 #include "app/settings_panel.h"
 
 #include <algorithm>
-#include <cstring>
+#include <cstdio>
 #include <string>
 
 #include <imgui.h>
 
 #include "app/app.h"
+#include "app/number_field.h"
+#include "app/settings_edit.h"
 #include "app/style.h"
+#include "app/words.h"
+#include "evo/genes.h"
 #include "fx/settings_schema.h"
 #include "neat/activation.h"
 
@@ -16,12 +20,8 @@ namespace neatfx::app {
 
 namespace {
 
-/// Collects "was this item released after an edit" over a panel: one drag = one commit.
-struct Commit {
-    bool now = false;
-    void item() { now |= ImGui::IsItemDeactivatedAfterEdit(); }
-    void changed(bool c) { now |= c; }
-};
+/// How long an explanation stays next to its field, seconds.
+constexpr double kNoteSeconds = 12.0;
 
 void heading(const char* text) {
     ImGui::Spacing();
@@ -31,67 +31,51 @@ void heading(const char* text) {
     ImGui::Separator();
 }
 
-template <class E, class NameFn>
-bool enum_combo(const char* label, E& value, int count, NameFn name) {
-    bool changed = false;
-    const std::string current(name(value));
-    if (ImGui::BeginCombo(label, current.c_str())) {
-        for (int i = 0; i < count; ++i) {
-            const E e = static_cast<E>(i);
-            const std::string n(name(e));
-            if (ImGui::Selectable(n.c_str(), e == value)) {
-                value = e;
-                changed = true;
-            }
-        }
-        ImGui::EndCombo();
-    }
-    return changed;
+void tip(const std::string& text) {
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", text.c_str());
 }
 
-/// The field's tooltip: its sentence, unit and range, from the schema.
-void field_tooltip(const fx::SettingField& f) {
-    if (!ImGui::IsItemHovered()) return;
-    std::string tip(f.tooltip);
+/// The field's tooltip: its sentence, unit and range from the schema, and whom it changes.
+std::string field_tip(const fx::SettingField& f, bool gene) {
+    std::string t(f.tooltip);
     if (f.type == fx::FieldType::Count || f.type == fx::FieldType::Number) {
-        char buf[128];
-        std::snprintf(buf, sizeof buf, "\n%g to %g%s%s", f.lo, f.hi, f.unit.empty() ? "" : " ",
-                      std::string(f.unit).c_str());
-        tip += buf;
+        t += "\n" + format_value(f, f.lo) + " to " + format_value(f, f.hi);
+        t += "\nDrag to change, or click and type a number (Enter to apply, Esc to cancel).";
     }
-    ImGui::SetTooltip("%s", tip.c_str());
+    t += gene ? "\nEach candidate has its own; offspring inherit it and sometimes vary it."
+              : "\nThe same for all nine and for the next reset.";
+    return t;
 }
 
-/// One schema field as its widget; true when an edit is complete (released, picked or toggled).
-bool field_widget(const fx::SettingField& f, fx::EffectSettings& s) {
-    const std::string label(f.label);
+struct FieldEdit {
     bool done = false;
+    std::string note;
+};
+
+/// One schema field as its control.
+FieldEdit field_widget(App& app, const fx::SettingField& f, fx::EffectSettings& s, bool gene) {
+    const std::string label(f.label);
+    FieldEdit e;
     switch (f.type) {
-        case fx::FieldType::Count: {
-            int v = static_cast<int>(std::min<uint32_t>(s.*f.count, 2000000000u));
-            ImGui::DragInt(label.c_str(), &v, static_cast<float>(f.ui_step), static_cast<int>(f.lo),
-                           static_cast<int>(std::min(f.hi, 2e9)), "%d", ImGuiSliderFlags_AlwaysClamp);
-            s.*f.count = static_cast<uint32_t>(std::max(v, 0));
-            done = ImGui::IsItemDeactivatedAfterEdit();
-            break;
-        }
+        case fx::FieldType::Count:
         case fx::FieldType::Number: {
-            float v = static_cast<float>(fx::field_value(s, f));
+            double v = fx::field_value(s, f);
             const std::string format(f.format.empty() ? "%.3f" : f.format);
-            if (ImGui::DragFloat(label.c_str(), &v, static_cast<float>(f.ui_step), static_cast<float>(f.lo),
-                                 static_cast<float>(f.hi), format.c_str(), ImGuiSliderFlags_AlwaysClamp))
-                fx::set_field_value(s, f, v);
-            done = ImGui::IsItemDeactivatedAfterEdit();
+            const NumberResult r = number_field(app.typing, label.c_str(), v, f.lo, std::min(f.hi, 2e9), f.ui_step,
+                                                format.c_str(), f.type == fx::FieldType::Count);
+            if (r.changed) fx::set_field_value(s, f, v);
+            e.done = r.done;
+            e.note = r.note;
             break;
         }
-        case fx::FieldType::Flag: done = ImGui::Checkbox(label.c_str(), &(s.*f.flag)); break;
+        case fx::FieldType::Flag: e.done = ImGui::Checkbox(label.c_str(), &(s.*f.flag)); break;
         case fx::FieldType::Choice: {
             const int current = f.get_choice(s);
-            if (ImGui::BeginCombo(label.c_str(), std::string(f.choices[static_cast<size_t>(current)]).c_str())) {
+            if (ImGui::BeginCombo(label.c_str(), spaced(f.choices[static_cast<size_t>(current)]).c_str())) {
                 for (size_t i = 0; i < f.choices.size(); ++i) {
-                    if (ImGui::Selectable(std::string(f.choices[i]).c_str(), static_cast<int>(i) == current)) {
+                    if (ImGui::Selectable(spaced(f.choices[i]).c_str(), static_cast<int>(i) == current)) {
                         f.set_choice(s, static_cast<int>(i));
-                        done = true;
+                        e.done = true;
                     }
                 }
                 ImGui::EndCombo();
@@ -102,115 +86,212 @@ bool field_widget(const fx::SettingField& f, fx::EffectSettings& s) {
             char buf[512];
             std::snprintf(buf, sizeof buf, "%s", (s.*f.text).c_str());
             if (ImGui::InputTextWithHint(label.c_str(), "built-in glow", buf, sizeof buf)) s.*f.text = buf;
-            done = ImGui::IsItemDeactivatedAfterEdit();
+            e.done = ImGui::IsItemDeactivatedAfterEdit();
             break;
         }
     }
-    field_tooltip(f);
-    return done;
+    app.field_rects[std::string(f.key)] = last_item_rect();
+    tip(field_tip(f, gene));
+    return e;
+}
+
+std::string slot_list(const std::vector<int>& slots) {
+    std::string out;
+    for (size_t i = 0; i < slots.size(); ++i) {
+        if (i > 0) out += i + 1 == slots.size() ? " and " : ", ";
+        out += std::to_string(slots[i] + 1);
+    }
+    return out;
+}
+
+std::string field_names(const std::vector<const fx::SettingField*>& fields) {
+    std::string out;
+    for (const auto* f : fields) out += (out.empty() ? "" : ", ") + std::string(f->label);
+    return out;
 }
 
 }  // namespace
 
+std::vector<int> SettingsPanel::targets(const App& app) const {
+    if (all_nine) return {0, 1, 2, 3, 4, 5, 6, 7, 8};
+    if (app.mode == Mode::Zoom) return {app.zoom_slot};
+    const auto sel = app.session.selection();
+    return {sel.begin(), sel.end()};
+}
+
 void SettingsPanel::Draw(App& app) {
-    // The draft follows the session except while this panel is being edited.
-    if (!ImGui::IsAnyItemActive()) draft = app.session.settings();
-    Commit commit;
-    fx::EffectSettings& s = draft;
-    ImGui::PushItemWidth(-120.0f);
-
-    heading("Class");
-    fx::EffectClass cls = app.session.cls();
-    if (enum_combo("Class", cls, fx::kEffectClassCount, fx::class_name)) {
-        app.report(app.session.set_class(cls), std::string("Class for the next reset: ") + std::string(fx::class_name(cls)));
+    const std::vector<int> slots = targets(app);
+    const auto sel = app.session.selection();
+    const int shown = app.mode == Mode::Zoom ? app.zoom_slot : !sel.empty() ? sel.front() : 0;
+    const fx::Effect& shown_effect = app.session.candidate(shown).effect.get();
+    const fx::EffectClass cls = shown_effect.cls;
+    // The drafts follow the session except while one of their controls is being edited.
+    if (!ImGui::IsAnyItemActive() && app.typing.id == 0) {
+        genes = shown_effect.settings;
+        fixed = app.session.settings();
     }
-    if (ImGui::SmallButton("Reset now")) app.reset();
-    ImGui::SameLine();
-    ImGui::TextDisabled("(a reset uses the class)");
+    const double now = ImGui::GetTime();
+    if (now > note_until) note.clear();
+    ImGui::PushItemWidth(-150.0f);
 
-    // Every field the shown candidates' class or the reset class uses, from the schema table,
-    // with the view options (not part of effects) after the look.
-    const fx::EffectClass shown = app.session.candidate(0).effect->cls;
-    for (int g = 0; g < fx::kGroupCount; ++g) {
-        const auto group = static_cast<fx::Group>(g);
-        bool headed = false;
-        for (const fx::SettingField& f : fx::settings_schema()) {
-            if (f.group != group || !(f.applies_to(shown) || f.applies_to(cls))) continue;
-            if (!headed) heading(std::string(fx::group_name(group)).c_str());
-            headed = true;
-            ImGui::PushID(f.key.data(), f.key.data() + f.key.size());
-            commit.changed(field_widget(f, s));
-            ImGui::PopID();
-        }
-        if (group == fx::Group::Look) {
-            heading("View (not saved in effects)");
-            ImGui::ColorEdit3("Background", &app.background.x, ImGuiColorEditFlags_NoInputs);
-            ImGui::SameLine();
-            ImGui::Checkbox("Ground grid", &app.style.ground_grid);
-            ImGui::SliderFloat("Glow", &app.style.intensity, 0.2f, 4.0f, "%.2f");
-        }
+    // Whom the edits change.
+    ImGui::PushFont(bold_font());
+    if (all_nine) ImGui::TextColored(kColourAccent, "Editing all nine candidates");
+    else if (slots.empty()) ImGui::TextColored(kColourCaption, "No candidate selected");
+    else ImGui::TextColored(kColourAccent, "Editing candidate%s %s", slots.size() > 1 ? "s" : "", slot_list(slots).c_str());
+    ImGui::PopFont();
+    ImGui::Checkbox("Apply to all nine", &all_nine);
+    tip("Off: your changes go to the selected candidate (click one in the grid).\n"
+        "On: every one of the nine gets the change; each keeps its other settings.");
+    if (slots.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("Click a candidate to edit its own settings, or tick \"Apply to all nine\".");
+        ImGui::PopStyleColor();
+    } else if (!all_nine && slots.size() == 1) {
+        ImGui::TextDisabled("showing candidate %d's values", shown + 1);
+    } else {
+        ImGui::TextDisabled("showing candidate %d's values; changes go to all of them", shown + 1);
     }
-    if (const std::string problem = fx::validate_settings(s); !problem.empty())
-        ImGui::TextColored(kColourError, "%s (it will be corrected when applied)", problem.c_str());
+
+    // The genes, by schema group, then the shared fields.
+    std::string done_key;
+    auto draw_group = [&](bool gene, fx::EffectSettings& s, bool enabled) {
+        for (int g = 0; g < fx::kGroupCount; ++g) {
+            const auto group = static_cast<fx::Group>(g);
+            bool headed = false;
+            for (const fx::SettingField& f : fx::settings_schema()) {
+                if (f.group != group || !f.applies_to(cls) || evo::is_gene(f) != gene) continue;
+                if (!headed) heading(std::string(fx::group_name(group)).c_str());
+                headed = true;
+                ImGui::PushID(f.key.data(), f.key.data() + f.key.size());
+                ImGui::BeginDisabled(!enabled);
+                const FieldEdit e = field_widget(app, f, s, gene);
+                ImGui::EndDisabled();
+                ImGui::PopID();
+                if (e.done) done_key = std::string(f.key);
+                if (!e.note.empty()) {
+                    note = std::string(f.label) + ": " + e.note + ".";
+                    note_key = std::string(f.key);
+                    note_until = now + kNoteSeconds;
+                }
+                if (note_key == f.key && !note.empty()) {
+                    ImGui::PushStyleColor(ImGuiCol_Text, kColourError);
+                    ImGui::TextWrapped("%s", note.c_str());
+                    ImGui::PopStyleColor();
+                }
+            }
+        }
+    };
+    draw_group(true, genes, !slots.empty());
+    const bool genes_done = !done_key.empty();
+    const std::string gene_key = done_key;
+    done_key.clear();
+    ImGui::Spacing();
+    ImGui::Spacing();
+    ImGui::PushFont(bold_font());
+    ImGui::TextColored(kColourCaption, "Shared by all nine");
+    ImGui::PopFont();
+    ImGui::TextDisabled("and by the next reset");
+    draw_group(false, fixed, true);
     ImGui::PopItemWidth();
-    if (commit.now) {
-        app.report(app.session.set_settings(fx::clamp_settings(s, app.session.cls())), "Settings applied to the nine");
+
+    if (genes_done && !slots.empty()) {
+        const auto fields = changed_fields(shown_effect.settings, genes, cls, true);
+        if (!fields.empty()) {
+            std::vector<fx::EffectSettings> values;
+            std::string why;
+            for (int slot : slots) {
+                const fx::Effect& e = app.session.candidate(slot).effect.get();
+                fx::EffectSettings v = with_fields(e.settings, genes, fields);
+                if (const std::string n = make_valid(v, e.cls); !n.empty() && why.empty())
+                    why = (slots.size() > 1 ? "Candidate " + std::to_string(slot + 1) + ": " : "") + n;
+                values.push_back(v);
+            }
+            const std::string what = field_names(fields) + (all_nine ? " of all nine" : " of " + slot_list(slots));
+            app.report(app.session.edit_candidates(slots, values, what), what + " changed (Ctrl+Z undoes it)");
+            if (!why.empty()) {
+                note = why;
+                note_key = gene_key;
+                note_until = now + kNoteSeconds;
+            }
+        }
+    }
+    if (!done_key.empty()) {
+        const auto fields = changed_fields(app.session.settings(), fixed, cls, false);
+        if (!fields.empty()) {
+            fx::EffectSettings v = with_fields(app.session.settings(), fixed, fields);
+            if (const std::string n = make_valid(v, cls); !n.empty()) {
+                note = n;
+                note_key = done_key;
+                note_until = now + kNoteSeconds;
+            }
+            app.report(app.session.set_settings(v), field_names(fields) + " changed for all nine (Ctrl+Z undoes it)");
+        }
     }
 }
 
 void SettingsPanel::DrawEvolution(App& app) {
     if (!ImGui::IsAnyItemActive()) evo_draft = app.session.evolution();
     iec::EvolutionSettings& e = evo_draft;
-    Commit commit;
-    ImGui::PushItemWidth(-150.0f);
+    bool commit = false;
+    auto released = [&] { commit |= ImGui::IsItemDeactivatedAfterEdit(); };
+    ImGui::PushItemWidth(-170.0f);
 
     heading("Offspring");
-    commit.changed(ImGui::Checkbox("Keep the parent (slot 1)", &e.keep_parent));
+    commit |= ImGui::Checkbox("Keep the parent in slot 1", &e.keep_parent);
+    tip("The candidate you picked stays, unchanged, in the first cell of the next generation, so a good one is never lost.");
     float strength = static_cast<float>(e.strength);
-    if (ImGui::SliderFloat("Mutation strength", &strength, 0.0f, 4.0f, "%.2f")) e.strength = strength;
-    commit.item();
-    commit.changed(ImGui::Checkbox("Refine mode", &e.refine));
-    ImGui::SameLine();
-    ImGui::TextDisabled("weights only, small steps");
+    if (ImGui::SliderFloat("How much offspring change", &strength, 0.0f, 4.0f, "%.2f")) e.strength = strength;
+    released();
+    tip("How different the nine offspring are from their parent: 0.5 small steps, 1 medium, 2 large; 0 copies it.");
+    // (Steering controls, small / medium / large, "more like this", "surprise me": the lead's.)
+    commit |= ImGui::Checkbox("Fine-tune only", &e.refine);
+    tip("Offspring only nudge the strengths of existing links, never grow new ones: for polishing an effect you almost like.");
     if (e.refine) {
         float p = static_cast<float>(e.refine_power);
-        if (ImGui::SliderFloat("Refine step", &p, 0.001f, 0.5f, "%.3f", ImGuiSliderFlags_Logarithmic)) e.refine_power = p;
-        commit.item();
+        if (ImGui::SliderFloat("Fine-tune step", &p, 0.001f, 0.5f, "%.3f", ImGuiSliderFlags_Logarithmic)) e.refine_power = p;
+        released();
+        tip("How far each link strength moves when fine-tuning.");
     }
 
-    heading("Structural mutation");
-    auto prob = [&](const char* label, double& v) {
+    heading("How the network grows");
+    auto prob = [&](const char* label, double& v, const char* help) {
         float f = static_cast<float>(v);
         if (ImGui::SliderFloat(label, &f, 0.0f, 1.0f, "%.3f")) v = f;
-        commit.item();
+        released();
+        tip(std::string(help) + "\nA chance per offspring, 0 never to 1 always.");
     };
-    prob("Add node", e.mutation.add_node_prob);
-    prob("Add connection", e.mutation.add_connection_prob);
-    prob("Toggle connection", e.mutation.toggle_enable_prob);
-    prob("New activation", e.mutation.activation_change_prob);
-    heading("Weights");
-    prob("Mutate weights", e.mutation.weight_mutate_prob);
+    prob("Grow a new node", e.mutation.add_node_prob, "Splits a link with a new node: the effect can learn more complex motion and colour.");
+    prob("Grow a new link", e.mutation.add_connection_prob, "Connects two nodes that were not connected: a new influence on motion or colour.");
+    prob("Switch a link on or off", e.mutation.toggle_enable_prob, "Turns an existing link off (or back on): an influence disappears or returns.");
+    prob("Change the function", e.mutation.activation_change_prob, "Gives the network another function (wavy, smooth, stepped...), which changes the look a lot.");
+    heading("Link strengths");
+    prob("Nudge link strengths", e.mutation.weight_mutate_prob, "Changes the strengths of the links a little: the effect stays close to its parent.");
     float power = static_cast<float>(e.mutation.weight_perturb_power);
-    if (ImGui::SliderFloat("Perturbation", &power, 0.0f, 3.0f, "%.2f")) e.mutation.weight_perturb_power = power;
-    commit.item();
+    if (ImGui::SliderFloat("How far links are nudged", &power, 0.0f, 3.0f, "%.2f")) e.mutation.weight_perturb_power = power;
+    released();
+    tip("The size of each nudge: small values refine, large values surprise.");
 
-    heading("Allowed activations");
-    ImGui::TextDisabled("for resets and activation mutations (none = Table I)");
+    heading("Functions new candidates may use");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("For resets and when offspring change their function. With none ticked, the paper's seven are used.");
+    ImGui::PopStyleColor();
     for (int i = 0; i < neat::kActivationCount; ++i) {
         const auto a = static_cast<neat::Activation>(i);
         if (a == neat::Activation::Sigmoid) continue;  // (0, 1) only: not a particle function
         auto& list = e.mutation.allowed_activations;
         bool on = std::find(list.begin(), list.end(), a) != list.end();
-        const std::string name(neat::activation_name(a));
+        const std::string name = spaced(neat::activation_name(a));
         if (i % 2 == 1) ImGui::SameLine(ImGui::GetContentRegionAvail().x * 0.5f + 10.0f);
         if (ImGui::Checkbox(name.c_str(), &on)) {
             if (on) list.push_back(a);
             else list.erase(std::remove(list.begin(), list.end(), a), list.end());
-            commit.changed(true);
+            commit = true;
         }
+        tip(std::string(activation_look(a)) + ": " + std::string(activation_help(a)));
     }
     ImGui::PopItemWidth();
-    if (commit.now) app.report(app.session.set_evolution(e));
+    if (commit) app.report(app.session.set_evolution(e));
 }
 
 }  // namespace neatfx::app

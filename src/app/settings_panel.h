@@ -1,7 +1,14 @@
-// The settings panel: the class for resets, every effect setting of the schema table
-// (fx/settings_schema.h) grouped as the table groups them, the evolution settings and the view.
-// Edits go to a draft and commit when an item is released: one drag, one change, one autosave.
+// The settings panel. Effect: the genes of the selected candidate (or of the zoomed one, or of
+// all nine when "Apply to all nine" is ticked) through Session::edit_candidates, each target
+// keeping its other genes, then the fields shared by all nine through Session::set_settings;
+// every field from the schema table (fx/settings_schema.h) with its label, unit and tooltip.
+// Evolution: how offspring are made. Edits go to a draft and commit when the control is
+// released (one drag, one undo step); an invalid combination is made valid and explained next
+// to the field.
 #pragma once
+
+#include <string>
+#include <vector>
 
 #include "fx/settings.h"
 #include "iec/session.h"
@@ -11,11 +18,17 @@ namespace neatfx::app {
 class App;
 
 struct SettingsPanel {
-    fx::EffectSettings draft;
+    fx::EffectSettings genes;  ///< draft: the shown candidate's settings
+    fx::EffectSettings fixed;  ///< draft: the settings shared by all nine
     iec::EvolutionSettings evo_draft;
-    bool editing = false;  ///< an item of this panel is being dragged/typed in
+    bool all_nine = false;     ///< gene edits go to all nine candidates
+    std::string note, note_key;  ///< the last explanation and the field it belongs to
+    double note_until = 0.0;
     void Draw(App& app);
     void DrawEvolution(App& app);
+    /// The candidates a gene edit changes now (slots, ascending for all nine, else in
+    /// selection order); empty when nothing is selected and all_nine is off.
+    std::vector<int> targets(const App& app) const;
 };
 
 }  // namespace neatfx::app

@@ -1,6 +1,7 @@
 /// The dark theme and fonts (style.h).
 #include "app/style.h"
 
+#include <cmath>
 #include <filesystem>
 
 namespace neatfx::app {
@@ -18,6 +19,21 @@ const char* find_font(const char* const* candidates) {
 }
 
 }  // namespace
+
+void draw_star(ImDrawList* dl, ImVec2 c, float r, ImU32 colour, bool filled) {
+    ImVec2 p[10];
+    for (int i = 0; i < 10; ++i) {
+        const float a = -1.5707963f + static_cast<float>(i) * 0.6283185f;
+        const float k = i % 2 == 0 ? r : r * 0.42f;
+        p[i] = ImVec2(c.x + k * std::cos(a), c.y + k * std::sin(a));
+    }
+    if (filled) {
+        // Star-shaped around its centre: a fan of triangles fills it (it is not convex).
+        for (int i = 0; i < 10; ++i) dl->AddTriangleFilled(c, p[i], p[(i + 1) % 10], colour);
+    } else {
+        dl->AddPolyline(p, 10, colour, ImDrawFlags_Closed, 1.5f);
+    }
+}
 
 ImFont* bold_font() { return g_bold != nullptr ? g_bold : ImGui::GetFont(); }
 

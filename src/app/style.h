@@ -12,6 +12,11 @@ inline const ImVec4 kColourAccent{1.0f, 0.72f, 0.25f, 1.0f};   ///< selection
 inline const ImVec4 kColourCaption{0.75f, 0.78f, 0.85f, 1.0f};
 inline const ImVec4 kColourActivation{0.55f, 0.9f, 0.75f, 1.0f};
 
+inline const ImVec4 kColourStar{1.0f, 0.82f, 0.2f, 1.0f};
+
+/// A five-pointed star of outer radius `r` at `centre`, filled or outlined.
+void draw_star(ImDrawList* dl, ImVec2 centre, float r, ImU32 colour, bool filled);
+
 /// Colours, rounding and fonts (call once, after ImGui::CreateContext).
 void apply_style();
 

@@ -48,7 +48,28 @@ static nlohmann::json test_state(const App& app) {
     nlohmann::json live = nlohmann::json::array();
     for (int s = 0; s < iec::kCandidates; ++s) live.push_back(app.candidates[s].system ? app.candidates[s].system->count() : 0);
     j["particles"] = live;
+    // Each cell's camera (yaw, pitch, distance, target x, y, z): the framing a test compares.
+    nlohmann::json cams = nlohmann::json::array();
+    for (int s = 0; s < iec::kCandidates; ++s) {
+        const render::OrbitCamera& c = app.candidates[s].camera;
+        cams.push_back({c.yaw_deg, c.pitch_deg, c.distance, c.target.x, c.target.y, c.target.z});
+    }
+    j["cameras"] = cams;
+    j["help_window"] = app.show_help ? rect_json(app.help_rect) : nlohmann::json(nullptr);
     j["status"] = app.status.text;
+    j["tab"] = app.side_tab;
+    nlohmann::json fields = nlohmann::json::object();
+    for (const auto& [key, r] : app.field_rects) fields[key] = rect_json(r);
+    j["fields"] = fields;
+    j["typing"] = app.typing.id != 0;
+    j["hint"] = app.main_screen.hint.empty() ? nlohmann::json(nullptr) : nlohmann::json(app.main_screen.hint);
+    nlohmann::json stars = nlohmann::json::array();
+    for (const Rect& r : app.star_rects) stars.push_back(rect_json(r));
+    j["star_buttons"] = stars;
+    nlohmann::json favs = nlohmann::json::array();
+    for (const iec::Favourite& f : app.session.favourites())
+        favs.push_back({{"generation", f.generation}, {"slot", f.slot}, {"name", f.name}});
+    j["favourites"] = favs;
     nlohmann::json dialog = nullptr;
     if (app.export_dialog.open) {
         dialog = {{"path", app.toolbar.export_path},

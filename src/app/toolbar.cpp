@@ -48,11 +48,6 @@ bool path_field(const char* label, char* buf, size_t size) {
     return ImGui::InputText(label, buf, size, ImGuiInputTextFlags_EnterReturnsTrue);
 }
 
-/// The last ImGui item's rectangle, window pixels (for --test-capture).
-Rect item_rect() {
-    const ImVec2 lo = ImGui::GetItemRectMin(), size = ImGui::GetItemRectSize();
-    return {lo.x, lo.y, size.x, size.y};
-}
 
 /// Simulated seconds before the first exported frame (as the CLI's --warmup default).
 constexpr double kExportWarmup = 3.0;
@@ -67,7 +62,7 @@ exports::Request export_request(const Toolbar& t, const App& app) {
                                             : exports::Kind::Png;
     r.output = t.export_path;
     r.frame.width = r.frame.height = std::clamp(t.export_size, 16, 4096);
-    r.frame.background = app.background;
+    r.frame.background = app.prefs.background;
     r.cell = std::clamp(t.export_size, 16, 512);
     r.frames = std::clamp(t.export_frames, 1, 1000);
     if (r.kind == exports::Kind::Gif) r.fps = std::clamp(double(t.export_fps), 1.0, render::kMaxGifFps);
@@ -100,37 +95,63 @@ void Toolbar::RequestExport(App& app) {
 }
 
 void Toolbar::Draw(App& app) {
-    if (button("New generation (N)", "nine offspring of the selected candidate(s): mutation, or crossover of several",
+    if (button("New generation (N)", "Nine variations of the candidate you clicked (several: they are crossed)",
                !app.session.selection().empty())) {
         app.new_generation();
     }
-    if (button("Reset (R)", "nine new random candidates of the chosen class")) app.reset();
+    if (button("Reset (R)", "Nine brand-new random candidates (of the class chosen in the Effect tab)")) app.reset();
+    // (Steering, "small / medium / large", "more like this", "surprise me": the lead adds it here.)
     separator();
     if (button("Undo", "Ctrl+Z: back to the generation before", app.session.can_undo())) app.undo();
-    if (button("Redo", "Ctrl+Y", app.session.can_redo())) app.redo();
+    if (button("Redo", "Ctrl+Y or Ctrl+Shift+Z", app.session.can_redo())) app.redo();
     separator();
-    if (button("Save", "Ctrl+S: the selected candidate to a .neatfx file", app.target_slot() >= 0)) RequestSave(app);
-    if (button("Open", "Ctrl+O: seed a new generation from a .neatfx file")) RequestOpen(app);
-    if (button("Export", "Ctrl+E: the selected candidate as PNG, GIF or flipbook (in the background)",
-               app.target_slot() >= 0 && !app.export_job)) {
+    if (button("Save", "Ctrl+S: save the selected candidate as an effect file (.neatfx)", app.target_slot() >= 0)) RequestSave(app);
+    if (button("Open", "Ctrl+O: open an effect file; it and eight variations become a new generation")) RequestOpen(app);
+    if (button("Export", "Ctrl+E: the selected candidate as a picture (PNG), an animation (GIF) or a sprite sheet, "
+                         "made in the background", app.target_slot() >= 0 && !app.export_job)) {
         RequestExport(app);
     }
     separator();
-    if (button(app.paused ? "Play (Space)" : "Pause (Space)", nullptr)) app.paused = !app.paused;
-    if (button("Step", "one simulation step (.)", app.paused)) app.step_once = true;
-    if (button("Restart", "every candidate back to time 0")) app.restart_all();
+    if (button(app.paused ? "Play (Space)" : "Pause (Space)", "Stop or restart the animation of the nine")) app.paused = !app.paused;
+    if (button("Step", "One frame forward while paused (.)", app.paused)) app.step_once = true;
+    if (button("Restart", "Every candidate back to its first frame")) app.restart_all();
     ImGui::SetNextItemWidth(110.0f);
     ImGui::SliderFloat("##speed", &app.playback_speed, 0.1f, 3.0f, "speed %.1fx");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("How fast the animations play (the effects themselves do not change)");
     ImGui::SameLine();
     separator();
     const bool zoomed = app.mode == Mode::Zoom;
-    if (button(zoomed ? "Grid (Esc)" : "Zoom (Z)", "one candidate large, with its network")) {
+    if (button(zoomed ? "Grid (Esc)" : "Zoom (Z)", zoomed ? "Back to the nine" : "The selected candidate large, with its network")) {
         if (zoomed) app.unzoom();
         else app.zoom(app.target_slot() < 0 ? 0 : app.target_slot());
     }
-    if (button("?", "keys (F1)")) app.show_help = !app.show_help;
+    if (button("View", "Floor grid, background, glow, one camera for all nine")) ImGui::OpenPopup("##view");
+    DrawViewMenu(app);
+    if (button("?", "Every key (F1)")) app.show_help = !app.show_help;
     ImGui::NewLine();
     ImGui::Separator();
+}
+
+void Toolbar::DrawViewMenu(App& app) {
+    if (!ImGui::BeginPopup("##view")) return;
+    Preferences& p = app.prefs;
+    ImGui::TextDisabled("How the candidates are shown (not saved in effects)");
+    ImGui::Checkbox("Floor grid", &p.ground_grid);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Lines on the ground under every effect, so you can see which way is up");
+    ImGui::SetNextItemWidth(160.0f);
+    ImGui::SliderFloat("Floor line spacing", &p.grid_spacing, 0.0f, 5.0f, p.grid_spacing <= 0.0f ? "fitted" : "%.2f units");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Units between floor lines; all the way left fits them to each effect's size");
+    ImGui::ColorEdit3("Background", &p.background.x, ImGuiColorEditFlags_NoInputs);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The colour behind the effects (exports use it too)");
+    ImGui::SetNextItemWidth(160.0f);
+    ImGui::SliderFloat("Glow", &p.glow, 0.2f, 4.0f, "%.2f");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("How bright the particles shine in the editor");
+    ImGui::Checkbox("One camera for all nine", &p.shared_camera);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Frame all nine from the same viewpoint and distance, so their sizes compare; off: each is framed to fill its cell");
+    ImGui::Checkbox("Keep the animation smooth", &app.frame_rate.adaptive);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("When frames get slow (a computer without a graphics card), draw the glow more simply to keep 30 frames a second");
+    ImGui::TextDisabled("Drawing: %s, %.0f frames a second", quality_name(app.frame_rate.level()), app.fps);
+    ImGui::EndPopup();
 }
 
 void Toolbar::DrawDialogs(App& app) {
@@ -175,7 +196,7 @@ void Toolbar::DrawDialogs(App& app) {
         ImGui::RadioButton("PNG", &export_kind, 0);
         ImGui::SameLine();
         ImGui::RadioButton("GIF", &export_kind, 1);
-        app.export_dialog.gif = item_rect();
+        app.export_dialog.gif = last_item_rect();
         ImGui::SameLine();
         ImGui::RadioButton("Flipbook (8x8 sprite sheet + .json)", &export_kind, 2);
         if (export_kind != before && slot >= 0) {
@@ -192,7 +213,7 @@ void Toolbar::DrawDialogs(App& app) {
             ImGui::SliderFloat("Fps", &export_fps, 5.0f, 50.0f, "%.0f");
         }
         go |= ImGui::Button("Export");
-        app.export_dialog.go = item_rect();
+        app.export_dialog.go = last_item_rect();
         ImGui::SameLine();
         if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
         if (go && slot >= 0) {
@@ -221,7 +242,7 @@ void Toolbar::DrawExportProgress(App& app) {
     ImGui::BeginDisabled(job.cancelling());
     if (ImGui::Button("Cancel##export")) app.cancel_export();
     ImGui::EndDisabled();
-    app.export_cancel_rect = item_rect();
+    app.export_cancel_rect = last_item_rect();
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("stop the export; nothing is written");
 }
 
@@ -230,38 +251,54 @@ void HelpOverlay::Draw(App& app) {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.5f),
                             ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-    ImGui::SetNextWindowBgAlpha(0.94f);
-    if (!ImGui::Begin("Keys", &app.show_help, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
-                                                  ImGuiWindowFlags_NoCollapse)) {
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(vp->WorkSize.x - 40.0f, vp->WorkSize.y - 40.0f));
+    ImGui::SetNextWindowBgAlpha(0.96f);
+    if (!ImGui::Begin("Keys and mouse", &app.show_help, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                                                          ImGuiWindowFlags_NoCollapse)) {
         ImGui::End();
         return;
     }
     static const char* const rows[][2] = {
-        {"click", "select a candidate"},
-        {"ctrl/shift-click", "add or remove a parent (crossover)"},
-        {"double-click, Z, Enter", "zoom into the selected candidate"},
-        {"Esc", "back to the nine"},
-        {"N", "new generation from the selection"},
-        {"R", "reset: nine new random candidates"},
-        {"Ctrl+Z / Ctrl+Y", "undo / redo (over generations)"},
-        {"Ctrl+S / Ctrl+O", "save the selected effect / open an effect as a seed"},
-        {"Ctrl+E", "export PNG, GIF or flipbook (runs in the background)"},
-        {"Space / .", "pause or play / one step"},
-        {"zoom: drag, wheel", "orbit, zoom (double-click resets the view)"},
+        {"click", "pick the candidate you like"},
+        {"Ctrl-click or Shift-click", "pick several (or drop one): their offspring are crossed"},
+        {"N", "new generation: nine variations of what you picked"},
+        {"R", "reset: nine brand-new random candidates"},
+        {"double-click, Z or Enter", "zoom into the picked candidate (its network beside it)"},
+        {"Esc", "back to the nine; closes this help"},
+        {"F, or the star in a cell", "mark the picked candidate as a favourite (Stars tab)"},
+        {"Ctrl+Z", "undo: back to the generation before"},
+        {"Ctrl+Y or Ctrl+Shift+Z", "redo"},
+        {"Ctrl+S", "save the picked candidate as an effect file"},
+        {"Ctrl+O", "open an effect file as the seed of a new generation"},
+        {"Ctrl+E", "export the picked candidate: PNG, GIF or sprite sheet"},
+        {"Space", "pause or play the animation"},
+        {". (full stop)", "one frame forward while paused"},
+        {"zoom view: drag / wheel", "turn the camera / move it closer or further"},
+        {"zoom view: double-click", "back to the starting view"},
+        {"a number: drag", "change it; one drag is one undo step"},
+        {"a number: click or double-click", "type a new value; Enter applies it, Esc cancels"},
+        {"History tab", "click a generation's picture to go back to it"},
         {"F1 or ?", "this help"},
     };
     if (ImGui::BeginTable("##keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+        ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthFixed);
+        ImGui::TableSetupColumn("does", ImGuiTableColumnFlags_WidthFixed, 430.0f);
         for (const auto& r : rows) {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
             ImGui::TextColored(kColourAccent, "%s", r[0]);
             ImGui::TableNextColumn();
-            ImGui::TextUnformatted(r[1]);
+            ImGui::TextWrapped("%s", r[1]);
         }
         ImGui::EndTable();
     }
     ImGui::Spacing();
-    ImGui::TextDisabled("Session: %s (saved after every action)", app.session_path.string().c_str());
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 640.0f);
+    ImGui::TextDisabled("While you type in a field, keys type; no shortcut fires. Everything is saved after every action in %s.",
+                        app.session_path.string().c_str());
+    ImGui::PopTextWrapPos();
+    const ImVec2 wp = ImGui::GetWindowPos(), ws = ImGui::GetWindowSize();
+    app.help_rect = {wp.x, wp.y, ws.x, ws.y};
     ImGui::End();
 }
 

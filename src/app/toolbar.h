@@ -21,6 +21,8 @@ struct Toolbar {
     int export_frames = 48;
     float export_fps = 24.0f;
     void Draw(App& app);
+    /// The View button's menu: floor grid, background, glow, shared camera, smoothness.
+    void DrawViewMenu(App& app);
     /// The popups (called every frame, after the rest of the UI).
     void DrawDialogs(App& app);
     void RequestSave(App& app);

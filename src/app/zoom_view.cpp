@@ -140,7 +140,8 @@ void ZoomView::Draw(App& app) {
     const iec::Caption cap = app.session.caption(slot);
     if (ImGui::Button("< Back (Esc)")) app.unzoom();
     ImGui::SameLine();
-    if (ImGui::Button("Reset view")) app.zoom_camera = app.zoom_home();
+    const bool reset_view = ImGui::Button("Reset view");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Back to the starting camera (or double-click the effect)");
     ImGui::SameLine();
     const bool selected = app.session.is_selected(slot);
     if (ImGui::Button(selected ? "Deselect" : "Select as parent")) app.select(slot, true);
@@ -157,6 +158,11 @@ void ZoomView::Draw(App& app) {
     // The effect, large: drag orbits, the wheel zooms.
     const ImVec2 e0 = ImGui::GetCursorScreenPos();
     app.effect_rect = {e0.x, e0.y, effect_w, avail.y};
+    const float aspect = effect_w / std::max(avail.y, 1.0f);
+    if (app.zoom_reframe || reset_view) {
+        app.zoom_camera = app.zoom_home(aspect);
+        app.zoom_reframe = false;
+    }
     ImGui::InvisibleButton("##effect", ImVec2(std::max(effect_w, 1.0f), std::max(avail.y, 1.0f)));
     render::OrbitCamera& cam = app.zoom_camera;
     if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 1.0f)) {
@@ -167,9 +173,9 @@ void ZoomView::Draw(App& app) {
     if (ImGui::IsItemHovered() && ImGui::GetIO().MouseWheel != 0.0f) {
         cam.distance = std::clamp(cam.distance * std::pow(0.88f, ImGui::GetIO().MouseWheel), 0.2f, 500.0f);
     }
-    if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) cam = app.zoom_home();
-    const unsigned tex = app.candidates.render(slot, static_cast<int>(effect_w), static_cast<int>(avail.y), app.background,
-                                               app.style, *app.renderer, &app.zoom_target, &cam);
+    if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) cam = app.zoom_home(aspect);
+    const unsigned tex = app.candidates.render(slot, static_cast<int>(effect_w), static_cast<int>(avail.y), app.prefs.background,
+                                               app.view_style(), *app.renderer, &app.zoom_target, &cam);
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 e1(e0.x + effect_w, e0.y + avail.y);
     if (tex != 0) {

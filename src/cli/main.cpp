@@ -20,6 +20,13 @@ int main(int argc, char** argv) {
     app.add_option("--seed", seed, "seed of a new session (default: from the OS)");
     app.add_option("--test-capture", capture, "tests: write DIR/state.json, a PNG per F12 and at exit");
     app.add_option("--frames", editor.frames, "tests: quit the editor after N frames")->check(CLI::NonNegativeNumber);
+    app.add_option("--bench-frames", editor.bench_frames,
+                   "benchmark: open the editor, time N frames after a warm-up, print the frame times, quit")
+        ->check(CLI::NonNegativeNumber);
+    app.add_flag("--json", editor.bench_json, "with --bench-frames: the report as one JSON object");
+    app.add_option("--quality", editor.quality,
+                   "draw at a fixed quality level (0 full, 1 plain glow); default: adapts")
+        ->check(CLI::Range(0, 1));
     neatfx::cli::register_xor(app);
     neatfx::cli::register_bench(app);
     neatfx::cli::register_random(app);

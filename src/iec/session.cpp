@@ -112,9 +112,12 @@ void Session::sync_fixed_settings() {
     }
 }
 
-std::string Session::edit(std::span<const int> slots, const fx::EffectSettings& values,
+std::string Session::edit(std::span<const int> slots, std::span<const fx::EffectSettings> values,
                           evo::SettingsPart part, const std::string& what) {
-    if (std::string err = fx::validate_settings(values); !err.empty()) return "settings." + err;
+    if (values.size() != 1 && values.size() != slots.size())
+        return "one set of settings, or one per candidate (" + std::to_string(slots.size()) + ")";
+    for (const fx::EffectSettings& v : values)
+        if (std::string err = fx::validate_settings(v); !err.empty()) return "settings." + err;
     if (state_.generations.size() >= kMaxGenerations)
         return "this session holds the most generations it can; open the effect in a new session";
     Generation g = cur();
@@ -123,11 +126,12 @@ std::string Session::edit(std::span<const int> slots, const fx::EffectSettings& 
     g.bred_from.clear();
     g.source = clean_text(what, kMaxSourceBytes);
     bool changed_any = false;
-    for (const int slot : slots) {
+    for (size_t k = 0; k < slots.size(); ++k) {
+        const int slot = slots[k];
         if (slot < 0 || slot >= kCandidates) return no_slot(slot);
         evo::EffectAsset& c = g.candidates[static_cast<size_t>(slot)];
         std::string err;
-        auto next = evo::with_settings(c.effect, values, part, state_.rng, &err);
+        auto next = evo::with_settings(c.effect, values[values.size() == 1 ? 0 : k], part, state_.rng, &err);
         if (!next) return err;
         changed_any = changed_any || !(*next == c.effect);
         c.effect = std::move(*next);
@@ -288,7 +292,8 @@ std::string Session::set_class(fx::EffectClass cls) {
 std::string Session::set_settings(const fx::EffectSettings& settings) {
     static constexpr int kAll[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
     const uint64_t before = revision_;
-    if (std::string err = edit(kAll, settings, evo::SettingsPart::Fixed, "settings of all nine"); !err.empty())
+    if (std::string err = edit(kAll, std::span(&settings, 1), evo::SettingsPart::Fixed, "settings of all nine");
+        !err.empty())
         return err;
     if (revision_ != before || cur().candidates[0].effect->cls == state_.cls) sync_fixed_settings();
     return "";
@@ -296,6 +301,14 @@ std::string Session::set_settings(const fx::EffectSettings& settings) {
 
 std::string Session::edit_candidates(std::span<const int> slots, const fx::EffectSettings& values,
                                      const std::string& what) {
+    return edit(slots, std::span(&values, 1), evo::SettingsPart::Genes, what);
+}
+
+std::string Session::edit_candidates(std::span<const int> slots, std::span<const fx::EffectSettings> values,
+                                     const std::string& what) {
+    if (values.size() != slots.size())
+        return "one set of settings per candidate: " + std::to_string(values.size()) + " for " +
+               std::to_string(slots.size());
     return edit(slots, values, evo::SettingsPart::Genes, what);
 }
 
@@ -304,6 +317,46 @@ std::string Session::set_evolution(const EvolutionSettings& evolution) {
     state_.evolution = evolution;
     changed();
     return "";
+}
+
+// --- favourites -----------------------------------------------------------------------------------
+
+std::string Session::star(int generation, int slot, const std::string& name) {
+    if (generation < 0 || generation >= generation_count()) return "no generation " + std::to_string(generation);
+    if (slot < 0 || slot >= kCandidates) return no_slot(slot);
+    if (favourite(generation, slot) != nullptr) return name.empty() ? "" : rename_favourite(generation, slot, name);
+    if (state_.favourites.size() >= kMaxGenerations) return "this session holds the most favourites it can";
+    state_.favourites.push_back({generation, slot, clean_text(name, evo::kMaxMetadataBytes)});
+    changed();
+    return "";
+}
+
+std::string Session::unstar(int generation, int slot) {
+    auto& f = state_.favourites;
+    const auto it = std::find_if(f.begin(), f.end(), [&](const Favourite& x) { return x.generation == generation && x.slot == slot; });
+    if (it == f.end()) return "";
+    f.erase(it);
+    changed();
+    return "";
+}
+
+std::string Session::rename_favourite(int generation, int slot, const std::string& name) {
+    for (Favourite& x : state_.favourites) {
+        if (x.generation != generation || x.slot != slot) continue;
+        const std::string clean = clean_text(name, evo::kMaxMetadataBytes);
+        if (clean != x.name) {
+            x.name = clean;
+            changed();
+        }
+        return "";
+    }
+    return "candidate " + std::to_string(slot + 1) + " of generation " + std::to_string(generation) + " is not starred";
+}
+
+const Favourite* Session::favourite(int generation, int slot) const {
+    for (const Favourite& x : state_.favourites)
+        if (x.generation == generation && x.slot == slot) return &x;
+    return nullptr;
 }
 
 // --- accessors -----------------------------------------------------------------------------------

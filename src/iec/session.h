@@ -60,6 +60,15 @@ struct Generation {
     std::string source;          ///< Seed: the opened effect's name or file; Edit: what changed
 };
 
+/// A starred candidate: slot `slot` of generation `generation`, with the designer's name for it.
+struct Favourite {
+    int generation = 0;
+    int slot = 0;
+    std::string name;  ///< "" until named; at most evo::kMaxMetadataBytes
+
+    friend bool operator==(const Favourite&, const Favourite&) = default;
+};
+
 /// Everything a session is; what the session file stores. Session::restore checks it.
 struct SessionState {
     fx::EffectClass cls = fx::EffectClass::Generic;  ///< class of reset's new candidates
@@ -71,6 +80,7 @@ struct SessionState {
     int current = 0;                  ///< index of the generation on screen
     std::vector<int> undo, redo;      ///< generation indices; the back is the next to pop
     Rng rng;                          ///< the session generator (its state words are saved)
+    std::vector<Favourite> favourites;  ///< starred candidates, in the order they were starred
 };
 
 /// What the editor prints under a candidate (paper Fig. 4): "tanh · sphere · Px Py Pz Dc".
@@ -148,8 +158,24 @@ public:
     /// a changed input set refits their genomes. The other candidates keep theirs.
     std::string edit_candidates(std::span<const int> slots, const fx::EffectSettings& values,
                                 const std::string& what = "");
+    /// The same with one set of values per slot (`values[k]` for `slots[k]`, the sizes equal),
+    /// so one field edited across several candidates keeps each one's other genes.
+    std::string edit_candidates(std::span<const int> slots, std::span<const fx::EffectSettings> values,
+                                const std::string& what = "");
     /// New evolution settings (checked by evo::validate_breed), used by later new_generation.
     std::string set_evolution(const EvolutionSettings& evolution);
+
+    // --- favourites (not undoable: like the selection, they mark, they do not change effects) --
+    /// Stars slot `slot` of generation `generation` (already starred: renames it when `name`
+    /// is not empty). "" or why not.
+    std::string star(int generation, int slot, const std::string& name = "");
+    /// Removes the star ("" also when there was none).
+    std::string unstar(int generation, int slot);
+    /// Names a starred candidate.
+    std::string rename_favourite(int generation, int slot, const std::string& name);
+    std::span<const Favourite> favourites() const { return state_.favourites; }
+    /// The favourite at (generation, slot), or nullptr.
+    const Favourite* favourite(int generation, int slot) const;
 
     // --- what the UI draws ------------------------------------------------------------------
     std::span<const evo::EffectAsset, kCandidates> candidates() const;
@@ -192,7 +218,8 @@ private:
     std::array<evo::EffectAsset, kCandidates> breed(std::span<const evo::EffectAsset> parents,
                                                     bool keep_first);
     void push_generation(Generation g);
-    std::string edit(std::span<const int> slots, const fx::EffectSettings& values, evo::SettingsPart part,
+    /// `values` holds one entry for every slot, or one per slot.
+    std::string edit(std::span<const int> slots, std::span<const fx::EffectSettings> values, evo::SettingsPart part,
                      const std::string& what);
     void sync_fixed_settings();  ///< state_.settings' fixed fields from the generation on screen
     void move_to(int index);  ///< current = index, pushing the old one onto undo, clearing redo

@@ -34,13 +34,15 @@ constexpr size_t kMaxJsonDepth = 32;             ///< the format needs about 9
 std::string at(const std::string& where, size_t i) { return where + "[" + std::to_string(i) + "]"; }
 std::string dot(const std::string& where, const char* key) { return where.empty() ? key : where + "." + key; }
 
-/// An object with exactly these keys (top level: "x-" keys ignored).
+/// An object with exactly these keys, and perhaps the `optional` ones (top level: "x-" keys
+/// ignored).
 void require_keys(const json& j, const std::string& where, std::initializer_list<const char*> keys,
-                  bool allow_x = false) {
+                  bool allow_x = false, std::initializer_list<const char*> optional = {}) {
     if (!j.is_object()) fail(where.empty() ? "file" : where, "expected an object");
     for (auto it = j.begin(); it != j.end(); ++it) {
         if (allow_x && it.key().rfind("x-", 0) == 0) continue;
-        if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return it.key() == k; }))
+        const auto is = [&](const char* k) { return it.key() == k; };
+        if (std::none_of(keys.begin(), keys.end(), is) && std::none_of(optional.begin(), optional.end(), is))
             fail(dot(where, it.key().c_str()), "unknown field");
     }
     for (const char* k : keys)
@@ -219,9 +221,33 @@ Generation generation_from_json(const json& j, const std::string& w, size_t coun
     return g;
 }
 
+// --- favourites (optional in version 2: files without stars have no key) -----------------------
+
+json favourites_to_json(const std::vector<Favourite>& favourites) {
+    json a = json::array();
+    for (const Favourite& f : favourites) a.push_back({{"generation", f.generation}, {"slot", f.slot}, {"name", f.name}});
+    return a;
+}
+
+std::vector<Favourite> favourites_from_json(const json& j, size_t generations) {
+    std::vector<Favourite> out;
+    const json& a = get_array(j, "favourites", kMaxGenerations);
+    for (size_t k = 0; k < a.size(); ++k) {
+        const std::string w = at("favourites", k);
+        require_keys(a[k], w, {"generation", "slot", "name"});
+        Favourite f;
+        f.generation = static_cast<int>(get_int(a[k]["generation"], dot(w, "generation"), 0,
+                                                std::max<int64_t>(0, static_cast<int64_t>(generations) - 1)));
+        f.slot = static_cast<int>(get_int(a[k]["slot"], dot(w, "slot"), 0, kCandidates - 1));
+        f.name = get_string(a[k]["name"], dot(w, "name"), evo::kMaxMetadataBytes);
+        out.push_back(std::move(f));
+    }
+    return out;
+}
+
 /// The session's object with "generations" null (see generation_head_json).
 json session_head_json(const SessionState& s) {
-    return {{"format", {{"name", kFormatName}, {"version", kSessionFormatVersion}}},
+    json j = {{"format", {{"name", kFormatName}, {"version", kSessionFormatVersion}}},
             {"class", std::string(fx::class_name(s.cls))},
             {"settings", io::settings_to_json(s.settings)},
             {"evolution", evolution_to_json(s.evolution)},
@@ -230,6 +256,8 @@ json session_head_json(const SessionState& s) {
             {"undo", s.undo},
             {"redo", s.redo},
             {"generations", nullptr}};
+    if (!s.favourites.empty()) j["favourites"] = favourites_to_json(s.favourites);
+    return j;
 }
 
 std::string dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
@@ -285,7 +313,7 @@ Session session_from_json(const json& j) {
         legacy_salt = neat::text_hash(dump(j["rng"]));
     } else {
         require_keys(j, "", {"format", "class", "settings", "evolution", "rng", "generations",
-                             "current", "undo", "redo"}, /*allow_x=*/true);
+                             "current", "undo", "redo"}, /*allow_x=*/true, {"favourites"});
     }
     SessionState st;
     std::tie(st.cls, st.settings) = class_settings_from_json(j["class"], j["settings"]);
@@ -299,6 +327,7 @@ Session session_from_json(const json& j) {
     st.current = static_cast<int>(get_int(j["current"], "current", 0, std::max<int64_t>(0, n - 1)));
     st.undo = get_ints(j["undo"], "undo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
     st.redo = get_ints(j["redo"], "redo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
+    if (j.contains("favourites")) st.favourites = favourites_from_json(j["favourites"], gens.size());
     Session session;
     if (std::string err = session.restore(std::move(st)); !err.empty()) throw SessionFileError(err);
     return session;

@@ -64,6 +64,19 @@ std::string Session::restore(SessionState st) {
                 return at(name, k) + ": " + std::to_string((*stack)[k]) + " is not a generation index";
     }
     if ((st.rng.s[0] | st.rng.s[1] | st.rng.s[2] | st.rng.s[3]) == 0) return "rng: the all-zero state is not allowed";
+    if (st.favourites.size() > kMaxGenerations) return "favourites: more than " + std::to_string(kMaxGenerations);
+    for (size_t k = 0; k < st.favourites.size(); ++k) {
+        const Favourite& f = st.favourites[k];
+        const std::string w = at("favourites", k);
+        if (f.generation < 0 || static_cast<size_t>(f.generation) >= n)
+            return w + ".generation: " + std::to_string(f.generation) + " is not a generation index";
+        if (f.slot < 0 || f.slot >= kCandidates) return w + ".slot: " + std::to_string(f.slot) + " is not 0..8";
+        if (f.name.size() > evo::kMaxMetadataBytes)
+            return w + ".name: longer than " + std::to_string(evo::kMaxMetadataBytes) + " bytes";
+        for (size_t e = 0; e < k; ++e)
+            if (st.favourites[e].generation == f.generation && st.favourites[e].slot == f.slot)
+                return w + ": the same candidate as " + at("favourites", e);
+    }
     state_ = std::move(st);
     changed();
     mark_saved();

@@ -3,6 +3,7 @@ add_executable(test_iec
   test_session_breeding.cpp
   test_session_file.cpp
   test_autosave.cpp
+  test_session_marks.cpp
 )
 target_compile_options(test_iec PRIVATE ${NEATFX_WARNINGS})
 target_compile_definitions(test_iec PRIVATE NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

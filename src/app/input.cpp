@@ -1,0 +1,174 @@
+/// Input callbacks and shortcuts (input.h).
+#include "app/input.h"
+
+#include <algorithm>
+#include <cmath>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+
+#include "app/app.h"
+
+namespace neatfx::app {
+
+namespace {
+
+/// Seconds two presses may be apart (and pixels) to make a double click.
+constexpr double kDoubleClickTime = 0.45;
+constexpr float kDoubleClickDistance = 8.0f;
+/// Characters are held at most this long for a dialog that never took them.
+constexpr double kMaxHoldSeconds = 3.0;
+
+App* of(GLFWwindow* w) { return static_cast<App*>(glfwGetWindowUserPointer(w)); }
+
+}  // namespace
+
+void AppCallbacks::install(GLFWwindow* window) {
+    glfwSetCharCallback(window, &AppCallbacks::character);
+    glfwSetKeyCallback(window, &AppCallbacks::key);
+    // Mouse: ImGui's backend chains to the callback installed before it, so ours goes first.
+}
+
+/// ImGui 1.86 samples key state once per frame, so a press and release inside one frame
+/// (xdotool, a fast typist, a slow frame) would be lost: presses are forwarded at once and the
+/// release of a key pressed during the same frame is held back until after the next NewFrame.
+/// Presses are also queued for the editor's shortcuts.
+void AppCallbacks::key(GLFWwindow* w, int key, int scancode, int action, int mods) {
+    App* app = of(w);
+    if (action == GLFW_PRESS || action == GLFW_REPEAT) app->key_queue_.push_back({key, mods});
+    if (action == GLFW_PRESS) app->pressed_this_frame_.push_back(key);
+    if (action == GLFW_RELEASE &&
+        std::find(app->pressed_this_frame_.begin(), app->pressed_this_frame_.end(), key) != app->pressed_this_frame_.end()) {
+        app->deferred_releases_.push_back({key, scancode, mods});
+        return;
+    }
+    ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+}
+
+void AppCallbacks::character(GLFWwindow* w, unsigned c) {
+    App* app = of(w);
+    app->char_queue_.push_back(c);
+    if (app->holding_typing_) app->held_chars_.push_back(c);
+    else ImGui_ImplGlfw_CharCallback(w, c);
+}
+
+void AppCallbacks::mouse(GLFWwindow* w, int button, int action, int mods) {
+    if (action != GLFW_PRESS) return;
+    App* app = of(w);
+    double x = 0, y = 0;
+    glfwGetCursorPos(w, &x, &y);
+    App::Click c;
+    c.x = static_cast<float>(x);
+    c.y = static_cast<float>(y);
+    c.button = button;
+    c.ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+    c.shift = (mods & GLFW_MOD_SHIFT) != 0;
+    const double now = glfwGetTime();
+    c.double_click = button == 0 && now - app->last_press_time_ < kDoubleClickTime &&
+                     std::abs(c.x - app->last_press_x_) < kDoubleClickDistance &&
+                     std::abs(c.y - app->last_press_y_) < kDoubleClickDistance;
+    if (button == 0) {
+        // A third press starts a new pair.
+        app->last_press_time_ = c.double_click ? -1.0 : now;
+        app->last_press_x_ = c.x;
+        app->last_press_y_ = c.y;
+    }
+    app->click_queue_.push_back(c);
+}
+
+void AppCallbacks::flush(App& app) {
+    auto releases = std::move(app.deferred_releases_);
+    app.deferred_releases_.clear();
+    app.pressed_this_frame_.clear();
+    for (const auto& r : releases) ImGui_ImplGlfw_KeyCallback(app.window_, r[0], r[1], GLFW_RELEASE, r[2]);
+    if (app.holding_typing_ && glfwGetTime() - app.holding_since_ > kMaxHoldSeconds) app.drop_typing();
+}
+
+void AppCallbacks::deliver_held(App& app) {
+    if (!app.flush_held_) return;
+    app.flush_held_ = false;
+    ImGuiIO& io = ImGui::GetIO();
+    for (unsigned c : app.held_chars_) io.AddInputCharacter(c);
+    app.held_chars_.clear();
+}
+
+// --- App's keyboard ---------------------------------------------------------------------------
+
+void App::hold_typing() {
+    if (!holding_typing_) {
+        held_chars_.clear();
+        holding_since_ = glfwGetTime();
+    }
+    holding_typing_ = true;
+}
+
+void App::release_typing() {
+    if (!holding_typing_) return;
+    holding_typing_ = false;
+    flush_held_ = true;
+}
+
+void App::drop_typing() {
+    holding_typing_ = false;
+    flush_held_ = false;
+    held_chars_.clear();
+}
+
+bool App::keyboard_taken() const {
+    return ImGui::GetIO().WantTextInput || holding_typing_ || typing.pending() ||
+           ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+}
+
+void App::handle_keys() {
+    auto keys = std::move(key_queue_);
+    auto chars = std::move(char_queue_);
+    key_queue_.clear();
+    char_queue_.clear();
+    for (unsigned c : chars) {
+        if (c == '?' && !keyboard_taken()) show_help = !show_help;
+    }
+    for (auto [key, mods] : keys) {
+        if (key == GLFW_KEY_F12) {
+            capture_requested_ = true;
+            continue;
+        }
+        if (key == GLFW_KEY_F1) {
+            show_help = !show_help;
+            continue;
+        }
+        // Typing in a field, a dialog open or opening (a shortcut earlier in this batch may
+        // have asked for one): the keys are the field's, never shortcuts.
+        if (keyboard_taken()) continue;
+        const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+        const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+        if (ctrl) {
+            if (key == GLFW_KEY_Z && !shift) undo();
+            else if (key == GLFW_KEY_Y || (key == GLFW_KEY_Z && shift)) redo();
+            else if (key == GLFW_KEY_S) toolbar.RequestSave(*this);
+            else if (key == GLFW_KEY_O) toolbar.RequestOpen(*this);
+            else if (key == GLFW_KEY_E) toolbar.RequestExport(*this);
+            continue;
+        }
+        switch (key) {
+            case GLFW_KEY_N: new_generation(); break;
+            case GLFW_KEY_R: reset(); break;
+            case GLFW_KEY_F: toggle_star(); break;
+            case GLFW_KEY_Z:
+            case GLFW_KEY_ENTER:
+            case GLFW_KEY_KP_ENTER:
+                if (mode == Mode::Grid) zoom(target_slot() < 0 ? 0 : target_slot());
+                break;
+            case GLFW_KEY_ESCAPE:
+                if (show_help) show_help = false;
+                else unzoom();
+                break;
+            case GLFW_KEY_SPACE: paused = !paused; break;
+            case GLFW_KEY_PERIOD: step_once = true; break;
+            default: break;
+        }
+    }
+}
+
+}  // namespace neatfx::app

@@ -1,0 +1,110 @@
+/// The preferences file (preferences.h).
+#include "app/preferences.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_write.h"
+
+namespace neatfx::app {
+
+namespace {
+
+using json = nlohmann::json;
+
+/// Bigger files are not preferences: refused unread.
+constexpr std::uintmax_t kMaxBytes = 64 * 1024;
+
+template <class T, class Check>
+void read(const json& j, const char* key, T& out, Check ok, std::string* bad) {
+    const auto it = j.find(key);
+    if (it == j.end()) return;
+    try {
+        T v = it->template get<T>();
+        if (ok(v)) {
+            out = std::move(v);
+            return;
+        }
+    } catch (const json::exception&) {
+    }
+    if (bad->empty()) *bad = key;
+}
+
+bool finite01(float v) { return std::isfinite(v) && v >= 0.0f && v <= 1.0f; }
+
+}  // namespace
+
+std::filesystem::path preferences_path() {
+    if (const char* x = std::getenv("XDG_CONFIG_HOME"); x != nullptr && *x == '/')
+        return std::filesystem::path(x) / "neatfx" / "preferences.json";
+    if (const char* h = std::getenv("HOME"); h != nullptr && *h == '/')
+        return std::filesystem::path(h) / ".config" / "neatfx" / "preferences.json";
+    return {};
+}
+
+Preferences load_preferences(const std::filesystem::path& path, std::string* warning) {
+    Preferences p;
+    std::error_code ec;
+    if (path.empty() || !std::filesystem::exists(path, ec)) return p;
+    const auto size = std::filesystem::file_size(path, ec);
+    std::string bad;
+    json j;
+    if (ec || size > kMaxBytes) {
+        bad = "the file is too large";
+    } else {
+        std::ifstream in(path, std::ios::binary);
+        std::stringstream text;
+        text << in.rdbuf();
+        j = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+        if (!j.is_object()) bad = "not a JSON object";
+    }
+    if (bad.empty()) {
+        const auto any = [](const auto&) { return true; };
+        read(j, "ground_grid", p.ground_grid, any, &bad);
+        read(j, "grid_spacing", p.grid_spacing, [](float v) { return std::isfinite(v) && v >= 0.0f && v <= 1000.0f; }, &bad);
+        read(j, "glow", p.glow, [](float v) { return std::isfinite(v) && v >= 0.05f && v <= 16.0f; }, &bad);
+        read(j, "shared_camera", p.shared_camera, any, &bad);
+        read(j, "hint_done", p.hint_done, any, &bad);
+        read(j, "adaptive_quality", p.adaptive_quality, any, &bad);
+        read(j, "last_folder", p.last_folder, [](const std::string& s) { return s.size() < 4096; }, &bad);
+        std::vector<float> bg;
+        read(j, "background", bg, [](const std::vector<float>& v) { return v.size() == 3 && std::all_of(v.begin(), v.end(), finite01); }, &bad);
+        if (bg.size() == 3) p.background = glm::vec4(bg[0], bg[1], bg[2], 1.0f);
+        read(j, "recent_folders", p.recent_folders, [](const std::vector<std::string>& v) { return v.size() <= 64; }, &bad);
+        if (p.recent_folders.size() > kMaxRecentFolders) p.recent_folders.resize(kMaxRecentFolders);
+    }
+    if (!bad.empty() && warning != nullptr) *warning = path.string() + ": " + bad + " (defaults used)";
+    return p;
+}
+
+std::string save_preferences(const std::filesystem::path& path, const Preferences& p) {
+    if (path.empty()) return "";
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+    const json j = {{"ground_grid", p.ground_grid},
+                    {"grid_spacing", p.grid_spacing},
+                    {"background", {p.background.r, p.background.g, p.background.b}},
+                    {"glow", p.glow},
+                    {"shared_camera", p.shared_camera},
+                    {"hint_done", p.hint_done},
+                    {"adaptive_quality", p.adaptive_quality},
+                    {"last_folder", p.last_folder},
+                    {"recent_folders", p.recent_folders}};
+    return io::write_file_atomic(path, j.dump(2) + "\n");
+}
+
+void remember_folder(Preferences& prefs, const std::string& folder) {
+    if (folder.empty()) return;
+    prefs.last_folder = folder;
+    auto& r = prefs.recent_folders;
+    r.erase(std::remove(r.begin(), r.end(), folder), r.end());
+    r.insert(r.begin(), folder);
+    if (r.size() > kMaxRecentFolders) r.resize(kMaxRecentFolders);
+}
+
+}  // namespace neatfx::app

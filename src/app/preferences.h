@@ -1,0 +1,44 @@
+// The editor's view preferences (ground grid, background, glow, grid cell size, one camera for
+// all nine), whether the first-run hint was used, and the folders of the file browser: a small
+// JSON file in the XDG config folder, read at start and written when something changes.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace neatfx::app {
+
+inline constexpr size_t kMaxRecentFolders = 8;
+
+struct Preferences {
+    bool ground_grid = true;                            ///< a floor under every effect
+    float grid_spacing = 0.0f;                          ///< units between grid lines; 0 = fitted to each effect
+    glm::vec4 background{0.02f, 0.02f, 0.035f, 1.0f};  ///< rgb 0..1
+    float glow = 1.6f;                                  ///< RenderStyle::intensity
+    bool shared_camera = false;                         ///< one camera frames all nine alike
+    bool hint_done = false;                             ///< the designer made a first generation
+    bool adaptive_quality = true;                       ///< cheaper drawing when frames get slow
+    std::string last_folder;                            ///< Save, Open, Export and the library
+    std::vector<std::string> recent_folders;            ///< newest first, at most kMaxRecentFolders
+
+    friend bool operator==(const Preferences&, const Preferences&) = default;
+};
+
+/// $XDG_CONFIG_HOME/neatfx/preferences.json, else ~/.config/neatfx/preferences.json; empty
+/// when neither variable gives an absolute folder (nothing is then read or written).
+std::filesystem::path preferences_path();
+
+/// The file's preferences; defaults for a missing file, and for each field that is missing or
+/// not valid (`*warning` then says which, once).
+Preferences load_preferences(const std::filesystem::path& path, std::string* warning = nullptr);
+/// Written atomically (mode 0666 less the umask; the folder is created). "" or the error.
+std::string save_preferences(const std::filesystem::path& path, const Preferences& prefs);
+
+/// `folder` first in the recent list (moved up when there), trimmed to kMaxRecentFolders; it
+/// becomes the last folder too.
+void remember_folder(Preferences& prefs, const std::string& folder);
+
+}  // namespace neatfx::app

@@ -1,0 +1,92 @@
+/// Designer words (words.h).
+#include "app/words.h"
+
+#include <array>
+#include <cctype>
+
+namespace neatfx::app {
+
+namespace {
+
+struct ActivationWords {
+    std::string_view look, help;
+};
+
+/// By neat::Activation, in enum order.
+constexpr std::array<ActivationWords, neat::kActivationCount> kActivationWords = {{
+    {"smooth", "Smooth, even changes that level off: flowing jets and soft gradients."},
+    {"smooth", "Smooth, even changes that level off: flowing jets and soft gradients."},
+    {"wavy", "Repeats as it goes: waves, ripples, rings and swirls."},
+    {"wavy", "Repeats as it goes: waves, ripples, rings and swirls."},
+    {"spiky", "Mostly calm with sudden jumps: sparks, cracks and streaks."},
+    {"linear", "Changes in straight lines up to a limit: clean, geometric motion."},
+    {"stepped", "Jumps between two values: hard edges, bands and split streams."},
+    {"bell", "Strongest in the middle, fading to the sides: shells and halos."},
+    {"mirrored", "The same on both sides of zero: symmetric shapes."},
+    {"linear", "Follows its input directly (within limits)."},
+    {"one-sided", "Only positive values: motion and colour lean one way."},
+}};
+
+std::string first_lower(std::string_view s) {
+    std::string out(s);
+    if (out.size() > 1 && std::isupper(static_cast<unsigned char>(out[0])) &&
+        !std::isupper(static_cast<unsigned char>(out[1])))
+        out[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(out[0])));
+    return out;
+}
+
+}  // namespace
+
+std::string inputs_phrase(const fx::NetworkLayout& layout) {
+    using fx::Input;
+    std::string out;
+    auto add = [&](const std::string& w) { out += (out.empty() ? "" : ", ") + w; };
+    const bool all_position = layout.has(Input::Px) && layout.has(Input::Py) && layout.has(Input::Pz);
+    bool said_position = false;
+    for (Input in : layout.inputs) {
+        const bool position = in == Input::Px || in == Input::Py || in == Input::Pz;
+        if (position && all_position) {
+            if (!said_position) add("position");
+            said_position = true;
+            continue;
+        }
+        add(first_lower(fx::input_info(in).label));
+    }
+    return out;
+}
+
+std::string_view activation_look(neat::Activation a) {
+    return kActivationWords.at(static_cast<size_t>(a)).look;
+}
+
+std::string_view activation_help(neat::Activation a) {
+    return kActivationWords.at(static_cast<size_t>(a)).help;
+}
+
+std::string spaced(std::string_view name) {
+    std::string out(name);
+    for (char& c : out)
+        if (c == '_') c = ' ';
+    return out;
+}
+
+std::string fit_text(const std::string& text, float max_width, const std::function<float(const std::string&)>& width) {
+    if (width(text) <= max_width) return text;
+    static const std::string kDots = "...";
+    size_t n = text.size();
+    while (n > 0) {
+        --n;
+        while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;  // a whole character
+        std::string cut = text.substr(0, n);
+        while (!cut.empty() && cut.back() == ' ') cut.pop_back();
+        if (width(cut + kDots) <= max_width) return cut + kDots;
+    }
+    return width(kDots) <= max_width ? kDots : std::string();
+}
+
+std::string with_unit(std::string_view label, std::string_view unit) {
+    if (unit.empty()) return std::string(label);
+    return std::string(label) + " (" + std::string(unit) + ")";
+}
+
+}  // namespace neatfx::app

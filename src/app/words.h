@@ -1,0 +1,34 @@
+// The editor's words for designers: what a candidate's network sees (from the port table in
+// fx/layout.cpp), a look word and a sentence for each activation function, shape names without
+// underscores, and text cut to a width. Pure (no ImGui): tests read it directly.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <string_view>
+
+#include "fx/effect.h"
+#include "fx/layout.h"
+#include "neat/activation.h"
+
+namespace neatfx::app {
+
+/// "position, distance from centre, age": the layout's inputs in words (the three position
+/// inputs together say "position"; the plane's two say "position X, position Z").
+std::string inputs_phrase(const fx::NetworkLayout& layout);
+
+/// A word for how the function makes effects look ("smooth", "wavy", "stepped", ...).
+std::string_view activation_look(neat::Activation a);
+/// One sentence for a tooltip: what the function does to an effect.
+std::string_view activation_help(neat::Activation a);
+/// "bipolar sigmoid": the file name with spaces.
+std::string spaced(std::string_view name);
+
+/// `text` cut so that width(result) <= max_width, ending in "..." when cut (whole UTF-8
+/// characters only). `width` measures a string (ImGui::CalcTextSize in the editor).
+std::string fit_text(const std::string& text, float max_width, const std::function<float(const std::string&)>& width);
+
+/// A setting's label with its unit for a designer ("Lifetime (shortest)", "s" -> "... (s)").
+std::string with_unit(std::string_view label, std::string_view unit);
+
+}  // namespace neatfx::app
