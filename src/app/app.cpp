@@ -16,6 +16,7 @@
 
 #include "app/input.h"
 #include "app/style.h"
+#include "app/words.h"
 #include "iec/session_file.h"
 #include "render/offscreen.h"
 
@@ -202,12 +203,27 @@ void App::select(int slot, bool additive) {
     else report(session.select(slot, false));
 }
 
-void App::new_generation() {
+void App::new_generation(iec::Steer steer) {
     const size_t parents = session.selection().size();
-    const std::string result = session.new_generation();
+    const std::string result = session.new_generation(steer);
     if (result.empty()) prefs.hint_done = true;  // the first-run hint has done its job
-    report(result, parents > 1 ? "New generation: crossover of " + std::to_string(parents) + " parents"
-                               : "New generation from the selected candidate");
+    const std::string how = steer == iec::Steer::MoreLikeThis ? " (more like this)"
+                            : steer == iec::Steer::SurpriseMe ? " (surprise me)"
+                                                              : "";
+    report(result, (parents > 1 ? "New generation: crossover of " + std::to_string(parents) + " parents"
+                                : std::string("New generation from the selected candidate")) + how);
+}
+
+void App::set_change(double strength) {
+    iec::EvolutionSettings e = session.evolution();
+    e.strength = strength;
+    report(session.set_evolution(e), "Offspring make a " + std::string(change_words(strength)) + " from now on");
+}
+
+void App::set_refine(bool on) {
+    iec::EvolutionSettings e = session.evolution();
+    e.refine = on;
+    report(session.set_evolution(e), on ? "Fine-tune on: small steps that still differ" : "Fine-tune off");
 }
 
 void App::toggle_star(int slot) {

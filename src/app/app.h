@@ -91,7 +91,13 @@ public:
 
     // --- actions (each reports through the status bar; the session autosaves) -------------
     void select(int slot, bool additive);
-    void new_generation();
+    /// Nine offspring of the selection; `steer` as Session::new_generation (More like this,
+    /// Surprise me).
+    void new_generation(iec::Steer steer = iec::Steer::AsSet);
+    /// The strength control's step (words.h: small, medium, large), for later generations.
+    void set_change(double strength);
+    /// Refine (fine-tune) on or off, for later generations.
+    void set_refine(bool on);
     void reset();
     void undo();
     void redo();

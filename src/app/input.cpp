@@ -10,6 +10,7 @@
 #include <imgui_impl_glfw.h>
 
 #include "app/app.h"
+#include "app/words.h"
 
 namespace neatfx::app {
 
@@ -152,7 +153,12 @@ void App::handle_keys() {
             continue;
         }
         switch (key) {
-            case GLFW_KEY_N: new_generation(); break;
+            case GLFW_KEY_N: new_generation(shift ? iec::Steer::SurpriseMe : iec::Steer::AsSet); break;
+            case GLFW_KEY_M: new_generation(iec::Steer::MoreLikeThis); break;
+            case GLFW_KEY_1: set_change(kSmallChange); break;
+            case GLFW_KEY_2: set_change(kMediumChange); break;
+            case GLFW_KEY_3: set_change(kLargeChange); break;
+            case GLFW_KEY_T: set_refine(!session.evolution().refine); break;
             case GLFW_KEY_R: reset(); break;
             case GLFW_KEY_F: toggle_star(); break;
             case GLFW_KEY_Z:

@@ -241,10 +241,11 @@ void SettingsPanel::DrawEvolution(App& app) {
     commit |= ImGui::Checkbox("Keep the parent in slot 1", &e.keep_parent);
     tip("The candidate you picked stays, unchanged, in the first cell of the next generation, so a good one is never lost.");
     float strength = static_cast<float>(e.strength);
-    if (ImGui::SliderFloat("How much offspring change", &strength, 0.0f, 4.0f, "%.2f")) e.strength = strength;
+    const std::string words = std::string(change_words(e.strength)) + " (%.2f)";
+    if (ImGui::SliderFloat("How much offspring change", &strength, 0.0f, 4.0f, words.c_str())) e.strength = strength;
     released();
-    tip("How different the nine offspring are from their parent: 0.5 small steps, 1 medium, 2 large; 0 copies it.");
-    // (Steering controls, small / medium / large, "more like this", "surprise me": the lead's.)
+    tip("How different the nine offspring are from their parent: 0.5 a small change, 1 medium, 2 large; 0 copies it.\n"
+        "The toolbar's Small / Medium / Large change buttons (keys 1, 2, 3) set it too.");
     commit |= ImGui::Checkbox("Fine-tune only", &e.refine);
     tip("Offspring only nudge the strengths of existing links, never grow new ones: for polishing an effect you almost like.");
     if (e.refine) {

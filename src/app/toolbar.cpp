@@ -10,6 +10,7 @@
 
 #include "app/app.h"
 #include "app/style.h"
+#include "app/words.h"
 #include "export/export.h"
 #include "render/gif.h"
 
@@ -100,7 +101,6 @@ void Toolbar::Draw(App& app) {
         app.new_generation();
     }
     if (button("Reset (R)", "Nine brand-new random candidates (of the class chosen in the Effect tab)")) app.reset();
-    // (Steering, "small / medium / large", "more like this", "surprise me": the lead adds it here.)
     separator();
     if (button("Undo", "Ctrl+Z: back to the generation before", app.session.can_undo())) app.undo();
     if (button("Redo", "Ctrl+Y or Ctrl+Shift+Z", app.session.can_redo())) app.redo();
@@ -129,7 +129,46 @@ void Toolbar::Draw(App& app) {
     DrawViewMenu(app);
     if (button("?", "Every key (F1)")) app.show_help = !app.show_help;
     ImGui::NewLine();
+    DrawSteering(app);
+    ImGui::NewLine();
     ImGui::Separator();
+}
+
+void Toolbar::DrawSteering(App& app) {
+    const iec::EvolutionSettings& e = app.session.evolution();
+    const bool picked = !app.session.selection().empty();
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextDisabled("Offspring:");
+    ImGui::SameLine();
+    struct Step {
+        const char* label;
+        double strength;
+        const char* tip;
+    };
+    static constexpr Step kSteps[] = {
+        {"Small change", kSmallChange, "Offspring stay close to what you picked (keys 1, 2, 3 pick the size)"},
+        {"Medium change", kMediumChange, "Offspring differ clearly but keep its character (the default)"},
+        {"Large change", kLargeChange, "Offspring move far from what you picked"},
+    };
+    const std::string_view now = change_words(e.strength);
+    for (int i = 0; i < 3; ++i) {
+        const Step& st = kSteps[i];
+        const bool on = change_words(st.strength) == now;
+        if (on) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+        const std::string label = std::string(st.label) + " (" + std::to_string(i + 1) + ")";
+        const bool pressed = button(label.c_str(), st.tip);
+        if (on) ImGui::PopStyleColor();
+        if (pressed) app.set_change(st.strength);
+    }
+    bool refine = e.refine;
+    if (ImGui::Checkbox("Fine-tune (T)", &refine)) app.set_refine(refine);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Small steps that are still visibly different: only the link strengths move, nothing new grows. For polishing an effect you almost like.");
+    ImGui::SameLine();
+    separator();
+    if (button("More like this (M)", "Nine close variations of what you picked: explore near it", picked))
+        app.new_generation(iec::Steer::MoreLikeThis);
+    if (button("Surprise me (Shift+N)", "Nine bold variations of what you picked: jump far from it", picked))
+        app.new_generation(iec::Steer::SurpriseMe);
 }
 
 void Toolbar::DrawViewMenu(App& app) {
@@ -262,6 +301,10 @@ void HelpOverlay::Draw(App& app) {
         {"click", "pick the candidate you like"},
         {"Ctrl-click or Shift-click", "pick several (or drop one): their offspring are crossed"},
         {"N", "new generation: nine variations of what you picked"},
+        {"M", "more like this: nine close variations of what you picked"},
+        {"Shift+N", "surprise me: nine bold variations of what you picked"},
+        {"1, 2, 3", "offspring make a small, medium or large change"},
+        {"T", "fine-tune on or off: small steps that still differ"},
         {"R", "reset: nine brand-new random candidates"},
         {"double-click, Z or Enter", "zoom into the picked candidate (its network beside it)"},
         {"Esc", "back to the nine; closes this help"},

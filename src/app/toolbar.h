@@ -1,5 +1,5 @@
 // The toolbar (New generation, Reset, Undo, Redo, Save, Open, Export, Play/Pause, Step,
-// Restart, speed), its path dialogs (an ImGui path field defaulting to the effects folder), the
+// Restart, speed; then the steering row: change size, fine-tune, More like this, Surprise me), its path dialogs (an ImGui path field defaulting to the effects folder), the
 // export dialog (PNG, GIF, flipbook; the export runs in the background) with its progress bar
 // and Cancel button in the status bar, and the keyboard help overlay (F1 or ?).
 #pragma once
@@ -21,6 +21,8 @@ struct Toolbar {
     int export_frames = 48;
     float export_fps = 24.0f;
     void Draw(App& app);
+    /// The second row: small / medium / large change, fine-tune, More like this, Surprise me.
+    void DrawSteering(App& app);
     /// The View button's menu: floor grid, background, glow, shared camera, smoothness.
     void DrawViewMenu(App& app);
     /// The popups (called every frame, after the rest of the UI).

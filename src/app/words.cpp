@@ -89,4 +89,11 @@ std::string with_unit(std::string_view label, std::string_view unit) {
     return std::string(label) + " (" + std::string(unit) + ")";
 }
 
+std::string_view change_words(double strength) {
+    if (!(strength > 0.0)) return "no change";
+    if (strength < 0.75) return "small change";
+    if (strength < 1.5) return "medium change";
+    return "large change";
+}
+
 }  // namespace neatfx::app
