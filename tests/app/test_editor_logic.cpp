@@ -1,0 +1,168 @@
+/// The editor's pure parts: designer words, the panel's commits, preferences and frame times.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include "app/frame_rate.h"
+#include "app/preferences.h"
+#include "app/settings_edit.h"
+#include "app/words.h"
+#include "fx/layout.h"
+#include "fx/settings_schema.h"
+
+namespace neatfx::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("neatfx_app_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+TEST(DesignerWords, InputsReadAsWordsWithPositionTogether) {
+    fx::NetworkLayout l;
+    l.inputs = {fx::Input::Px, fx::Input::Py, fx::Input::Pz, fx::Input::Dc, fx::Input::Age};
+    EXPECT_EQ(inputs_phrase(l), "position, distance from centre, age");
+    l.inputs = {fx::Input::Px, fx::Input::Pz, fx::Input::Dc};
+    EXPECT_EQ(inputs_phrase(l), "position X, position Z, distance from centre");
+}
+
+TEST(DesignerWords, StrengthReadsAsSmallMediumOrLargeChange) {
+    EXPECT_EQ(change_words(0.0), "no change");
+    EXPECT_EQ(change_words(kSmallChange), "small change");
+    EXPECT_EQ(change_words(kMediumChange), "medium change");
+    EXPECT_EQ(change_words(kLargeChange), "large change");
+    EXPECT_EQ(change_words(4.0), "large change");
+}
+
+TEST(DesignerWords, FitTextCutsWholeCharactersAndEndsInDots) {
+    const auto width = [](const std::string& s) { return float(s.size()); };
+    EXPECT_EQ(fit_text("short", 10, width), "short");
+    EXPECT_EQ(fit_text("sees position, age", 10, width), "sees po...");
+    EXPECT_EQ(fit_text("caf\xc3\xa9 au lait", 7, width), "caf...");
+}
+
+TEST(SettingsEdit, InvalidMinAboveMaxIsMadeValidAndExplainedInWords) {
+    fx::EffectSettings s = fx::default_settings(fx::EffectClass::Generic);
+    s.ttl_min = 4.0;
+    s.ttl_max = 2.0;
+    const std::string why = make_valid(s, fx::EffectClass::Generic);
+    EXPECT_TRUE(fx::validate_settings(s).empty());
+    EXPECT_GE(s.ttl_max, s.ttl_min);
+    const std::string min_label(fx::find_setting("ttl_min")->label), max_label(fx::find_setting("ttl_max")->label);
+    EXPECT_NE(why.find(max_label + " is now"), std::string::npos) << why;
+    EXPECT_NE(why.find("must be at least " + min_label), std::string::npos) << why;
+    EXPECT_EQ(why.find("ttl_"), std::string::npos) << why;
+    fx::EffectSettings ok = fx::default_settings(fx::EffectClass::Generic);
+    EXPECT_EQ(make_valid(ok, fx::EffectClass::Generic), "");
+}
+
+TEST(SettingsEdit, ChangedFieldsAreTakenOverAndTheRestKept) {
+    const fx::EffectSettings a = fx::default_settings(fx::EffectClass::Generic);
+    fx::EffectSettings b = a;
+    b.ttl_max = a.ttl_max + 1.0;
+    const auto fields = changed_fields(a, b, fx::EffectClass::Generic, /*genes=*/true);
+    ASSERT_EQ(fields.size(), 1u);
+    EXPECT_EQ(fields[0]->key, "ttl_max");
+    fx::EffectSettings other = a;
+    other.ttl_min = 0.5;
+    const fx::EffectSettings merged = with_fields(other, b, fields);
+    EXPECT_EQ(merged.ttl_max, b.ttl_max);
+    EXPECT_EQ(merged.ttl_min, 0.5);
+}
+
+TEST(Preferences, MissingFileGivesDefaultsWithTheGridOn) {
+    const fs::path d = temp_dir("missing");
+    std::string warning;
+    const Preferences p = load_preferences(d / "neatfx" / "preferences.json", &warning);
+    EXPECT_EQ(p, Preferences{});
+    EXPECT_TRUE(p.ground_grid);
+    EXPECT_EQ(warning, "");
+    fs::remove_all(d);
+}
+
+TEST(Preferences, SavedAndLoadedBackWithTheUmasksMode) {
+    const fs::path d = temp_dir("round");
+    const fs::path path = d / "neatfx" / "preferences.json";
+    Preferences p;
+    p.ground_grid = false;
+    p.glow = 2.5f;
+    p.background = {0.25f, 0.5f, 0.75f, 1.0f};
+    p.shared_camera = true;
+    p.hint_done = true;
+    remember_folder(p, "/tmp/a");
+    remember_folder(p, "/tmp/b");
+    remember_folder(p, "/tmp/a");
+    EXPECT_EQ(p.recent_folders, (std::vector<std::string>{"/tmp/a", "/tmp/b"}));
+    const mode_t old = ::umask(022);
+    const std::string err = save_preferences(path, p);
+    ::umask(old);
+    ASSERT_EQ(err, "");
+    struct stat st{};
+    ASSERT_EQ(::stat(path.c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0644u);
+    std::string warning;
+    EXPECT_EQ(load_preferences(path, &warning), p);
+    EXPECT_EQ(warning, "");
+    fs::remove_all(d);
+}
+
+TEST(Preferences, ABadFileNamesTheProblemAndGivesDefaults) {
+    const fs::path d = temp_dir("bad");
+    const fs::path path = d / "preferences.json";
+    std::ofstream(path) << "{ not json";
+    std::string warning;
+    EXPECT_EQ(load_preferences(path, &warning), Preferences{});
+    EXPECT_NE(warning.find(path.string()), std::string::npos) << warning;
+    EXPECT_NE(warning.find("defaults"), std::string::npos) << warning;
+
+    std::ofstream(path, std::ios::trunc) << R"({"ground_grid": false, "glow": "bright"})";
+    warning.clear();
+    const Preferences p = load_preferences(path, &warning);
+    EXPECT_FALSE(p.ground_grid);              // the good field is kept
+    EXPECT_EQ(p.glow, Preferences{}.glow);    // the bad one is the default
+    EXPECT_NE(warning.find("glow"), std::string::npos) << warning;
+    fs::remove_all(d);
+}
+
+TEST(Preferences, PathFollowsXdgConfigHome) {
+    const char* old = std::getenv("XDG_CONFIG_HOME");
+    const std::string saved = old != nullptr ? old : "";
+    ::setenv("XDG_CONFIG_HOME", "/tmp/xdg-test", 1);
+    EXPECT_EQ(preferences_path(), fs::path("/tmp/xdg-test/neatfx/preferences.json"));
+    if (old != nullptr) ::setenv("XDG_CONFIG_HOME", saved.c_str(), 1);
+    else ::unsetenv("XDG_CONFIG_HOME");
+}
+
+TEST(FrameRate, StatsOfKnownFrameTimes) {
+    const FrameStats st = frame_stats({0.010, 0.020, 0.030, 0.040});
+    EXPECT_EQ(st.frames, 4u);
+    EXPECT_NEAR(st.mean_ms, 25.0, 1e-9);
+    EXPECT_NEAR(st.max_ms, 40.0, 1e-9);
+    EXPECT_NEAR(st.fps, 40.0, 1e-9);
+    EXPECT_EQ(frame_stats({}).frames, 0u);
+}
+
+TEST(FrameRate, SlowFramesLowerTheLevelAndAFixedLevelStays) {
+    FrameRate r;
+    double now = 0.0;
+    bool changed = false;
+    for (int i = 0; i < 40 && !changed; ++i) changed = r.add(0.1, now += 0.1);  // 10 fps, simulated clock
+    EXPECT_TRUE(changed);
+    EXPECT_EQ(r.level(), 1);
+    FrameRate fixed;
+    fixed.fix_level(0);
+    now = 0.0;
+    for (int i = 0; i < 40; ++i) EXPECT_FALSE(fixed.add(0.1, now += 0.1));
+    EXPECT_EQ(fixed.level(), 0);
+}
+
+}  // namespace
+}  // namespace neatfx::app
