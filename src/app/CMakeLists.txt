@@ -48,6 +48,7 @@ target_link_libraries(neatfx_app_core PUBLIC neatfx_core nlohmann_json::nlohmann
 add_library(neatfx_app STATIC
   app.cpp
   candidates.cpp
+  favourites_panel.cpp
   gl_target.cpp
   history_panel.cpp
   input.cpp

@@ -347,6 +347,7 @@ void App::frame_ui() {
     if (ImGui::BeginTabBar("##tabs")) {
         auto tab = [&](const char* name, const char* help, auto&& draw) {
             const bool open = ImGui::BeginTabItem(name);
+            tab_rects[name] = last_item_rect();
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", help);
             if (!open) return;
             side_tab = name;
@@ -358,6 +359,7 @@ void App::frame_ui() {
         tab("Effect", "The selected candidate's settings, and those shared by all nine", [&] { settings_panel.Draw(*this); });
         tab("Evolve", "How offspring are made from the candidates you pick", [&] { settings_panel.DrawEvolution(*this); });
         tab("History", "Every generation so far, as a tree: click one to go back to it", [&] { history_panel.Draw(*this); });
+        tab("Stars", "Your favourite candidates: name them, go back to them", [&] { favourites_panel.Draw(*this); });
         ImGui::EndTabBar();
     }
     ImGui::EndChild();
@@ -421,6 +423,9 @@ int App::run() {
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
         frame_ui();
+        // A field about to take the keyboard gets what is typed meanwhile, in order.
+        if (typing.pending() || toolbar.text_pending) hold_typing();
+        else release_typing();
         draw_imgui_frame();
 
         ++frame;

@@ -15,6 +15,7 @@
 #include <glm/glm.hpp>
 
 #include "app/candidates.h"
+#include "app/favourites_panel.h"
 #include "app/history_panel.h"
 #include "app/frame_rate.h"
 #include "app/main_screen.h"
@@ -183,12 +184,14 @@ public:
     Rect help_rect;                     ///< the key help window, when shown
     Rect effect_rect, graph_rect;       ///< the zoom view's effect and network this frame
     std::map<std::string, Rect> field_rects;  ///< settings fields drawn this frame, by schema key
+    std::map<std::string, Rect> tab_rects;    ///< the side panel's tabs, by name
 
     Toolbar toolbar;
     MainScreen main_screen;
     ZoomView zoom_view;
     SettingsPanel settings_panel;
     HistoryPanel history_panel;
+    FavouritesPanel favourites_panel;
     HelpOverlay help_overlay;
     /// The running export (on its own thread and EGL context), if any.
     std::unique_ptr<exports::BackgroundExport> export_job;
@@ -242,7 +245,13 @@ private:
     /// Key presses (GLFW key, mods) and typed characters since the last frame.
     std::vector<std::pair<int, int>> key_queue_;
     std::vector<unsigned> char_queue_;
-    std::vector<unsigned> held_chars_;  ///< typed while a dialog was opening (hold_typing)
+    /// Typed while a field was about to take the keyboard (hold_typing), in order: a character
+    /// (key < 0, `c`) or a key event (GLFW key, scancode, action, mods).
+    struct HeldInput {
+        int key = -1, scancode = 0, action = 0, mods = 0;
+        unsigned c = 0;
+    };
+    std::vector<HeldInput> held_;
     bool holding_typing_ = false, flush_held_ = false;
     double holding_since_ = 0.0;
     Preferences saved_prefs_;

@@ -48,6 +48,9 @@ void HistoryPanel::Draw(App& app) {
         const iec::Generation& g = app.session.generation(e.index);
         std::string row = e.label;
         if (!g.selection.empty()) row += "  [" + std::to_string(g.selection.size()) + " selected]";
+        int stars = 0;
+        for (const iec::Favourite& f : app.session.favourites()) stars += f.generation == e.index ? 1 : 0;
+        if (stars > 0) row += "  (" + std::to_string(stars) + (stars == 1 ? " star)" : " stars)");
         if (children[i] > 1) row += "  (" + std::to_string(children[i]) + " branches)";
         row += "##gen" + std::to_string(e.index);
         if (e.current) ImGui::PushStyleColor(ImGuiCol_Text, kColourAccent);

@@ -39,6 +39,10 @@ void AppCallbacks::install(GLFWwindow* window) {
 void AppCallbacks::key(GLFWwindow* w, int key, int scancode, int action, int mods) {
     App* app = of(w);
     if (action == GLFW_PRESS || action == GLFW_REPEAT) app->key_queue_.push_back({key, mods});
+    if (app->holding_typing_) {  // for the field about to take the keyboard, after its characters
+        app->held_.push_back({key, scancode, action, mods, 0});
+        return;
+    }
     if (action == GLFW_PRESS) app->pressed_this_frame_.push_back(key);
     if (action == GLFW_RELEASE &&
         std::find(app->pressed_this_frame_.begin(), app->pressed_this_frame_.end(), key) != app->pressed_this_frame_.end()) {
@@ -51,7 +55,7 @@ void AppCallbacks::key(GLFWwindow* w, int key, int scancode, int action, int mod
 void AppCallbacks::character(GLFWwindow* w, unsigned c) {
     App* app = of(w);
     app->char_queue_.push_back(c);
-    if (app->holding_typing_) app->held_chars_.push_back(c);
+    if (app->holding_typing_) app->held_.push_back({-1, 0, 0, 0, c});
     else ImGui_ImplGlfw_CharCallback(w, c);
 }
 
@@ -91,15 +95,28 @@ void AppCallbacks::deliver_held(App& app) {
     if (!app.flush_held_) return;
     app.flush_held_ = false;
     ImGuiIO& io = ImGui::GetIO();
-    for (unsigned c : app.held_chars_) io.AddInputCharacter(c);
-    app.held_chars_.clear();
+    // In the order typed; a release of a key pressed here waits for the next frame (as in key()).
+    for (const App::HeldInput& h : app.held_) {
+        if (h.key < 0) {
+            io.AddInputCharacter(h.c);
+            continue;
+        }
+        if (h.action == GLFW_PRESS) app.pressed_this_frame_.push_back(h.key);
+        if (h.action == GLFW_RELEASE && std::find(app.pressed_this_frame_.begin(), app.pressed_this_frame_.end(), h.key) !=
+                                            app.pressed_this_frame_.end()) {
+            app.deferred_releases_.push_back({h.key, h.scancode, h.mods});
+            continue;
+        }
+        ImGui_ImplGlfw_KeyCallback(app.window_, h.key, h.scancode, h.action, h.mods);
+    }
+    app.held_.clear();
 }
 
 // --- App's keyboard ---------------------------------------------------------------------------
 
 void App::hold_typing() {
     if (!holding_typing_) {
-        held_chars_.clear();
+        held_.clear();
         holding_since_ = glfwGetTime();
     }
     holding_typing_ = true;
@@ -114,7 +131,7 @@ void App::release_typing() {
 void App::drop_typing() {
     holding_typing_ = false;
     flush_held_ = false;
-    held_chars_.clear();
+    held_.clear();
 }
 
 bool App::keyboard_taken() const {

@@ -62,6 +62,10 @@ static nlohmann::json test_state(const App& app) {
     for (const auto& [key, r] : app.field_rects) fields[key] = rect_json(r);
     j["fields"] = fields;
     j["typing"] = app.typing.id != 0;
+    j["keyboard_taken"] = app.keyboard_taken();
+    nlohmann::json tabs = nlohmann::json::object();
+    for (const auto& [name, r] : app.tab_rects) tabs[name] = rect_json(r);
+    j["tabs"] = tabs;
     j["hint"] = app.main_screen.hint.empty() ? nlohmann::json(nullptr) : nlohmann::json(app.main_screen.hint);
     nlohmann::json stars = nlohmann::json::array();
     for (const Rect& r : app.star_rects) stars.push_back(rect_json(r));

@@ -43,10 +43,12 @@ std::string candidate_file_name(const App& app, int slot, const char* ext) {
 }
 
 /// Enter in a path field, or the button: true when the dialog should act.
-bool path_field(const char* label, char* buf, size_t size) {
+bool path_field(const char* label, char* buf, size_t size, bool& pending) {
     ImGui::SetNextItemWidth(520.0f);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    return ImGui::InputText(label, buf, size, ImGuiInputTextFlags_EnterReturnsTrue);
+    const bool enter = ImGui::InputText(label, buf, size, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (ImGui::IsItemActive()) pending = false;  // it has the keyboard: held typing goes to it
+    return enter;
 }
 
 
@@ -77,13 +79,13 @@ void Toolbar::RequestSave(App& app) {
     const int slot = app.target_slot();
     if (slot < 0) return app.error("select a candidate to save (click it), or zoom into one");
     std::snprintf(save_path, sizeof save_path, "%s", candidate_file_name(app, slot, ".neatfx").c_str());
-    open_save = true;
+    open_save = text_pending = true;
 }
 
 void Toolbar::RequestOpen(App& app) {
     if (open_path[0] == '\0') std::snprintf(open_path, sizeof open_path, "%s/", default_effects_dir().string().c_str());
     (void)app;
-    open_open = true;
+    open_open = text_pending = true;
 }
 
 void Toolbar::RequestExport(App& app) {
@@ -92,7 +94,7 @@ void Toolbar::RequestExport(App& app) {
     if (slot < 0) return app.error("select a candidate to export (click it), or zoom into one");
     const char* ext = export_kind == 0 ? ".png" : export_kind == 1 ? ".gif" : "-flipbook.png";
     std::snprintf(export_path, sizeof export_path, "%s", candidate_file_name(app, slot, ext).c_str());
-    open_export = true;
+    open_export = text_pending = true;
 }
 
 void Toolbar::Draw(App& app) {
@@ -197,12 +199,15 @@ void Toolbar::DrawDialogs(App& app) {
     if (open_save) ImGui::OpenPopup("Save effect");
     if (open_open) ImGui::OpenPopup("Open effect");
     if (open_export) ImGui::OpenPopup("Export");
+    const bool requested = open_save || open_open || open_export;
     open_save = open_open = open_export = false;
+    if (!requested && !ImGui::IsPopupOpen("Save effect") && !ImGui::IsPopupOpen("Open effect") && !ImGui::IsPopupOpen("Export"))
+        text_pending = false;
     const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings;
 
     if (ImGui::BeginPopupModal("Save effect", nullptr, flags)) {
         ImGui::Text("Candidate %d to a .neatfx effect file (the folder is created):", app.target_slot() + 1);
-        bool go = path_field("Path", save_path, sizeof save_path);
+        bool go = path_field("Path", save_path, sizeof save_path, text_pending);
         ImGui::SetNextItemWidth(520.0f);
         ImGui::InputTextWithHint("Name", "stored in the file's metadata", save_name, sizeof save_name);
         go |= ImGui::Button("Save");
@@ -216,7 +221,7 @@ void Toolbar::DrawDialogs(App& app) {
     }
     if (ImGui::BeginPopupModal("Open effect", nullptr, flags)) {
         ImGui::TextUnformatted("A .neatfx file seeds a new generation: it in slot 1 and eight mutants.");
-        bool go = path_field("Path", open_path, sizeof open_path);
+        bool go = path_field("Path", open_path, sizeof open_path, text_pending);
         go |= ImGui::Button("Open");
         ImGui::SameLine();
         if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
@@ -242,7 +247,7 @@ void Toolbar::DrawDialogs(App& app) {
             const char* ext = export_kind == 0 ? ".png" : export_kind == 1 ? ".gif" : "-flipbook.png";
             std::snprintf(export_path, sizeof export_path, "%s", candidate_file_name(app, slot, ext).c_str());
         }
-        bool go = path_field("Path", export_path, sizeof export_path);
+        bool go = path_field("Path", export_path, sizeof export_path, text_pending);
         ImGui::SetNextItemWidth(160.0f);
         ImGui::SliderInt(export_kind == 2 ? "Cell size" : "Size", &export_size, 64, export_kind == 2 ? 256 : 1024);
         if (export_kind == 1) {

@@ -13,6 +13,9 @@
 # Cancel, leaves that file as it was. Then kill -9 the editor, reopen the
 # session (the same state, on screen too), press N there (a branch from generation 0), kill -9
 # again and reopen once more: three generations, the new one a second child of generation 0.
+# The first-run hint shows until N, and stays gone after a restart ($XDG_CONFIG_HOME). Then:
+# click a number and type it (digits are shortcuts elsewhere; Enter commits, nothing zooms),
+# Ctrl+Z gives back the framing, a star is named in the Stars tab, 1 and M steer.
 # Every wait is on a condition (state.json, the session file, a capture appearing), with
 # generous timeouts for a loaded machine.
 set -euo pipefail
@@ -27,6 +30,8 @@ CAP=$WORK/cap
 TIMEOUT=${NEATFX_TEST_TIMEOUT:-90}
 umask 022                        # the exported file's mode is checked against it
 export XDG_DATA_HOME=$WORK/data  # the dialogs' default folders: never the user's own
+export XDG_CONFIG_HOME=$WORK/config  # the preferences file: never the user's own
+PREFS=$XDG_CONFIG_HOME/neatfx/preferences.json
 
 # On failure, what the editor and Xvfb printed comes with the message: CI shows only this output.
 fail() {
@@ -143,6 +148,7 @@ note "editor on :$DISP, session $SESSION"
 start_editor "$WORK/cap1"
 wait_for "the session file" session_is '.generations | length == 1'
 wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
+wait_for "the first-run hint" state_is '.hint | startswith("Click the effect you like, then press N")'
 GRID=$(capture grid)
 check_nine_cells "$GRID"
 
@@ -154,6 +160,8 @@ wait_for "candidate 2 selected" state_is '.selection == [1]'
 note "N: new generation"
 xdotool key n
 wait_for "generation 1" state_is '.generations == 2 and .current == 1'
+wait_for "the first-run hint gone" state_is '.hint == null'
+wait_for "the hint's use kept in $PREFS" jq -e '.hint_done == true and .ground_grid == true' "$PREFS"
 wait_for "generation 1 saved" session_is '.current == 1 and (.generations | length) == 2'
 session_is '.generations[0].selection == [1] and .generations[1].parent == 0 and .generations[1].bred_from == [1]' \
   >/dev/null || fail "generation 1 is not bred from candidate 2: $(jq -c '.generations | map({parent, bred_from, selection})' "$SESSION")"
@@ -263,5 +271,57 @@ session_is '.generations[2].parent == 0 and .generations[2].bred_from == [1] and
 
 start_editor "$WORK/cap3"
 state_is '.current == 2 and .generations == 3' >/dev/null || fail "reopened after the branch: $(cat "$CAP/state.json")"
+state_is '.hint == null' >/dev/null || fail "the first-run hint is back after a restart (preferences: $(cat "$PREFS"))"
+
+# --- 3. a typed number, undo's framing, a named star, steering -------------------------------
+wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
+read -r X Y < <(cell_xy 2)
+note "click candidate 3, then click its longest lifetime and type 13.5, Enter"
+xdotool mousemove --window "$WID" "$X" "$Y" click 1
+wait_for "candidate 3 selected" state_is '.selection == [2] and .tab == "Effect" and .fields.ttl_max != null'
+CAMS=$(jq -c .cameras "$CAP/state.json")
+TTL_BEFORE=$(jq -c '[.generations[2].candidates[].settings.ttl_max]' "$SESSION")
+click_at .fields.ttl_max
+wait_for "the field in text mode" state_is '.typing == true and .keyboard_taken == true'
+xdotool type --delay 60 "13.5"   # 1 and 3 are shortcuts too (small, large change): they must not fire
+xdotool key Return
+wait_for "the typed value saved" session_is '(.generations | length) == 4 and .current == 3'
+session_is '.generations[3].candidates[2].settings.ttl_max == 13.5' >/dev/null \
+  || fail "typed 13.5, saved $(jq -c '.generations[3].candidates[2].settings.ttl_max' "$SESSION")"
+session_is "[.generations[3].candidates[].settings.ttl_max] | del(.[2]) == ($TTL_BEFORE | del(.[2]))" >/dev/null \
+  || fail "the edit changed other candidates: $(jq -c '[.generations[3].candidates[].settings.ttl_max]' "$SESSION")"
+session_is '.evolution.strength == 1' >/dev/null || fail "a shortcut fired while typing: $(jq -c .evolution "$SESSION")"
+wait_for "the field closed" state_is '.typing == false and .keyboard_taken == false'
+state_is '.mode == "grid"' >/dev/null || fail "Enter in the field zoomed"
+wait_for "candidate 3 reframed for its longer life" state_is ".cameras[2] != ($CAMS)[2]"
+TYPED=$(capture typed)
+
+note "Ctrl+Z: generation 2 again, framed as before"
+xdotool key ctrl+z
+wait_for "back at generation 2" state_is '.current == 2'
+wait_for "generation 2's framing" state_is ".cameras == $CAMS"
+
+note "star candidate 3 and name it in the Stars tab"
+click_at '.star_buttons[2]'
+wait_for "candidate 3 starred" session_is '.favourites == [{"generation": 2, "slot": 2, "name": ""}]'
+click_at '.tabs.Stars'
+wait_for "the Stars tab" state_is '.tab == "Stars" and .fields.favourite_2_2 != null'
+click_at '.fields.favourite_2_2'
+wait_for "the name field focused" state_is '.keyboard_taken == true'
+xdotool type --delay 60 "campfire"   # f, m, r, c are shortcuts outside a field
+xdotool key Return
+wait_for "the name saved" session_is '.favourites == [{"generation": 2, "slot": 2, "name": "campfire"}]'
+session_is '(.generations | length) == 4 and .current == 2' >/dev/null \
+  || fail "a shortcut fired while naming: $(jq -c '{current, n: (.generations | length)}' "$SESSION")"
+STARS=$(capture stars)
+
+note "1: small change; M: more like this from candidate 3"
+wait_for "the name field closed" state_is '.keyboard_taken == false'
+xdotool key 1
+wait_for "small change saved" session_is '.evolution.strength == 0.5'
+xdotool key m
+wait_for "a generation more like candidate 3" session_is '(.generations | length) == 5 and .current == 4'
+session_is '.generations[4].parent == 2 and .generations[4].bred_from == [2]' >/dev/null \
+  || fail "more like this: $(jq -c '.generations[4] | {parent, bred_from}' "$SESSION")"
 kill_editor
-note "ok: screenshots in $WORK (grid.png, zoom.png, exporting.png, cancelled.png, reopened.png)"
+note "ok: screenshots in $WORK (grid, zoom, exporting, cancelled, reopened, typed, stars .png)"
