@@ -32,7 +32,7 @@ void read(const json& j, const char* key, T& out, Check ok, std::string* bad) {
         }
     } catch (const json::exception&) {
     }
-    if (bad->empty()) *bad = key;
+    if (bad->empty()) *bad = std::string("\"") + key + "\" is not valid";
 }
 
 bool finite01(float v) { return std::isfinite(v) && v >= 0.0f && v <= 1.0f; }
@@ -78,7 +78,7 @@ Preferences load_preferences(const std::filesystem::path& path, std::string* war
         read(j, "recent_folders", p.recent_folders, [](const std::vector<std::string>& v) { return v.size() <= 64; }, &bad);
         if (p.recent_folders.size() > kMaxRecentFolders) p.recent_folders.resize(kMaxRecentFolders);
     }
-    if (!bad.empty() && warning != nullptr) *warning = path.string() + ": " + bad + " (defaults used)";
+    if (!bad.empty() && warning != nullptr) *warning = "preferences " + path.string() + ": " + bad + "; the defaults are used";
     return p;
 }
 

@@ -34,15 +34,13 @@ constexpr size_t kMaxJsonDepth = 32;             ///< the format needs about 9
 std::string at(const std::string& where, size_t i) { return where + "[" + std::to_string(i) + "]"; }
 std::string dot(const std::string& where, const char* key) { return where.empty() ? key : where + "." + key; }
 
-/// An object with exactly these keys, and perhaps the `optional` ones (top level: "x-" keys
-/// ignored).
+/// An object with exactly these keys (top level: "x-" keys ignored).
 void require_keys(const json& j, const std::string& where, std::initializer_list<const char*> keys,
-                  bool allow_x = false, std::initializer_list<const char*> optional = {}) {
+                  bool allow_x = false) {
     if (!j.is_object()) fail(where.empty() ? "file" : where, "expected an object");
     for (auto it = j.begin(); it != j.end(); ++it) {
         if (allow_x && it.key().rfind("x-", 0) == 0) continue;
-        const auto is = [&](const char* k) { return it.key() == k; };
-        if (std::none_of(keys.begin(), keys.end(), is) && std::none_of(optional.begin(), optional.end(), is))
+        if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return it.key() == k; }))
             fail(dot(where, it.key().c_str()), "unknown field");
     }
     for (const char* k : keys)
@@ -221,7 +219,7 @@ Generation generation_from_json(const json& j, const std::string& w, size_t coun
     return g;
 }
 
-// --- favourites (optional in version 2: files without stars have no key) -----------------------
+// --- favourites (version 3; older files have none) ---------------------------------------------
 
 json favourites_to_json(const std::vector<Favourite>& favourites) {
     json a = json::array();
@@ -256,7 +254,7 @@ json session_head_json(const SessionState& s) {
             {"undo", s.undo},
             {"redo", s.redo},
             {"generations", nullptr}};
-    if (!s.favourites.empty()) j["favourites"] = favourites_to_json(s.favourites);
+    j["favourites"] = favourites_to_json(s.favourites);
     return j;
 }
 
@@ -311,9 +309,12 @@ Session session_from_json(const json& j) {
         require_keys(j, "", {"format", "class", "settings", "evolution", "history", "rng",
                              "generations", "current", "undo", "redo"}, /*allow_x=*/true);
         legacy_salt = neat::text_hash(dump(j["rng"]));
+    } else if (version == 2) {  // version 3 added the favourites: a version-2 file has none
+        require_keys(j, "", {"format", "class", "settings", "evolution", "rng", "generations",
+                             "current", "undo", "redo"}, /*allow_x=*/true);
     } else {
         require_keys(j, "", {"format", "class", "settings", "evolution", "rng", "generations",
-                             "current", "undo", "redo"}, /*allow_x=*/true, {"favourites"});
+                             "current", "undo", "redo", "favourites"}, /*allow_x=*/true);
     }
     SessionState st;
     std::tie(st.cls, st.settings) = class_settings_from_json(j["class"], j["settings"]);
@@ -327,7 +328,7 @@ Session session_from_json(const json& j) {
     st.current = static_cast<int>(get_int(j["current"], "current", 0, std::max<int64_t>(0, n - 1)));
     st.undo = get_ints(j["undo"], "undo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
     st.redo = get_ints(j["redo"], "redo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
-    if (j.contains("favourites")) st.favourites = favourites_from_json(j["favourites"], gens.size());
+    if (version >= 3) st.favourites = favourites_from_json(j["favourites"], gens.size());
     Session session;
     if (std::string err = session.restore(std::move(st)); !err.empty()) throw SessionFileError(err);
     return session;

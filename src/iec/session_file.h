@@ -1,7 +1,8 @@
 // The session file: a whole iec::Session as versioned, strictly validated JSON (compact, keys
 // sorted), autosaved after every action so the editor reopens where it was, after kill -9 too.
-// Candidates are effect-file objects (io/effect_file.h). Version 1 files (with an innovation
-// history) still load. Errors name the field ("generations[2].candidates[4].genome...").
+// Candidates are effect-file objects (io/effect_file.h). Version 3 added the favourites; files of
+// version 2 (none) and 1 (an innovation history) still load, tests/iec/data keeps one of each.
+// Errors name the field ("generations[2].candidates[4].genome...").
 #pragma once
 
 #include <array>
@@ -24,7 +25,7 @@ struct SessionFileError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-inline constexpr int kSessionFormatVersion = 2;
+inline constexpr int kSessionFormatVersion = 3;
 inline constexpr size_t kMaxSessionFileBytes = size_t{256} << 20;  ///< bytes (~40 KB per generation of small genomes)
 
 /// The JSON object for `session` (format above).

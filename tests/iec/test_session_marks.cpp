@@ -1,5 +1,8 @@
-// The session's favourites (stars with names, kept in the session file as an optional field of
-// format 2) and one field edited across several candidates, each keeping its other genes.
+// The session's favourites (stars with names, kept in the session file since format 3; a stored
+// format-2 file loads without any) and one field edited across several candidates, each keeping its other genes.
+#include <filesystem>
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -54,11 +57,14 @@ TEST(SessionFavourites, MisuseIsRefusedWithAMessage) {
     EXPECT_EQ(s.favourite(0, 1)->name, "a?b");
 }
 
-TEST(SessionFavourites, KeptInTheSessionFileAndAbsentWhenThereAreNone) {
+TEST(SessionFavourites, KeptInTheSessionFileAndAnEmptyListWhenThereAreNone) {
     Session s(9);
     const json plain = json::parse(session_to_text(s));
-    EXPECT_FALSE(plain.contains("favourites"));  // older format-2 files look the same
+    EXPECT_EQ(plain["favourites"], json::array());
     EXPECT_EQ(session_from_json(plain).favourites().size(), 0u);
+    json missing = plain;  // format 3 requires the list
+    missing.erase("favourites");
+    EXPECT_THROW((void)session_from_json(missing), SessionFileError);
     ASSERT_EQ(s.star(0, 3, "sparks"), "");
     const std::string text = session_to_text(s);
     const Session back = session_from_text(text);
@@ -127,6 +133,38 @@ TEST(SessionEdit, OneFieldAcrossSeveralCandidatesKeepsEachOnesOtherGenes) {
     values[1].ttl_max = values[1].ttl_min / 2;  // invalid
     EXPECT_NE(s.edit_candidates(slots, values, "x"), "");
     EXPECT_EQ(s.generation_count(), 2);
+}
+
+TEST(SessionFavourites, VersionTwoSessionsLoadWithNoFavouritesAndSaveAsVersionThree) {
+    // Stored by the build before favourites (format 2); a "favourites" key was not part of it.
+    const std::filesystem::path dir = std::filesystem::path(NEATFX_SOURCE_DIR) / "tests/iec/data/v2";
+    int files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        if (entry.path().extension() != ".session") continue;
+        ++files;
+        std::ifstream in(entry.path(), std::ios::binary);
+        const json old = json::parse(in);
+        ASSERT_EQ(old["format"]["version"], 2);
+        const Session s = load_session(entry.path());
+        EXPECT_EQ(s.generation_count(), static_cast<int>(old["generations"].size()));
+        EXPECT_TRUE(s.favourites().empty());
+        const json now = json::parse(session_to_text(s));
+        EXPECT_EQ(now["format"]["version"], 3);
+        EXPECT_EQ(now["favourites"], json::array());
+        for (size_t g = 0; g < old["generations"].size(); ++g) {  // the tree and its effects as they were
+            const json &a = old["generations"][g], &b = now["generations"][g];
+            for (const char* k : {"parent", "origin", "selection", "bred_from", "source"}) EXPECT_EQ(b[k], a[k]) << g << k;
+            for (size_t c = 0; c < a["candidates"].size(); ++c) {
+                EXPECT_EQ(b["candidates"][c]["genome"], a["candidates"][c]["genome"]) << g << "/" << c;
+                EXPECT_EQ(b["candidates"][c]["lineage"], a["candidates"][c]["lineage"]) << g << "/" << c;
+            }
+        }
+        for (const char* k : {"current", "undo", "redo", "rng", "class"}) EXPECT_EQ(now[k], old[k]) << k;
+        json with_stars = old;
+        with_stars["favourites"] = json::array();
+        EXPECT_THROW((void)session_from_json(with_stars), SessionFileError) << "format 2 had no favourites";
+    }
+    EXPECT_GE(files, 1);
 }
 
 }  // namespace
