@@ -242,7 +242,7 @@ void SettingsPanel::DrawEvolution(App& app) {
     tip("The candidate you picked stays, unchanged, in the first cell of the next generation, so a good one is never lost.");
     float strength = static_cast<float>(e.strength);
     const std::string words = std::string(change_words(e.strength)) + " (%.2f)";
-    if (ImGui::SliderFloat("How much offspring change", &strength, 0.0f, 4.0f, words.c_str())) e.strength = strength;
+    if (ImGui::SliderFloat("Offspring change", &strength, 0.0f, 4.0f, words.c_str())) e.strength = strength;
     released();
     tip("How different the nine offspring are from their parent: 0.5 a small change, 1 medium, 2 large; 0 copies it.\n"
         "The toolbar's Small / Medium / Large change buttons (keys 1, 2, 3) set it too.");

@@ -89,6 +89,19 @@ std::string with_unit(std::string_view label, std::string_view unit) {
     return std::string(label) + " (" + std::string(unit) + ")";
 }
 
+const fx::PortInfo* port_by_name(std::string_view name) {
+    for (int i = 0; i < fx::kInputCount; ++i)
+        if (const auto& p = fx::input_info(static_cast<fx::Input>(i)); p.name == name) return &p;
+    for (int i = 0; i < fx::kOutputCount; ++i)
+        if (const auto& p = fx::output_info(static_cast<fx::Output>(i)); p.name == name) return &p;
+    return nullptr;
+}
+
+std::string port_words(std::string_view name) {
+    const fx::PortInfo* p = port_by_name(name);
+    return std::string(p != nullptr ? p->label : name);
+}
+
 std::string_view change_words(double strength) {
     if (!(strength > 0.0)) return "no change";
     if (strength < 0.75) return "small change";

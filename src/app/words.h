@@ -28,6 +28,11 @@ std::string spaced(std::string_view name);
 /// characters only). `width` measures a string (ImGui::CalcTextSize in the editor).
 std::string fit_text(const std::string& text, float max_width, const std::function<float(const std::string&)>& width);
 
+/// The port table's row named `name` ("Dc", "Vx"), or nullptr ("bias", a hidden node).
+const fx::PortInfo* port_by_name(std::string_view name);
+/// "Distance from centre" for "Dc"; "bias" and unknown names as they are.
+std::string port_words(std::string_view name);
+
 /// The strength control's three steps, as a designer picks them (evo::BreedSettings::strength).
 inline constexpr double kSmallChange = 0.5, kMediumChange = 1.0, kLargeChange = 2.0;
 /// "small change" (below 0.75), "medium change" (below 1.5) or "large change"; "no change" at 0.

@@ -6,12 +6,14 @@
 #include <cstdint>
 #include <numeric>
 #include <string>
+#include <vector>
 
 #include <imgui.h>
 
 #include "app/app.h"
 #include "app/network_graph.h"
 #include "app/style.h"
+#include "app/words.h"
 #include "neat/activation.h"
 
 namespace neatfx::app {
@@ -63,8 +65,8 @@ void DrawNetwork(App& app, int slot, float w, float h, bool show_disabled) {
 
     const float radius = std::clamp(std::min(w, h) * 0.028f, 7.0f, 15.0f);
     const float mx = radius + 24.0f;
-    const float top = p0.y + 2.5f * line + 28.0f + radius;       // room for the header and input labels
-    const float bottom = p1.y - line - 14.0f - radius;            // room for output labels
+    const float top = p0.y + 3.5f * line + 28.0f + radius;       // room for the header and two rows of input labels
+    const float bottom = p1.y - 2.0f * line - 14.0f - radius;     // two rows of output labels
     const float iw = std::max(w - 2 * mx, 1.0f), ih = std::max(bottom - top, 1.0f);
     auto pos = [&](const GraphNode& n) { return ImVec2(p0.x + mx + n.x * iw, top + n.y * ih); };
 
@@ -102,33 +104,58 @@ void DrawNetwork(App& app, int slot, float w, float h, bool show_disabled) {
         dl->AddLine(a, b, c, thick);
     }
 
-    // Nodes and labels: inputs labelled above, outputs below, hidden beside.
-    for (const GraphNode& n : g.nodes) {
+    // Nodes and labels in words (cut to the room between neighbours; the tooltip has them
+    // whole): inputs labelled above, outputs below, hidden beside.
+    // Neighbours' labels alternate between two lines, so each has the room of two gaps.
+    std::vector<size_t> top_row, bottom_row;
+    for (size_t i = 0; i < g.nodes.size(); ++i) {
+        if (g.nodes[i].kind == neat::NodeKind::Output) bottom_row.push_back(i);
+        else if (g.nodes[i].kind != neat::NodeKind::Hidden) top_row.push_back(i);
+    }
+    std::vector<int> stagger(g.nodes.size(), 0);
+    for (auto* row : {&top_row, &bottom_row}) {
+        std::sort(row->begin(), row->end(), [&](size_t a, size_t b) { return g.nodes[a].x < g.nodes[b].x; });
+        for (size_t k = 0; k < row->size(); ++k) stagger[(*row)[k]] = static_cast<int>(k % 2);
+    }
+    const auto text_width = [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; };
+    for (size_t i = 0; i < g.nodes.size(); ++i) {
+        const GraphNode& n = g.nodes[i];
         const ImVec2 c = pos(n);
         dl->AddCircleFilled(c, radius + 2.0f, rgba(10, 10, 14, 1.0f));
         dl->AddCircleFilled(c, radius, node_colour(n));
         dl->AddCircle(c, radius, rgba(255, 255, 255, 0.35f), 0, 1.2f);
-        const ImVec2 ts = ImGui::CalcTextSize(n.label.c_str());
+        const size_t row = n.kind == neat::NodeKind::Output ? bottom_row.size() : top_row.size();
+        const float room = 2.0f * iw / static_cast<float>(std::max<size_t>(row, 2) - 1) - 10.0f;
+        const float shift = static_cast<float>(stagger[i]) * line;
+        const std::string words = port_by_name(n.label) != nullptr ? port_words(n.label) : n.label;
+        const std::string shown = n.kind == neat::NodeKind::Hidden || text_width(words) <= room ? words
+                                  : text_width(n.label) >= room                               ? n.label
+                                                                          : fit_text(words, room, text_width);
+        const ImVec2 ts = ImGui::CalcTextSize(shown.c_str());
         ImVec2 t;
-        if (n.kind == neat::NodeKind::Output) t = ImVec2(c.x - ts.x * 0.5f, c.y + radius + 4.0f);
+        if (n.kind == neat::NodeKind::Output) t = ImVec2(c.x - ts.x * 0.5f, c.y + radius + 4.0f + shift);
         else if (n.kind == neat::NodeKind::Hidden) t = ImVec2(c.x + radius + 4.0f, c.y - ts.y * 0.5f);
-        else t = ImVec2(c.x - ts.x * 0.5f, c.y - radius - 4.0f - ts.y);
-        dl->AddText(t, rgba(225, 228, 235, n.kind == neat::NodeKind::Hidden ? 0.6f : 1.0f), n.label.c_str());
+        else t = ImVec2(c.x - ts.x * 0.5f, c.y - radius - 4.0f - ts.y - shift);
+        dl->AddText(t, rgba(225, 228, 235, n.kind == neat::NodeKind::Hidden ? 0.6f : 1.0f), shown.c_str());
     }
     dl->PopClipRect();
 
     if (hot >= 0) {
         const GraphEdge& e = g.edges[static_cast<size_t>(hot)];
-        ImGui::SetTooltip("%s -> %s\nweight %+.3f%s\ninnovation %u", g.nodes[static_cast<size_t>(e.from)].label.c_str(),
-                          g.nodes[static_cast<size_t>(e.to)].label.c_str(), e.weight, e.enabled ? "" : "  (disabled)",
-                          static_cast<unsigned>(e.innovation));
+        ImGui::SetTooltip("%s -> %s\nstrength %+.3f (%s)%s\ninnovation %u",
+                          port_words(g.nodes[static_cast<size_t>(e.from)].label).c_str(),
+                          port_words(g.nodes[static_cast<size_t>(e.to)].label).c_str(), e.weight,
+                          e.weight >= 0 ? "more of one gives more of the other" : "more of one gives less of the other",
+                          e.enabled ? "" : "  (switched off)", static_cast<unsigned>(e.innovation));
     } else if (hovered) {
         for (const GraphNode& n : g.nodes) {
             const ImVec2 c = pos(n);
             if (std::hypot(mouse.x - c.x, mouse.y - c.y) <= radius + 2.0f) {
                 const char* kind = n.kind == neat::NodeKind::Input ? "input" : n.kind == neat::NodeKind::Bias ? "bias"
                                    : n.kind == neat::NodeKind::Output ? "output" : "hidden";
-                ImGui::SetTooltip("%s (%s node %u, depth %d)", n.label.c_str(), kind, static_cast<unsigned>(n.id), n.depth);
+                const fx::PortInfo* port = port_by_name(n.label);
+                ImGui::SetTooltip("%s (%s, %s)%s%s", port_words(n.label).c_str(), n.label.c_str(), kind,
+                                  port != nullptr ? "\n" : "", port != nullptr ? std::string(port->help).c_str() : "");
                 break;
             }
         }
@@ -146,9 +173,12 @@ void ZoomView::Draw(App& app) {
     const bool selected = app.session.is_selected(slot);
     if (ImGui::Button(selected ? "Deselect" : "Select as parent")) app.select(slot, true);
     ImGui::SameLine();
-    ImGui::Checkbox("Disabled connections", &show_disabled);
+    ImGui::Checkbox("Switched-off links", &show_disabled);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Also draw the links a mutation switched off (faint); they can come back in offspring");
     ImGui::SameLine();
-    ImGui::TextDisabled("  candidate %d  |  %s  |  %s", slot + 1, cap.shape.c_str(), cap.inputs.c_str());
+    const fx::Effect& shown_effect = app.session.candidate(slot).effect.get();
+    const std::string sees = "sees " + inputs_phrase(fx::effect_layout(shown_effect));
+    ImGui::TextDisabled("  candidate %d  |  %s  |  %s", slot + 1, spaced(cap.shape).c_str(), sees.c_str());
 
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float gap = 8.0f;

@@ -34,6 +34,14 @@ TEST(DesignerWords, InputsReadAsWordsWithPositionTogether) {
     EXPECT_EQ(inputs_phrase(l), "position X, position Z, distance from centre");
 }
 
+TEST(DesignerWords, PortsReadAsWordsAndOtherNamesStay) {
+    EXPECT_EQ(port_words("Dc"), std::string(fx::input_info(fx::Input::Dc).label));
+    EXPECT_EQ(port_words("Vx"), std::string(fx::output_info(fx::Output::Vx).label));
+    EXPECT_NE(port_words("Dc"), "Dc");
+    EXPECT_EQ(port_words("bias"), "bias");
+    EXPECT_EQ(port_by_name("h12"), nullptr);
+}
+
 TEST(DesignerWords, StrengthReadsAsSmallMediumOrLargeChange) {
     EXPECT_EQ(change_words(0.0), "no change");
     EXPECT_EQ(change_words(kSmallChange), "small change");
