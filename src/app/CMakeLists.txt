@@ -49,6 +49,7 @@ add_library(neatfx_app STATIC
   app.cpp
   candidates.cpp
   favourites_panel.cpp
+  files.cpp
   gl_target.cpp
   history_panel.cpp
   input.cpp

@@ -267,29 +267,6 @@ int App::target_slot() const {
     return sel.empty() ? -1 : sel.front();
 }
 
-void App::save_effect(const std::filesystem::path& path, const std::string& name) {
-    const int slot = target_slot();
-    if (slot < 0) return error("select a candidate to save");
-    std::error_code ec;
-    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
-    report(session.save_candidate(slot, path, name), "Saved " + path.string());
-}
-
-void App::open_effect(const std::filesystem::path& path) {
-    report(session.open_effect(path), "Opened " + path.filename().string() + " as the seed of a new generation");
-    if (mode == Mode::Zoom) zoom_slot = 0;
-}
-
-void App::start_export(int slot, exports::Request request) {
-    if (export_job) return error("an export is running: wait for it or cancel it (status bar)");
-    if (slot < 0 || slot >= iec::kCandidates) return error("select a candidate to export");
-    std::error_code ec;
-    if (request.output.has_parent_path()) std::filesystem::create_directories(request.output.parent_path(), ec);
-    if (const std::string bad = exports::check_request(request); !bad.empty()) return error(bad);
-    export_started_frame_ = frame;
-    export_job = std::make_unique<exports::BackgroundExport>(std::move(request), session.candidate(slot).effect);
-}
-
 void App::cancel_export() {
     if (export_job) export_job->cancel();
 }
@@ -426,6 +403,7 @@ int App::run() {
         // A field about to take the keyboard gets what is typed meanwhile, in order.
         if (typing.pending() || toolbar.text_pending) hold_typing();
         else release_typing();
+        hold_for_shortcut_ = false;
         draw_imgui_frame();
 
         ++frame;

@@ -112,6 +112,9 @@ public:
     /// Stars candidate `slot` of the generation on screen, or removes its star (-1: the
     /// target slot); favourites are listed in the Stars tab.
     void toggle_star(int slot = -1);
+    /// Where Save, Open and Export start: the folder last used (preferences), else
+    /// default_effects_dir(). Typed relative paths are inside it (files.cpp).
+    std::filesystem::path effects_folder() const;
     void save_effect(const std::filesystem::path& path, const std::string& name);
     void open_effect(const std::filesystem::path& path);
     /// Shows `result` (an iec action's "" or message) as an error, or `ok` when it is empty.
@@ -253,6 +256,7 @@ private:
     };
     std::vector<HeldInput> held_;
     bool holding_typing_ = false, flush_held_ = false;
+    bool hold_for_shortcut_ = false;  ///< held since a Ctrl+S/O/E press of this frame's events
     double holding_since_ = 0.0;
     Preferences saved_prefs_;
     std::vector<Click> click_queue_;

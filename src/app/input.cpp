@@ -39,6 +39,16 @@ void AppCallbacks::install(GLFWwindow* window) {
 void AppCallbacks::key(GLFWwindow* w, int key, int scancode, int action, int mods) {
     App* app = of(w);
     if (action == GLFW_PRESS || action == GLFW_REPEAT) app->key_queue_.push_back({key, mods});
+    // Ctrl+S, O or E open a dialog at the end of this frame: what is typed after them in the same
+    // batch of events is for its path field, so holding starts now, not when the dialog opens.
+    if (action == GLFW_PRESS && (mods & GLFW_MOD_CONTROL) != 0 && !app->keyboard_taken() &&
+        (key == GLFW_KEY_S || key == GLFW_KEY_O || key == GLFW_KEY_E)) {
+        app->hold_typing();
+        app->hold_for_shortcut_ = true;  // the shortcut itself still fires (keyboard_taken)
+        ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+        app->pressed_this_frame_.push_back(key);
+        return;
+    }
     if (app->holding_typing_) {  // for the field about to take the keyboard, after its characters
         app->held_.push_back({key, scancode, action, mods, 0});
         return;
@@ -110,6 +120,7 @@ void AppCallbacks::deliver_held(App& app) {
         ImGui_ImplGlfw_KeyCallback(app.window_, h.key, h.scancode, h.action, h.mods);
     }
     app.held_.clear();
+    app.holding_typing_ = false;
 }
 
 // --- App's keyboard ---------------------------------------------------------------------------
@@ -120,12 +131,12 @@ void App::hold_typing() {
         holding_since_ = glfwGetTime();
     }
     holding_typing_ = true;
+    flush_held_ = false;  // a field is (again) about to take the keyboard: keep holding
 }
 
 void App::release_typing() {
-    if (!holding_typing_) return;
-    holding_typing_ = false;
-    flush_held_ = true;
+    // Still held until deliver_held hands everything over, so what arrives meanwhile keeps its place.
+    if (holding_typing_) flush_held_ = true;
 }
 
 void App::drop_typing() {
@@ -135,7 +146,7 @@ void App::drop_typing() {
 }
 
 bool App::keyboard_taken() const {
-    return ImGui::GetIO().WantTextInput || holding_typing_ || typing.pending() ||
+    return ImGui::GetIO().WantTextInput || (holding_typing_ && !hold_for_shortcut_) || typing.pending() || toolbar.text_pending ||
            ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
 }
 

@@ -98,6 +98,23 @@ std::string save_preferences(const std::filesystem::path& path, const Preference
     return io::write_file_atomic(path, j.dump(2) + "\n");
 }
 
+std::filesystem::path start_folder(const Preferences& prefs, const std::filesystem::path& fallback) {
+    std::error_code ec;
+    if (!prefs.last_folder.empty() && std::filesystem::is_directory(prefs.last_folder, ec)) return prefs.last_folder;
+    return fallback;
+}
+
+std::filesystem::path full_path(const std::string& typed, const std::filesystem::path& folder) {
+    if (typed.empty()) return {};
+    std::filesystem::path p(typed);
+    if (typed == "~" || typed.rfind("~/", 0) == 0) {
+        const char* home = std::getenv("HOME");
+        if (home != nullptr && *home == '/') p = std::filesystem::path(home) / typed.substr(std::min<size_t>(typed.size(), 2));
+    }
+    if (p.is_relative()) p = folder / p;
+    return p.lexically_normal();
+}
+
 void remember_folder(Preferences& prefs, const std::string& folder) {
     if (folder.empty()) return;
     prefs.last_folder = folder;

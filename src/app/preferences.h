@@ -37,6 +37,12 @@ Preferences load_preferences(const std::filesystem::path& path, std::string* war
 /// Written atomically (mode 0666 less the umask; the folder is created). "" or the error.
 std::string save_preferences(const std::filesystem::path& path, const Preferences& prefs);
 
+/// The folder Save, Open and Export start in: the last one used when it still exists, else
+/// `fallback`.
+std::filesystem::path start_folder(const Preferences& prefs, const std::filesystem::path& fallback);
+/// A typed path made full: "~/" is $HOME, a relative path is inside `folder`; "" stays "".
+std::filesystem::path full_path(const std::string& typed, const std::filesystem::path& folder);
+
 /// `folder` first in the recent list (moved up when there), trimmed to kMaxRecentFolders; it
 /// becomes the last folder too.
 void remember_folder(Preferences& prefs, const std::string& folder);

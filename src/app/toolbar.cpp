@@ -39,14 +39,15 @@ std::string candidate_file_name(const App& app, int slot, const char* ext) {
     for (char& c : base) {
         if (c == '/' || c == '\\' || c == ' ') c = '_';
     }
-    return (default_effects_dir() / (base + ext)).string();
+    return (app.effects_folder() / (base + ext)).string();
 }
 
 /// Enter in a path field, or the button: true when the dialog should act.
 bool path_field(const char* label, char* buf, size_t size, bool& pending) {
     ImGui::SetNextItemWidth(520.0f);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    const bool enter = ImGui::InputText(label, buf, size, ImGuiInputTextFlags_EnterReturnsTrue);
+    // The proposed path is selected, so typing a name replaces it (a name alone goes into the folder).
+    const bool enter = ImGui::InputText(label, buf, size, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
     if (ImGui::IsItemActive()) pending = false;  // it has the keyboard: held typing goes to it
     return enter;
 }
@@ -83,8 +84,7 @@ void Toolbar::RequestSave(App& app) {
 }
 
 void Toolbar::RequestOpen(App& app) {
-    if (open_path[0] == '\0') std::snprintf(open_path, sizeof open_path, "%s/", default_effects_dir().string().c_str());
-    (void)app;
+    if (open_path[0] == '\0') std::snprintf(open_path, sizeof open_path, "%s/", app.effects_folder().string().c_str());
     open_open = text_pending = true;
 }
 
@@ -207,6 +207,7 @@ void Toolbar::DrawDialogs(App& app) {
 
     if (ImGui::BeginPopupModal("Save effect", nullptr, flags)) {
         ImGui::Text("Candidate %d to a .neatfx effect file (the folder is created):", app.target_slot() + 1);
+        ImGui::TextDisabled("A name without a folder goes into %s", app.effects_folder().string().c_str());
         bool go = path_field("Path", save_path, sizeof save_path, text_pending);
         ImGui::SetNextItemWidth(520.0f);
         ImGui::InputTextWithHint("Name", "stored in the file's metadata", save_name, sizeof save_name);

@@ -15,7 +15,8 @@
 # again and reopen once more: three generations, the new one a second child of generation 0.
 # The first-run hint shows until N, and stays gone after a restart ($XDG_CONFIG_HOME). Then:
 # click a number and type it (digits are shortcuts elsewhere; Enter commits, nothing zooms),
-# Ctrl+Z gives back the framing, a star is named in the Stars tab, 1 and M steer.
+# Ctrl+Z gives back the framing, a star is named in the Stars tab, Ctrl+S with a name typed at
+# once saves into the effects folder (mode 0644, the folder kept in the preferences), 1 and M steer.
 # Every wait is on a condition (state.json, the session file, a capture appearing), with
 # generous timeouts for a loaded machine.
 set -euo pipefail
@@ -315,8 +316,24 @@ session_is '(.generations | length) == 4 and .current == 2' >/dev/null \
   || fail "a shortcut fired while naming: $(jq -c '{current, n: (.generations | length)}' "$SESSION")"
 STARS=$(capture stars)
 
-note "1: small change; M: more like this from candidate 3"
 wait_for "the name field closed" state_is '.keyboard_taken == false'
+
+note "Ctrl+S and a name typed at once: saved in the effects folder, mode 0644, the folder kept"
+EFFECTS=$XDG_DATA_HOME/neatfx/effects
+SAVED=$EFFECTS/campfire.neatfx
+xdotool key ctrl+s
+xdotool type --delay 40 "campfire.neatfx"   # while the dialog opens: nothing lost, no shortcut
+xdotool key Return
+wait_for "$SAVED" test -s "$SAVED"
+MODE=$(stat -c %a "$SAVED")
+[ "$MODE" = 644 ] || fail "$SAVED has mode $MODE under umask 022, expected 644"
+"$NEATFX" validate "$SAVED" >/dev/null || fail "$SAVED is not a valid effect: $("$NEATFX" validate "$SAVED" 2>&1)"
+wait_for "the save's folder in $PREFS" jq -e --arg d "$EFFECTS" '.last_folder == $d and .recent_folders[0] == $d' "$PREFS"
+session_is '(.generations | length) == 4 and .current == 2' >/dev/null \
+  || fail "a shortcut fired while typing the file name: $(jq -c '{current, n: (.generations | length)}' "$SESSION")"
+wait_for "the dialog closed" state_is '.keyboard_taken == false'
+
+note "1: small change; M: more like this from candidate 3"
 xdotool key 1
 wait_for "small change saved" session_is '.evolution.strength == 0.5'
 xdotool key m

@@ -149,6 +149,22 @@ TEST(Preferences, PathFollowsXdgConfigHome) {
     else ::unsetenv("XDG_CONFIG_HOME");
 }
 
+TEST(Preferences, TypedPathsAreFullAndStartInTheLastFolder) {
+    EXPECT_EQ(full_path("fire.neatfx", "/data/effects"), fs::path("/data/effects/fire.neatfx"));
+    EXPECT_EQ(full_path("sub/../fire.gif", "/data/effects"), fs::path("/data/effects/fire.gif"));
+    EXPECT_EQ(full_path("/abs/fire.neatfx", "/data/effects"), fs::path("/abs/fire.neatfx"));
+    EXPECT_EQ(full_path("", "/data/effects"), fs::path());
+    if (const char* home = std::getenv("HOME"); home != nullptr && *home == '/')
+        EXPECT_EQ(full_path("~/fx/a.neatfx", "/data"), (fs::path(home) / "fx/a.neatfx").lexically_normal());
+    const fs::path d = temp_dir("folders");
+    Preferences p;
+    EXPECT_EQ(start_folder(p, "/fallback"), fs::path("/fallback"));
+    remember_folder(p, d.string());
+    EXPECT_EQ(start_folder(p, "/fallback"), d);
+    fs::remove_all(d);  // a folder that is gone is not offered
+    EXPECT_EQ(start_folder(p, "/fallback"), fs::path("/fallback"));
+}
+
 TEST(FrameRate, StatsOfKnownFrameTimes) {
     const FrameStats st = frame_stats({0.010, 0.020, 0.030, 0.040});
     EXPECT_EQ(st.frames, 4u);
