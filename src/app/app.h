@@ -203,6 +203,7 @@ public:
     /// Export button.
     struct ExportDialogRects {
         bool open = false;
+        bool replace = false;  ///< the path exists and Export asks to replace it
         Rect gif, go;
     } export_dialog;
     /// The last finished export, for --test-capture's state.json.

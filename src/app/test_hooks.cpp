@@ -77,6 +77,7 @@ static nlohmann::json test_state(const App& app) {
     nlohmann::json dialog = nullptr;
     if (app.export_dialog.open) {
         dialog = {{"path", app.toolbar.export_path},
+                  {"replace", app.export_dialog.replace},
                   {"gif", rect_json(app.export_dialog.gif)},
                   {"export", rect_json(app.export_dialog.go)}};
     }

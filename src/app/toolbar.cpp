@@ -53,6 +53,25 @@ bool path_field(const char* label, char* buf, size_t size, bool& pending) {
 }
 
 
+/// Whether `go` may write `full`: a new file, or one the designer asked to replace a second time
+/// (`asked` remembers the first time). Says so under the path field while it exists.
+bool may_write(bool go, const std::filesystem::path& full, std::string& asked) {
+    std::error_code ec;
+    const bool exists = !full.empty() && std::filesystem::exists(full, ec);
+    if (!exists) asked.clear();
+    if (exists) {
+        ImGui::TextColored(kColourError, asked == full.string() ? "%s exists: Replace (or Enter) overwrites it"
+                                                                : "%s exists: you will be asked before it is replaced",
+                           full.filename().string().c_str());
+    }
+    if (go && exists && asked != full.string()) {
+        asked = full.string();
+        return false;
+    }
+    if (go) asked.clear();
+    return go;
+}
+
 /// Simulated seconds before the first exported frame (as the CLI's --warmup default).
 constexpr double kExportWarmup = 3.0;
 
@@ -81,6 +100,7 @@ void Toolbar::RequestSave(App& app) {
     if (slot < 0) return app.error("select a candidate to save (click it), or zoom into one");
     std::snprintf(save_path, sizeof save_path, "%s", candidate_file_name(app, slot, ".neatfx").c_str());
     open_save = text_pending = true;
+    replace_asked.clear();
 }
 
 void Toolbar::RequestOpen(App& app) {
@@ -95,6 +115,7 @@ void Toolbar::RequestExport(App& app) {
     const char* ext = export_kind == 0 ? ".png" : export_kind == 1 ? ".gif" : "-flipbook.png";
     std::snprintf(export_path, sizeof export_path, "%s", candidate_file_name(app, slot, ext).c_str());
     open_export = text_pending = true;
+    replace_asked.clear();
 }
 
 void Toolbar::Draw(App& app) {
@@ -211,9 +232,12 @@ void Toolbar::DrawDialogs(App& app) {
         bool go = path_field("Path", save_path, sizeof save_path, text_pending);
         ImGui::SetNextItemWidth(520.0f);
         ImGui::InputTextWithHint("Name", "stored in the file's metadata", save_name, sizeof save_name);
-        go |= ImGui::Button("Save");
+        const std::filesystem::path full = full_path(save_path, app.effects_folder());
+        ImGui::TextDisabled("%s", full.string().c_str());
+        go |= ImGui::Button(replace_asked == full.string() ? "Replace" : "Save");
         ImGui::SameLine();
         if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+        go = may_write(go, full, replace_asked);
         if (go) {
             app.save_effect(save_path, save_name);
             ImGui::CloseCurrentPopup();
@@ -257,10 +281,14 @@ void Toolbar::DrawDialogs(App& app) {
             ImGui::SetNextItemWidth(160.0f);
             ImGui::SliderFloat("Fps", &export_fps, 5.0f, 50.0f, "%.0f");
         }
-        go |= ImGui::Button("Export");
+        const std::filesystem::path full = full_path(export_path, app.effects_folder());
+        ImGui::TextDisabled("%s", full.string().c_str());
+        go |= ImGui::Button(replace_asked == full.string() ? "Replace" : "Export");
         app.export_dialog.go = last_item_rect();
         ImGui::SameLine();
         if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+        go = may_write(go, full, replace_asked);
+        app.export_dialog.replace = replace_asked == full.string();
         if (go && slot >= 0) {
             app.start_export(slot, export_request(*this, app));
             ImGui::CloseCurrentPopup();
@@ -326,7 +354,9 @@ void HelpOverlay::Draw(App& app) {
         {"zoom view: double-click", "back to the starting view"},
         {"a number: drag", "change it; one drag is one undo step"},
         {"a number: click or double-click", "type a new value; Enter applies it, Esc cancels"},
-        {"History tab", "click a generation's picture to go back to it"},
+        {"History tab", "click a generation to go back to it"},
+        {"Stars tab", "your favourites: name them, show them again"},
+        {"a file name", "a name alone goes into the folder last used; an existing file is replaced only when you confirm"},
         {"F1 or ?", "this help"},
     };
     if (ImGui::BeginTable("##keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {

@@ -13,6 +13,7 @@ class App;
 struct Toolbar {
     bool open_save = false, open_open = false, open_export = false;  ///< popups to open next frame
     bool text_pending = false;  ///< a dialog's path field is about to take the keyboard
+    std::string replace_asked;  ///< the existing file Save or Export asked once to replace
     char save_path[1024] = "";
     char save_name[256] = "";
     char open_path[1024] = "";

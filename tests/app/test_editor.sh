@@ -203,6 +203,7 @@ click_at() {
 }
 # export_gif: Ctrl+E, a click on GIF, a click on Export, all by pointer (no typing); the file
 # is the dialog's default for the candidate, in $XDG_DATA_HOME/neatfx/effects.
+# With "replace": the file exists, so the first click on Export asks, and a second replaces it.
 export_gif() {
   xdotool key ctrl+e
   wait_for "the export dialog" state_is '.export_dialog != null'
@@ -210,6 +211,10 @@ export_gif() {
   wait_for "GIF chosen in the dialog" state_is '.export_dialog.path | endswith(".gif")'
   EXPORT=$(jq -r .export_dialog.path "$CAP/state.json")
   click_at .export_dialog.export
+  if [ "${1:-}" = replace ]; then
+    wait_for "Export asking to replace $EXPORT" state_is '.export_dialog.replace == true'
+    click_at .export_dialog.export
+  fi
 }
 note "Ctrl+E, GIF, Export: candidate 2 as a GIF (48 frames, 512 px)"
 export_gif
@@ -235,8 +240,8 @@ state_is '.status | startswith("Exported ")' >/dev/null || fail "status after th
 cp "$EXPORT" "$WORK/first.gif"
 done_exports=1
 for attempt in 1 2 3; do
-  note "export again and click Cancel (attempt $attempt)"
-  export_gif
+  note "export again (it asks before replacing) and click Cancel (attempt $attempt)"
+  export_gif replace
   wait_for "the export to start or end" state_is ".export != null or .last_export.count == $((done_exports + 1))"
   if state_is '.export != null' >/dev/null 2>&1; then click_at .export.cancel_button; fi
   done_exports=$((done_exports + 1))
