@@ -2,6 +2,7 @@
 #include "app/network_graph.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -163,6 +164,59 @@ int edge_near(const GraphLayout& g, float px, float py, float radius, float widt
         }
     }
     return best;
+}
+
+std::vector<double> drive_of(const GraphLayout& g, int target) {
+    // Backwards from the target, node by node in reverse depth order (a feed-forward drawing has
+    // no cycle; an edge that does not go down a row is left out, so one never loops).
+    std::vector<double> d(g.nodes.size(), 0.0);
+    if (target < 0 || static_cast<size_t>(target) >= g.nodes.size()) return d;
+    d[static_cast<size_t>(target)] = 1.0;
+    std::vector<size_t> order(g.nodes.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return g.nodes[a].y > g.nodes[b].y; });
+    for (size_t n : order) {
+        if (d[n] == 0.0) continue;
+        for (const GraphEdge& e : g.edges) {
+            if (!e.enabled || static_cast<size_t>(e.to) != n) continue;
+            if (!(g.nodes[static_cast<size_t>(e.from)].y < g.nodes[n].y)) continue;
+            d[static_cast<size_t>(e.from)] += d[n] * std::abs(e.weight);
+        }
+    }
+    return d;
+}
+
+std::vector<bool> edges_driving(const GraphLayout& g, int target) {
+    const std::vector<double> d = drive_of(g, target);
+    std::vector<bool> out(g.edges.size(), false);
+    for (size_t i = 0; i < g.edges.size(); ++i) {
+        const GraphEdge& e = g.edges[i];
+        out[i] = e.enabled && e.weight != 0.0 && d[static_cast<size_t>(e.to)] > 0.0 &&
+                 g.nodes[static_cast<size_t>(e.from)].y < g.nodes[static_cast<size_t>(e.to)].y;
+    }
+    return out;
+}
+
+std::string output_summary(const GraphLayout& g, int target, std::string (*words)(std::string_view)) {
+    if (target < 0 || static_cast<size_t>(target) >= g.nodes.size()) return "";
+    const std::vector<double> d = drive_of(g, target);
+    std::vector<size_t> sources;
+    for (size_t i = 0; i < g.nodes.size(); ++i)
+        if (g.nodes[i].kind == neat::NodeKind::Input && d[i] > 0.0) sources.push_back(i);
+    std::sort(sources.begin(), sources.end(), [&](size_t a, size_t b) { return d[a] > d[b]; });
+    const std::string name = words(g.nodes[static_cast<size_t>(target)].label);
+    if (sources.empty()) return name + " is the same for every particle";
+    const auto lower = [&](size_t i) {
+        std::string w = words(g.nodes[i].label);
+        if (w.size() > 1 && std::isupper(static_cast<unsigned char>(w[0])) && !std::isupper(static_cast<unsigned char>(w[1])))
+            w[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(w[0])));
+        return w;
+    };
+    std::string out = name + " depends ";
+    if (sources.size() == 1) return out + "only on " + lower(sources[0]);
+    out += "mostly on " + lower(sources[0]);
+    if (d[sources[1]] >= 0.6 * d[sources[0]]) out += " and " + lower(sources[1]);
+    return out;
 }
 
 }  // namespace neatfx::app

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fx/layout.h"
@@ -49,5 +50,14 @@ GraphLayout layout_network(const neat::Genome& genome, const fx::NetworkLayout& 
 /// in the zoom view). Disabled edges count only when `include_disabled`.
 int edge_near(const GraphLayout& g, float px, float py, float radius, float width, float height,
               bool include_disabled);
+
+/// How much each node drives node `target`: the sum over enabled paths to it of the product of
+/// |weight| (1 for `target` itself), per node index; 0 for nodes that do not reach it.
+std::vector<double> drive_of(const GraphLayout& g, int target);
+/// The edges on enabled paths into `target` (what the zoom view highlights), per edge index.
+std::vector<bool> edges_driving(const GraphLayout& g, int target);
+/// One line for output node `target` in words ("Red depends mostly on distance from centre"),
+/// names given by `words` (a node's label to designer words).
+std::string output_summary(const GraphLayout& g, int target, std::string (*words)(std::string_view));
 
 }  // namespace neatfx::app

@@ -73,6 +73,17 @@ void DrawNetwork(App& app, int slot, float w, float h, bool show_disabled) {
     const ImVec2 mouse = ImGui::GetMousePos();
     const int hot = hovered ? edge_near(g, mouse.x - (p0.x + mx), mouse.y - top, 6.0f, iw, ih, show_disabled) : -1;
 
+    // A hovered output: what drives it is drawn bright, the rest faint.
+    int hot_node = -1;
+    if (hovered && hot < 0) {
+        for (size_t i = 0; i < g.nodes.size(); ++i) {
+            const ImVec2 c = pos(g.nodes[i]);
+            if (std::hypot(mouse.x - c.x, mouse.y - c.y) <= radius + 2.0f) hot_node = static_cast<int>(i);
+        }
+    }
+    const bool tracing = hot_node >= 0 && g.nodes[static_cast<size_t>(hot_node)].kind == neat::NodeKind::Output;
+    const std::vector<bool> driving = tracing ? edges_driving(g, hot_node) : std::vector<bool>();
+
     // Edges: disabled first (faint), then enabled weakest to strongest, the hovered one last.
     std::vector<int> order(g.edges.size());
     std::iota(order.begin(), order.end(), 0);
@@ -94,8 +105,9 @@ void DrawNetwork(App& app, int slot, float w, float h, bool show_disabled) {
             c = rgba(150, 150, 160, 0.18f);
             thick = 1.0f;
         } else {
-            c = e.weight >= 0 ? rgba(255, 165, 60, 0.35f + 0.6f * m) : rgba(80, 160, 255, 0.35f + 0.6f * m);
-            thick = 1.0f + 4.5f * m;
+            const float alpha = tracing && !driving[static_cast<size_t>(i)] ? 0.08f : 0.35f + 0.6f * m;
+            c = e.weight >= 0 ? rgba(255, 165, 60, alpha) : rgba(80, 160, 255, alpha);
+            thick = 1.0f + 4.5f * m + (tracing && driving[static_cast<size_t>(i)] ? 1.0f : 0.0f);
         }
         if (i == hot) {
             c = rgba(255, 255, 255, 1.0f);
@@ -147,18 +159,14 @@ void DrawNetwork(App& app, int slot, float w, float h, bool show_disabled) {
                           port_words(g.nodes[static_cast<size_t>(e.to)].label).c_str(), e.weight,
                           e.weight >= 0 ? "more of one gives more of the other" : "more of one gives less of the other",
                           e.enabled ? "" : "  (switched off)", static_cast<unsigned>(e.innovation));
-    } else if (hovered) {
-        for (const GraphNode& n : g.nodes) {
-            const ImVec2 c = pos(n);
-            if (std::hypot(mouse.x - c.x, mouse.y - c.y) <= radius + 2.0f) {
-                const char* kind = n.kind == neat::NodeKind::Input ? "input" : n.kind == neat::NodeKind::Bias ? "bias"
-                                   : n.kind == neat::NodeKind::Output ? "output" : "hidden";
-                const fx::PortInfo* port = port_by_name(n.label);
-                ImGui::SetTooltip("%s (%s, %s)%s%s", port_words(n.label).c_str(), n.label.c_str(), kind,
-                                  port != nullptr ? "\n" : "", port != nullptr ? std::string(port->help).c_str() : "");
-                break;
-            }
-        }
+    } else if (hot_node >= 0) {
+        const GraphNode& n = g.nodes[static_cast<size_t>(hot_node)];
+        const char* kind = n.kind == neat::NodeKind::Input ? "input" : n.kind == neat::NodeKind::Bias ? "bias"
+                           : n.kind == neat::NodeKind::Output ? "output" : "hidden";
+        const fx::PortInfo* port = port_by_name(n.label);
+        const std::string help = port != nullptr ? "\n" + std::string(port->help) : std::string();
+        const std::string summary = tracing ? "\n" + output_summary(g, hot_node, &port_words) : std::string();
+        ImGui::SetTooltip("%s (%s, %s)%s%s", port_words(n.label).c_str(), n.label.c_str(), kind, help.c_str(), summary.c_str());
     }
 }
 

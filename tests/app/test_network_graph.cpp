@@ -1,10 +1,12 @@
 /// The zoom view's network layout (app/network_graph.h): inputs on the top row, outputs on the
 /// bottom row, hidden nodes between by depth; labels from the class layout; weights kept.
 #include <algorithm>
+#include <cctype>
 
 #include <gtest/gtest.h>
 
 #include "app/network_graph.h"
+#include "app/words.h"
 #include "fx/effect.h"
 #include "fx/layout.h"
 #include "neat/mutation.h"
@@ -90,6 +92,38 @@ TEST(NetworkGraph, EdgeNearFindsTheSegmentUnderThePointer) {
     const GraphEdge& h = g.edges[static_cast<size_t>(hit)];
     EXPECT_EQ(h.from, target.from);  // the nearest edge leaves the same node at that point
     EXPECT_EQ(edge_near(g, -100.0f, -100.0f, 4.0f, 400.0f, 300.0f, true), -1);
+}
+
+TEST(NetworkGraph, WhatDrivesAnOutputInWords) {
+    // Px and Dc on top, a hidden node between, Red and Green at the bottom.
+    GraphLayout g;
+    auto node = [&](neat::NodeKind k, const char* label, float y) {
+        GraphNode n;
+        n.kind = k;
+        n.label = label;
+        n.y = y;
+        g.nodes.push_back(n);
+        return static_cast<int>(g.nodes.size() - 1);
+    };
+    const int px = node(neat::NodeKind::Input, "Px", 0), dc = node(neat::NodeKind::Input, "Dc", 0);
+    const int bias = node(neat::NodeKind::Bias, "bias", 0), h = node(neat::NodeKind::Hidden, "h1", 0.5f);
+    const int red = node(neat::NodeKind::Output, "R", 1), green = node(neat::NodeKind::Output, "G", 1);
+    g.edges = {{px, red, 0.2, true, 1}, {dc, h, 2.0, true, 2}, {h, red, -1.5, true, 3},
+               {bias, red, 3.0, true, 4}, {px, h, 5.0, false, 5}};
+    const std::vector<double> d = drive_of(g, red);
+    EXPECT_DOUBLE_EQ(d[static_cast<size_t>(dc)], 3.0);   // |2| x |-1.5| through the hidden node
+    EXPECT_DOUBLE_EQ(d[static_cast<size_t>(px)], 0.2);   // the disabled link does not count
+    EXPECT_DOUBLE_EQ(d[static_cast<size_t>(green)], 0.0);
+    EXPECT_EQ(edges_driving(g, red), (std::vector<bool>{true, true, true, true, false}));
+    EXPECT_EQ(output_summary(g, red, &port_words),
+              port_words("R") + " depends mostly on " + [] {
+                  std::string w = port_words("Dc");
+                  w[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(w[0])));
+                  return w;
+              }());
+    EXPECT_EQ(output_summary(g, green, &port_words), port_words("G") + " is the same for every particle");
+    g.edges[0].weight = 2.5;  // Px now nearly as strong: both are named
+    EXPECT_NE(output_summary(g, red, &port_words).find(" and "), std::string::npos);
 }
 
 }  // namespace
