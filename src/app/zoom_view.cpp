@@ -71,16 +71,17 @@ void DrawNetwork(App& app, int slot, float w, float h, bool show_disabled) {
     auto pos = [&](const GraphNode& n) { return ImVec2(p0.x + mx + n.x * iw, top + n.y * ih); };
 
     const ImVec2 mouse = ImGui::GetMousePos();
-    const int hot = hovered ? edge_near(g, mouse.x - (p0.x + mx), mouse.y - top, 6.0f, iw, ih, show_disabled) : -1;
 
     // A hovered output: what drives it is drawn bright, the rest faint.
+    // A node under the mouse wins over the edges that meet at it.
     int hot_node = -1;
-    if (hovered && hot < 0) {
+    if (hovered) {
         for (size_t i = 0; i < g.nodes.size(); ++i) {
             const ImVec2 c = pos(g.nodes[i]);
             if (std::hypot(mouse.x - c.x, mouse.y - c.y) <= radius + 2.0f) hot_node = static_cast<int>(i);
         }
     }
+    const int hot = hovered && hot_node < 0 ? edge_near(g, mouse.x - (p0.x + mx), mouse.y - top, 6.0f, iw, ih, show_disabled) : -1;
     const bool tracing = hot_node >= 0 && g.nodes[static_cast<size_t>(hot_node)].kind == neat::NodeKind::Output;
     const std::vector<bool> driving = tracing ? edges_driving(g, hot_node) : std::vector<bool>();
 
