@@ -376,6 +376,8 @@ int App::run() {
     const uint64_t bench_warmup = options.bench_frames > 0 ? 90 : 0;
     while (!glfwWindowShouldClose(window_)) {
         AppCallbacks::flush(*this);
+        prev_poll_time_ = poll_time_;
+        poll_time_ = glfwGetTime();
         glfwPollEvents();
         click_queue_.swap(clicks);
         click_queue_.clear();

@@ -264,6 +264,9 @@ private:
     std::vector<int> pressed_this_frame_;               ///< keys pressed since the last NewFrame
     std::vector<std::array<int, 3>> deferred_releases_;  ///< key, scancode, mods
     double last_press_time_ = -1.0;
+    /// When this and the previous glfwPollEvents began: a press's time is known only to within
+    /// the frame between them, which a double click's allowance adds.
+    double poll_time_ = 0.0, prev_poll_time_ = 0.0;
     float last_press_x_ = -1e9f, last_press_y_ = -1e9f;
     bool capture_requested_ = false;
     uint64_t export_started_frame_ = 0;

@@ -81,7 +81,10 @@ void AppCallbacks::mouse(GLFWwindow* w, int button, int action, int mods) {
     c.ctrl = (mods & GLFW_MOD_CONTROL) != 0;
     c.shift = (mods & GLFW_MOD_SHIFT) != 0;
     const double now = glfwGetTime();
-    c.double_click = button == 0 && now - app->last_press_time_ < kDoubleClickTime &&
+    // Presses are timed when their events are read, once a frame: a slow frame between two
+    // presses of a double click adds its length to the allowance, so load never splits one.
+    const double slack = std::max(0.0, app->poll_time_ - app->prev_poll_time_);
+    c.double_click = button == 0 && now - app->last_press_time_ < kDoubleClickTime + slack &&
                      std::abs(c.x - app->last_press_x_) < kDoubleClickDistance &&
                      std::abs(c.y - app->last_press_y_) < kDoubleClickDistance;
     if (button == 0) {

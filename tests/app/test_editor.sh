@@ -169,11 +169,8 @@ session_is '.generations[0].selection == [1] and .generations[1].parent == 0 and
 
 read -r X Y < <(cell_xy 4)
 note "double-click candidate 5 at $X,$Y"
-for _ in 1 2 3; do   # a double click the loaded machine split too far apart is tried again
-  xdotool mousemove --window "$WID" "$X" "$Y" click --repeat 2 --delay 90 1
-  for _ in $(seq 1 50); do state_is '.mode == "zoom"' >/dev/null 2>&1 && break; sleep 0.2; done
-  state_is '.mode == "zoom"' >/dev/null 2>&1 && break
-done
+# One double click, no second try: the editor widens its allowance by a slow frame (input.cpp).
+xdotool mousemove --window "$WID" "$X" "$Y" click --repeat 2 --delay 90 1
 wait_for "zoom mode on candidate 5" state_is '.mode == "zoom" and .zoom_slot == 4'
 sleep 0.5   # let the zoom view render a few frames at its size
 ZOOM=$(capture zoom)
