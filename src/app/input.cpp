@@ -20,7 +20,7 @@ namespace {
 constexpr double kDoubleClickTime = 0.45;
 constexpr float kDoubleClickDistance = 8.0f;
 /// Characters are held at most this long for a dialog that never took them.
-constexpr double kMaxHoldSeconds = 3.0;
+constexpr double kMaxHoldSeconds = 10.0;  // a safety net: holds end in a few frames, also under load
 
 App* of(GLFWwindow* w) { return static_cast<App*>(glfwGetWindowUserPointer(w)); }
 
