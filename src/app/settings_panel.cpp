@@ -228,6 +228,7 @@ void SettingsPanel::Draw(App& app) {
             app.report(app.session.set_settings(v), field_names(fields) + " changed for all nine (Ctrl+Z undoes it)");
         }
     }
+    if (!note.empty()) last_note = note;
 }
 
 void SettingsPanel::DrawEvolution(App& app) {

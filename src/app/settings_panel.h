@@ -23,6 +23,7 @@ struct SettingsPanel {
     iec::EvolutionSettings evo_draft;
     bool all_nine = false;     ///< gene edits go to all nine candidates
     std::string note, note_key;  ///< the last explanation and the field it belongs to
+    std::string last_note;       ///< the last explanation, kept after it fades (tests)
     double note_until = 0.0;
     void Draw(App& app);
     void DrawEvolution(App& app);

@@ -63,6 +63,7 @@ static nlohmann::json test_state(const App& app) {
     j["fields"] = fields;
     j["typing"] = app.typing.id != 0;
     j["keyboard_taken"] = app.keyboard_taken();
+    j["settings_note"] = app.settings_panel.last_note;  // the last explanation shown next to a field
     nlohmann::json tabs = nlohmann::json::object();
     for (const auto& [name, r] : app.tab_rects) tabs[name] = rect_json(r);
     j["tabs"] = tabs;

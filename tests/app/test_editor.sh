@@ -16,7 +16,8 @@
 # The first-run hint shows until N, and stays gone after a restart ($XDG_CONFIG_HOME). Then:
 # click a number and type it (digits are shortcuts elsewhere; Enter commits, nothing zooms),
 # Ctrl+Z gives back the framing, a star is named in the Stars tab, Ctrl+S with a name typed at
-# once saves into the effects folder (mode 0644, the folder kept in the preferences), 1 and M steer.
+# once saves into the effects folder (mode 0644, the folder kept in the preferences), 1 and M steer,
+# and a shortest lifetime typed above the longest is corrected with its reason next to the field.
 # Every wait is on a condition (state.json, the session file, a capture appearing), with
 # generous timeouts for a loaded machine.
 set -euo pipefail
@@ -355,5 +356,21 @@ xdotool key m
 wait_for "a generation more like candidate 3" session_is '(.generations | length) == 5 and .current == 4'
 session_is '.generations[4].parent == 2 and .generations[4].bred_from == [2]' >/dev/null \
   || fail "more like this: $(jq -c '.generations[4] | {parent, bred_from}' "$SESSION")"
+
+note "an impossible value: shortest lifetime 99 s, above the longest; corrected and explained"
+wait_for "the new nine live" state_is '.current == 4 and ([.particles[] | select(. > 0)] | length) == 9'
+read -r X Y < <(cell_xy 1)
+xdotool mousemove --window "$WID" "$X" "$Y" click 1
+click_at '.tabs.Effect'
+wait_for "candidate 2 selected, its fields shown" state_is '.selection == [1] and .tab == "Effect" and .fields.ttl_min != null'
+click_at .fields.ttl_min
+wait_for "the field in text mode" state_is '.typing == true and .keyboard_taken == true'
+xdotool type --delay 60 "99"
+xdotool key Return
+wait_for "the corrected edit saved" session_is '(.generations | length) == 6 and .current == 5'
+session_is '.generations[5].candidates[1].settings | .ttl_min == 99 and .ttl_max == 99' >/dev/null \
+  || fail "99 s shortest: $(jq -c '.generations[5].candidates[1].settings | {ttl_min, ttl_max}' "$SESSION")"
+state_is '.settings_note | test("is now 99.*must be at least")' >/dev/null \
+  || fail "no explanation next to the field: $(jq -c .settings_note "$CAP/state.json")"
 kill_editor
 note "ok: screenshots in $WORK (grid-1.png, zoom.png, exporting.png, cancelled.png, reopened-1.png, typed.png, stars.png, ...)"
