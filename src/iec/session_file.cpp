@@ -219,9 +219,33 @@ Generation generation_from_json(const json& j, const std::string& w, size_t coun
     return g;
 }
 
+// --- favourites (version 3; older files have none) ---------------------------------------------
+
+json favourites_to_json(const std::vector<Favourite>& favourites) {
+    json a = json::array();
+    for (const Favourite& f : favourites) a.push_back({{"generation", f.generation}, {"slot", f.slot}, {"name", f.name}});
+    return a;
+}
+
+std::vector<Favourite> favourites_from_json(const json& j, size_t generations) {
+    std::vector<Favourite> out;
+    const json& a = get_array(j, "favourites", kMaxGenerations);
+    for (size_t k = 0; k < a.size(); ++k) {
+        const std::string w = at("favourites", k);
+        require_keys(a[k], w, {"generation", "slot", "name"});
+        Favourite f;
+        f.generation = static_cast<int>(get_int(a[k]["generation"], dot(w, "generation"), 0,
+                                                std::max<int64_t>(0, static_cast<int64_t>(generations) - 1)));
+        f.slot = static_cast<int>(get_int(a[k]["slot"], dot(w, "slot"), 0, kCandidates - 1));
+        f.name = get_string(a[k]["name"], dot(w, "name"), evo::kMaxMetadataBytes);
+        out.push_back(std::move(f));
+    }
+    return out;
+}
+
 /// The session's object with "generations" null (see generation_head_json).
 json session_head_json(const SessionState& s) {
-    return {{"format", {{"name", kFormatName}, {"version", kSessionFormatVersion}}},
+    json j = {{"format", {{"name", kFormatName}, {"version", kSessionFormatVersion}}},
             {"class", std::string(fx::class_name(s.cls))},
             {"settings", io::settings_to_json(s.settings)},
             {"evolution", evolution_to_json(s.evolution)},
@@ -230,6 +254,8 @@ json session_head_json(const SessionState& s) {
             {"undo", s.undo},
             {"redo", s.redo},
             {"generations", nullptr}};
+    j["favourites"] = favourites_to_json(s.favourites);
+    return j;
 }
 
 std::string dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
@@ -283,9 +309,12 @@ Session session_from_json(const json& j) {
         require_keys(j, "", {"format", "class", "settings", "evolution", "history", "rng",
                              "generations", "current", "undo", "redo"}, /*allow_x=*/true);
         legacy_salt = neat::text_hash(dump(j["rng"]));
-    } else {
+    } else if (version == 2) {  // version 3 added the favourites: a version-2 file has none
         require_keys(j, "", {"format", "class", "settings", "evolution", "rng", "generations",
                              "current", "undo", "redo"}, /*allow_x=*/true);
+    } else {
+        require_keys(j, "", {"format", "class", "settings", "evolution", "rng", "generations",
+                             "current", "undo", "redo", "favourites"}, /*allow_x=*/true);
     }
     SessionState st;
     std::tie(st.cls, st.settings) = class_settings_from_json(j["class"], j["settings"]);
@@ -299,6 +328,7 @@ Session session_from_json(const json& j) {
     st.current = static_cast<int>(get_int(j["current"], "current", 0, std::max<int64_t>(0, n - 1)));
     st.undo = get_ints(j["undo"], "undo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
     st.redo = get_ints(j["redo"], "redo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
+    if (version >= 3) st.favourites = favourites_from_json(j["favourites"], gens.size());
     std::string err;
     std::optional<Session> session = Session::restored(std::move(st), &err);
     if (!session) throw SessionFileError(err);

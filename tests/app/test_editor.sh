@@ -13,6 +13,11 @@
 # Cancel, leaves that file as it was. Then kill -9 the editor, reopen the
 # session (the same state, on screen too), press N there (a branch from generation 0), kill -9
 # again and reopen once more: three generations, the new one a second child of generation 0.
+# The first-run hint shows until N, and stays gone after a restart ($XDG_CONFIG_HOME). Then:
+# click a number and type it (digits are shortcuts elsewhere; Enter commits, nothing zooms),
+# Ctrl+Z gives back the framing, a star is named in the Stars tab, Ctrl+S with a name typed at
+# once saves into the effects folder (mode 0644, the folder kept in the preferences), 1 and M steer,
+# and a shortest lifetime typed above the longest is corrected with its reason next to the field.
 # Every wait is on a condition (state.json, the session file, a capture appearing), with
 # generous timeouts for a loaded machine.
 set -euo pipefail
@@ -27,6 +32,8 @@ CAP=$WORK/cap
 TIMEOUT=${NEATFX_TEST_TIMEOUT:-90}
 umask 022                        # the exported file's mode is checked against it
 export XDG_DATA_HOME=$WORK/data  # the dialogs' default folders: never the user's own
+export XDG_CONFIG_HOME=$WORK/config  # the preferences file: never the user's own
+PREFS=$XDG_CONFIG_HOME/neatfx/preferences.json
 
 # On failure, what the editor and Xvfb printed comes with the message: CI shows only this output.
 fail() {
@@ -158,6 +165,7 @@ note "editor on :$DISP, session $SESSION"
 start_editor "$WORK/cap1"
 wait_for "the session file" session_is '.generations | length == 1'
 wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
+wait_for "the first-run hint" state_is '.hint | startswith("Click the effect you like, then press N")'
 check_nine_cells grid
 
 read -r X Y < <(cell_xy 1)
@@ -168,17 +176,16 @@ wait_for "candidate 2 selected" state_is '.selection == [1]'
 note "N: new generation"
 xdotool key n
 wait_for "generation 1" state_is '.generations == 2 and .current == 1'
+wait_for "the first-run hint gone" state_is '.hint == null'
+wait_for "the hint's use kept in $PREFS" jq -e '.hint_done == true and .ground_grid == true' "$PREFS"
 wait_for "generation 1 saved" session_is '.current == 1 and (.generations | length) == 2'
 session_is '.generations[0].selection == [1] and .generations[1].parent == 0 and .generations[1].bred_from == [1]' \
   >/dev/null || fail "generation 1 is not bred from candidate 2: $(jq -c '.generations | map({parent, bred_from, selection})' "$SESSION")"
 
 read -r X Y < <(cell_xy 4)
 note "double-click candidate 5 at $X,$Y"
-for _ in 1 2 3; do   # a double click the loaded machine split too far apart is tried again
-  xdotool mousemove --window "$WID" "$X" "$Y" click --repeat 2 --delay 90 1
-  for _ in $(seq 1 50); do state_is '.mode == "zoom"' >/dev/null 2>&1 && break; sleep 0.2; done
-  state_is '.mode == "zoom"' >/dev/null 2>&1 && break
-done
+# One double click, no second try: the editor widens its allowance by a slow frame (input.cpp).
+xdotool mousemove --window "$WID" "$X" "$Y" click --repeat 2 --delay 90 1
 wait_for "zoom mode on candidate 5" state_is '.mode == "zoom" and .zoom_slot == 4'
 sleep 0.5   # let the zoom view render a few frames at its size
 ZOOM=$(capture zoom)
@@ -208,6 +215,7 @@ click_at() {
 }
 # export_gif: Ctrl+E, a click on GIF, a click on Export, all by pointer (no typing); the file
 # is the dialog's default for the candidate, in $XDG_DATA_HOME/neatfx/effects.
+# With "replace": the file exists, so the first click on Export asks, and a second replaces it.
 export_gif() {
   xdotool key ctrl+e
   wait_for "the export dialog" state_is '.export_dialog != null'
@@ -215,6 +223,10 @@ export_gif() {
   wait_for "GIF chosen in the dialog" state_is '.export_dialog.path | endswith(".gif")'
   EXPORT=$(jq -r .export_dialog.path "$CAP/state.json")
   click_at .export_dialog.export
+  if [ "${1:-}" = replace ]; then
+    wait_for "Export asking to replace $EXPORT" state_is '.export_dialog.replace == true'
+    click_at .export_dialog.export
+  fi
 }
 note "Ctrl+E, GIF, Export: candidate 2 as a GIF (48 frames, 512 px)"
 export_gif
@@ -240,8 +252,8 @@ state_is '.status | startswith("Exported ")' >/dev/null || fail "status after th
 cp "$EXPORT" "$WORK/first.gif"
 done_exports=1
 for attempt in 1 2 3; do
-  note "export again and click Cancel (attempt $attempt)"
-  export_gif
+  note "export again (it asks before replacing) and click Cancel (attempt $attempt)"
+  export_gif replace
   wait_for "the export to start or end" state_is ".export != null or .last_export.count == $((done_exports + 1))"
   if state_is '.export != null' >/dev/null 2>&1; then click_at .export.cancel_button; fi
   done_exports=$((done_exports + 1))
@@ -276,5 +288,89 @@ session_is '.generations[2].parent == 0 and .generations[2].bred_from == [1] and
 
 start_editor "$WORK/cap3"
 state_is '.current == 2 and .generations == 3' >/dev/null || fail "reopened after the branch: $(cat "$CAP/state.json")"
+state_is '.hint == null' >/dev/null || fail "the first-run hint is back after a restart (preferences: $(cat "$PREFS"))"
+
+# --- 3. a typed number, undo's framing, a named star, steering -------------------------------
+wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
+read -r X Y < <(cell_xy 2)
+note "click candidate 3, then click its longest lifetime and type 13.5, Enter"
+xdotool mousemove --window "$WID" "$X" "$Y" click 1
+wait_for "candidate 3 selected" state_is '.selection == [2] and .tab == "Effect" and .fields.ttl_max != null'
+CAMS=$(jq -c .cameras "$CAP/state.json")
+TTL_BEFORE=$(jq -c '[.generations[2].candidates[].settings.ttl_max]' "$SESSION")
+click_at .fields.ttl_max
+wait_for "the field in text mode" state_is '.typing == true and .keyboard_taken == true'
+xdotool type --delay 60 "13.5"   # 1 and 3 are shortcuts too (small, large change): they must not fire
+xdotool key Return
+wait_for "the typed value saved" session_is '(.generations | length) == 4 and .current == 3'
+session_is '.generations[3].candidates[2].settings.ttl_max == 13.5' >/dev/null \
+  || fail "typed 13.5, saved $(jq -c '.generations[3].candidates[2].settings.ttl_max' "$SESSION")"
+session_is "[.generations[3].candidates[].settings.ttl_max] | del(.[2]) == ($TTL_BEFORE | del(.[2]))" >/dev/null \
+  || fail "the edit changed other candidates: $(jq -c '[.generations[3].candidates[].settings.ttl_max]' "$SESSION")"
+session_is '.evolution.strength == 1' >/dev/null || fail "a shortcut fired while typing: $(jq -c .evolution "$SESSION")"
+wait_for "the field closed" state_is '.typing == false and .keyboard_taken == false'
+state_is '.mode == "grid"' >/dev/null || fail "Enter in the field zoomed"
+wait_for "candidate 3 reframed for its longer life" state_is ".cameras[2] != ($CAMS)[2]"
+TYPED=$(capture typed)
+
+note "Ctrl+Z: generation 2 again, framed as before"
+xdotool key ctrl+z
+wait_for "back at generation 2" state_is '.current == 2'
+wait_for "generation 2's framing" state_is ".cameras == $CAMS"
+
+note "star candidate 3 and name it in the Stars tab"
+click_at '.star_buttons[2]'
+wait_for "candidate 3 starred" session_is '.favourites == [{"generation": 2, "slot": 2, "name": ""}]'
+click_at '.tabs.Stars'
+wait_for "the Stars tab" state_is '.tab == "Stars" and .fields.favourite_2_2 != null'
+click_at '.fields.favourite_2_2'
+wait_for "the name field focused" state_is '.keyboard_taken == true'
+xdotool type --delay 60 "campfire"   # f, m, r, c are shortcuts outside a field
+xdotool key Return
+wait_for "the name saved" session_is '.favourites == [{"generation": 2, "slot": 2, "name": "campfire"}]'
+session_is '(.generations | length) == 4 and .current == 2' >/dev/null \
+  || fail "a shortcut fired while naming: $(jq -c '{current, n: (.generations | length)}' "$SESSION")"
+STARS=$(capture stars)
+
+wait_for "the name field closed" state_is '.keyboard_taken == false'
+
+note "Ctrl+S and a name typed at once: saved in the effects folder, mode 0644, the folder kept"
+EFFECTS=$XDG_DATA_HOME/neatfx/effects
+SAVED=$EFFECTS/campfire.neatfx
+xdotool key ctrl+s
+xdotool type --delay 40 "campfire.neatfx"   # while the dialog opens: nothing lost, no shortcut
+xdotool key Return
+wait_for "$SAVED" test -s "$SAVED"
+MODE=$(stat -c %a "$SAVED")
+[ "$MODE" = 644 ] || fail "$SAVED has mode $MODE under umask 022, expected 644"
+"$NEATFX" validate "$SAVED" >/dev/null || fail "$SAVED is not a valid effect: $("$NEATFX" validate "$SAVED" 2>&1)"
+wait_for "the save's folder in $PREFS" jq -e --arg d "$EFFECTS" '.last_folder == $d and .recent_folders[0] == $d' "$PREFS"
+session_is '(.generations | length) == 4 and .current == 2' >/dev/null \
+  || fail "a shortcut fired while typing the file name: $(jq -c '{current, n: (.generations | length)}' "$SESSION")"
+wait_for "the dialog closed" state_is '.keyboard_taken == false'
+
+note "1: small change; M: more like this from candidate 3"
+xdotool key 1
+wait_for "small change saved" session_is '.evolution.strength == 0.5'
+xdotool key m
+wait_for "a generation more like candidate 3" session_is '(.generations | length) == 5 and .current == 4'
+session_is '.generations[4].parent == 2 and .generations[4].bred_from == [2]' >/dev/null \
+  || fail "more like this: $(jq -c '.generations[4] | {parent, bred_from}' "$SESSION")"
+
+note "an impossible value: shortest lifetime 99 s, above the longest; corrected and explained"
+wait_for "the new nine live" state_is '.current == 4 and ([.particles[] | select(. > 0)] | length) == 9'
+read -r X Y < <(cell_xy 1)
+xdotool mousemove --window "$WID" "$X" "$Y" click 1
+click_at '.tabs.Effect'
+wait_for "candidate 2 selected, its fields shown" state_is '.selection == [1] and .tab == "Effect" and .fields.ttl_min != null'
+click_at .fields.ttl_min
+wait_for "the field in text mode" state_is '.typing == true and .keyboard_taken == true'
+xdotool type --delay 60 "99"
+xdotool key Return
+wait_for "the corrected edit saved" session_is '(.generations | length) == 6 and .current == 5'
+session_is '.generations[5].candidates[1].settings | .ttl_min == 99 and .ttl_max == 99' >/dev/null \
+  || fail "99 s shortest: $(jq -c '.generations[5].candidates[1].settings | {ttl_min, ttl_max}' "$SESSION")"
+state_is '.settings_note | test("is now 99.*must be at least")' >/dev/null \
+  || fail "no explanation next to the field: $(jq -c .settings_note "$CAP/state.json")"
 kill_editor
-note "ok: screenshots in $WORK (grid-1.png, zoom.png, exporting.png, cancelled.png, reopened-1.png, ...)"
+note "ok: screenshots in $WORK (grid-1.png, zoom.png, exporting.png, cancelled.png, reopened-1.png, typed.png, stars.png, ...)"
