@@ -68,8 +68,8 @@ void write_spawn(Writer& w, Settings& s, const fx::Effect& effect, const std::st
     const std::string v3 = w.vec(3);
     const std::string two_pi = literal(6.2831853f, "2 pi"), third = literal(1.0f / 3.0f, "1/3");
     write_random(w, "u_ttl", state);
-    w.line("float ttl = " + s.get("ttl_min") + " + (" + s.get("ttl_max") + " - " + s.get("ttl_min") +
-           ") * u_ttl;");
+    const std::string ttl_min = s.get("ttl_min"), ttl_max = s.get("ttl_max");
+    w.line("float ttl = " + ttl_min + " + (" + ttl_max + " - " + ttl_min + ") * u_ttl;");
     write_random(w, "u_rnd", state);
     w.line("float rnd = u_rnd * 2.0 - 1.0;");
     const std::string sx = s.get("shape_size.x"), sy = s.get("shape_size.y"), sz = s.get("shape_size.z");
@@ -136,8 +136,10 @@ void write_update(Writer& w, Settings& s, const fx::Effect& effect, const net::P
             case Input::Pz: inputs.push_back("p.z"); break;
             case Input::Dc: inputs.push_back("length(p)"); break;
             case Input::Dt:
-                inputs.push_back("length(p - " + v3 + "(" + s.get("beam_target.x") + ", " +
-                                 s.get("beam_target.y") + ", " + s.get("beam_target.z") + "))");
+            {
+                const std::string tx = s.get("beam_target.x"), ty = s.get("beam_target.y"), tz = s.get("beam_target.z");
+                inputs.push_back("length(p - " + v3 + "(" + tx + ", " + ty + ", " + tz + "))");
+            }
                 break;
             case Input::Age: inputs.push_back("age / ttl"); break;
             case Input::Rnd: inputs.push_back("rnd"); break;
@@ -216,7 +218,8 @@ void write_update(Writer& w, Settings& s, const fx::Effect& effect, const net::P
     w.line("    float fade_x = (1.0 - life) / " + fo + ";");
     w.line("    fade *= fade_x * fade_x * (3.0 - 2.0 * fade_x);");
     w.line("}");
-    w.line("size *= " + s.get("size_start") + " + (" + s.get("size_end") + " - " + s.get("size_start") + ") * life;");
+    const std::string size_start = s.get("size_start"), size_end = s.get("size_end");
+    w.line("size *= " + size_start + " + (" + size_end + " - " + size_start + ") * life;");
     w.line(v4 + " colour = " + v4 + "((f_r + 1.0) * 0.5, (f_g + 1.0) * 0.5, (f_b + 1.0) * 0.5, alpha * fade);");
 }
 

@@ -86,7 +86,9 @@ std::string generate_vfxgraph(const fx::Effect& effect, uint32_t seed) {
         w.line("attributes.lifetime = ttl;");
         w.line("attributes.age = 0.0;");
         w.line("attributes.velocity = float3(0.0, 0.0, 0.0);");
-        w.line("attributes.size = " + s.get("particle_size") + " * " + s.get("size_start") + ";");
+        const std::string start = s.get("size_start");  // (one get per statement: the order
+        const std::string base = s.get("particle_size");  // of first use is the comments' order)
+        w.line("attributes.size = " + base + " * " + start + ";");
         w.line("attributes.alpha = 0.0;");
         merge(used, s);
     });
