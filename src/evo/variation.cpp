@@ -132,7 +132,7 @@ std::vector<EffectAsset> diverse_offspring(std::span<const EffectAsset> parents,
     std::vector<size_t> parent_of;  // the parent a candidate's step is measured from
     std::vector<size_t> group;      // the mutants of parent p are group p, the crossovers group P
     std::vector<Descriptor> d;
-    std::vector<bool> ok;
+    std::vector<bool> ok, dud;
     std::vector<double> rel, step;
     size_t good = 0;
     const size_t n = std::max(o.pool, count);
@@ -162,7 +162,8 @@ std::vector<EffectAsset> diverse_offspring(std::span<const EffectAsset> parents,
             d.push_back(more[i - first]);
             const size_t p = parent_of[i];
             step.push_back(descriptor_distance(d[i], pd[p]));
-            ok.push_back(*dud_reason(d[i]) == '\0' && step[i] > floor[p]);  // no duds, no copies
+            dud.push_back(*dud_reason(d[i]) != '\0');
+            ok.push_back(!dud[i] && step[i] > floor[p]);  // no duds, no copies
             rel.push_back(step[i] / (kStepFloors * o.step * floor[p]));
             good += ok.back();
         }
@@ -178,8 +179,7 @@ std::vector<EffectAsset> diverse_offspring(std::span<const EffectAsset> parents,
     for (size_t i = 0; i < cands.size(); ++i)
         if (std::find(picks.begin(), picks.end(), i) == picks.end()) rest.push_back(i);
     std::stable_sort(rest.begin(), rest.end(), [&](size_t a, size_t b) {
-        const bool da = *dud_reason(d[a]) != '\0', db = *dud_reason(d[b]) != '\0';
-        return da != db ? db : step[a] > step[b];
+        return dud[a] != dud[b] ? dud[b] : step[a] > step[b];
     });
     for (size_t i = 0; picks.size() < count && i < rest.size(); ++i) picks.push_back(rest[i]);
     std::vector<EffectAsset> out;
