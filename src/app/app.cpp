@@ -138,7 +138,7 @@ void App::load_or_create_session() {
         }
     }
     const uint64_t seed = options.seed ? *options.seed : (uint64_t{std::random_device{}()} << 32) ^ std::random_device{}();
-    session = iec::Session(seed, fx::EffectClass::Generic, &pool);
+    session = iec::Session(seed, options.cls, &pool);
     try {
         iec::save_session(session_path, session, save_cache_);
         session.mark_saved();
@@ -237,6 +237,10 @@ void App::toggle_star(int slot) {
     }
 }
 void App::reset() { report(session.reset(), "Reset: nine new random candidates"); }
+void App::reset_as(fx::EffectClass cls) {
+    report(session.reset_as(cls), "Reset: nine new random " + std::string(fx::class_name(cls)) +
+                                      " candidates (Ctrl+Z goes back)");
+}
 void App::undo() { report(session.can_undo() ? session.undo() : "nothing to undo"); }
 void App::redo() { report(session.can_redo() ? session.redo() : "nothing to redo"); }
 void App::go_to(int generation) { report(session.go_to(generation), "Back at " + session.label(generation) + " (a new generation branches)"); }

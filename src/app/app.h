@@ -40,6 +40,7 @@ struct AppOptions {
     std::filesystem::path test_capture;  ///< --test-capture DIR; empty = off
     int frames = 0;                      ///< --frames N: quit after N frames; 0 = never
     std::optional<uint64_t> seed;        ///< seed of a new session; default from the OS
+    fx::EffectClass cls = fx::EffectClass::Generic;  ///< --class: a new session's class
     int width = 1280, height = 800;      ///< initial window size, pixels
     int bench_frames = 0;                ///< --bench-frames N: time N frames, print, quit
     bool bench_json = false;             ///< --json: the bench report as JSON
@@ -100,6 +101,8 @@ public:
     /// Refine (fine-tune) on or off, for later generations.
     void set_refine(bool on);
     void reset();
+    /// A reset in another class (the Effect tab's class, the Reset menu); one undo step.
+    void reset_as(fx::EffectClass cls);
     void undo();
     void redo();
     void go_to(int generation);

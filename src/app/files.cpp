@@ -11,8 +11,8 @@ std::filesystem::path App::effects_folder() const { return start_folder(prefs, d
 void App::save_effect(const std::filesystem::path& typed, const std::string& name) {
     const int slot = target_slot();
     if (slot < 0) return error("select a candidate to save");
-    const std::filesystem::path path = full_path(typed.string(), effects_folder());
-    if (path.empty()) return error("type a file name to save to");
+    const std::filesystem::path path = effect_file_path(typed.string(), effects_folder());
+    if (path.empty() || !path.has_filename()) return error("type a file name to save to");
     std::error_code ec;
     if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
     const std::string result = session.save_candidate(slot, path, name);

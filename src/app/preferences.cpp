@@ -115,6 +115,13 @@ std::filesystem::path full_path(const std::string& typed, const std::filesystem:
     return p.lexically_normal();
 }
 
+std::filesystem::path effect_file_path(const std::string& typed, const std::filesystem::path& folder) {
+    std::filesystem::path p = full_path(typed, folder);
+    if (p.empty() || !p.has_filename() || p.extension() == ".neatfx") return p;
+    p += ".neatfx";
+    return p;
+}
+
 void remember_folder(Preferences& prefs, const std::string& folder) {
     if (folder.empty()) return;
     prefs.last_folder = folder;

@@ -42,6 +42,9 @@ std::string save_preferences(const std::filesystem::path& path, const Preference
 std::filesystem::path start_folder(const Preferences& prefs, const std::filesystem::path& fallback);
 /// A typed path made full: "~/" is $HOME, a relative path is inside `folder`; "" stays "".
 std::filesystem::path full_path(const std::string& typed, const std::filesystem::path& folder);
+/// full_path for Save: ".neatfx" added when the name has another ending or none ("campfire");
+/// "" and a folder ("fx/") stay as they are.
+std::filesystem::path effect_file_path(const std::string& typed, const std::filesystem::path& folder);
 
 /// `folder` first in the recent list (moved up when there), trimmed to kMaxRecentFolders; it
 /// becomes the last folder too.

@@ -119,6 +119,17 @@ std::vector<int> SettingsPanel::targets(const App& app) const {
     return {sel.begin(), sel.end()};
 }
 
+void SettingsPanel::ClassChoices(App& app, fx::EffectClass current) {
+    for (int c = 0; c < fx::kEffectClassCount; ++c) {
+        const auto cls = static_cast<fx::EffectClass>(c);
+        const std::string name(fx::class_name(cls));
+        const bool picked = ImGui::Selectable(name.c_str(), cls == current);
+        app.field_rects["class_" + name] = last_item_rect();
+        tip(std::string(class_help(cls)) + (cls == current ? "" : "\nPicking it resets the nine (Ctrl+Z goes back)."));
+        if (picked && cls != current) app.reset_as(cls);
+    }
+}
+
 void SettingsPanel::Draw(App& app) {
     const std::vector<int> slots = targets(app);
     const auto sel = app.session.selection();
@@ -133,6 +144,15 @@ void SettingsPanel::Draw(App& app) {
     const double now = ImGui::GetTime();
     if (now > note_until) note.clear();
     ImGui::PushItemWidth(-150.0f);
+
+    // The class: another one is a reset in it.
+    if (ImGui::BeginCombo("Effect class", std::string(fx::class_name(cls)).c_str())) {
+        ClassChoices(app, cls);
+        ImGui::EndCombo();
+    }
+    app.field_rects["class"] = last_item_rect();
+    tip(std::string(class_help(cls)) + "\nPick another class for nine new candidates of it (Ctrl+Z goes back).");
+    ImGui::Spacing();
 
     // Whom the edits change.
     ImGui::PushFont(bold_font());
@@ -243,7 +263,7 @@ void SettingsPanel::DrawEvolution(App& app) {
     tip("The candidate you picked stays, unchanged, in the first cell of the next generation, so a good one is never lost.");
     float strength = static_cast<float>(e.strength);
     const std::string words = std::string(change_words(e.strength)) + " (%.2f)";
-    if (ImGui::SliderFloat("Offspring change", &strength, 0.0f, 4.0f, words.c_str())) e.strength = strength;
+    if (ImGui::SliderFloat("Offspring change", &strength, 0.0f, 4.0f, words.c_str(), ImGuiSliderFlags_AlwaysClamp)) e.strength = strength;
     released();
     tip("How different the nine offspring are from their parent: 0.5 a small change, 1 medium, 2 large; 0 copies it.\n"
         "The toolbar's Small / Medium / Large change buttons (keys 1, 2, 3) set it too.");
@@ -251,7 +271,7 @@ void SettingsPanel::DrawEvolution(App& app) {
     tip("Offspring only nudge the strengths of existing links, never grow new ones: for polishing an effect you almost like.");
     if (e.refine) {
         float p = static_cast<float>(e.refine_power);
-        if (ImGui::SliderFloat("Fine-tune step", &p, 0.001f, 0.5f, "%.3f", ImGuiSliderFlags_Logarithmic)) e.refine_power = p;
+        if (ImGui::SliderFloat("Fine-tune step", &p, 0.001f, 0.5f, "%.3f", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) e.refine_power = p;
         released();
         tip("How far each link strength moves when fine-tuning.");
     }
@@ -259,7 +279,7 @@ void SettingsPanel::DrawEvolution(App& app) {
     heading("How the network grows");
     auto prob = [&](const char* label, double& v, const char* help) {
         float f = static_cast<float>(v);
-        if (ImGui::SliderFloat(label, &f, 0.0f, 1.0f, "%.3f")) v = f;
+        if (ImGui::SliderFloat(label, &f, 0.0f, 1.0f, "%.3f", ImGuiSliderFlags_AlwaysClamp)) v = f;
         released();
         tip(std::string(help) + "\nA chance per offspring, 0 never to 1 always.");
     };
@@ -270,7 +290,7 @@ void SettingsPanel::DrawEvolution(App& app) {
     heading("Link strengths");
     prob("Nudge link strengths", e.mutation.weight_mutate_prob, "Changes the strengths of the links a little: the effect stays close to its parent.");
     float power = static_cast<float>(e.mutation.weight_perturb_power);
-    if (ImGui::SliderFloat("How far links are nudged", &power, 0.0f, 3.0f, "%.2f")) e.mutation.weight_perturb_power = power;
+    if (ImGui::SliderFloat("How far links are nudged", &power, 0.0f, 3.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp)) e.mutation.weight_perturb_power = power;
     released();
     tip("The size of each nudge: small values refine, large values surprise.");
 

@@ -30,6 +30,9 @@ struct SettingsPanel {
     /// The candidates a gene edit changes now (slots, ascending for all nine, else in
     /// selection order); empty when nothing is selected and all_nine is off.
     std::vector<int> targets(const App& app) const;
+    /// The four classes as selectables inside an open combo or menu, `current` marked; picking
+    /// another is App::reset_as. Their rectangles go to field_rects as "class_NAME".
+    static void ClassChoices(App& app, fx::EffectClass current);
 };
 
 }  // namespace neatfx::app

@@ -123,7 +123,18 @@ void Toolbar::Draw(App& app) {
                !app.session.selection().empty())) {
         app.new_generation();
     }
-    if (button("Reset (R)", "Nine brand-new random candidates (of the class chosen in the Effect tab)")) app.reset();
+    if (button("Reset (R)", "Nine brand-new random candidates of the class on screen (the arrow beside it, or the "
+                            "Effect tab, resets in another class)")) {
+        app.reset();
+    }
+    ImGui::SameLine(0.0f, 2.0f);
+    if (ImGui::BeginCombo("##reset_class", nullptr, ImGuiComboFlags_NoPreview | ImGuiComboFlags_PopupAlignLeft)) {
+        SettingsPanel::ClassChoices(app, app.session.cls());
+        ImGui::EndCombo();
+    }
+    app.field_rects["reset_class"] = last_item_rect();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Reset in another class: generic, beam, plane or trail");
+    ImGui::SameLine();
     separator();
     if (button("Undo", "Ctrl+Z: back to the generation before", app.session.can_undo())) app.undo();
     if (button("Redo", "Ctrl+Y or Ctrl+Shift+Z", app.session.can_redo())) app.redo();
@@ -139,7 +150,7 @@ void Toolbar::Draw(App& app) {
     if (button("Step", "One frame forward while paused (.)", app.paused)) app.step_once = true;
     if (button("Restart", "Every candidate back to its first frame")) app.restart_all();
     ImGui::SetNextItemWidth(110.0f);
-    ImGui::SliderFloat("##speed", &app.playback_speed, 0.1f, 3.0f, "speed %.1fx");
+    ImGui::SliderFloat("##speed", &app.playback_speed, 0.1f, 3.0f, "speed %.1fx", ImGuiSliderFlags_AlwaysClamp);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("How fast the animations play (the effects themselves do not change)");
     ImGui::SameLine();
     separator();
@@ -201,12 +212,12 @@ void Toolbar::DrawViewMenu(App& app) {
     ImGui::Checkbox("Floor grid", &p.ground_grid);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Lines on the ground under every effect, so you can see which way is up");
     ImGui::SetNextItemWidth(160.0f);
-    ImGui::SliderFloat("Floor line spacing", &p.grid_spacing, 0.0f, 5.0f, p.grid_spacing <= 0.0f ? "fitted" : "%.2f units");
+    ImGui::SliderFloat("Floor line spacing", &p.grid_spacing, 0.0f, 5.0f, p.grid_spacing <= 0.0f ? "fitted" : "%.2f units", ImGuiSliderFlags_AlwaysClamp);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Units between floor lines; all the way left fits them to each effect's size");
     ImGui::ColorEdit3("Background", &p.background.x, ImGuiColorEditFlags_NoInputs);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The colour behind the effects (exports use it too)");
     ImGui::SetNextItemWidth(160.0f);
-    ImGui::SliderFloat("Glow", &p.glow, 0.2f, 4.0f, "%.2f");
+    ImGui::SliderFloat("Glow", &p.glow, 0.2f, 4.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("How bright the particles shine in the editor");
     ImGui::Checkbox("One camera for all nine", &p.shared_camera);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Frame all nine from the same viewpoint and distance, so their sizes compare; off: each is framed to fill its cell");
@@ -232,7 +243,7 @@ void Toolbar::DrawDialogs(App& app) {
         bool go = path_field("Path", save_path, sizeof save_path, text_pending);
         ImGui::SetNextItemWidth(520.0f);
         ImGui::InputTextWithHint("Name", "stored in the file's metadata", save_name, sizeof save_name);
-        const std::filesystem::path full = full_path(save_path, app.effects_folder());
+        const std::filesystem::path full = effect_file_path(save_path, app.effects_folder());
         ImGui::TextDisabled("%s", full.string().c_str());
         go |= ImGui::Button(replace_asked == full.string() ? "Replace" : "Save");
         ImGui::SameLine();
@@ -274,12 +285,12 @@ void Toolbar::DrawDialogs(App& app) {
         }
         bool go = path_field("Path", export_path, sizeof export_path, text_pending);
         ImGui::SetNextItemWidth(160.0f);
-        ImGui::SliderInt(export_kind == 2 ? "Cell size" : "Size", &export_size, 64, export_kind == 2 ? 256 : 1024);
+        ImGui::SliderInt(export_kind == 2 ? "Cell size" : "Size", &export_size, 64, export_kind == 2 ? 256 : 1024, "%d", ImGuiSliderFlags_AlwaysClamp);
         if (export_kind == 1) {
             ImGui::SetNextItemWidth(160.0f);
-            ImGui::SliderInt("Frames", &export_frames, 2, 240);
+            ImGui::SliderInt("Frames", &export_frames, 2, 240, "%d", ImGuiSliderFlags_AlwaysClamp);
             ImGui::SetNextItemWidth(160.0f);
-            ImGui::SliderFloat("Fps", &export_fps, 5.0f, 50.0f, "%.0f");
+            ImGui::SliderFloat("Fps", &export_fps, 5.0f, 50.0f, "%.0f", ImGuiSliderFlags_AlwaysClamp);
         }
         const std::filesystem::path full = full_path(export_path, app.effects_folder());
         ImGui::TextDisabled("%s", full.string().c_str());

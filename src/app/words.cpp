@@ -102,6 +102,16 @@ std::string port_words(std::string_view name) {
     return std::string(p != nullptr ? p->label : name);
 }
 
+std::string_view class_help(fx::EffectClass c) {
+    switch (c) {
+        case fx::EffectClass::Generic: return "Generic: particles fly from a source, like fire, smoke or sparks";
+        case fx::EffectClass::Beam: return "Beam: a line of particles between two points, like lightning or a laser";
+        case fx::EffectClass::Plane: return "Plane: a sheet of particles that ripples, like water or a flag";
+        case fx::EffectClass::Trail: return "Trail: particles left behind a moving point, like a comet or a sword swing";
+    }
+    return "";
+}
+
 std::string_view change_words(double strength) {
     if (!(strength > 0.0)) return "no change";
     if (strength < 0.75) return "small change";

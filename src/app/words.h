@@ -38,6 +38,10 @@ inline constexpr double kSmallChange = 0.5, kMediumChange = 1.0, kLargeChange = 
 /// "small change" (below 0.75), "medium change" (below 1.5) or "large change"; "no change" at 0.
 std::string_view change_words(double strength);
 
+/// One line for a designer on what an effect class is ("Beam: a line of particles between two
+/// points, like lightning or a laser").
+std::string_view class_help(fx::EffectClass c);
+
 /// A setting's label with its unit for a designer ("Lifetime (shortest)", "s" -> "... (s)").
 std::string with_unit(std::string_view label, std::string_view unit);
 

@@ -7,6 +7,7 @@
 
 #include "app/app.h"
 #include "cli/commands.h"
+#include "fx/settings.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"neatfx: evolve particle effects with NEAT (NEAT Particles, Hastings et al. 2007)"};
@@ -18,6 +19,10 @@ int main(int argc, char** argv) {
     app.add_option("--session", session, "the editor's session file (default: "
                    + neatfx::app::default_session_path().string() + "); reopened where it was");
     app.add_option("--seed", seed, "seed of a new session (default: from the OS)");
+    std::string cls = "generic";
+    app.add_option("--class", cls, "class of a new session's candidates (an existing session keeps its own)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"generic", "beam", "plane", "trail"}));
     app.add_option("--test-capture", capture, "tests: write DIR/state.json, a PNG per F12 and at exit");
     app.add_option("--frames", editor.frames, "tests: quit the editor after N frames")->check(CLI::NonNegativeNumber);
     app.add_option("--bench-frames", editor.bench_frames,
@@ -53,6 +58,7 @@ int main(int argc, char** argv) {
         editor.session = session;
         editor.test_capture = capture;
         if (app.count("--seed") > 0) editor.seed = seed;
+        editor.cls = *neatfx::fx::class_from_name(cls);
         if (neatfx::app::display_available()) return neatfx::app::run_editor(editor);
         std::printf("neatfx: no display: rendering the nine candidates headless to build/candidates.png\n");
         return neatfx::cli::run_default_grid();

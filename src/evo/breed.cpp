@@ -119,7 +119,7 @@ std::string validate_breed(const BreedSettings& e) {
         if (seen[a]) return at("evolution.allowed_activations", i) + ": listed twice";
         seen[a] = true;
     }
-    if (bad(e.strength, 0.0, 100.0)) return "evolution.strength: must be in [0, 100]";
+    if (bad(e.strength, 0.0, kMaxStrength)) return "evolution.strength: must be in [0, 100]";
     if (bad(e.refine_power, 0.0, 100.0)) return "evolution.refine_power: must be in [0, 100]";
     return "";
 }

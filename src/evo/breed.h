@@ -24,6 +24,10 @@ struct BreedError : std::invalid_argument {
 /// activation with probability 0.05.
 neat::MutationSettings default_mutation();
 
+/// The largest strength validate_breed accepts; steered strengths (iec's Surprise me) are capped
+/// at it.
+inline constexpr double kMaxStrength = 100.0;
+
 struct BreedSettings {
     /// Base rates and powers (feed_forward is ignored: effects are always feed-forward;
     /// allowed_activations also restricts the hidden activation of random candidates).
@@ -45,7 +49,7 @@ struct BreedSettings {
 
 /// "" if every field is in range, else "evolution.FIELD: what is wrong": probabilities in [0, 1],
 /// weight_perturb_power and refine_power in [0, 100], weight_limit in (0, 1000],
-/// weight_replace_range in [0, 1000], add_connection_tries in [1, 1000], strength in [0, 100],
+/// weight_replace_range in [0, 1000], add_connection_tries in [1, 1000], strength in [0, kMaxStrength],
 /// allowed_activations known and without duplicates.
 std::string validate_breed(const BreedSettings& settings);
 

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <functional>
 #include <utility>
 
 #include "fx/effect.h"
@@ -45,6 +47,19 @@ namespace {
 
 
 std::string no_slot(int slot) { return "no candidate " + std::to_string(slot) + " (slots are 0..8)"; }
+
+}  // namespace
+
+std::string Session::caught(const std::function<void()>& step) {
+    try {
+        step();
+        return "";
+    } catch (const std::exception& e) {
+        return std::string("could not make the candidates: ") + e.what();
+    }
+}
+
+namespace {
 
 }  // namespace
 
@@ -96,16 +111,21 @@ std::array<evo::EffectAsset, kCandidates> Session::breed(std::span<const evo::Ef
     if (keep_first) out[slot++] = parents[0];
     evo::BreedSettings b = state_.evolution;
     if (steer == Steer::MoreLikeThis) b.strength /= 3.0;
-    if (steer == Steer::SurpriseMe) b.strength *= 4.0;
+    if (steer == Steer::SurpriseMe) b.strength = std::min(b.strength * 4.0, evo::kMaxStrength);
     std::vector<evo::EffectAsset> kids = evo::editor_offspring(parents, out.size() - slot, b, state_.rng.next(), pool_);
     for (auto& k : kids) out[slot++] = std::move(k);
     return out;
 }
 
 void Session::sync_fixed_settings() {
-    // The designer-fixed settings of the generation on screen become those of the next reset.
+    // The class and designer-fixed settings of the generation on screen become those of the next
+    // reset (an undo of a reset of another class also takes back the class).
     const fx::Effect& e = cur().candidates[0].effect.get();
-    if (e.cls != state_.cls) return;
+    if (e.cls != state_.cls) {
+        state_.cls = e.cls;
+        state_.settings = e.settings;
+        return;
+    }
     for (const fx::SettingField& f : fx::settings_schema()) {
         if (evo::is_gene(f)) continue;
         if (f.type == fx::FieldType::Text) state_.settings.*f.text = e.settings.*f.text;
@@ -194,7 +214,9 @@ std::string Session::new_generation(Steer steer) {
     g.parent = state_.current;
     g.origin = Origin::Offspring;
     g.bred_from = cur().selection;
-    g.candidates = breed(parents, state_.evolution.keep_parent, steer);
+    if (std::string err = caught([&] { g.candidates = breed(parents, state_.evolution.keep_parent, steer); });
+        !err.empty())
+        return err;
     push_generation(std::move(g));
     return "";
 }
@@ -204,8 +226,23 @@ std::string Session::reset() {
         return "this session holds the most generations it can; start a new session";
     Generation g;
     g.origin = Origin::Random;
-    g.candidates = random_candidates();
+    if (std::string err = caught([&] { g.candidates = random_candidates(); }); !err.empty()) return err;
     push_generation(std::move(g));
+    return "";
+}
+
+std::string Session::reset_as(fx::EffectClass cls) {
+    if (static_cast<int>(cls) >= fx::kEffectClassCount) return "unknown effect class";
+    if (cls == state_.cls) return reset();
+    const fx::EffectClass cls_before = state_.cls;
+    const fx::EffectSettings settings_before = state_.settings;
+    state_.cls = cls;
+    state_.settings = fx::default_settings(cls);
+    if (std::string err = reset(); !err.empty()) {
+        state_.cls = cls_before;
+        state_.settings = settings_before;
+        return err;
+    }
     return "";
 }
 
@@ -250,12 +287,14 @@ std::string Session::load_effect_as_seed(const evo::EffectAsset& file, const std
     for (std::string* text : {&seed.metadata.name, &seed.metadata.author, &seed.metadata.notes})
         *text = clean_text(*text, evo::kMaxMetadataBytes);  // what a session file can hold
     if (seed.lineage.id.empty()) seed.lineage.id = evo::new_effect_id(state_.rng);
-    state_.cls = seed.effect->cls;
-    state_.settings = seed.effect->settings;
     Generation g;
     g.origin = Origin::Seed;
     g.source = clean_text(source.empty() ? seed.metadata.name : source, kMaxSourceBytes);
-    g.candidates = breed(std::span<const evo::EffectAsset>(&seed, 1), /*keep_first=*/true);
+    if (std::string err = caught([&] { g.candidates = breed(std::span<const evo::EffectAsset>(&seed, 1), true); });
+        !err.empty())
+        return err;
+    state_.cls = seed.effect->cls;
+    state_.settings = seed.effect->settings;
     push_generation(std::move(g));
     return "";
 }

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -150,6 +151,9 @@ public:
                               std::vector<double>* closest = nullptr);
     /// Nine new random minimal candidates of class cls() and settings(), as a new root.
     std::string reset();
+    /// A reset in class `cls`, which later resets keep, with cls's default settings (as when the
+    /// designer picks another class): one undo step gives back the generation and class before.
+    std::string reset_as(fx::EffectClass cls);
     /// Makes generation `index` current (any past one; new_generation from there branches).
     std::string go_to(int index);
     /// Back to the generation before the last change of generation (with its selection).
@@ -168,7 +172,8 @@ public:
                                const std::string& name = "") const;
 
     // --- settings -------------------------------------------------------------------------
-    /// The class for the next reset (the current candidates keep theirs).
+    /// The class for the next reset (the current candidates keep theirs; moving to another
+    /// generation sets it to that generation's class).
     std::string set_class(fx::EffectClass cls);
     /// The designer-fixed fields of `settings` (texture, blend, budget, target, view-like fields;
     /// checked by fx::validate_settings) for all nine and the next reset, as one edit: a new
@@ -244,6 +249,12 @@ private:
     std::array<evo::EffectAsset, kCandidates> breed(std::span<const evo::EffectAsset> parents,
                                                     bool keep_first, Steer steer = Steer::AsSet);
     void push_generation(Generation g);
+    /// Runs a step that breeds, resets or describes (evo/ may throw): "" when it returned, else a
+    /// sentence naming the failure. Actions call it before changing the state, so they never throw.
+    static std::string caught(const std::function<void()>& step);
+    /// evolve_toward's generations, appended to the tree (may throw); the last one's index.
+    int evolve_run(const fx::CheckedEffect& target, int generations, const std::string& name,
+                   std::vector<double>* closest);
     /// `values` holds one entry for every slot, or one per slot.
     std::string edit(std::span<const int> slots, std::span<const fx::EffectSettings> values, evo::SettingsPart part,
                      const std::string& what);

@@ -33,6 +33,25 @@ std::string Session::evolve_toward(const fx::CheckedEffect& target, int generati
         return "generations: must be 1.." + std::to_string(kMaxEvolveGenerations) + ", got " + std::to_string(generations);
     if (state_.generations.size() + static_cast<size_t>(generations) + 1 > kMaxGenerations)
         return "this session holds the most generations it can; open the effect in a new session";
+    // Breeding or describing may fail (evo/ throws): the run is then undone, and says why.
+    const size_t start_size = state_.generations.size();
+    const fx::EffectClass start_cls = state_.cls;
+    const std::vector<int> start_selection = cur().selection;
+    int from = state_.current;
+    const std::string err = caught([&] { from = evolve_run(target, generations, name, closest); });
+    if (!err.empty()) {
+        state_.generations.resize(start_size);
+        state_.cls = start_cls;
+        cur().selection = start_selection;
+        if (closest) closest->clear();
+        return err;
+    }
+    move_to(from);
+    return "";
+}
+
+int Session::evolve_run(const fx::CheckedEffect& target, int generations, const std::string& name,
+                        std::vector<double>* closest) {
     const evo::Descriptor want = evo::describe(target);
     const std::string label = "toward " + clean_text(name.empty() ? "the target" : name, kMaxSourceBytes - 7);
     if (closest) closest->clear();
@@ -69,8 +88,7 @@ std::string Session::evolve_toward(const fx::CheckedEffect& target, int generati
     const auto [slot, distance] = closest_slot(nine, want);
     state_.generations[static_cast<size_t>(from)].selection = {slot};
     if (closest) closest->push_back(distance);
-    move_to(from);
-    return "";
+    return from;
 }
 
 }  // namespace neatfx::iec

@@ -2,6 +2,7 @@
 #include "net/thread_pool.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace neatfx::net {
 
@@ -24,7 +25,13 @@ void ThreadPool::drain(size_t thread) {
     for (;;) {
         const size_t task = next_.fetch_add(1, std::memory_order_relaxed);
         if (task >= num_tasks_) return;
-        fn_(ctx_, task, thread);
+        try {
+            fn_(ctx_, task, thread);
+        } catch (...) {
+            std::lock_guard lock(mutex_);
+            if (!error_) error_ = std::current_exception();
+            next_.store(num_tasks_, std::memory_order_relaxed);  // skip the tasks not started
+        }
     }
 }
 
@@ -41,12 +48,14 @@ void ThreadPool::run_erased(size_t num_tasks, TaskFn fn, void* ctx) {
         num_tasks_ = num_tasks;
         next_.store(0, std::memory_order_relaxed);
         busy_ = workers_.size();
+        error_ = nullptr;
         ++generation_;
     }
     wake_.notify_all();
-    drain(0);
+    drain(0);  // never throws: a task's exception is kept in error_
     std::unique_lock lock(mutex_);
     done_.wait(lock, [this] { return busy_ == 0; });
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }
 
 void ThreadPool::work(size_t thread) {

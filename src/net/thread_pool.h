@@ -1,12 +1,14 @@
 // A small fork-join pool of persistent worker threads for data-parallel loops; the caller's thread
 // takes part as thread 0 and nothing is allocated per run. Which thread runs which task varies:
-// each task's result must not depend on it.
+// each task's result must not depend on it. A task that throws stops the run's remaining tasks;
+// run() still waits for every worker, then rethrows the first exception on the caller.
 #pragma once
 
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <mutex>
 #include <thread>
 #include <type_traits>
@@ -26,7 +28,9 @@ public:
     size_t size() const { return workers_.size() + 1; }
 
     /// Calls f(task, thread) once for each task in [0, num_tasks), thread in [0, size()), and
-    /// returns when all are done. Not reentrant: one run at a time per pool.
+    /// returns when all are done. Not reentrant: one run at a time per pool. If tasks throw, the
+    /// tasks not yet started are skipped, and the first exception is rethrown once every thread
+    /// has left the run (no task runs after run() returns or throws).
     template <class F>
     void run(size_t num_tasks, F&& f) {
         auto call = [](void* ctx, size_t task, size_t thread) {
@@ -52,6 +56,7 @@ private:
     void* ctx_ = nullptr;
     size_t num_tasks_ = 0;
     std::atomic<size_t> next_{0};
+    std::exception_ptr error_;  ///< the run's first exception (guarded by mutex_)
 };
 
 }  // namespace neatfx::net

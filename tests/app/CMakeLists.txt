@@ -17,3 +17,12 @@ add_test(NAME app_editor_xvfb
 # Under ASan, LeakSanitizer's tracer crashes (signal 11) when a process that held a Mesa GLX
 # context exits normally; the test kills the editor with SIGKILL anyway, but stays safe.
 set_tests_properties(app_editor_xvfb PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
+# Every slider and drag clamps a typed value (a source check: nothing built).
+add_test(NAME app_sliders_clamp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sliders_clamp.sh ${PROJECT_SOURCE_DIR})
+
+# Random real input in each class (tests/app/test_editor_monkey.sh; about 2 minutes).
+add_test(NAME app_editor_monkey
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_editor_monkey.sh $<TARGET_FILE:neatfx>
+                 ${CMAKE_CURRENT_BINARY_DIR}/monkey)
+set_tests_properties(app_editor_monkey PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")

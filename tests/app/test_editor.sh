@@ -17,7 +17,8 @@
 # click a number and type it (digits are shortcuts elsewhere; Enter commits, nothing zooms),
 # Ctrl+Z gives back the framing, a star is named in the Stars tab, Ctrl+S with a name typed at
 # once saves into the effects folder (mode 0644, the folder kept in the preferences), 1 and M steer,
-# and a shortest lifetime typed above the longest is corrected with its reason next to the field.
+# and a shortest lifetime typed above the longest is corrected with its reason next to the field;
+# the class is chosen in the Effect tab and beside Reset, each a reset that one Ctrl+Z takes back.
 # Every wait is on a condition (state.json, the session file, a capture appearing), with
 # generous timeouts for a loaded machine.
 set -euo pipefail
@@ -29,114 +30,9 @@ rm -rf "$WORK"
 mkdir -p "$WORK"
 SESSION=$WORK/session.json
 CAP=$WORK/cap
-TIMEOUT=${NEATFX_TEST_TIMEOUT:-90}
-umask 022                        # the exported file's mode is checked against it
-export XDG_DATA_HOME=$WORK/data  # the dialogs' default folders: never the user's own
-export XDG_CONFIG_HOME=$WORK/config  # the preferences file: never the user's own
-PREFS=$XDG_CONFIG_HOME/neatfx/preferences.json
+# shellcheck source=tests/app/editor_harness.sh
+source "$(dirname "$0")/editor_harness.sh"
 
-# On failure, what the editor and Xvfb printed comes with the message: CI shows only this output.
-fail() {
-  echo "FAIL: $*" >&2
-  for log in "$WORK/editor.log" "$WORK/xvfb.log"; do
-    if [ -s "$log" ]; then echo "--- last lines of $log:" >&2; tail -n 40 "$log" >&2; fi
-  done
-  exit 1
-}
-for tool in Xvfb xdotool jq; do
-  command -v "$tool" >/dev/null || fail "$tool is not installed (scripts/setup installs it)"
-done
-note() { echo "-- $*"; }
-
-# A free display number: no lock file and no socket.
-DISP=
-for n in $(seq 91 160); do
-  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then DISP=$n; break; fi
-done
-[ -n "$DISP" ] || fail "no free X display number"
-
-XVFB_PID=
-APP_PID=
-cleanup() {
-  if [ -n "$APP_PID" ]; then kill -9 "$APP_PID" 2>/dev/null || true; fi
-  if [ -n "$XVFB_PID" ]; then kill "$XVFB_PID" 2>/dev/null || true; wait "$XVFB_PID" 2>/dev/null || true; fi
-}
-trap cleanup EXIT
-
-# -noreset: without it the server resets whenever its last client goes (after the xdotool probe
-# below, after a killed editor), and an editor started during the reset cannot open the display.
-Xvfb ":$DISP" -screen 0 1280x800x24 -nolisten tcp -noreset >"$WORK/xvfb.log" 2>&1 &
-XVFB_PID=$!
-export DISPLAY=":$DISP"
-for _ in $(seq 1 100); do
-  xdotool getmouselocation >/dev/null 2>&1 && break
-  kill -0 "$XVFB_PID" 2>/dev/null || fail "Xvfb did not start: $(cat "$WORK/xvfb.log")"
-  sleep 0.1
-done
-xdotool getmouselocation >/dev/null 2>&1 || fail "Xvfb :$DISP does not answer"
-
-# wait_for DESCRIPTION COMMAND...: retries COMMAND until it succeeds or TIMEOUT seconds pass.
-wait_for() {
-  local what=$1; shift
-  local end=$((SECONDS + TIMEOUT))
-  until "$@" >/dev/null 2>&1; do
-    [ "$SECONDS" -lt "$end" ] || fail "timed out waiting for: $what"
-    if [ -n "$APP_PID" ] && ! kill -0 "$APP_PID" 2>/dev/null; then
-      local rc=0; wait "$APP_PID" 2>/dev/null || rc=$?
-      APP_PID=
-      fail "the editor exited (status $rc) while waiting for: $what"
-    fi
-    sleep 0.2
-  done
-}
-state_is() { jq -e "$1" "$CAP/state.json"; }   # a jq condition on the live state
-session_is() { jq -e "$1" "$SESSION"; }        # a jq condition on the autosaved session
-
-# A sanitizer's report in the editor's log: named in the failure message.
-sanitizer_report() {
-  grep -E -m1 'ERROR: (Address|Leak)Sanitizer|runtime error:|SUMMARY: (Address|Undefined)' "$WORK/editor.log"
-}
-start_editor() {  # start_editor CAPTURE_DIR
-  CAP=$1
-  echo "--- start" >>"$WORK/editor.log"
-  "$NEATFX" --session "$SESSION" --seed 11 --test-capture "$CAP" >>"$WORK/editor.log" 2>&1 &
-  APP_PID=$!
-  local end=$((SECONDS + TIMEOUT))
-  until xdotool search --name '^neatfx' >/dev/null 2>&1; do
-    [ "$SECONDS" -lt "$end" ] || fail "timed out waiting for: the editor's window"
-    if ! kill -0 "$APP_PID" 2>/dev/null; then
-      local rc=0; wait "$APP_PID" 2>/dev/null || rc=$?
-      APP_PID=
-      local report; report=$(sanitizer_report || true)
-      fail "the editor exited (status $rc) before its window opened${report:+: $report}"
-    fi
-    sleep 0.2
-  done
-  WID=$(xdotool search --name '^neatfx' | head -1)
-  wait_for "the first frames" state_is '.frame >= 3'
-  xdotool mousemove --window "$WID" 640 400
-  xdotool windowfocus "$WID" 2>/dev/null || true   # no window manager: focus it ourselves
-}
-kill_editor() {
-  kill -9 "$APP_PID"
-  wait "$APP_PID" 2>/dev/null || true
-  APP_PID=
-}
-# The centre of candidate SLOT's picture, from the layout the editor reports.
-cell_xy() { jq -r ".cell_images[$1] | \"\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)\"" "$CAP/state.json"; }
-# capture NAME: press F12 and wait for the next capture-NNN.png; prints its path without .png.
-capture() {
-  local n; n=$(find "$CAP" -name 'capture-*.png' | wc -l)
-  local next; next=$(printf '%s/capture-%03d' "$CAP" $((n + 1)))
-  xdotool key F12
-  wait_for "capture $next.png" test -s "$next.png"
-  cp "$next.png" "$WORK/$1.png"
-  cp "$next.json" "$WORK/$1.json"
-  echo "$next"
-}
-rect_args() {  # rect_args JSON JQ_PATH_TO_LIST_OF_RECTS
-  jq -r "$2 | map(\"\(.[0]|floor),\(.[1]|floor),\(.[2]|floor),\(.[3]|floor)\") | join(\" \")" "$1"
-}
 # check_nine_cells NAME: every candidate shows an effect. A cell counts once it is lit (over 0.2%
 # of its pixels) in one of up to 8 captures about half a second apart: an effect that emits in
 # bursts can be dark between two of them, but none of the nine may stay dark throughout.
@@ -207,12 +103,6 @@ session_is '(.generations | length) == 2 and .generations[0].selection == [1] an
   || fail "session after undo: $(jq -c '{current, undo, redo, sel: [.generations[].selection]}' "$SESSION")"
 
 # --- export in the background: the window keeps drawing, the file gets the usual mode -----------
-# click_at JQ_PATH: a click at the centre of the rectangle the state names.
-click_at() {
-  local x y
-  read -r x y < <(jq -r "$1 | \"\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)\"" "$CAP/state.json")
-  xdotool mousemove --window "$WID" "$x" "$y" click 1
-}
 # export_gif: Ctrl+E, a click on GIF, a click on Export, all by pointer (no typing); the file
 # is the dialog's default for the candidate, in $XDG_DATA_HOME/neatfx/effects.
 # With "replace": the file exists, so the first click on Export asks, and a second replaces it.
@@ -334,11 +224,11 @@ STARS=$(capture stars)
 
 wait_for "the name field closed" state_is '.keyboard_taken == false'
 
-note "Ctrl+S and a name typed at once: saved in the effects folder, mode 0644, the folder kept"
+note "Ctrl+S and a name typed at once: saved as campfire.neatfx in the effects folder, mode 0644, the folder kept"
 EFFECTS=$XDG_DATA_HOME/neatfx/effects
 SAVED=$EFFECTS/campfire.neatfx
 xdotool key ctrl+s
-xdotool type --delay 40 "campfire.neatfx"   # while the dialog opens: nothing lost, no shortcut
+xdotool type --delay 40 "campfire"   # while the dialog opens: nothing lost, no shortcut; .neatfx added
 xdotool key Return
 wait_for "$SAVED" test -s "$SAVED"
 MODE=$(stat -c %a "$SAVED")
@@ -372,5 +262,30 @@ session_is '.generations[5].candidates[1].settings | .ttl_min == 99 and .ttl_max
   || fail "99 s shortest: $(jq -c '.generations[5].candidates[1].settings | {ttl_min, ttl_max}' "$SESSION")"
 state_is '.settings_note | test("is now 99.*must be at least")' >/dev/null \
   || fail "no explanation next to the field: $(jq -c .settings_note "$CAP/state.json")"
+
+# --- 4. the class: chosen in the Effect tab and by the arrow beside Reset; one undo each ------
+note "Effect tab: class beam (a reset in it), then the Reset arrow: trail; Ctrl+Z twice"
+click_at '.tabs.Effect'
+wait_for "the class field" state_is '.tab == "Effect" and .fields.class != null'
+click_at .fields.class
+wait_for "the class list open" state_is '.fields.class_beam != null'
+click_at .fields.class_beam
+wait_for "nine beams saved" session_is '(.generations | length) == 7 and .current == 6 and .class == "beam"'
+session_is '[.generations[6].candidates[].class] | unique == ["beam"]' >/dev/null \
+  || fail "the reset in beam: $(jq -c '[.generations[6].candidates[].class]' "$SESSION")"
+wait_for "nine live beams" state_is '[.particles[] | select(. > 0)] | length == 9'
+BEAMS=$(capture beams)
+click_at .fields.reset_class
+wait_for "the Reset arrow's list open" state_is '.fields.class_trail != null'
+click_at .fields.class_trail
+wait_for "nine trails saved" session_is '(.generations | length) == 8 and .current == 7 and .class == "trail"'
+xdotool key ctrl+z
+wait_for "back at the beams" session_is '.current == 6 and .class == "beam"'
+xdotool key ctrl+z
+wait_for "back at generation 5, generic" session_is '.current == 5 and .class == "generic"'
+xdotool key r
+wait_for "a reset in the class on screen" session_is '(.generations | length) == 9 and .current == 8 and .class == "generic"'
+session_is '[.generations[8].candidates[].class] | unique == ["generic"]' >/dev/null \
+  || fail "R after undoing the class: $(jq -c '[.generations[8].candidates[].class]' "$SESSION")"
 kill_editor
 note "ok: screenshots in $WORK (grid-1.png, zoom.png, exporting.png, cancelled.png, reopened-1.png, typed.png, stars.png, ...)"

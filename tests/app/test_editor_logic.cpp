@@ -154,6 +154,11 @@ TEST(Preferences, TypedPathsAreFullAndStartInTheLastFolder) {
     EXPECT_EQ(full_path("sub/../fire.gif", "/data/effects"), fs::path("/data/effects/fire.gif"));
     EXPECT_EQ(full_path("/abs/fire.neatfx", "/data/effects"), fs::path("/abs/fire.neatfx"));
     EXPECT_EQ(full_path("", "/data/effects"), fs::path());
+    EXPECT_EQ(effect_file_path("campfire", "/data/effects"), fs::path("/data/effects/campfire.neatfx"));
+    EXPECT_EQ(effect_file_path("fire.neatfx", "/data/effects"), fs::path("/data/effects/fire.neatfx"));
+    EXPECT_EQ(effect_file_path("fire.v2", "/data/effects"), fs::path("/data/effects/fire.v2.neatfx"));
+    EXPECT_EQ(effect_file_path("fx/", "/data/effects"), fs::path("/data/effects/fx/"));
+    EXPECT_EQ(effect_file_path("", "/data/effects"), fs::path());
     if (const char* home = std::getenv("HOME"); home != nullptr && *home == '/')
         EXPECT_EQ(full_path("~/fx/a.neatfx", "/data"), (fs::path(home) / "fx/a.neatfx").lexically_normal());
     const fs::path d = temp_dir("folders");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -269,6 +270,30 @@ TEST(Session, ResetGivesNineFreshMinimalCandidatesOfTheChosenClassAsANewRoot) {
     }
     ASSERT_EQ(s.undo(), "");  // reset is undoable
     EXPECT_EQ(s.current(), 1);
+}
+
+// The editor's class choice (Effect tab, Reset): nine of the new class with its defaults, and one
+// undo gives back the nine and the class before, so a later reset is of that class again.
+TEST(Session, ResetAsAnotherClassIsOneUndoStepThatTakesBackTheClass) {
+    Session s(12);
+    const std::vector<evo::EffectAsset> before(s.candidates().begin(), s.candidates().end());
+    for (const fx::EffectClass cls : {fx::EffectClass::Beam, fx::EffectClass::Trail, fx::EffectClass::Plane}) {
+        ASSERT_EQ(s.reset_as(cls), "");
+        EXPECT_EQ(s.cls(), cls);
+        EXPECT_EQ(s.settings(), fx::default_settings(cls));
+        for (const auto& c : s.candidates()) expect_minimal(c, cls);
+    }
+    EXPECT_EQ(s.generation_count(), 4);
+    ASSERT_EQ(s.undo(), "");
+    EXPECT_EQ(s.cls(), fx::EffectClass::Trail);
+    ASSERT_EQ(s.undo(), "");
+    ASSERT_EQ(s.undo(), "");
+    EXPECT_EQ(s.current(), 0);
+    EXPECT_EQ(s.cls(), fx::EffectClass::Generic);
+    EXPECT_TRUE(std::equal(before.begin(), before.end(), s.candidates().begin()));
+    ASSERT_EQ(s.reset(), "");
+    for (const auto& c : s.candidates()) EXPECT_EQ(c.effect->cls, fx::EffectClass::Generic);
+    EXPECT_NE(s.reset_as(static_cast<fx::EffectClass>(9)), "");
 }
 
 TEST(Session, ResetDrawsHiddenActivationsFromTheAllowedSet) {

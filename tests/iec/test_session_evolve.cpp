@@ -43,6 +43,24 @@ TEST(Steering, MoreLikeThisStepsLessAndSurpriseMeMoreThanTheStrengthAsSet) {
     EXPECT_LT(as_set, far);
 }
 
+// Surprise me multiplies the strength as set: a strength the Evolve tab allowed to be typed (30,
+// up to the most, 100) once made a strength breeding refused, thrown out of the editor (issue 19).
+TEST(Steering, SurpriseMeAtAnyAcceptedStrengthBreedsAtTheMostStrength) {
+    for (const fx::EffectClass cls : {fx::EffectClass::Beam, fx::EffectClass::Generic}) {
+        for (const double strength : {30.0, evo::kMaxStrength}) {
+            Session s(5, cls);
+            EvolutionSettings e = s.evolution();
+            e.strength = strength;
+            ASSERT_EQ(s.set_evolution(e), "");
+            s.select(3);
+            EXPECT_EQ(s.new_generation(Steer::SurpriseMe), "") << strength;
+            EXPECT_EQ(s.generation_count(), 2);
+            EXPECT_EQ(s.candidate(0), s.generation(0).candidates[3]);  // the pick is kept
+            for (int k = 1; k < kCandidates; ++k) EXPECT_EQ(fx::check_effect(s.candidate(k).effect.get()), "");
+        }
+    }
+}
+
 TEST(EvolveToward, GetsCloserAddsABranchAndOneUndoGoesBack) {
     Session s(4, fx::EffectClass::Generic);
     const evo::EffectAsset vortex = target("vortex");

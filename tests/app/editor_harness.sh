@@ -1,0 +1,121 @@
+# Shared by the editor's Xvfb tests (sourced): a private X server, the editor started and killed,
+# waits on conditions, and clicks and captures at the rectangles the editor reports (state.json).
+# The caller sets NEATFX, WORK (made empty) and SESSION; EDITOR_SEED and EDITOR_CLASS pick a
+# new session's seed (11) and class (generic).
+TIMEOUT=${NEATFX_TEST_TIMEOUT:-90}
+umask 022                        # the exported file's mode is checked against it
+export XDG_DATA_HOME=$WORK/data  # the dialogs' default folders: never the user's own
+export XDG_CONFIG_HOME=$WORK/config  # the preferences file: never the user's own
+PREFS=$XDG_CONFIG_HOME/neatfx/preferences.json
+
+# On failure, what the editor and Xvfb printed comes with the message: CI shows only this output.
+fail() {
+  echo "FAIL: $*" >&2
+  for log in "$WORK/editor.log" "$WORK/xvfb.log"; do
+    if [ -s "$log" ]; then echo "--- last lines of $log:" >&2; tail -n 40 "$log" >&2; fi
+  done
+  exit 1
+}
+for tool in Xvfb xdotool jq; do
+  command -v "$tool" >/dev/null || fail "$tool is not installed (scripts/setup installs it)"
+done
+note() { echo "-- $*"; }
+
+XVFB_PID=
+APP_PID=
+cleanup() {
+  if [ -n "$APP_PID" ]; then kill -9 "$APP_PID" 2>/dev/null || true; fi
+  if [ -n "$XVFB_PID" ]; then kill "$XVFB_PID" 2>/dev/null || true; wait "$XVFB_PID" 2>/dev/null || true; fi
+}
+trap cleanup EXIT
+
+# -displayfd: Xvfb takes a free display number itself and writes it to the file, so tests running
+# side by side never race for one. -noreset: without it the server resets whenever its last client
+# goes (after the xdotool probe below, after a killed editor), and an editor started during the
+# reset cannot open the display.
+Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp -noreset 3>"$WORK/display" >"$WORK/xvfb.log" 2>&1 &
+XVFB_PID=$!
+for _ in $(seq 1 100); do
+  [ -s "$WORK/display" ] && break
+  kill -0 "$XVFB_PID" 2>/dev/null || fail "Xvfb did not start: $(cat "$WORK/xvfb.log")"
+  sleep 0.1
+done
+DISP=$(tr -dc 0-9 <"$WORK/display")
+[ -n "$DISP" ] || fail "Xvfb named no display"
+export DISPLAY=":$DISP"
+for _ in $(seq 1 100); do
+  xdotool getmouselocation >/dev/null 2>&1 && break
+  kill -0 "$XVFB_PID" 2>/dev/null || fail "Xvfb did not start: $(cat "$WORK/xvfb.log")"
+  sleep 0.1
+done
+xdotool getmouselocation >/dev/null 2>&1 || fail "Xvfb :$DISP does not answer"
+
+# wait_for DESCRIPTION COMMAND...: retries COMMAND until it succeeds or TIMEOUT seconds pass.
+wait_for() {
+  local what=$1; shift
+  local end=$((SECONDS + TIMEOUT))
+  until "$@" >/dev/null 2>&1; do
+    [ "$SECONDS" -lt "$end" ] || fail "timed out waiting for: $what"
+    if [ -n "$APP_PID" ] && ! kill -0 "$APP_PID" 2>/dev/null; then
+      local rc=0; wait "$APP_PID" 2>/dev/null || rc=$?
+      APP_PID=
+      fail "the editor exited (status $rc) while waiting for: $what"
+    fi
+    sleep 0.2
+  done
+}
+state_is() { jq -e "$1" "$CAP/state.json"; }   # a jq condition on the live state
+session_is() { jq -e "$1" "$SESSION"; }        # a jq condition on the autosaved session
+
+# A sanitizer's report in the editor's log: named in the failure message.
+sanitizer_report() {
+  grep -E -m1 'ERROR: (Address|Leak)Sanitizer|runtime error:|SUMMARY: (Address|Undefined)' "$WORK/editor.log"
+}
+start_editor() {  # start_editor CAPTURE_DIR
+  CAP=$1
+  echo "--- start" >>"$WORK/editor.log"
+  "$NEATFX" --session "$SESSION" --seed "${EDITOR_SEED:-11}" --class "${EDITOR_CLASS:-generic}" \
+    --test-capture "$CAP" >>"$WORK/editor.log" 2>&1 &
+  APP_PID=$!
+  local end=$((SECONDS + TIMEOUT))
+  until xdotool search --name '^neatfx' >/dev/null 2>&1; do
+    [ "$SECONDS" -lt "$end" ] || fail "timed out waiting for: the editor's window"
+    if ! kill -0 "$APP_PID" 2>/dev/null; then
+      local rc=0; wait "$APP_PID" 2>/dev/null || rc=$?
+      APP_PID=
+      local report; report=$(sanitizer_report || true)
+      fail "the editor exited (status $rc) before its window opened${report:+: $report}"
+    fi
+    sleep 0.2
+  done
+  WID=$(xdotool search --name '^neatfx' | head -1)
+  wait_for "the first frames" state_is '.frame >= 3'
+  xdotool mousemove --window "$WID" 640 400
+  xdotool windowfocus "$WID" 2>/dev/null || true   # no window manager: focus it ourselves
+}
+kill_editor() {
+  kill -9 "$APP_PID"
+  wait "$APP_PID" 2>/dev/null || true
+  APP_PID=
+}
+# The centre of candidate SLOT's picture, from the layout the editor reports.
+cell_xy() { jq -r ".cell_images[$1] | \"\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)\"" "$CAP/state.json"; }
+# capture NAME: press F12 and wait for the next capture-NNN.png; prints its path without .png.
+capture() {
+  local n; n=$(find "$CAP" -name 'capture-*.png' | wc -l)
+  local next; next=$(printf '%s/capture-%03d' "$CAP" $((n + 1)))
+  xdotool key F12
+  wait_for "capture $next.png" test -s "$next.png"
+  cp "$next.png" "$WORK/$1.png"
+  cp "$next.json" "$WORK/$1.json"
+  echo "$next"
+}
+rect_args() {  # rect_args JSON JQ_PATH_TO_LIST_OF_RECTS
+  jq -r "$2 | map(\"\(.[0]|floor),\(.[1]|floor),\(.[2]|floor),\(.[3]|floor)\") | join(\" \")" "$1"
+}
+# click_at JQ_PATH: a click at the centre of the rectangle the state names.
+click_at() {
+  local x y
+  read -r x y < <(jq -r "$1 | \"\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)\"" "$CAP/state.json")
+  xdotool mousemove --window "$WID" "$x" "$y" click 1
+}
