@@ -41,21 +41,24 @@ if(NEATFX_SANITIZE)
 endif()
 
 # The pure parts (no GL, no ImGui) in a library of their own, so unit tests link nothing else.
-add_library(neatfx_app_core STATIC frame_rate.cpp network_graph.cpp preferences.cpp settings_edit.cpp words.cpp)
+add_library(neatfx_app_core STATIC frame_rate.cpp network_graph.cpp preferences.cpp probe.cpp settings_edit.cpp words.cpp)
 target_compile_options(neatfx_app_core PRIVATE ${NEATFX_WARNINGS})
 target_link_libraries(neatfx_app_core PUBLIC neatfx_core nlohmann_json::nlohmann_json)
 
 add_library(neatfx_app STATIC
   app.cpp
   candidates.cpp
+  dialogs.cpp
   favourites_panel.cpp
   files.cpp
   gl_target.cpp
+  help_overlay.cpp
   history_panel.cpp
   input.cpp
   main_screen.cpp
   number_field.cpp
   settings_panel.cpp
+  shortcuts.cpp
   style.cpp
   test_hooks.cpp
   toolbar.cpp

@@ -1,7 +1,8 @@
-/// The editor's window, main loop, session persistence and test hooks (app.h).
+// The editor's window, main loop and actions (app.h).
 #include "app/app.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -14,10 +15,8 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
-#include "app/input.h"
 #include "app/style.h"
 #include "app/words.h"
-#include "iec/session_file.h"
 #include "render/offscreen.h"
 
 namespace neatfx::app {
@@ -53,13 +52,13 @@ bool display_available() {
     return true;
 }
 
-App::App(AppOptions o) : options(std::move(o)) {}
+App::App(AppOptions o) : options_(std::move(o)) {}
 
 App::~App() {
-    export_job.reset();  // cancels and joins a running export
-    renderer.reset();
-    candidates = Candidates(pool);  // the GL objects go while the context is current
-    zoom_target = GlTarget();
+    export_job_.reset();  // cancels and joins a running export
+    renderer_.reset();
+    candidates_ = Candidates(pool_);  // the GL objects go while the context is current
+    zoom_view_.release();
     if (imgui_ready_) {
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();
@@ -70,12 +69,12 @@ App::~App() {
 }
 
 bool App::start(std::string* err) {
-    prefs_path = preferences_path();
+    prefs_path_ = preferences_path();
     std::string warning;
-    prefs = saved_prefs_ = load_preferences(prefs_path, &warning);
-    frame_rate.adaptive = prefs.adaptive_quality;
-    if (options.quality >= 0) frame_rate.fix_level(options.quality);
-    load_or_create_session();
+    prefs_ = saved_prefs_ = load_preferences(prefs_path_, &warning);
+    frame_rate_.adaptive = prefs_.adaptive_quality;
+    if (options_.quality >= 0) frame_rate_.fix_level(options_.quality);
+    open_session();
     if (!warning.empty()) error(warning);
     glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "neatfx: GLFW error %d: %s\n", code, text); });
     if (glfwInit() != GLFW_TRUE) {
@@ -86,89 +85,51 @@ bool App::start(std::string* err) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    window_ = glfwCreateWindow(options.width, options.height, "neatfx", nullptr, nullptr);
+    window_ = glfwCreateWindow(options_.width, options_.height, "neatfx", nullptr, nullptr);
     if (window_ == nullptr) {
         *err = "cannot open a window with an OpenGL 3.3 core context";
         return false;
     }
-    glfwSetWindowUserPointer(window_, this);
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(1);
     std::string rerr;
-    renderer = render::Renderer::create(&rerr);
-    if (!renderer) {
+    renderer_ = render::Renderer::create(&rerr);
+    if (!renderer_) {
         *err = "renderer: " + rerr;
         return false;
     }
-    // Mouse: ours first, ImGui's backend chains to it. Keys and characters: ours after, forwarding.
-    glfwSetMouseButtonCallback(window_, &AppCallbacks::mouse);
+    input_.install_mouse(window_);  // before ImGui's backend, which chains to it
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // the layout is fixed; write nothing into the working folder
     apply_style();
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
-    AppCallbacks::install(window_);
+    input_.install_keys([this] { return keyboard_taken(); });
     ImGui_ImplOpenGL3_Init("#version 330 core");
     imgui_ready_ = true;
     set_title();
     return true;
 }
 
-void App::load_or_create_session() {
-    session_path = options.session.empty() ? default_session_path() : options.session;
-    std::error_code ec;
-    if (session_path.has_parent_path()) std::filesystem::create_directories(session_path.parent_path(), ec);
-    if (std::filesystem::exists(session_path, ec)) {
-        try {
-            session = iec::load_session(session_path);
-            session.set_thread_pool(&pool);
-            info("Reopened " + session_path.string());
-            return;
-        } catch (const std::exception& e) {
-            // Never overwrite what the designer had: keep the bad file beside it.
-            std::filesystem::path kept = session_path;
-            kept += ".bad";
-            for (int k = 1; std::filesystem::exists(kept, ec) && k < 1000; ++k) {
-                kept = session_path;
-                kept += ".bad" + std::to_string(k);
-            }
-            std::filesystem::rename(session_path, kept, ec);
-            error(std::string(e.what()) + " (kept as " + kept.filename().string() + "; started a new session)");
-        }
-    }
-    const uint64_t seed = options.seed ? *options.seed : (uint64_t{std::random_device{}()} << 32) ^ std::random_device{}();
-    session = iec::Session(seed, options.cls, &pool);
-    try {
-        iec::save_session(session_path, session, save_cache_);
-        session.mark_saved();
-    } catch (const std::exception& e) {
-        error(e.what());
-    }
-}
-
-void App::autosave(bool at_exit) {
-    const double now = glfwGetTime();
-    if (std::string e = save_writer_.take_error(); !e.empty()) {
-        last_save_failure_ = now;
-        save_retry_ = true;  // what failed was marked saved when it was queued
-        error("autosave failed: " + e);
-    }
-    if (!session.dirty() && !save_retry_) return;
-    if (!at_exit && now - last_save_failure_ < 2.0) return;  // retry a failing disk every two seconds
-    std::string text = save_cache_.text(session);
-    if (std::string e = iec::session_size_error(session_path, text.size()); !e.empty()) {
-        last_save_failure_ = now;
-        error("autosave failed: " + e);
-        return;
-    }
-    save_writer_.save(session_path, std::move(text));
-    session.mark_saved();
-    save_retry_ = false;
+void App::open_session() {
+    const auto clock = [] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    };
+    disk_.emplace(options_.session.empty() ? default_session_path() : options_.session, clock);
+    iec::SessionAutosave::Opened opened = disk_->open([this] {
+        const uint64_t seed = options_.seed ? *options_.seed
+                                            : (uint64_t{std::random_device{}()} << 32) ^ std::random_device{}();
+        return iec::Session(seed, options_.cls, &pool_);
+    });
+    session_ = std::move(opened.session);
+    session_.set_thread_pool(&pool_);
+    if (opened.error) error(opened.message);
+    else if (!opened.message.empty()) info(opened.message);
 }
 
 void App::set_title() {
-    std::string t = "neatfx - " + session_path.filename().string() + " - " + session.label(session.current());
+    std::string t = "neatfx - " + disk_->path().filename().string() + " - " + session_.label(session_.current());
     if (t != title_) {
         title_ = t;
         glfwSetWindowTitle(window_, t.c_str());
@@ -176,37 +137,53 @@ void App::set_title() {
 }
 
 void App::sync_candidates() {
-    if (session.revision() == synced_revision_ && session.current() == synced_current_) return;
-    synced_revision_ = session.revision();
-    synced_current_ = session.current();
-    const std::string before = candidates[zoom_slot].key;
-    candidates.sync(session);
-    if (candidates[zoom_slot].key != before) zoom_reframe = true;
+    if (session_.revision() != synced_revision_ || session_.current() != synced_current_) {
+        synced_revision_ = session_.revision();
+        synced_current_ = session_.current();
+        const std::string before = candidates_[zoom_slot_].key;
+        candidates_.sync(session_);
+        if (candidates_[zoom_slot_].key != before) zoom_view_.reframe();
+    }
+    candidates_.apply_framing(prefs_.shared_camera);
 }
 
-Rect last_item_rect() {
-    const ImVec2 lo = ImGui::GetItemRectMin(), size = ImGui::GetItemRectSize();
-    return {lo.x, lo.y, size.x, size.y};
+View App::view() const {
+    View v;
+    v.mode = mode_;
+    v.zoom_slot = zoom_slot_;
+    v.target_slot = target_slot();
+    v.paused = paused_;
+    v.playback_speed = playback_speed_;
+    v.show_help = show_help_;
+    v.export_job = export_job_.get();
+    v.fps = fps_;
+    v.quality_level = frame_rate_.level();
+    v.adaptive_quality = frame_rate_.adaptive;
+    v.prefs = &prefs_;
+    v.effects_folder = effects_folder();
+    v.session_path = disk_->path();
+    v.style = view_style();
+    return v;
 }
 
 // --- actions ---------------------------------------------------------------------------------
 
-void App::info(const std::string& text) { status = {text, false, (window_ ? glfwGetTime() : 0.0) + 4.0}; }
-void App::error(const std::string& text) { status = {text, true, (window_ ? glfwGetTime() : 0.0) + 8.0}; }
+void App::info(const std::string& text) { status_ = {text, false, (window_ ? glfwGetTime() : 0.0) + 4.0}; }
+void App::error(const std::string& text) { status_ = {text, true, (window_ ? glfwGetTime() : 0.0) + 8.0}; }
 void App::report(const std::string& result, const std::string& ok) {
     if (!result.empty()) error(result);
     else if (!ok.empty()) info(ok);
 }
 
 void App::select(int slot, bool additive) {
-    if (additive) report(session.toggle_select(slot));
-    else report(session.select(slot, false));
+    if (additive) report(session_.toggle_select(slot));
+    else report(session_.select(slot, false));
 }
 
 void App::new_generation(iec::Steer steer) {
-    const size_t parents = session.selection().size();
-    const std::string result = session.new_generation(steer);
-    if (result.empty()) prefs.hint_done = true;  // the first-run hint has done its job
+    const size_t parents = session_.selection().size();
+    const std::string result = session_.new_generation(steer);
+    if (result.empty()) prefs_.hint_done = true;  // the first-run hint has done its job
     const std::string how = steer == iec::Steer::MoreLikeThis ? " (more like this)"
                             : steer == iec::Steer::SurpriseMe ? " (surprise me)"
                                                               : "";
@@ -215,86 +192,92 @@ void App::new_generation(iec::Steer steer) {
 }
 
 void App::set_change(double strength) {
-    iec::EvolutionSettings e = session.evolution();
+    iec::EvolutionSettings e = session_.evolution();
     e.strength = strength;
-    report(session.set_evolution(e), "Offspring make a " + std::string(change_words(strength)) + " from now on");
+    report(session_.set_evolution(e), "Offspring make a " + std::string(change_words(strength)) + " from now on");
 }
 
 void App::set_refine(bool on) {
-    iec::EvolutionSettings e = session.evolution();
+    iec::EvolutionSettings e = session_.evolution();
     e.refine = on;
-    report(session.set_evolution(e), on ? "Fine-tune on: small steps that still differ" : "Fine-tune off");
+    report(session_.set_evolution(e), on ? "Fine-tune on: small steps that still differ" : "Fine-tune off");
 }
+
+void App::set_evolution(const iec::EvolutionSettings& evolution) { report(session_.set_evolution(evolution)); }
 
 void App::toggle_star(int slot) {
     if (slot < 0) slot = target_slot();
     if (slot < 0) return error("select a candidate to star it (click it), or zoom into one");
-    const int g = session.current();
-    if (session.favourite(g, slot) != nullptr) {
-        report(session.unstar(g, slot), "Star removed from candidate " + std::to_string(slot + 1));
+    const int g = session_.current();
+    if (session_.favourite(g, slot) != nullptr) {
+        report(session_.unstar(g, slot), "Star removed from candidate " + std::to_string(slot + 1));
     } else {
-        report(session.star(g, slot), "Candidate " + std::to_string(slot + 1) + " is a favourite: name it in the Stars tab");
+        report(session_.star(g, slot), "Candidate " + std::to_string(slot + 1) + " is a favourite: name it in the Stars tab");
     }
 }
-void App::reset() { report(session.reset(), "Reset: nine new random candidates"); }
-void App::reset_as(fx::EffectClass cls) {
-    report(session.reset_as(cls), "Reset: nine new random " + std::string(fx::class_name(cls)) +
-                                      " candidates (Ctrl+Z goes back)");
+void App::rename_favourite(int generation, int slot, const std::string& name) {
+    report(session_.rename_favourite(generation, slot, name), name.empty() ? "" : "Named \"" + name + "\"");
 }
-void App::undo() { report(session.can_undo() ? session.undo() : "nothing to undo"); }
-void App::redo() { report(session.can_redo() ? session.redo() : "nothing to redo"); }
-void App::go_to(int generation) { report(session.go_to(generation), "Back at " + session.label(generation) + " (a new generation branches)"); }
+void App::unstar(int generation, int slot) { report(session_.unstar(generation, slot), "Star removed"); }
+void App::reset() { report(session_.reset(), "Reset: nine new random candidates"); }
+void App::reset_as(fx::EffectClass cls) {
+    report(session_.reset_as(cls), "Reset: nine new random " + std::string(fx::class_name(cls)) +
+                                       " candidates (Ctrl+Z goes back)");
+}
+void App::undo() { report(session_.can_undo() ? session_.undo() : "nothing to undo"); }
+void App::redo() { report(session_.can_redo() ? session_.redo() : "nothing to redo"); }
+void App::go_to(int generation) { report(session_.go_to(generation), "Back at " + session_.label(generation) + " (a new generation branches)"); }
+void App::edit_candidates(std::span<const int> slots, std::span<const fx::EffectSettings> values, const std::string& what) {
+    report(session_.edit_candidates(slots, values, what), what + " changed (Ctrl+Z undoes it)");
+}
+void App::set_settings(const fx::EffectSettings& settings, const std::string& what) {
+    report(session_.set_settings(settings), what + " changed for all nine (Ctrl+Z undoes it)");
+}
 
 void App::zoom(int slot) {
-    zoom_slot = std::clamp(slot, 0, iec::kCandidates - 1);
-    zoom_reframe = true;
-    mode = Mode::Zoom;
+    zoom_slot_ = std::clamp(slot, 0, iec::kCandidates - 1);
+    zoom_view_.reframe();
+    mode_ = Mode::Zoom;
 }
-
-render::OrbitCamera App::zoom_home(float aspect) {
-    const std::string& key = candidates[zoom_slot].key;
-    if (zoom_home_cache_.key != key || std::abs(zoom_home_cache_.aspect - aspect) > 1e-3f) {
-        zoom_home_cache_.key = key;
-        zoom_home_cache_.aspect = aspect;
-        zoom_home_cache_.camera = render::auto_frame(session.candidate(zoom_slot).effect, kCandidateSeed, kFov,
-                                                     std::clamp(aspect, 0.2f, 5.0f));
-    }
-    return zoom_home_cache_.camera;
-}
-void App::unzoom() { mode = Mode::Grid; }
-
-void App::restart_all() { candidates.restart(); }
+void App::unzoom() { mode_ = Mode::Grid; }
+void App::restart_all() { candidates_.restart(); }
+void App::set_paused(bool paused) { paused_ = paused; }
+void App::step_once() { step_once_ = true; }
+void App::set_playback_speed(float speed) { playback_speed_ = std::clamp(speed, 0.1f, 3.0f); }
+void App::set_help(bool shown) { show_help_ = shown; }
+void App::set_preferences(const Preferences& prefs) { prefs_ = prefs; }
+void App::set_adaptive_quality(bool on) { frame_rate_.adaptive = on; }
 
 int App::target_slot() const {
-    if (mode == Mode::Zoom) return zoom_slot;
-    const auto sel = session.selection();
+    if (mode_ == Mode::Zoom) return zoom_slot_;
+    const auto sel = session_.selection();
     return sel.empty() ? -1 : sel.front();
 }
 
 void App::cancel_export() {
-    if (export_job) export_job->cancel();
+    if (export_job_) export_job_->cancel();
 }
 
 void App::poll_export() {
-    if (!export_job || !export_job->finished()) return;
-    const exports::Result& r = export_job->result();
-    const std::string path = export_job->request().output.string();
-    ++last_export.count;
-    last_export.path = path;
-    last_export.frames_during = frame - export_started_frame_;
+    if (!export_job_ || !export_job_->finished()) return;
+    const exports::Result& r = export_job_->result();
+    const std::string path = export_job_->request().output.string();
+    ++last_export_.count;
+    last_export_.path = path;
+    last_export_.frames_during = frame_ - export_started_frame_;
     if (r.cancelled) {
-        last_export.outcome = "cancelled";
+        last_export_.outcome = "cancelled";
         info("Export cancelled; nothing was written");
     } else if (!r.error.empty()) {
-        last_export.outcome = "failed";
+        last_export_.outcome = "failed";
         error("export failed: " + r.error);
     } else {
-        last_export.outcome = "written";
-        const auto kind = export_job->request().kind;
+        last_export_.outcome = "written";
+        const auto kind = export_job_->request().kind;
         info("Exported " + path + (kind == exports::Kind::Flipbook ? " and " + exports::sidecar_path(path).filename().string() : ""));
     }
     if (r.ok() && !r.warnings.empty()) error(r.warnings.front());  // e.g. a texture fell back to the glow
-    export_job.reset();
+    export_job_.reset();
 }
 
 // --- the frame ---------------------------------------------------------------------------------
@@ -310,16 +293,17 @@ void App::frame_ui() {
                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollWithMouse |
                      ImGuiWindowFlags_NoBackground);  // the clear colour is its background: one layer less to fill
     ImGui::PopStyleVar(2);
-    field_rects.clear();
-    toolbar.Draw(*this);
+    probe_.begin_frame();
+    toolbar_.Draw(session_, view(), *this, dialogs_, probe_);
 
     const float side = std::clamp(vp->WorkSize.x * 0.27f, 280.0f, 380.0f);
     const float status_h = ImGui::GetFrameHeightWithSpacing();
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     ImGui::BeginChild("##stage", ImVec2(avail.x - side - ImGui::GetStyle().ItemSpacing.x, avail.y - status_h), false,
                       ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoBackground);
-    if (mode == Mode::Grid) main_screen.Draw(*this);
-    else zoom_view.Draw(*this);
+    Stage stage{candidates_, *renderer_, input_.clicks()};
+    if (mode_ == Mode::Grid) main_screen_.Draw(session_, view(), stage, *this, probe_);
+    else zoom_view_.Draw(session_, view(), stage, *this, probe_);
     ImGui::EndChild();
     ImGui::SameLine();
     // The side panel: its tabs stay in place, the content under them scrolls.
@@ -328,41 +312,41 @@ void App::frame_ui() {
     if (ImGui::BeginTabBar("##tabs")) {
         auto tab = [&](const char* name, const char* help, auto&& draw) {
             const bool open = ImGui::BeginTabItem(name);
-            tab_rects[name] = last_item_rect();
+            probe_.rect(std::string("tabs/") + name, last_item_rect());
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", help);
             if (!open) return;
-            side_tab = name;
+            side_tab_ = name;
             ImGui::BeginChild("##tab_content", ImVec2(0, 0), false);
             draw();
             ImGui::EndChild();
             ImGui::EndTabItem();
         };
-        tab("Effect", "The selected candidate's settings, and those shared by all nine", [&] { settings_panel.Draw(*this); });
-        tab("Evolve", "How offspring are made from the candidates you pick", [&] { settings_panel.DrawEvolution(*this); });
-        tab("History", "Every generation so far, as a tree: click one to go back to it", [&] { history_panel.Draw(*this); });
-        tab("Stars", "Your favourite candidates: name them, go back to them", [&] { favourites_panel.Draw(*this); });
+        tab("Effect", "The selected candidate's settings, and those shared by all nine",
+            [&] { settings_panel_.Draw(session_, view(), *this, probe_); });
+        tab("Evolve", "How offspring are made from the candidates you pick", [&] { settings_panel_.DrawEvolution(session_, *this); });
+        tab("History", "Every generation so far, as a tree: click one to go back to it", [&] { history_panel_.Draw(session_, *this); });
+        tab("Stars", "Your favourite candidates: name them, go back to them", [&] { favourites_panel_.Draw(session_, *this, probe_); });
         ImGui::EndTabBar();
     }
     ImGui::EndChild();
 
     // Status bar.
     const double now = glfwGetTime();
-    const bool show_status = !status.text.empty() && now < status.until;
-    if (export_job) toolbar.DrawExportProgress(*this);  // and the status message after it
-    if (export_job && show_status) ImGui::SameLine();
+    const bool show_status = !status_.text.empty() && now < status_.until;
+    if (export_job_) dialogs_.DrawExportProgress(view(), *this, probe_);  // and the status message after it
+    if (export_job_ && show_status) ImGui::SameLine();
     if (show_status) {
-        ImGui::TextColored(status.error ? kColourError : kColourInfo, "%s", status.text.c_str());
-    } else if (!export_job) {
-        ImGui::TextDisabled("%s  |  %zu particles  |  %.0f fps  |  F1 help", session.label(session.current()).c_str(),
-                            candidates.particle_count(), fps);
+        ImGui::TextColored(status_.error ? kColourError : kColourInfo, "%s", status_.text.c_str());
+    } else if (!export_job_) {
+        ImGui::TextDisabled("%s  |  %zu particles  |  %.0f fps  |  F1 help", session_.label(session_.current()).c_str(),
+                            candidates_.particle_count(), fps_);
     }
-    toolbar.DrawDialogs(*this);
-    help_overlay.Draw(*this);
+    dialogs_.Draw(session_, view(), *this, probe_);
+    help_overlay_.Draw(view(), *this, probe_);
     ImGui::End();
     handle_keys();
-    clicks.clear();
+    input_.clicks().clear();
 }
-
 void App::draw_imgui_frame() {
     ImGui::Render();
     int w = 0, h = 0;
@@ -377,46 +361,39 @@ void App::draw_imgui_frame() {
 int App::run() {
     double last = glfwGetTime();
     // --bench-frames: frames drawn before the timed ones (the nine built, the level settled).
-    const uint64_t bench_warmup = options.bench_frames > 0 ? 90 : 0;
+    const uint64_t bench_warmup = options_.bench_frames > 0 ? 90 : 0;
     while (!glfwWindowShouldClose(window_)) {
-        AppCallbacks::flush(*this);
-        prev_poll_time_ = poll_time_;
-        poll_time_ = glfwGetTime();
-        glfwPollEvents();
-        click_queue_.swap(clicks);
-        click_queue_.clear();
+        input_.poll();
         const double now = glfwGetTime();
         const double dt = std::min(now - last, 0.1);
-        if (frame > 0) frame_rate.add(now - last, now);
-        if (frame == bench_warmup) frame_rate.clear_history();
+        if (frame_ > 0) frame_rate_.add(now - last, now);
+        if (frame_ == bench_warmup) frame_rate_.clear_history();
         last = now;
-        fps = frame_rate.fps();
+        fps_ = frame_rate_.fps();
 
         sync_candidates();
         poll_export();
-        if (!paused) {
-            candidates.step(dt * playback_speed);
-        } else if (step_once) {
-            candidates.step_fixed();
+        if (!paused_) {
+            candidates_.step(dt * playback_speed_);
+        } else if (step_once_) {
+            candidates_.step_fixed();
         }
-        step_once = false;
+        step_once_ = false;
 
-        AppCallbacks::deliver_held(*this);
+        input_.deliver_held();
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
         frame_ui();
         // A field about to take the keyboard gets what is typed meanwhile, in order.
-        if (typing.pending() || toolbar.text_pending) hold_typing();
-        else release_typing();
-        hold_for_shortcut_ = false;
+        input_.end_frame(settings_panel_.typing.pending() || dialogs_.text_pending);
         draw_imgui_frame();
 
-        ++frame;
-        const bool bench_done = options.bench_frames > 0 && frame >= bench_warmup + uint64_t(options.bench_frames) + 1;
-        const bool last_frame = (options.frames > 0 && frame >= static_cast<uint64_t>(options.frames)) ||
+        ++frame_;
+        const bool bench_done = options_.bench_frames > 0 && frame_ >= bench_warmup + uint64_t(options_.bench_frames) + 1;
+        const bool last_frame = (options_.frames > 0 && frame_ >= static_cast<uint64_t>(options_.frames)) ||
                                 glfwWindowShouldClose(window_) || bench_done;
-        if (!options.test_capture.empty()) {
+        if (!options_.test_capture.empty()) {
             if (capture_requested_) {
                 char name[32];
                 std::snprintf(name, sizeof name, "capture-%03d", ++capture_count_);
@@ -426,25 +403,24 @@ int App::run() {
         }
         capture_requested_ = false;
         glfwSwapBuffers(window_);
-        autosave();
+        if (std::string e = disk_->tick(session_); !e.empty()) error(e);
         save_prefs_if_changed();
         set_title();
-        if (!options.test_capture.empty()) write_test_state();
+        if (!options_.test_capture.empty()) write_test_state();
         if (last_frame) break;
     }
-    if (options.bench_frames > 0) print_bench();
-    if (export_job) {  // closing the editor cancels the export (one already writing completes)
-        export_job->cancel();
-        export_job->wait();
-        const exports::Result& r = export_job->result();
-        const std::string path = export_job->request().output.string();
+    if (options_.bench_frames > 0) print_bench();
+    if (export_job_) {  // closing the editor cancels the export (one already writing completes)
+        export_job_->cancel();
+        export_job_->wait();
+        const exports::Result& r = export_job_->result();
+        const std::string path = export_job_->request().output.string();
         if (r.cancelled) std::fprintf(stderr, "neatfx: the export to %s was cancelled: the editor closed\n", path.c_str());
         else if (!r.error.empty()) std::fprintf(stderr, "neatfx: export failed: %s\n", r.error.c_str());
-        export_job.reset();
+        export_job_.reset();
     }
-    autosave(/*at_exit=*/true);
-    save_writer_.flush();
-    if (std::string e = save_writer_.take_error(); !e.empty()) {
+    disk_->tick(session_, /*at_exit=*/true);
+    if (std::string e = disk_->finish(); !e.empty()) {
         std::fprintf(stderr, "neatfx: the session could not be saved: %s\n", e.c_str());
         return 1;
     }
@@ -453,38 +429,39 @@ int App::run() {
 
 render::RenderStyle App::view_style() const {
     render::RenderStyle st;
-    st.intensity = prefs.glow;
-    st.ground_grid = prefs.ground_grid;
-    st.grid_spacing = prefs.grid_spacing;
-    st.tone_map = frame_rate.level() < 1;
+    st.intensity = prefs_.glow;
+    st.ground_grid = prefs_.ground_grid;
+    st.grid_spacing = prefs_.grid_spacing;
+    st.tone_map = frame_rate_.level() < 1;
     return st;
 }
 
 void App::save_prefs_if_changed() {
-    if (options.quality < 0) prefs.adaptive_quality = frame_rate.adaptive;
-    if (prefs == saved_prefs_ || ImGui::IsAnyItemActive()) return;
-    if (const std::string e = save_preferences(prefs_path, prefs); !e.empty()) error("preferences: " + e);
-    saved_prefs_ = prefs;  // a failing disk is reported once per change, not every frame
+    if (options_.quality < 0) prefs_.adaptive_quality = frame_rate_.adaptive;
+    if (prefs_ == saved_prefs_ || ImGui::IsAnyItemActive()) return;
+    if (const std::string e = save_preferences(prefs_path_, prefs_); !e.empty()) error("preferences: " + e);
+    saved_prefs_ = prefs_;  // a failing disk is reported once per change, not every frame
 }
 
 void App::print_bench() const {
-    const FrameStats st = frame_stats(frame_rate.history());
+    const FrameStats st = frame_stats(frame_rate_.history());
     const char* gl_renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     int w = 0, h = 0;
     glfwGetWindowSize(window_, &w, &h);
-    const Rect& c = cell_image_rects[0];
-    if (options.bench_json) {
+    const Rect* cell = probe_.find("cell_images/0");
+    const Rect c = cell != nullptr ? *cell : Rect{};
+    if (options_.bench_json) {
         std::printf("{\"frames\": %zu, \"mean_ms\": %.2f, \"median_ms\": %.2f, \"p95_ms\": %.2f, \"max_ms\": %.2f, "
                     "\"fps\": %.1f, \"quality_level\": %d, \"quality\": \"%s\", \"adaptive\": %s, "
                     "\"window\": [%d, %d], \"cell\": [%d, %d], \"particles\": %zu, \"renderer\": \"%s\"}\n",
-                    st.frames, st.mean_ms, st.median_ms, st.p95_ms, st.max_ms, st.fps, frame_rate.level(),
-                    quality_name(frame_rate.level()), frame_rate.adaptive ? "true" : "false", w, h, int(c.w), int(c.h),
-                    candidates.particle_count(), gl_renderer != nullptr ? gl_renderer : "?");
+                    st.frames, st.mean_ms, st.median_ms, st.p95_ms, st.max_ms, st.fps, frame_rate_.level(),
+                    quality_name(frame_rate_.level()), frame_rate_.adaptive ? "true" : "false", w, h, int(c.w), int(c.h),
+                    candidates_.particle_count(), gl_renderer != nullptr ? gl_renderer : "?");
     } else {
         std::printf("%zu frames: mean %.2f ms, median %.2f ms, p95 %.2f ms (%.1f fps), quality %s, window %dx%d, "
                     "cells %dx%d, %zu particles, %s\n",
-                    st.frames, st.mean_ms, st.median_ms, st.p95_ms, st.fps, quality_name(frame_rate.level()), w, h,
-                    int(c.w), int(c.h), candidates.particle_count(), gl_renderer != nullptr ? gl_renderer : "?");
+                    st.frames, st.mean_ms, st.median_ms, st.p95_ms, st.fps, quality_name(frame_rate_.level()), w, h,
+                    int(c.w), int(c.h), candidates_.particle_count(), gl_renderer != nullptr ? gl_renderer : "?");
     }
 }
 

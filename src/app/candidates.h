@@ -10,10 +10,12 @@
 #include <span>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
 #include "app/gl_target.h"
+#include "app/input.h"
 #include "fx/system.h"
 #include "iec/session.h"
 #include "net/thread_pool.h"
@@ -78,6 +80,14 @@ public:
 private:
     net::ThreadPool* pool_;
     std::array<CandidateView, iec::kCandidates> views_;
+};
+
+/// What the grid and the zoom view draw with: the live candidates, the renderer and this
+/// frame's mouse presses.
+struct Stage {
+    Candidates& candidates;
+    render::Renderer& renderer;
+    std::vector<Click>& clicks;
 };
 
 }  // namespace neatfx::app

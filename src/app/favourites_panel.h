@@ -6,14 +6,15 @@
 #include <string>
 #include <utility>
 
-namespace neatfx::app {
+#include "app/actions.h"
+#include "app/probe.h"
 
-class App;
+namespace neatfx::app {
 
 struct FavouritesPanel {
     /// Names being typed, by (generation, slot); committed when the field is left or on Enter.
     std::map<std::pair<int, int>, std::string> drafts;
-    void Draw(App& app);
+    void Draw(const iec::Session& session, Actions& act, Probe& probe);
 };
 
 }  // namespace neatfx::app

@@ -7,19 +7,18 @@
 
 #include <imgui.h>
 
-#include "app/app.h"
 #include "app/style.h"
 
 namespace neatfx::app {
 
-void HistoryPanel::Draw(App& app) {
-    const auto entries = app.session.history_list();
-    ImGui::BeginDisabled(!app.session.can_undo());
-    if (ImGui::Button("Undo")) app.undo();
+void HistoryPanel::Draw(const iec::Session& session, Actions& act) {
+    const auto entries = session.history_list();
+    ImGui::BeginDisabled(!session.can_undo());
+    if (ImGui::Button("Undo")) act.undo();
     ImGui::EndDisabled();
     ImGui::SameLine();
-    ImGui::BeginDisabled(!app.session.can_redo());
-    if (ImGui::Button("Redo")) app.redo();
+    ImGui::BeginDisabled(!session.can_redo());
+    if (ImGui::Button("Redo")) act.redo();
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::TextDisabled("%zu generations", entries.size());
@@ -39,22 +38,22 @@ void HistoryPanel::Draw(App& app) {
     }
 
     ImGui::BeginChild("##generations", ImVec2(0, 0), false);
-    const bool jump = follow_current && last_current != app.session.current();
-    last_current = app.session.current();
+    const bool jump = follow_current && last_current != session.current();
+    last_current = session.current();
     for (const auto& e : entries) {
         const auto i = static_cast<size_t>(e.index);
         const float indent = 14.0f * static_cast<float>(std::min(level[i], 12));
         if (indent > 0) ImGui::Indent(indent);
-        const iec::Generation& g = app.session.generation(e.index);
+        const iec::Generation& g = session.generation(e.index);
         std::string row = e.label;
         if (!g.selection.empty()) row += "  [" + std::to_string(g.selection.size()) + " selected]";
         int stars = 0;
-        for (const iec::Favourite& f : app.session.favourites()) stars += f.generation == e.index ? 1 : 0;
+        for (const iec::Favourite& f : session.favourites()) stars += f.generation == e.index ? 1 : 0;
         if (stars > 0) row += "  (" + std::to_string(stars) + (stars == 1 ? " star)" : " stars)");
         if (children[i] > 1) row += "  (" + std::to_string(children[i]) + " branches)";
         row += "##gen" + std::to_string(e.index);
         if (e.current) ImGui::PushStyleColor(ImGuiCol_Text, kColourAccent);
-        if (ImGui::Selectable(row.c_str(), e.current) && !e.current) app.go_to(e.index);
+        if (ImGui::Selectable(row.c_str(), e.current) && !e.current) act.go_to(e.index);
         if (e.current) {
             ImGui::PopStyleColor();
             if (jump) ImGui::SetScrollHereY(0.5f);

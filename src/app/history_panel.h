@@ -2,14 +2,14 @@
 // one highlighted; picking one goes to it (go_to), and a new generation from there branches.
 #pragma once
 
-namespace neatfx::app {
+#include "app/actions.h"
 
-class App;
+namespace neatfx::app {
 
 struct HistoryPanel {
     bool follow_current = true;  ///< scroll to the current generation when it changes
     int last_current = -1;
-    void Draw(App& app);
+    void Draw(const iec::Session& session, Actions& act);
 };
 
 }  // namespace neatfx::app

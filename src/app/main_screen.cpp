@@ -7,7 +7,6 @@
 
 #include <imgui.h>
 
-#include "app/app.h"
 #include "app/style.h"
 #include "app/words.h"
 #include "fx/layout.h"
@@ -21,13 +20,13 @@ constexpr float kStarRadius = 9.0f;
 
 ImU32 col(const ImVec4& c, float alpha = 1.0f) { return ImGui::GetColorU32(ImVec4(c.x, c.y, c.z, c.w * alpha)); }
 
-bool inside(const App::Click& c, ImVec2 a, ImVec2 b) { return c.x >= a.x && c.x < b.x && c.y >= a.y && c.y < b.y; }
+bool inside(const Click& c, ImVec2 a, ImVec2 b) { return c.x >= a.x && c.x < b.x && c.y >= a.y && c.y < b.y; }
 
 float text_width(const std::string& s) { return ImGui::CalcTextSize(s.c_str()).x; }
 
 /// The caption's hover text: every detail in words.
-std::string caption_details(const App& app, int slot) {
-    const fx::Effect& e = app.session.candidate(slot).effect.get();
+std::string caption_details(const iec::Session& session, int slot) {
+    const fx::Effect& e = session.candidate(slot).effect.get();
     const neat::Activation a = e.genome.hidden_activation;
     std::string t = "Candidate " + std::to_string(slot + 1) + "\n";
     t += "Function: " + spaced(neat::activation_name(a)) + " (" + std::string(activation_look(a)) + ")";
@@ -40,16 +39,15 @@ std::string caption_details(const App& app, int slot) {
     return t;
 }
 
-void draw_hint(App& app, MainScreen& screen, ImVec2 origin, ImVec2 avail) {
-    screen.hint.clear();
-    if (app.prefs.hint_done || app.mode != Mode::Grid) return;
-    screen.hint = app.session.selection().empty()
+void draw_hint(const iec::Session& session, const View& view, Probe& probe, ImVec2 origin, ImVec2 avail) {
+    if (view.prefs->hint_done || view.mode != Mode::Grid) return;
+    const std::string hint = session.selection().empty()
                       ? "Click the effect you like, then press N"
                       : "Now press N (or New generation) for nine variations of it";
-    const char* more = app.session.selection().empty() ? "Ctrl-click several to cross them.  F1: every key."
+    const char* more = session.selection().empty() ? "Ctrl-click several to cross them.  F1: every key."
                                                        : "Pick again any time; Ctrl+Z goes back.";
     ImGui::PushFont(bold_font());
-    const ImVec2 ts = ImGui::CalcTextSize(screen.hint.c_str());
+    const ImVec2 ts = ImGui::CalcTextSize(hint.c_str());
     ImGui::PopFont();
     const ImVec2 ms = ImGui::CalcTextSize(more);
     const float w = std::max(ts.x, ms.x) + 36.0f, h = ts.y + ms.y + 26.0f;
@@ -59,15 +57,16 @@ void draw_hint(App& app, MainScreen& screen, ImVec2 origin, ImVec2 avail) {
     dl->AddRectFilled(p0, p1, IM_COL32(12, 14, 22, 225), 8.0f);
     dl->AddRect(p0, p1, col(kColourAccent, 0.9f), 8.0f, 0, 2.0f);
     ImGui::PushFont(bold_font());
-    dl->AddText(ImVec2(c.x - ts.x * 0.5f, p0.y + 9.0f), col(kColourAccent), screen.hint.c_str());
+    dl->AddText(ImVec2(c.x - ts.x * 0.5f, p0.y + 9.0f), col(kColourAccent), hint.c_str());
     ImGui::PopFont();
     dl->AddText(ImVec2(c.x - ms.x * 0.5f, p0.y + 15.0f + ts.y), col(kColourCaption, 0.9f), more);
-    app.hint_rect = {p0.x, p0.y, w, h};
+    probe.value("hint", hint);
+    probe.rect("hint_box", {p0.x, p0.y, w, h});
 }
 
 }  // namespace
 
-void MainScreen::Draw(App& app) {
+void MainScreen::Draw(const iec::Session& session, const View& view, Stage& stage, Actions& act, Probe& probe) {
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float line = ImGui::GetTextLineHeight();
@@ -78,19 +77,18 @@ void MainScreen::Draw(App& app) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const bool hovered_window = ImGui::IsWindowHovered() && !ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId);
     const ImVec2 mouse = ImGui::GetMousePos();
-    const render::RenderStyle style = app.view_style();
 
     for (int slot = 0; slot < iec::kCandidates; ++slot) {
         const int row = slot / 3, column = slot % 3;
         const ImVec2 p0(origin.x + static_cast<float>(column) * (cell_w + kGap), origin.y + static_cast<float>(row) * (cell_h + kGap));
         const ImVec2 p1(p0.x + cell_w, p0.y + cell_h);
         const ImVec2 img1(p1.x, p0.y + image_h);
-        app.cell_rects[slot] = {p0.x, p0.y, cell_w, cell_h};
-        app.cell_image_rects[slot] = {p0.x, p0.y, cell_w, image_h};
+        probe.rect("cells/" + std::to_string(slot), {p0.x, p0.y, cell_w, cell_h});
+        probe.rect("cell_images/" + std::to_string(slot), {p0.x, p0.y, cell_w, image_h});
 
         // The live effect, rendered into its own texture at the cell's pixel size.
-        const unsigned tex = app.candidates.render(slot, static_cast<int>(cell_w), static_cast<int>(image_h),
-                                                   app.prefs.background, style, *app.renderer);
+        const unsigned tex = stage.candidates.render(slot, static_cast<int>(cell_w), static_cast<int>(image_h),
+                                                     view.prefs->background, view.style, stage.renderer);
         // The caption strip only: the picture covers the rest (a software renderer fills every layer).
         dl->AddRectFilled(ImVec2(p0.x, img1.y), p1, ImGui::GetColorU32(ImVec4(0.045f, 0.045f, 0.06f, 1.0f)), 6.0f,
                           ImDrawFlags_RoundCornersBottom);
@@ -98,18 +96,17 @@ void MainScreen::Draw(App& app) {
             dl->AddImageRounded(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(tex)), p0, img1, ImVec2(0, 1), ImVec2(1, 0),
                                 IM_COL32_WHITE, 6.0f, ImDrawFlags_RoundCornersTop);
         }
-        const auto& view = app.candidates[slot];
-        if (!view.error.empty()) {
+        if (!stage.candidates[slot].error.empty()) {
             dl->AddText(ImVec2(p0.x + 10, p0.y + 10), col(kColourError), "cannot run this candidate");
         }
 
         // Caption (paper Fig. 4a) in words: function, spawn shape; what the network sees.
-        const fx::Effect& e = app.session.candidate(slot).effect.get();
+        const fx::Effect& e = session.candidate(slot).effect.get();
         const float tx = p0.x + 10.0f, ty = img1.y + 5.0f, room = cell_w - 20.0f;
-        const std::string act = spaced(neat::activation_name(e.genome.hidden_activation));
+        const std::string function = spaced(neat::activation_name(e.genome.hidden_activation));
         ImGui::PushFont(bold_font());
-        dl->AddText(ImVec2(tx, ty), col(kColourActivation), act.c_str());
-        const float aw = ImGui::CalcTextSize(act.c_str()).x;
+        dl->AddText(ImVec2(tx, ty), col(kColourActivation), function.c_str());
+        const float aw = ImGui::CalcTextSize(function.c_str()).x;
         ImGui::PopFont();
         const std::string rest = fit_text("  " + std::string(activation_look(e.genome.hidden_activation)) + "  |  " +
                                               spaced(fx::shape_name(e.settings.shape)),
@@ -118,18 +115,18 @@ void MainScreen::Draw(App& app) {
         const std::string sees = fit_text("sees " + inputs_phrase(fx::effect_layout(e)), room, text_width);
         dl->AddText(ImVec2(tx, ty + line + 2.0f), col(kColourCaption, 0.75f), sees.c_str());
         if (hovered_window && mouse.x >= p0.x && mouse.x < p1.x && mouse.y >= img1.y && mouse.y < p1.y)
-            ImGui::SetTooltip("%s", caption_details(app, slot).c_str());
+            ImGui::SetTooltip("%s", caption_details(session, slot).c_str());
 
         // Slot number, star, selection and hover.
         const std::string number = std::to_string(slot + 1);
         dl->AddText(ImVec2(p0.x + 8, p0.y + 6), col(ImVec4(1, 1, 1, 0.35f)), number.c_str());
-        const auto sel = app.session.selection();
+        const auto sel = session.selection();
         const auto it = std::find(sel.begin(), sel.end(), slot);
         const bool hovered = hovered_window && mouse.x >= p0.x && mouse.x < p1.x && mouse.y >= p0.y && mouse.y < p1.y;
         const ImVec2 star_c(p1.x - kStarRadius - 8.0f, p0.y + kStarRadius + 7.0f);
         const ImVec2 star0(star_c.x - kStarRadius - 4, star_c.y - kStarRadius - 4), star1(star_c.x + kStarRadius + 4, star_c.y + kStarRadius + 4);
-        const bool starred = app.session.favourite(app.session.current(), slot) != nullptr;
-        app.star_rects[slot] = {star0.x, star0.y, star1.x - star0.x, star1.y - star0.y};
+        const bool starred = session.favourite(session.current(), slot) != nullptr;
+        probe.rect("star_buttons/" + std::to_string(slot), {star0.x, star0.y, star1.x - star0.x, star1.y - star0.y});
         const bool star_hot = hovered && mouse.x >= star0.x && mouse.x < star1.x && mouse.y >= star0.y && mouse.y < star1.y;
         if (starred || hovered) {
             draw_star(dl, star_c, kStarRadius, starred ? col(kColourStar) : col(ImVec4(1, 1, 1, star_hot ? 0.9f : 0.45f)), starred);
@@ -150,15 +147,15 @@ void MainScreen::Draw(App& app) {
 
         // Input: the callback queue, so a quick click or double click is never lost.
         if (hovered_window) {
-            for (const App::Click& c : app.clicks) {
+            for (const Click& c : stage.clicks) {
                 if (c.button != 0 || !inside(c, p0, p1)) continue;
-                if (inside(c, star0, star1)) app.toggle_star(slot);
-                else if (c.double_click) app.zoom(slot);
-                else app.select(slot, c.ctrl || c.shift);
+                if (inside(c, star0, star1)) act.toggle_star(slot);
+                else if (c.double_click) act.zoom(slot);
+                else act.select(slot, c.ctrl || c.shift);
             }
         }
     }
-    draw_hint(app, *this, origin, avail);
+    draw_hint(session, view, probe, origin, avail);
     ImGui::Dummy(avail);
 }
 

@@ -5,16 +5,14 @@
 // designer's first new generation a hint over the grid says what to do.
 #pragma once
 
-#include <string>
+#include "app/actions.h"
+#include "app/candidates.h"
+#include "app/probe.h"
 
 namespace neatfx::app {
 
-class App;
-
 struct MainScreen {
-    void Draw(App& app);
-    /// The first-run hint shown this frame ("" when none), for --test-capture.
-    std::string hint;
+    void Draw(const iec::Session& session, const View& view, Stage& stage, Actions& act, Probe& probe);
 };
 
 }  // namespace neatfx::app

@@ -10,7 +10,7 @@
 
 namespace neatfx::app {
 
-/// Which field is being typed into (one at a time); the app owns it.
+/// Which field is being typed into (one at a time); the settings panel owns it.
 struct NumberTyping {
     ImGuiID id = 0;            ///< the field in text mode, 0 when none
     bool focus = false;        ///< give it the keyboard on its next frame

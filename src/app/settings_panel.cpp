@@ -7,7 +7,6 @@
 
 #include <imgui.h>
 
-#include "app/app.h"
 #include "app/number_field.h"
 #include "app/settings_edit.h"
 #include "app/style.h"
@@ -53,7 +52,7 @@ struct FieldEdit {
 };
 
 /// One schema field as its control.
-FieldEdit field_widget(App& app, const fx::SettingField& f, fx::EffectSettings& s, bool gene) {
+FieldEdit field_widget(NumberTyping& typing, Probe& probe, const fx::SettingField& f, fx::EffectSettings& s, bool gene) {
     const std::string label(f.label);
     FieldEdit e;
     switch (f.type) {
@@ -61,7 +60,7 @@ FieldEdit field_widget(App& app, const fx::SettingField& f, fx::EffectSettings& 
         case fx::FieldType::Number: {
             double v = fx::field_value(s, f);
             const std::string format(f.format.empty() ? "%.3f" : f.format);
-            const NumberResult r = number_field(app.typing, label.c_str(), v, f.lo, std::min(f.hi, 2e9), f.ui_step,
+            const NumberResult r = number_field(typing, label.c_str(), v, f.lo, std::min(f.hi, 2e9), f.ui_step,
                                                 format.c_str(), f.type == fx::FieldType::Count);
             if (r.changed) fx::set_field_value(s, f, v);
             e.done = r.done;
@@ -90,7 +89,7 @@ FieldEdit field_widget(App& app, const fx::SettingField& f, fx::EffectSettings& 
             break;
         }
     }
-    app.field_rects[std::string(f.key)] = last_item_rect();
+    probe.rect("fields/" + std::string(f.key), last_item_rect());
     tip(field_tip(f, gene));
     return e;
 }
@@ -112,34 +111,34 @@ std::string field_names(const std::vector<const fx::SettingField*>& fields) {
 
 }  // namespace
 
-std::vector<int> SettingsPanel::targets(const App& app) const {
+std::vector<int> SettingsPanel::targets(const iec::Session& session, const View& view) const {
     if (all_nine) return {0, 1, 2, 3, 4, 5, 6, 7, 8};
-    if (app.mode == Mode::Zoom) return {app.zoom_slot};
-    const auto sel = app.session.selection();
+    if (view.mode == Mode::Zoom) return {view.zoom_slot};
+    const auto sel = session.selection();
     return {sel.begin(), sel.end()};
 }
 
-void SettingsPanel::ClassChoices(App& app, fx::EffectClass current) {
+void SettingsPanel::ClassChoices(Actions& act, Probe& probe, fx::EffectClass current) {
     for (int c = 0; c < fx::kEffectClassCount; ++c) {
         const auto cls = static_cast<fx::EffectClass>(c);
         const std::string name(fx::class_name(cls));
         const bool picked = ImGui::Selectable(name.c_str(), cls == current);
-        app.field_rects["class_" + name] = last_item_rect();
+        probe.rect("fields/class_" + name, last_item_rect());
         tip(std::string(class_help(cls)) + (cls == current ? "" : "\nPicking it resets the nine (Ctrl+Z goes back)."));
-        if (picked && cls != current) app.reset_as(cls);
+        if (picked && cls != current) act.reset_as(cls);
     }
 }
 
-void SettingsPanel::Draw(App& app) {
-    const std::vector<int> slots = targets(app);
-    const auto sel = app.session.selection();
-    const int shown = app.mode == Mode::Zoom ? app.zoom_slot : !sel.empty() ? sel.front() : 0;
-    const fx::Effect& shown_effect = app.session.candidate(shown).effect.get();
+void SettingsPanel::Draw(const iec::Session& session, const View& view, Actions& act, Probe& probe) {
+    const std::vector<int> slots = targets(session, view);
+    const auto sel = session.selection();
+    const int shown = view.mode == Mode::Zoom ? view.zoom_slot : !sel.empty() ? sel.front() : 0;
+    const fx::Effect& shown_effect = session.candidate(shown).effect.get();
     const fx::EffectClass cls = shown_effect.cls;
     // The drafts follow the session except while one of their controls is being edited.
-    if (!ImGui::IsAnyItemActive() && app.typing.id == 0) {
+    if (!ImGui::IsAnyItemActive() && typing.id == 0) {
         genes = shown_effect.settings;
-        fixed = app.session.settings();
+        fixed = session.settings();
     }
     const double now = ImGui::GetTime();
     if (now > note_until) note.clear();
@@ -147,10 +146,10 @@ void SettingsPanel::Draw(App& app) {
 
     // The class: another one is a reset in it.
     if (ImGui::BeginCombo("Effect class", std::string(fx::class_name(cls)).c_str())) {
-        ClassChoices(app, cls);
+        ClassChoices(act, probe, cls);
         ImGui::EndCombo();
     }
-    app.field_rects["class"] = last_item_rect();
+    probe.rect("fields/class", last_item_rect());
     tip(std::string(class_help(cls)) + "\nPick another class for nine new candidates of it (Ctrl+Z goes back).");
     ImGui::Spacing();
 
@@ -185,7 +184,7 @@ void SettingsPanel::Draw(App& app) {
                 headed = true;
                 ImGui::PushID(f.key.data(), f.key.data() + f.key.size());
                 ImGui::BeginDisabled(!enabled);
-                const FieldEdit e = field_widget(app, f, s, gene);
+                const FieldEdit e = field_widget(typing, probe, f, s, gene);
                 ImGui::EndDisabled();
                 ImGui::PopID();
                 if (e.done) done_key = std::string(f.key);
@@ -221,14 +220,14 @@ void SettingsPanel::Draw(App& app) {
             std::vector<fx::EffectSettings> values;
             std::string why;
             for (int slot : slots) {
-                const fx::Effect& e = app.session.candidate(slot).effect.get();
+                const fx::Effect& e = session.candidate(slot).effect.get();
                 fx::EffectSettings v = with_fields(e.settings, genes, fields);
                 if (const std::string n = make_valid(v, e.cls); !n.empty() && why.empty())
                     why = (slots.size() > 1 ? "Candidate " + std::to_string(slot + 1) + ": " : "") + n;
                 values.push_back(v);
             }
             const std::string what = field_names(fields) + (all_nine ? " of all nine" : " of " + slot_list(slots));
-            app.report(app.session.edit_candidates(slots, values, what), what + " changed (Ctrl+Z undoes it)");
+            act.edit_candidates(slots, values, what);
             if (!why.empty()) {
                 note = why;
                 note_key = gene_key;
@@ -237,22 +236,23 @@ void SettingsPanel::Draw(App& app) {
         }
     }
     if (!done_key.empty()) {
-        const auto fields = changed_fields(app.session.settings(), fixed, cls, false);
+        const auto fields = changed_fields(session.settings(), fixed, cls, false);
         if (!fields.empty()) {
-            fx::EffectSettings v = with_fields(app.session.settings(), fixed, fields);
+            fx::EffectSettings v = with_fields(session.settings(), fixed, fields);
             if (const std::string n = make_valid(v, cls); !n.empty()) {
                 note = n;
                 note_key = done_key;
                 note_until = now + kNoteSeconds;
             }
-            app.report(app.session.set_settings(v), field_names(fields) + " changed for all nine (Ctrl+Z undoes it)");
+            act.set_settings(v, field_names(fields));
         }
     }
     if (!note.empty()) last_note = note;
+    probe.value("settings_note", last_note);
 }
 
-void SettingsPanel::DrawEvolution(App& app) {
-    if (!ImGui::IsAnyItemActive()) evo_draft = app.session.evolution();
+void SettingsPanel::DrawEvolution(const iec::Session& session, Actions& act) {
+    if (!ImGui::IsAnyItemActive()) evo_draft = session.evolution();
     iec::EvolutionSettings& e = evo_draft;
     bool commit = false;
     auto released = [&] { commit |= ImGui::IsItemDeactivatedAfterEdit(); };
@@ -313,7 +313,7 @@ void SettingsPanel::DrawEvolution(App& app) {
         tip(std::string(activation_look(a)) + ": " + std::string(activation_help(a)));
     }
     ImGui::PopItemWidth();
-    if (commit) app.report(app.session.set_evolution(e));
+    if (commit) act.set_evolution(e);
 }
 
 }  // namespace neatfx::app

@@ -10,12 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "app/actions.h"
+#include "app/number_field.h"
+#include "app/probe.h"
 #include "fx/settings.h"
 #include "iec/session.h"
 
 namespace neatfx::app {
-
-class App;
 
 struct SettingsPanel {
     fx::EffectSettings genes;  ///< draft: the shown candidate's settings
@@ -25,14 +26,15 @@ struct SettingsPanel {
     std::string note, note_key;  ///< the last explanation and the field it belongs to
     std::string last_note;       ///< the last explanation, kept after it fades (tests)
     double note_until = 0.0;
-    void Draw(App& app);
-    void DrawEvolution(App& app);
+    NumberTyping typing;         ///< the number field being typed into (number_field.h)
+    void Draw(const iec::Session& session, const View& view, Actions& act, Probe& probe);
+    void DrawEvolution(const iec::Session& session, Actions& act);
     /// The candidates a gene edit changes now (slots, ascending for all nine, else in
     /// selection order); empty when nothing is selected and all_nine is off.
-    std::vector<int> targets(const App& app) const;
+    std::vector<int> targets(const iec::Session& session, const View& view) const;
     /// The four classes as selectables inside an open combo or menu, `current` marked; picking
-    /// another is App::reset_as. Their rectangles go to field_rects as "class_NAME".
-    static void ClassChoices(App& app, fx::EffectClass current);
+    /// another is Actions::reset_as. Their rectangles go to the probe as "fields/class_NAME".
+    static void ClassChoices(Actions& act, Probe& probe, fx::EffectClass current);
 };
 
 }  // namespace neatfx::app

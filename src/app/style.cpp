@@ -82,4 +82,9 @@ void apply_style() {
     c[ImGuiCol_Separator] = ImVec4(0.22f, 0.23f, 0.28f, 1.0f);
 }
 
+Rect last_item_rect() {
+    const ImVec2 lo = ImGui::GetItemRectMin(), size = ImGui::GetItemRectSize();
+    return {lo.x, lo.y, size.x, size.y};
+}
+
 }  // namespace neatfx::app

@@ -4,6 +4,8 @@
 
 #include <imgui.h>
 
+#include "app/probe.h"
+
 namespace neatfx::app {
 
 inline const ImVec4 kColourError{1.0f, 0.45f, 0.4f, 1.0f};
@@ -22,5 +24,8 @@ void apply_style();
 
 /// The bold font for headings (the default font when no bold one was found).
 ImFont* bold_font();
+
+/// The last ImGui item's rectangle, window pixels (for the test probe).
+Rect last_item_rect();
 
 }  // namespace neatfx::app

@@ -1,44 +1,23 @@
-// The toolbar (New generation, Reset, Undo, Redo, Save, Open, Export, Play/Pause, Step,
-// Restart, speed; then the steering row: change size, fine-tune, More like this, Surprise me), its path dialogs (an ImGui path field defaulting to the effects folder), the
-// export dialog (PNG, GIF, flipbook; the export runs in the background) with its progress bar
-// and Cancel button in the status bar, and the keyboard help overlay (F1 or ?).
+// The toolbar: New generation, Reset (and the class arrow), Undo, Redo, Save, Open, Export,
+// Play/Pause, Step, Restart, speed, Zoom, View, help; then the steering row: change size,
+// fine-tune, More like this, Surprise me. Its buttons open the dialogs (dialogs.h).
 #pragma once
 
-#include <string>
+#include "app/actions.h"
+#include "app/dialogs.h"
+#include "app/probe.h"
 
 namespace neatfx::app {
 
-class App;
+struct SettingsPanel;
 
 struct Toolbar {
-    bool open_save = false, open_open = false, open_export = false;  ///< popups to open next frame
-    bool text_pending = false;  ///< a dialog's path field is about to take the keyboard
-    std::string replace_asked;  ///< the existing file Save or Export asked once to replace
-    char save_path[1024] = "";
-    char save_name[256] = "";
-    char open_path[1024] = "";
-    char export_path[1024] = "";
-    int export_kind = 0;  ///< 0 PNG, 1 GIF, 2 flipbook
-    int export_size = 512;
-    int export_frames = 48;
-    float export_fps = 24.0f;
-    void Draw(App& app);
-    /// The second row: small / medium / large change, fine-tune, More like this, Surprise me.
-    void DrawSteering(App& app);
-    /// The View button's menu: floor grid, background, glow, shared camera, smoothness.
-    void DrawViewMenu(App& app);
-    /// The popups (called every frame, after the rest of the UI).
-    void DrawDialogs(App& app);
-    void RequestSave(App& app);
-    void RequestOpen(App& app);
-    void RequestExport(App& app);
-    /// The running export's phase, counts and progress bar, and its Cancel button (the start of
-    /// the status bar's line while an export runs).
-    void DrawExportProgress(App& app);
-};
+    void Draw(const iec::Session& session, const View& view, Actions& act, Dialogs& dialogs, Probe& probe);
 
-struct HelpOverlay {
-    void Draw(App& app);
+private:
+    void DrawSteering(const iec::Session& session, Actions& act);
+    /// The View button's menu: floor grid, background, glow, shared camera, smoothness.
+    void DrawViewMenu(const View& view, Actions& act);
 };
 
 }  // namespace neatfx::app

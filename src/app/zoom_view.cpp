@@ -10,11 +10,11 @@
 
 #include <imgui.h>
 
-#include "app/app.h"
 #include "app/network_graph.h"
 #include "app/style.h"
 #include "app/words.h"
 #include "neat/activation.h"
+#include "render/offscreen.h"
 
 namespace neatfx::app {
 
@@ -40,12 +40,11 @@ ImU32 node_colour(const GraphNode& n) {
 
 }  // namespace
 
-void DrawNetwork(App& app, int slot, float w, float h, bool show_disabled) {
-    const fx::CheckedEffect& effect = app.session.candidate(slot).effect;
+void DrawNetwork(const fx::CheckedEffect& effect, float w, float h, bool show_disabled, Probe& probe) {
     const GraphLayout g = layout_network(effect->genome, fx::effect_layout(effect.get()));
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     const ImVec2 p1(p0.x + w, p0.y + h);
-    app.graph_rect = {p0.x, p0.y, w, h};
+    probe.rect("graph", {p0.x, p0.y, w, h});
     ImGui::InvisibleButton("##network", ImVec2(std::max(w, 1.0f), std::max(h, 1.0f)));
     const bool hovered = ImGui::IsItemHovered();
     ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -171,21 +170,31 @@ void DrawNetwork(App& app, int slot, float w, float h, bool show_disabled) {
     }
 }
 
-void ZoomView::Draw(App& app) {
-    const int slot = app.zoom_slot;
-    const iec::Caption cap = app.session.caption(slot);
-    if (ImGui::Button("< Back (Esc)")) app.unzoom();
+render::OrbitCamera ZoomView::home(const iec::Session& session, const Candidates& candidates, int slot, float aspect) {
+    const std::string& key = candidates[slot].key;
+    if (home_.key != key || std::abs(home_.aspect - aspect) > 1e-3f) {
+        home_.key = key;
+        home_.aspect = aspect;
+        home_.camera = render::auto_frame(session.candidate(slot).effect, kCandidateSeed, kFov, std::clamp(aspect, 0.2f, 5.0f));
+    }
+    return home_.camera;
+}
+
+void ZoomView::Draw(const iec::Session& session, const View& view, Stage& stage, Actions& act, Probe& probe) {
+    const int slot = view.zoom_slot;
+    const iec::Caption cap = session.caption(slot);
+    if (ImGui::Button("< Back (Esc)")) act.unzoom();
     ImGui::SameLine();
     const bool reset_view = ImGui::Button("Reset view");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Back to the starting camera (or double-click the effect)");
     ImGui::SameLine();
-    const bool selected = app.session.is_selected(slot);
-    if (ImGui::Button(selected ? "Deselect" : "Select as parent")) app.select(slot, true);
+    const bool selected = session.is_selected(slot);
+    if (ImGui::Button(selected ? "Deselect" : "Select as parent")) act.select(slot, true);
     ImGui::SameLine();
     ImGui::Checkbox("Switched-off links", &show_disabled);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Also draw the links a mutation switched off (faint); they can come back in offspring");
     ImGui::SameLine();
-    const fx::Effect& shown_effect = app.session.candidate(slot).effect.get();
+    const fx::Effect& shown_effect = session.candidate(slot).effect.get();
     const std::string sees = "sees " + inputs_phrase(fx::effect_layout(shown_effect));
     ImGui::TextDisabled("  candidate %d  |  %s  |  %s", slot + 1, spaced(cap.shape).c_str(), sees.c_str());
 
@@ -196,14 +205,14 @@ void ZoomView::Draw(App& app) {
 
     // The effect, large: drag orbits, the wheel zooms.
     const ImVec2 e0 = ImGui::GetCursorScreenPos();
-    app.effect_rect = {e0.x, e0.y, effect_w, avail.y};
+    probe.rect("effect_view", {e0.x, e0.y, effect_w, avail.y});
     const float aspect = effect_w / std::max(avail.y, 1.0f);
-    if (app.zoom_reframe || reset_view) {
-        app.zoom_camera = app.zoom_home(aspect);
-        app.zoom_reframe = false;
+    if (reframe_ || reset_view) {
+        camera_ = home(session, stage.candidates, slot, aspect);
+        reframe_ = false;
     }
     ImGui::InvisibleButton("##effect", ImVec2(std::max(effect_w, 1.0f), std::max(avail.y, 1.0f)));
-    render::OrbitCamera& cam = app.zoom_camera;
+    render::OrbitCamera& cam = camera_;
     if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 1.0f)) {
         const ImVec2 d = ImGui::GetIO().MouseDelta;
         cam.yaw_deg -= d.x * 0.4f;
@@ -212,9 +221,9 @@ void ZoomView::Draw(App& app) {
     if (ImGui::IsItemHovered() && ImGui::GetIO().MouseWheel != 0.0f) {
         cam.distance = std::clamp(cam.distance * std::pow(0.88f, ImGui::GetIO().MouseWheel), 0.2f, 500.0f);
     }
-    if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) cam = app.zoom_home(aspect);
-    const unsigned tex = app.candidates.render(slot, static_cast<int>(effect_w), static_cast<int>(avail.y), app.prefs.background,
-                                               app.view_style(), *app.renderer, &app.zoom_target, &cam);
+    if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) cam = home(session, stage.candidates, slot, aspect);
+    const unsigned tex = stage.candidates.render(slot, static_cast<int>(effect_w), static_cast<int>(avail.y), view.prefs->background,
+                                                 view.style, stage.renderer, &target_, &cam);
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 e1(e0.x + effect_w, e0.y + avail.y);
     if (tex != 0) {
@@ -226,7 +235,7 @@ void ZoomView::Draw(App& app) {
                 "drag: orbit   wheel: zoom   double-click: reset view");
 
     ImGui::SameLine(0.0f, gap);
-    DrawNetwork(app, slot, net_w, avail.y, show_disabled);
+    DrawNetwork(session.candidate(slot).effect, net_w, avail.y, show_disabled, probe);
 }
 
 }  // namespace neatfx::app

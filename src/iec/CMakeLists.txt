@@ -6,6 +6,7 @@ add_library(neatfx_iec STATIC
   session_evolve.cpp
   session_file.cpp
   autosave.cpp
+  session_autosave.cpp
 )
 target_compile_options(neatfx_iec PRIVATE ${NEATFX_WARNINGS})
 target_link_libraries(neatfx_iec PUBLIC neatfx_core)

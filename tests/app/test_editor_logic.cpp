@@ -9,6 +9,7 @@
 
 #include "app/frame_rate.h"
 #include "app/preferences.h"
+#include "app/probe.h"
 #include "app/settings_edit.h"
 #include "app/words.h"
 #include "fx/layout.h"
@@ -191,6 +192,35 @@ TEST(FrameRate, SlowFramesLowerTheLevelAndAFixedLevelStays) {
     now = 0.0;
     for (int i = 0; i < 40; ++i) EXPECT_FALSE(fixed.add(0.1, now += 0.1));
     EXPECT_EQ(fixed.level(), 0);
+}
+
+}  // namespace
+}  // namespace neatfx::app
+
+namespace neatfx::app {
+namespace {
+
+TEST(Probe, IdsNestAtSlashesWithIndicesAsArraysAndAFrameForgetsTheLast) {
+    Probe p;
+    p.rect("cell_images/2", {1, 2, 3, 4});
+    p.rect("cell_images/0", {5, 6, 7, 8});
+    p.rect("fields/ttl_max", {0, 0, 10, 20});
+    p.value("export_dialog/path", "a.gif");
+    p.value("hint", "Click");
+    const nlohmann::json j = p.json();
+    EXPECT_EQ(j["cell_images"], nlohmann::json::parse("[[5, 6, 7, 8], null, [1, 2, 3, 4]]"));
+    EXPECT_EQ(j["fields"]["ttl_max"], nlohmann::json::parse("[0, 0, 10, 20]"));
+    EXPECT_EQ(j["export_dialog"]["path"], "a.gif");
+    EXPECT_EQ(j["hint"], "Click");
+    ASSERT_NE(p.find("fields/ttl_max"), nullptr);
+    EXPECT_EQ(p.find("fields/ttl_max")->h, 20.0f);
+    EXPECT_EQ(p.find("fields/other"), nullptr);
+    p.rect("a/1", {});
+    p.value("a/b", 3);  // clashes with the array: left out, never a throw
+    EXPECT_NO_THROW(p.json());
+    p.begin_frame();
+    EXPECT_EQ(p.json(), nlohmann::json::object());
+    EXPECT_EQ(p.find("fields/ttl_max"), nullptr);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@ add_executable(test_iec
   test_session_file.cpp
   test_session_evolve.cpp
   test_autosave.cpp
+  test_session_autosave.cpp
   test_session_marks.cpp
 )
 target_compile_options(test_iec PRIVATE ${NEATFX_WARNINGS})

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <set>
 #include <string>
 #include <unistd.h>
@@ -11,6 +13,14 @@
 #include "neat/genome.h"
 
 namespace neatfx::iec::testing {
+
+/// The whole file as bytes ("" when it cannot be read).
+inline std::string read_text(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
 
 /// A fresh folder under the system temp folder, unique per test name and process.
 inline std::filesystem::path temp_dir(const std::string& name) {

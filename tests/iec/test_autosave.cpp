@@ -12,12 +12,7 @@
 namespace neatfx::iec {
 namespace {
 
-std::string read_text(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using testing::read_text;
 
 TEST(AutosaveWriter, TheNewestTextIsOnDiskWhenTheWriterIsDestroyed) {
     const auto dir = testing::temp_dir("autosave_newest");

@@ -20,14 +20,9 @@
 namespace neatfx::iec {
 namespace {
 
-using nlohmann::json;
+using testing::read_text;
 
-std::string read_text(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using nlohmann::json;
 
 void write_text(const std::filesystem::path& p, const std::string& text) {
     std::ofstream(p, std::ios::binary) << text;

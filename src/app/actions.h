@@ -1,0 +1,89 @@
+// What a panel gets besides the session (read-only) and its own state: View, the editor's state
+// it reads this frame, and Actions, the one path every change of the editor goes through (App
+// implements it: each action's outcome shows in the status bar, the session autosaves at the end
+// of the frame). Dear ImGui's ExampleAppLog is the model: a panel owns its state, and Draw() gets
+// only what it draws.
+#pragma once
+
+#include <filesystem>
+#include <span>
+#include <string>
+
+#include "app/preferences.h"
+#include "export/background.h"
+#include "iec/session.h"
+#include "render/renderer.h"
+
+namespace neatfx::app {
+
+enum class Mode { Grid, Zoom };
+
+/// The editor's state a panel reads, besides the session (App fills it in each frame).
+struct View {
+    Mode mode = Mode::Grid;
+    int zoom_slot = 0;
+    int target_slot = -1;  ///< what Save, Export and F act on: the zoomed slot, else the first selected; -1
+    bool paused = false;
+    float playback_speed = 1.0f;  ///< animation speed, times real time
+    bool show_help = false;
+    const exports::BackgroundExport* export_job = nullptr;  ///< the running export, if any
+    double fps = 0.0;
+    int quality_level = 0;  ///< frame_rate.h's drawing level
+    bool adaptive_quality = true;
+    const Preferences* prefs = nullptr;  ///< never null while panels draw
+    std::filesystem::path effects_folder;  ///< where Save, Open and Export start
+    std::filesystem::path session_path;
+    render::RenderStyle style;  ///< how candidates are drawn now
+};
+
+class Actions {
+public:
+    // --- the session: each reports its outcome -----------------------------------------------
+    virtual void select(int slot, bool additive) = 0;
+    virtual void new_generation(iec::Steer steer) = 0;
+    /// The strength control's step (words.h: small, medium, large), for later generations.
+    virtual void set_change(double strength) = 0;
+    virtual void set_refine(bool on) = 0;
+    virtual void set_evolution(const iec::EvolutionSettings& evolution) = 0;
+    virtual void reset() = 0;
+    /// A reset in another class; one undo step.
+    virtual void reset_as(fx::EffectClass cls) = 0;
+    virtual void undo() = 0;
+    virtual void redo() = 0;
+    virtual void go_to(int generation) = 0;
+    /// Gene edits of some candidates (`values[k]` for `slots[k]`); `what` names them.
+    virtual void edit_candidates(std::span<const int> slots, std::span<const fx::EffectSettings> values,
+                                 const std::string& what) = 0;
+    /// The fields shared by all nine; `what` names them.
+    virtual void set_settings(const fx::EffectSettings& settings, const std::string& what) = 0;
+    /// Stars candidate `slot` of the generation on screen, or removes its star (-1: the target slot).
+    virtual void toggle_star(int slot) = 0;
+    virtual void rename_favourite(int generation, int slot, const std::string& name) = 0;
+    virtual void unstar(int generation, int slot) = 0;
+
+    // --- files ---------------------------------------------------------------------------------
+    /// A typed path is made full (preferences.h) and Save adds .neatfx.
+    virtual void save_effect(const std::filesystem::path& typed, const std::string& name) = 0;
+    virtual void open_effect(const std::filesystem::path& typed) = 0;
+    /// Starts exporting candidate `slot` in the background (one export at a time).
+    virtual void start_export(int slot, exports::Request request) = 0;
+    virtual void cancel_export() = 0;
+
+    // --- the view ------------------------------------------------------------------------------
+    virtual void zoom(int slot) = 0;
+    virtual void unzoom() = 0;
+    virtual void restart_all() = 0;
+    virtual void set_paused(bool paused) = 0;
+    virtual void step_once() = 0;
+    virtual void set_playback_speed(float speed) = 0;
+    virtual void set_help(bool shown) = 0;
+    virtual void set_preferences(const Preferences& prefs) = 0;
+    virtual void set_adaptive_quality(bool on) = 0;
+    /// A message in the status bar, as an error.
+    virtual void error(const std::string& text) = 0;
+
+protected:
+    ~Actions() = default;
+};
+
+}  // namespace neatfx::app

@@ -1,0 +1,36 @@
+// The Save, Open and Export dialogs (each a path field that starts in the effects folder; Save
+// and Export ask before replacing a file; the export runs in the background), and the export's
+// progress bar with its Cancel button at the start of the status bar.
+#pragma once
+
+#include <string>
+
+#include "app/actions.h"
+#include "app/probe.h"
+
+namespace neatfx::app {
+
+struct Dialogs {
+    bool open_save = false, open_open = false, open_export = false;  ///< popups to open next frame
+    bool text_pending = false;  ///< a dialog's path field is about to take the keyboard
+    std::string replace_asked;  ///< the existing file Save or Export asked once to replace
+    char save_path[1024] = "";
+    char save_name[256] = "";
+    char open_path[1024] = "";
+    char export_path[1024] = "";
+    int export_kind = 0;  ///< 0 PNG, 1 GIF, 2 flipbook
+    int export_size = 512;
+    int export_frames = 48;
+    float export_fps = 24.0f;
+
+    /// Ctrl+S, Ctrl+O, Ctrl+E and the toolbar's buttons: the dialog opens next frame.
+    void RequestSave(const iec::Session& session, const View& view, Actions& act);
+    void RequestOpen(const View& view);
+    void RequestExport(const iec::Session& session, const View& view, Actions& act);
+    /// The popups (every frame, after the rest of the UI).
+    void Draw(const iec::Session& session, const View& view, Actions& act, Probe& probe);
+    /// The running export's phase, counts and progress bar, and its Cancel button.
+    void DrawExportProgress(const View& view, Actions& act, Probe& probe);
+};
+
+}  // namespace neatfx::app
