@@ -1,4 +1,5 @@
-/// Layered layout of a NEAT genome: longest-path depth, rows spread evenly (network_graph.h).
+// Layered layout of a NEAT genome: longest-path depth, hidden rows ordered by barycentres
+// (network_graph.h).
 #include "app/network_graph.h"
 
 #include <algorithm>
@@ -58,9 +59,66 @@ void compute_depths(const neat::Genome& genome, const std::unordered_map<neat::N
 /// Spreads `count` nodes of one row over (0, 1): centres of equal slots.
 float slot_x(int k, int count) { return (static_cast<float>(k) + 0.5f) / static_cast<float>(std::max(count, 1)); }
 
+/// Sweeps of the barycentre heuristic (each one down the rows, then up).
+constexpr int kOrderingSweeps = 4;
+
+/// True when segments a-b and c-d cross at a point inside both (a shared end is no crossing).
+bool segments_cross(const GraphNode& a, const GraphNode& b, const GraphNode& c, const GraphNode& d) {
+    const auto orient = [](const GraphNode& p, const GraphNode& q, const GraphNode& r) {
+        const double v = double(q.x - p.x) * double(r.y - p.y) - double(q.y - p.y) * double(r.x - p.x);
+        return (v > 1e-12) - (v < -1e-12);
+    };
+    return orient(a, b, c) * orient(a, b, d) < 0 && orient(c, d, a) * orient(c, d, b) < 0;
+}
+
+/// Sugiyama's barycentre ordering of the hidden rows (inputs and outputs keep their port
+/// order, which designers read): sweeps down and up move each hidden node to the |weight|-
+/// weighted mean x of its neighbours in the rows already placed, then the row is respread in that
+/// order. The ordering with the fewest weighted crossings is kept (the first one, by node id,
+/// included), so it never draws more crossings than before.
+void order_hidden_rows(GraphLayout& g) {
+    std::vector<std::vector<int>> rows(static_cast<size_t>(g.rows));
+    for (size_t i = 0; i < g.nodes.size(); ++i)
+        if (g.nodes[i].kind == neat::NodeKind::Hidden) rows[static_cast<size_t>(g.nodes[i].depth)].push_back(static_cast<int>(i));
+    const auto respread = [&](std::vector<int>& row, const std::vector<double>& key) {
+        std::stable_sort(row.begin(), row.end(), [&](int a, int b) { return key[static_cast<size_t>(a)] < key[static_cast<size_t>(b)]; });
+        for (size_t k = 0; k < row.size(); ++k)
+            g.nodes[static_cast<size_t>(row[k])].x = slot_x(static_cast<int>(k), static_cast<int>(row.size()));
+    };
+    const auto sweep = [&](int row, bool from_above) {
+        std::vector<double> key(g.nodes.size(), 0.0);
+        for (int n : rows[static_cast<size_t>(row)]) {
+            double sum = 0, weight = 0;
+            for (const GraphEdge& e : g.edges) {
+                const int other = e.to == n ? e.from : e.from == n ? e.to : -1;
+                if (other < 0) continue;
+                const int other_row = g.nodes[static_cast<size_t>(other)].depth;
+                if (from_above ? other_row >= row : other_row <= row) continue;
+                const double w = (e.enabled ? 1.0 : 0.1) * (std::isfinite(e.weight) ? std::abs(e.weight) : 0.0) + 1e-6;
+                sum += w * g.nodes[static_cast<size_t>(other)].x;
+                weight += w;
+            }
+            key[static_cast<size_t>(n)] = weight > 0 ? sum / weight : g.nodes[static_cast<size_t>(n)].x;
+        }
+        respread(rows[static_cast<size_t>(row)], key);
+    };
+    std::vector<float> best_x(g.nodes.size());
+    for (size_t i = 0; i < g.nodes.size(); ++i) best_x[i] = g.nodes[i].x;
+    double best = weighted_crossings(g);
+    for (int s = 0; s < kOrderingSweeps && best > 0; ++s) {
+        for (int r = 1; r < g.rows - 1; ++r) sweep(r, true);
+        for (int r = g.rows - 2; r >= 1; --r) sweep(r, false);
+        if (const double c = weighted_crossings(g); c < best) {
+            best = c;
+            for (size_t i = 0; i < g.nodes.size(); ++i) best_x[i] = g.nodes[i].x;
+        }
+    }
+    for (size_t i = 0; i < g.nodes.size(); ++i) g.nodes[i].x = best_x[i];
+}
+
 }  // namespace
 
-GraphLayout layout_network(const neat::Genome& genome, const fx::NetworkLayout& layout) {
+GraphLayout layout_network(const neat::Genome& genome, const fx::NetworkLayout& layout, bool order_rows) {
     GraphLayout g;
     std::unordered_map<neat::NodeId, int> index;
     for (size_t i = 0; i < genome.nodes.size(); ++i) index[genome.nodes[i].id] = static_cast<int>(i);
@@ -139,16 +197,52 @@ GraphLayout layout_network(const neat::Genome& genome, const fx::NetworkLayout& 
         if (c.enabled && std::isfinite(c.weight)) g.max_abs_weight = std::max(g.max_abs_weight, std::abs(c.weight));
         g.edges.push_back(e);
     }
+    if (order_rows) order_hidden_rows(g);
     return g;
 }
 
+int count_crossings(const GraphLayout& g, double min_abs_weight, bool include_disabled) {
+    int n = 0;
+    const auto shown = [&](const GraphEdge& e) {
+        return (e.enabled || include_disabled) && std::isfinite(e.weight) && std::abs(e.weight) >= min_abs_weight;
+    };
+    for (size_t i = 0; i < g.edges.size(); ++i) {
+        const GraphEdge& a = g.edges[i];
+        if (!shown(a)) continue;
+        for (size_t j = i + 1; j < g.edges.size(); ++j) {
+            const GraphEdge& b = g.edges[j];
+            if (!shown(b) || a.from == b.from || a.from == b.to || a.to == b.from || a.to == b.to) continue;
+            n += segments_cross(g.nodes[static_cast<size_t>(a.from)], g.nodes[static_cast<size_t>(a.to)],
+                                g.nodes[static_cast<size_t>(b.from)], g.nodes[static_cast<size_t>(b.to)]);
+        }
+    }
+    return n;
+}
+
+double weighted_crossings(const GraphLayout& g) {
+    double sum = 0;
+    for (size_t i = 0; i < g.edges.size(); ++i) {
+        const GraphEdge& a = g.edges[i];
+        if (!a.enabled || !std::isfinite(a.weight)) continue;
+        for (size_t j = i + 1; j < g.edges.size(); ++j) {
+            const GraphEdge& b = g.edges[j];
+            if (!b.enabled || !std::isfinite(b.weight) || a.from == b.from || a.from == b.to || a.to == b.from || a.to == b.to)
+                continue;
+            if (segments_cross(g.nodes[static_cast<size_t>(a.from)], g.nodes[static_cast<size_t>(a.to)],
+                               g.nodes[static_cast<size_t>(b.from)], g.nodes[static_cast<size_t>(b.to)]))
+                sum += std::min(std::abs(a.weight), std::abs(b.weight));
+        }
+    }
+    return sum;
+}
+
 int edge_near(const GraphLayout& g, float px, float py, float radius, float width, float height,
-              bool include_disabled) {
+              bool include_disabled, double min_abs_weight) {
     int best = -1;
     float best_d2 = radius * radius;
     for (size_t i = 0; i < g.edges.size(); ++i) {
         const auto& e = g.edges[i];
-        if (!e.enabled && !include_disabled) continue;
+        if ((!e.enabled && !include_disabled) || !(std::abs(e.weight) >= min_abs_weight)) continue;
         const auto& a = g.nodes[static_cast<size_t>(e.from)];
         const auto& b = g.nodes[static_cast<size_t>(e.to)];
         const float ax = a.x * width, ay = a.y * height, bx = b.x * width, by = b.y * height;

@@ -40,8 +40,9 @@ ImU32 node_colour(const GraphNode& n) {
 
 }  // namespace
 
-void DrawNetwork(const fx::CheckedEffect& effect, float w, float h, bool show_disabled, Probe& probe) {
-    const GraphLayout g = layout_network(effect->genome, fx::effect_layout(effect.get()));
+void DrawNetwork(const fx::CheckedEffect& effect, const GraphLayout& g, float w, float h, bool show_disabled,
+                 float weak_links, Probe& probe) {
+    const double min_weight = std::clamp(weak_links, 0.0f, 1.0f) * g.max_abs_weight;
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     const ImVec2 p1(p0.x + w, p0.y + h);
     probe.rect("graph", {p0.x, p0.y, w, h});
@@ -80,7 +81,9 @@ void DrawNetwork(const fx::CheckedEffect& effect, float w, float h, bool show_di
             if (std::hypot(mouse.x - c.x, mouse.y - c.y) <= radius + 2.0f) hot_node = static_cast<int>(i);
         }
     }
-    const int hot = hovered && hot_node < 0 ? edge_near(g, mouse.x - (p0.x + mx), mouse.y - top, 6.0f, iw, ih, show_disabled) : -1;
+    const int hot = hovered && hot_node < 0
+                        ? edge_near(g, mouse.x - (p0.x + mx), mouse.y - top, 6.0f, iw, ih, show_disabled, min_weight)
+                        : -1;
     const bool tracing = hot_node >= 0 && g.nodes[static_cast<size_t>(hot_node)].kind == neat::NodeKind::Output;
     const std::vector<bool> driving = tracing ? edges_driving(g, hot_node) : std::vector<bool>();
 
@@ -96,7 +99,7 @@ void DrawNetwork(const fx::CheckedEffect& effect, float w, float h, bool show_di
     const double wmax = std::max(g.max_abs_weight, 1e-6);
     for (int i : order) {
         const GraphEdge& e = g.edges[static_cast<size_t>(i)];
-        if (!e.enabled && !show_disabled) continue;
+        if ((!e.enabled && !show_disabled) || !(std::abs(e.weight) >= min_weight)) continue;
         const ImVec2 a = pos(g.nodes[static_cast<size_t>(e.from)]), b = pos(g.nodes[static_cast<size_t>(e.to)]);
         const float m = static_cast<float>(std::min(std::abs(e.weight) / wmax, 1.0));
         ImU32 c;
@@ -154,11 +157,12 @@ void DrawNetwork(const fx::CheckedEffect& effect, float w, float h, bool show_di
 
     if (hot >= 0) {
         const GraphEdge& e = g.edges[static_cast<size_t>(hot)];
-        ImGui::SetTooltip("%s -> %s\nstrength %+.3f (%s)%s\ninnovation %u",
-                          port_words(g.nodes[static_cast<size_t>(e.from)].label).c_str(),
-                          port_words(g.nodes[static_cast<size_t>(e.to)].label).c_str(), e.weight,
+        const double share = std::abs(e.weight) / std::max(g.max_abs_weight, 1e-9);
+        const char* strength = share > 0.66 ? "a strong link" : share > 0.33 ? "a medium link" : "a weak link";
+        ImGui::SetTooltip("%s -> %s\n%s: %s%s", port_words(g.nodes[static_cast<size_t>(e.from)].label).c_str(),
+                          port_words(g.nodes[static_cast<size_t>(e.to)].label).c_str(), strength,
                           e.weight >= 0 ? "more of one gives more of the other" : "more of one gives less of the other",
-                          e.enabled ? "" : "  (switched off)", static_cast<unsigned>(e.innovation));
+                          e.enabled ? "" : " (switched off)");
     } else if (hot_node >= 0) {
         const GraphNode& n = g.nodes[static_cast<size_t>(hot_node)];
         const char* kind = n.kind == neat::NodeKind::Input ? "input" : n.kind == neat::NodeKind::Bias ? "bias"
@@ -193,6 +197,15 @@ void ZoomView::Draw(const iec::Session& session, const View& view, Stage& stage,
     ImGui::SameLine();
     ImGui::Checkbox("Switched-off links", &show_disabled);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Also draw the links a mutation switched off (faint); they can come back in offspring");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(120.0f);
+    float percent = weak_links * 100.0f;
+    if (ImGui::SliderFloat("##weak", &percent, 0.0f, 90.0f, percent <= 0.0f ? "all links" : "hide below %.0f%%",
+                           ImGuiSliderFlags_AlwaysClamp))
+        weak_links = percent / 100.0f;
+    probe.rect("fields/weak_links", last_item_rect());
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Hide the links weaker than this share of the strongest one, to see what matters");
     ImGui::SameLine();
     const fx::Effect& shown_effect = session.candidate(slot).effect.get();
     const std::string sees = "sees " + inputs_phrase(fx::effect_layout(shown_effect));
@@ -235,7 +248,12 @@ void ZoomView::Draw(const iec::Session& session, const View& view, Stage& stage,
                 "drag: orbit   wheel: zoom   double-click: reset view");
 
     ImGui::SameLine(0.0f, gap);
-    DrawNetwork(session.candidate(slot).effect, net_w, avail.y, show_disabled, probe);
+    const fx::CheckedEffect& effect = session.candidate(slot).effect;
+    if (graph_.key != stage.candidates[slot].key || graph_.key.empty()) {  // laid out once per effect
+        graph_.key = stage.candidates[slot].key;
+        graph_.layout = layout_network(effect->genome, fx::effect_layout(effect.get()));
+    }
+    DrawNetwork(effect, graph_.layout, net_w, avail.y, show_disabled, weak_links, probe);
 }
 
 }  // namespace neatfx::app

@@ -91,6 +91,19 @@ echo "$ZOOM_OUT" | sed -n 1p | awk '{ exit !($2 > 0.02 && $4 >= 5) }' \
   || fail "$ZOOM.png: the network drawing is missing (graph: $(echo "$ZOOM_OUT" | sed -n 1p))"
 echo "$ZOOM_OUT" | sed -n 2p | awk '{ exit !($2 > 0.002) }' || fail "$ZOOM.png: the zoomed effect is empty"
 
+note "hide weak links: a click near the right end of the slider; the network draws less"
+read -r X Y W < <(jq -r '.fields.weak_links | "\(.[0] | floor) \(.[1] + .[3] / 2 | floor) \(.[2] | floor)"' "$CAP/state.json")
+xdotool mousemove --window "$WID" $((X + W * 9 / 10)) "$Y" click 1
+xdotool mousemove --window "$WID" 640 790   # off the network: no link highlighted
+sleep 0.5
+WEAK=$(capture zoom-weak)
+WEAK_OUT=$("$REGIONS" "$WEAK.png" $(rect_args "$WEAK.json" '[.graph]'))
+echo "$WEAK_OUT" | sed 's/^/   zoom, weak links hidden: /'
+FULL_LIT=$(echo "$ZOOM_OUT" | sed -n 1p | awk '{ print $2 }')
+WEAK_LIT=$(echo "$WEAK_OUT" | sed -n 1p | awk '{ print $2 }')
+awk -v a="$WEAK_LIT" -v b="$FULL_LIT" 'BEGIN { exit !(a < 0.8 * b && a > 0) }' \
+  || fail "hiding weak links: the network's lit share went from $FULL_LIT to $WEAK_LIT"
+
 note "Esc: back to the grid"
 xdotool key Escape
 wait_for "grid mode" state_is '.mode == "grid"'

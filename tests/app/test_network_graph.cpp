@@ -2,6 +2,7 @@
 /// bottom row, hidden nodes between by depth; labels from the class layout; weights kept.
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -124,6 +125,61 @@ TEST(NetworkGraph, WhatDrivesAnOutputInWords) {
     EXPECT_EQ(output_summary(g, green, &port_words), port_words("G") + " is the same for every particle");
     g.edges[0].weight = 2.5;  // Px now nearly as strong: both are named
     EXPECT_NE(output_summary(g, red, &port_words).find(" and "), std::string::npos);
+}
+
+// The barycentre ordering of hidden rows never draws more weighted crossings than node id order,
+// and on grown networks (40 add-node and add-connection mutations) it draws clearly fewer.
+TEST(NetworkGraph, OrderedHiddenRowsCrossLessThanNodeIdOrder) {
+    double ordered = 0, by_id = 0;
+    int crossings_ordered = 0, crossings_by_id = 0;
+    for (uint64_t seed = 1; seed <= 12; ++seed) {
+        Rng rng(seed);
+        fx::Effect e = fx::random_effect(static_cast<fx::EffectClass>(seed % 4), rng).edit();
+        neat::MutationSettings m;
+        m.feed_forward = true;
+        for (int k = 0; k < 40; ++k) {
+            neat::mutate_add_node(e.genome, rng);
+            neat::mutate_add_connection(e.genome, m, rng);
+            neat::mutate_weights(e.genome, m, rng);
+        }
+        const auto layout = fx::effect_layout(e);
+        const GraphLayout a = layout_network(e.genome, layout), b = layout_network(e.genome, layout, false);
+        EXPECT_LE(weighted_crossings(a), weighted_crossings(b) + 1e-9) << seed;
+        ordered += weighted_crossings(a);
+        by_id += weighted_crossings(b);
+        crossings_ordered += count_crossings(a);
+        crossings_by_id += count_crossings(b);
+        // Same nodes in the same rows: only the order within hidden rows moved.
+        ASSERT_EQ(a.nodes.size(), b.nodes.size());
+        for (size_t i = 0; i < a.nodes.size(); ++i) {
+            EXPECT_EQ(a.nodes[i].depth, b.nodes[i].depth);
+            if (a.nodes[i].kind != neat::NodeKind::Hidden) EXPECT_EQ(a.nodes[i].x, b.nodes[i].x);
+        }
+    }
+    std::printf("weighted crossings: %.1f by node id, %.1f ordered; crossings %d and %d\n", by_id, ordered,
+                crossings_by_id, crossings_ordered);
+    EXPECT_LT(ordered, 0.9 * by_id);
+}
+
+TEST(NetworkGraph, CrossingsCountOnlyShownEdgesThatMeetInside) {
+    GraphLayout g;
+    g.rows = 2;
+    const auto node = [](float x, float y) {
+        GraphNode n;
+        n.x = x;
+        n.y = y;
+        return n;
+    };
+    g.nodes = {node(0.2f, 0), node(0.8f, 0), node(0.2f, 1), node(0.8f, 1)};
+    g.edges = {{0, 3, 1.0, true, 1}, {1, 2, 0.1, true, 2}};  // an X
+    EXPECT_EQ(count_crossings(g), 1);
+    EXPECT_EQ(count_crossings(g, 0.5), 0);  // the weak one hidden
+    EXPECT_DOUBLE_EQ(weighted_crossings(g), 0.1);
+    g.edges[1].enabled = false;
+    EXPECT_EQ(count_crossings(g), 0);
+    EXPECT_EQ(count_crossings(g, 0.0, true), 1);
+    g.edges = {{0, 3, 1.0, true, 1}, {0, 2, 1.0, true, 2}};  // a shared end is no crossing
+    EXPECT_EQ(count_crossings(g), 0);
 }
 
 }  // namespace
