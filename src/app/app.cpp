@@ -433,6 +433,7 @@ render::RenderStyle App::view_style() const {
     st.ground_grid = prefs_.ground_grid;
     st.grid_spacing = prefs_.grid_spacing;
     st.tone_map = frame_rate_.level() < 1;
+    st.trail_ribbon = prefs_.trail_ribbon;
     return st;
 }
 

@@ -8,6 +8,8 @@
 
 #include <epoxy/gl.h>
 
+#include "app/words.h"
+#include "evo/descriptor.h"
 #include "io/effect_file.h"
 #include "render/offscreen.h"
 
@@ -59,8 +61,10 @@ int Candidates::sync(const iec::Session& session) {
             while (v.system->steps() < warm) v.system->step_fixed();
             v.own = render::auto_frame(effect, kCandidateSeed, kFov, kCellAspect);
             v.camera = v.own;
+            v.look = look_words(evo::describe(effect), effect->cls);
         } catch (const std::exception& e) {
             v.system.reset();
+            v.look.clear();
             v.error = e.what();
         }
     });

@@ -46,6 +46,7 @@ struct CandidateView {
     std::optional<fx::System> system;  ///< empty when the effect cannot run (error says why)
     std::string error;
     std::string key;                   ///< the effect's JSON text: rebuilt when it changes
+    std::string look;                  ///< its look in words (words.h, look_words): the caption
     render::OrbitCamera own;           ///< the effect's own auto-framed pose
     render::OrbitCamera camera;        ///< what the cell is drawn with (own, or the shared one)
     GlTarget target;                   ///< its cell's texture

@@ -25,10 +25,10 @@ bool inside(const Click& c, ImVec2 a, ImVec2 b) { return c.x >= a.x && c.x < b.x
 float text_width(const std::string& s) { return ImGui::CalcTextSize(s.c_str()).x; }
 
 /// The caption's hover text: every detail in words.
-std::string caption_details(const iec::Session& session, int slot) {
+std::string caption_details(const iec::Session& session, const std::string& look, int slot) {
     const fx::Effect& e = session.candidate(slot).effect.get();
     const neat::Activation a = e.genome.hidden_activation;
-    std::string t = "Candidate " + std::to_string(slot + 1) + "\n";
+    std::string t = "Candidate " + std::to_string(slot + 1) + ": " + look + "\n";
     t += "Function: " + spaced(neat::activation_name(a)) + " (" + std::string(activation_look(a)) + ")";
     if (e.genome.per_node_activation) t += ", per node";
     t += "\n  " + std::string(activation_help(a)) + "\n";
@@ -100,22 +100,22 @@ void MainScreen::Draw(const iec::Session& session, const View& view, Stage& stag
             dl->AddText(ImVec2(p0.x + 10, p0.y + 10), col(kColourError), "cannot run this candidate");
         }
 
-        // Caption (paper Fig. 4a) in words: function, spawn shape; what the network sees.
+        // Caption in words: the look ("rising orange swirl"), then the function and spawn shape
+        // (paper Fig. 4a); what the network sees is in the tooltip.
         const fx::Effect& e = session.candidate(slot).effect.get();
         const float tx = p0.x + 10.0f, ty = img1.y + 5.0f, room = cell_w - 20.0f;
-        const std::string function = spaced(neat::activation_name(e.genome.hidden_activation));
+        const std::string& look = stage.candidates[slot].look;
         ImGui::PushFont(bold_font());
-        dl->AddText(ImVec2(tx, ty), col(kColourActivation), function.c_str());
-        const float aw = ImGui::CalcTextSize(function.c_str()).x;
+        dl->AddText(ImVec2(tx, ty), col(kColourActivation), fit_text(look, room, text_width).c_str());
         ImGui::PopFont();
-        const std::string rest = fit_text("  " + std::string(activation_look(e.genome.hidden_activation)) + "  |  " +
-                                              spaced(fx::shape_name(e.settings.shape)),
-                                          room - aw, text_width);
-        dl->AddText(ImVec2(tx + aw, ty), col(kColourCaption), rest.c_str());
-        const std::string sees = fit_text("sees " + inputs_phrase(fx::effect_layout(e)), room, text_width);
-        dl->AddText(ImVec2(tx, ty + line + 2.0f), col(kColourCaption, 0.75f), sees.c_str());
+        probe.value("captions/" + std::to_string(slot), look);
+        const std::string details = fit_text(spaced(neat::activation_name(e.genome.hidden_activation)) + ", " +
+                                                 std::string(activation_look(e.genome.hidden_activation)) + "  |  " +
+                                                 spaced(fx::shape_name(e.settings.shape)),
+                                             room, text_width);
+        dl->AddText(ImVec2(tx, ty + line + 2.0f), col(kColourCaption, 0.8f), details.c_str());
         if (hovered_window && mouse.x >= p0.x && mouse.x < p1.x && mouse.y >= img1.y && mouse.y < p1.y)
-            ImGui::SetTooltip("%s", caption_details(session, slot).c_str());
+            ImGui::SetTooltip("%s", caption_details(session, look, slot).c_str());
 
         // Slot number, star, selection and hover.
         const std::string number = std::to_string(slot + 1);

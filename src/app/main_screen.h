@@ -1,6 +1,6 @@
 // The main screen (paper Fig. 4a): the nine candidates in a 3x3 grid, each live in its own
-// texture with its caption underneath in words (function and its look, spawn shape, what the
-// network sees; details on hover). Click selects, ctrl/shift-click adds to or removes from the
+// texture with its caption underneath in words (its look: "rising orange swirl"; then the
+// function and spawn shape; what the network sees on hover). Click selects, ctrl/shift-click adds to or removes from the
 // selection, double-click zooms, the star in a cell's corner marks a favourite. Until the
 // designer's first new generation a hint over the grid says what to do.
 #pragma once

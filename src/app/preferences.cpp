@@ -69,6 +69,7 @@ Preferences load_preferences(const std::filesystem::path& path, std::string* war
         read(j, "grid_spacing", p.grid_spacing, [](float v) { return std::isfinite(v) && v >= 0.0f && v <= 1000.0f; }, &bad);
         read(j, "glow", p.glow, [](float v) { return std::isfinite(v) && v >= 0.05f && v <= 16.0f; }, &bad);
         read(j, "shared_camera", p.shared_camera, any, &bad);
+        read(j, "trail_ribbon", p.trail_ribbon, any, &bad);
         read(j, "hint_done", p.hint_done, any, &bad);
         read(j, "adaptive_quality", p.adaptive_quality, any, &bad);
         read(j, "last_folder", p.last_folder, [](const std::string& s) { return s.size() < 4096; }, &bad);
@@ -91,6 +92,7 @@ std::string save_preferences(const std::filesystem::path& path, const Preference
                     {"background", {p.background.r, p.background.g, p.background.b}},
                     {"glow", p.glow},
                     {"shared_camera", p.shared_camera},
+                    {"trail_ribbon", p.trail_ribbon},
                     {"hint_done", p.hint_done},
                     {"adaptive_quality", p.adaptive_quality},
                     {"last_folder", p.last_folder},

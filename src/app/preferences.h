@@ -1,5 +1,5 @@
 // The editor's view preferences (ground grid, background, glow, grid cell size, one camera for
-// all nine), whether the first-run hint was used, and the folders of the file browser: a small
+// all nine, trail ribbons), whether the first-run hint was used, and the folders of the file browser: a small
 // JSON file in the XDG config folder, read at start and written when something changes.
 #pragma once
 
@@ -19,6 +19,7 @@ struct Preferences {
     glm::vec4 background{0.02f, 0.02f, 0.035f, 1.0f};  ///< rgb 0..1
     float glow = 1.6f;                                  ///< RenderStyle::intensity
     bool shared_camera = false;                         ///< one camera frames all nine alike
+    bool trail_ribbon = true;                           ///< trails as ribbons (false: the paper's dots)
     bool hint_done = false;                             ///< the designer made a first generation
     bool adaptive_quality = true;                       ///< cheaper drawing when frames get slow
     std::string last_folder;                            ///< Save, Open, Export and the library

@@ -132,6 +132,8 @@ void Toolbar::DrawViewMenu(const View& view, Actions& act) {
     ImGui::SetNextItemWidth(160.0f);
     ImGui::SliderFloat("Glow", &p.glow, 0.2f, 4.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("How bright the particles shine in the editor");
+    ImGui::Checkbox("Trails as ribbons", &p.trail_ribbon);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Trail effects drawn as connected ribbons; off: as the paper's stream of dots");
     ImGui::Checkbox("One camera for all nine", &p.shared_camera);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Frame all nine from the same viewpoint and distance, so their sizes compare; off: each is framed to fill its cell");
     bool adaptive = view.adaptive_quality;

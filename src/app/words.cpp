@@ -1,8 +1,10 @@
 /// Designer words (words.h).
 #include "app/words.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
 
 namespace neatfx::app {
 
@@ -110,6 +112,49 @@ std::string_view class_help(fx::EffectClass c) {
         case fx::EffectClass::Trail: return "Trail: particles left behind a moving point, like a comet or a sword swing";
     }
     return "";
+}
+
+std::string colour_word(const std::array<float, 3>& rgb) {
+    const float r = std::clamp(rgb[0], 0.0f, 1.0f), g = std::clamp(rgb[1], 0.0f, 1.0f), b = std::clamp(rgb[2], 0.0f, 1.0f);
+    const float hi = std::max({r, g, b}), lo = std::min({r, g, b});
+    const float sat = hi > 0.0f ? (hi - lo) / hi : 0.0f;
+    if (hi < 0.08f) return "black";
+    if (sat < 0.25f) return hi > 0.6f ? "white" : "grey";
+    float hue = 0.0f;  // degrees
+    if (hi == r) hue = 60.0f * std::fmod((g - b) / (hi - lo) + 6.0f, 6.0f);
+    else if (hi == g) hue = 60.0f * ((b - r) / (hi - lo) + 2.0f);
+    else hue = 60.0f * ((r - g) / (hi - lo) + 4.0f);
+    struct Band {
+        float below;
+        const char* name;
+    };
+    static constexpr Band kBands[] = {{15, "red"},   {45, "orange"},  {70, "yellow"}, {165, "green"}, {200, "cyan"},
+                                      {255, "blue"}, {290, "purple"}, {340, "pink"},  {361, "red"}};
+    const char* name = "red";
+    for (const Band& band : kBands) {
+        if (hue < band.below) {
+            name = band.name;
+            break;
+        }
+    }
+    return (hi < 0.35f ? "dark " : "") + std::string(name);
+}
+
+std::string look_words(const evo::Descriptor& d, fx::EffectClass cls) {
+    const evo::Snapshot& s = d.at.back();
+    if (!d.finite || s.alive <= 0.0f || s.coverage < 0.002f) return "dark";
+    const evo::MotionKind kind = evo::classify(d);
+    const std::string young = colour_word(d.colour_by_age[0]), old = colour_word(d.colour_by_age[2]);
+    const std::string colour = d.colour_change > 0.35f && young != old ? young + " to " + old : colour_word(s.colour);
+    if (cls != fx::EffectClass::Generic) {
+        static constexpr const char* kAdjective[evo::kMotionKindCount] = {"still", "straight", "bursting", "swirling",
+                                                                          "arcing", "ring-shaped", "drifting"};
+        const char* noun = cls == fx::EffectClass::Beam ? "beam" : cls == fx::EffectClass::Plane ? "sheet" : "trail";
+        return std::string(kAdjective[static_cast<int>(kind)]) + " " + colour + " " + noun;
+    }
+    static constexpr const char* kNoun[evo::kMotionKindCount] = {"glow", "jet", "burst", "swirl", "fountain", "ring", "drift"};
+    const char* rise = kind == evo::MotionKind::Fountain ? "" : s.rise > 0.3f ? "rising " : s.rise < -0.3f ? "falling " : "";
+    return rise + colour + " " + kNoun[static_cast<int>(kind)];
 }
 
 std::string_view change_words(double strength) {

@@ -3,10 +3,12 @@
 // underscores, and text cut to a width. Pure (no ImGui): tests read it directly.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 #include <string_view>
 
+#include "evo/descriptor.h"
 #include "fx/effect.h"
 #include "fx/layout.h"
 #include "neat/activation.h"
@@ -41,6 +43,15 @@ std::string_view change_words(double strength);
 /// One line for a designer on what an effect class is ("Beam: a line of particles between two
 /// points, like lightning or a laser").
 std::string_view class_help(fx::EffectClass c);
+
+/// A colour for a designer: "white", "grey", "red", "orange", "yellow", "green", "cyan", "blue",
+/// "purple" or "pink", "dark ..." when dim; rgb 0..1.
+std::string colour_word(const std::array<float, 3>& rgb);
+/// An effect's look in a few words, from its behaviour: whether it rises or falls, its colour
+/// (young to old when that changes a lot) and its motion (evo::classify): "rising orange swirl",
+/// "blue burst", "yellow to red fountain"; beams, planes and trails name their class with the
+/// motion as an adjective ("swirling green trail"). "dark" for an effect that hardly shows.
+std::string look_words(const evo::Descriptor& d, fx::EffectClass cls);
 
 /// A setting's label with its unit for a designer ("Lifetime (shortest)", "s" -> "... (s)").
 std::string with_unit(std::string_view label, std::string_view unit);

@@ -63,6 +63,9 @@ wait_for "the session file" session_is '.generations | length == 1'
 wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
 wait_for "the first-run hint" state_is '.hint | startswith("Click the effect you like, then press N")'
 check_nine_cells grid
+state_is '[.captions[] | select(test("^(rising |falling )?[a-z -]+ (glow|jet|burst|swirl|fountain|ring|drift)$"))] | length == 9' >/dev/null \
+  || fail "the captions do not say the look in words: $(jq -c .captions "$CAP/state.json")"
+note "captions: $(jq -r '.captions | join("; ")' "$CAP/state.json")"
 
 read -r X Y < <(cell_xy 1)
 note "click candidate 2 at $X,$Y"

@@ -225,3 +225,50 @@ TEST(Probe, IdsNestAtSlashesWithIndicesAsArraysAndAFrameForgetsTheLast) {
 
 }  // namespace
 }  // namespace neatfx::app
+
+namespace neatfx::app {
+namespace {
+
+TEST(LookWords, ColoursByHueAndBrightness) {
+    EXPECT_EQ(colour_word({1.0f, 0.5f, 0.1f}), "orange");
+    EXPECT_EQ(colour_word({0.1f, 0.3f, 1.0f}), "blue");
+    EXPECT_EQ(colour_word({0.95f, 0.95f, 0.9f}), "white");
+    EXPECT_EQ(colour_word({0.3f, 0.3f, 0.32f}), "grey");
+    EXPECT_EQ(colour_word({0.25f, 0.02f, 0.02f}), "dark red");
+    EXPECT_EQ(colour_word({1.0f, 0.3f, 0.7f}), "pink");
+    EXPECT_EQ(colour_word({0.2f, 0.9f, 0.2f}), "green");
+    EXPECT_EQ(colour_word({0.0f, 0.0f, 0.0f}), "black");
+}
+
+// Descriptors shaped by hand as evo::classify reads them: the words follow the motion, the rise
+// and the colour, and the class names the noun.
+TEST(LookWords, MotionRiseAndColourMakeTheCaption) {
+    evo::Descriptor d;
+    evo::Snapshot& s = d.at.back();
+    s.alive = 1.0f;
+    s.coverage = 0.1f;
+    s.speed = 1.0f;
+    s.extent = 1.0f;
+    s.ring_spread = 1.0f;
+    s.swirl = 0.6f;
+    s.rise = 0.5f;
+    s.colour = {1.0f, 0.5f, 0.1f};
+    d.colour_by_age = {{{1.0f, 0.5f, 0.1f}, {1.0f, 0.5f, 0.1f}, {1.0f, 0.5f, 0.1f}}};
+    EXPECT_EQ(look_words(d, fx::EffectClass::Generic), "rising orange swirl");
+    EXPECT_EQ(look_words(d, fx::EffectClass::Trail), "swirling orange trail");
+    s.swirl = 0.0f;
+    s.rise = 0.0f;
+    s.radial = 0.8f;
+    s.anisotropy = 0.4f;
+    s.colour = {0.1f, 0.3f, 1.0f};
+    d.colour_by_age = {{{0.1f, 0.3f, 1.0f}, {0.1f, 0.3f, 1.0f}, {0.1f, 0.3f, 1.0f}}};
+    EXPECT_EQ(look_words(d, fx::EffectClass::Generic), "blue burst");
+    d.colour_by_age = {{{1.0f, 0.9f, 0.1f}, {1.0f, 0.5f, 0.1f}, {0.9f, 0.05f, 0.05f}}};
+    d.colour_change = 0.9f;
+    EXPECT_EQ(look_words(d, fx::EffectClass::Beam), "bursting yellow to red beam");
+    s.coverage = 0.0f;
+    EXPECT_EQ(look_words(d, fx::EffectClass::Generic), "dark");
+}
+
+}  // namespace
+}  // namespace neatfx::app
