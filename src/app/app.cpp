@@ -226,7 +226,11 @@ void App::reset_as(fx::EffectClass cls) {
 }
 void App::undo() { report(session_.can_undo() ? session_.undo() : "nothing to undo"); }
 void App::redo() { report(session_.can_redo() ? session_.redo() : "nothing to redo"); }
-void App::go_to(int generation) { report(session_.go_to(generation), "Back at " + session_.label(generation) + " (a new generation branches)"); }
+void App::go_to(int generation) {
+    const std::string result = session_.go_to(generation);
+    if (result.empty()) mode_ = Mode::Grid;  // the zoomed slot now holds another effect
+    report(result, "Back at " + session_.label(generation) + " (a new generation branches)");
+}
 void App::edit_candidates(std::span<const int> slots, std::span<const fx::EffectSettings> values, const std::string& what) {
     report(session_.edit_candidates(slots, values, what), what + " changed (Ctrl+Z undoes it)");
 }

@@ -1,5 +1,7 @@
-// The history panel: every generation of the session's tree, indented by lineage, the current
-// one highlighted; picking one goes to it (go_to), and a new generation from there branches.
+// The history panel: every generation of the session's tree, indented by lineage (an edit one
+// step in under the generation it changed), the current one highlighted, each row its label and
+// what it holds (selection, stars by name, branches); picking one goes to it (go_to, which leaves
+// zoom), and a new generation from there branches.
 #pragma once
 
 #include "app/actions.h"
