@@ -1,6 +1,7 @@
-// `neatfx export glsl|vfxgraph|niagara FILE -o OUT` (one generated source file) and `neatfx export
-// godot FILE -o DIR` (a Godot 3 scene and its files): the effect in a game engine or on the GPU,
-// its network still live. Back ends: src/shader/; the Godot scene: src/export/godot.h.
+// `neatfx export glsl|vfxgraph|niagara FILE -o OUT` (one generated source file), `neatfx export
+// godot FILE -o DIR` (a Godot 3 scene and its files) and `neatfx export godot4 FILE -o DIR` (a
+// Godot 4 scene): the effect in a game engine or on the GPU, its network still live. Back ends:
+// src/shader/; the Godot scenes: src/export/godot.h, godot4.h.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -8,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/render_cli_util.h"
 #include "export/godot.h"
+#include "export/godot4.h"
 #include "io/atomic_write.h"
 #include "shader/generate.h"
 
@@ -38,14 +40,24 @@ int run_single(shader::Backend backend, const ExportOptions& o) {
     return 0;
 }
 
+exports::GodotSceneRequest scene_request(const ExportOptions& o) {
+    return {o.out, o.seed, std::filesystem::path(o.input).parent_path()};
+}
+
+/// Prints a scene export's warnings and files, or fails with its error.
+int report(const char* cmd, const std::string& input, const exports::GodotResult& r) {
+    for (const std::string& w : r.warnings) std::fprintf(stderr, "neatfx %s: warning: %s\n", cmd, w.c_str());
+    if (!r.error.empty()) return fail_with(cmd, input + ": " + r.error);
+    for (const std::string& f : r.files) std::printf("wrote %s\n", f.c_str());
+    return 0;
+}
+
 int run_godot(const ExportOptions& o) {
     constexpr const char* kCmd = "export godot";
     auto file = load_for_render(kCmd, o.input);
     if (!file) return 1;
     exports::GodotRequest request;
-    request.folder = o.out;
-    request.seed = o.seed;
-    request.texture_dir = std::filesystem::path(o.input).parent_path();
+    static_cast<exports::GodotSceneRequest&>(request) = scene_request(o);
     const auto size = parse_size(o.size);
     if (!size) return fail_with(kCmd, "--size \"" + o.size + "\": expected WxH, each side 1..8192 pixels");
     request.width = size->first;
@@ -54,11 +66,20 @@ int run_godot(const ExportOptions& o) {
         request.camera = parse_camera(o.camera);
         if (!request.camera) return fail_with(kCmd, "--camera \"" + o.camera + "\": expected yaw,pitch,dist (dist > 0)");
     }
-    const exports::GodotResult r = exports::export_godot(file->effect, request);
-    for (const std::string& w : r.warnings) std::fprintf(stderr, "neatfx %s: warning: %s\n", kCmd, w.c_str());
-    if (!r.error.empty()) return fail_with(kCmd, o.input + ": " + r.error);
-    for (const std::string& f : r.files) std::printf("wrote %s\n", f.c_str());
-    return 0;
+    return report(kCmd, o.input, exports::export_godot(file->effect, request));
+}
+
+int run_godot4(const ExportOptions& o) {
+    constexpr const char* kCmd = "export godot4";
+    auto file = load_for_render(kCmd, o.input);
+    if (!file) return 1;
+    return report(kCmd, o.input, exports::export_godot4(file->effect, scene_request(o)));
+}
+
+int run(shader::Backend backend, const ExportOptions& o) {
+    if (backend == shader::Backend::Godot) return run_godot(o);
+    if (backend == shader::Backend::Godot4) return run_godot4(o);
+    return run_single(backend, o);
 }
 
 }  // namespace
@@ -70,20 +91,22 @@ void register_export(CLI::App& app) {
         const auto backend = static_cast<shader::Backend>(b);
         auto o = std::make_shared<ExportOptions>();
         const bool godot = backend == shader::Backend::Godot;
+        const bool folder = godot || backend == shader::Backend::Godot4;
         static const char* const kHelp[] = {
             "GLSL 4.3 compute shader stepping particle records in buffers (OUT: a .comp file)",
             "Godot 3 scene: a Particles node with the generated shaders (OUT: a folder, made if missing)",
+            "Godot 4 scene: a GPUParticles3D with the generated .gdshader files (OUT: a folder, made if missing)",
             "HLSL for Unity VFX Graph Custom HLSL blocks (OUT: a .hlsl file)",
             "HLSL for Unreal Niagara Custom HLSL nodes (OUT: a .hlsl file)"};
         auto* cmd = group->add_subcommand(std::string(shader::backend_name(backend)), kHelp[b]);
         cmd->add_option("file", o->input, "Effect file (.neatfx)")->required();
-        cmd->add_option("-o,--output", o->out, godot ? "Output folder" : "Output file")->required();
+        cmd->add_option("-o,--output", o->out, folder ? "Output folder" : "Output file")->required();
         cmd->add_option("--seed", o->seed, "Seed of the particles' random draws")->capture_default_str();
         if (godot) {
             cmd->add_option("--size", o->size, "Preview window WxH, pixels")->capture_default_str();
             cmd->add_option("--camera", o->camera, "Preview camera yaw,pitch,dist (default: auto-framed as neatfx render)");
         }
-        cmd->callback([o, backend, godot] { throw CLI::RuntimeError(godot ? run_godot(*o) : run_single(backend, *o)); });
+        cmd->callback([o, backend] { throw CLI::RuntimeError(run(backend, *o)); });
     }
 }
 

@@ -4,19 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <system_error>
 
-#include "io/atomic_write.h"
+#include "export/godot_scene.h"
 #include "render/image.h"
 #include "render/renderer.h"
-#include "render/texture.h"
 #include "shader/generate.h"
 
 namespace neatfx::exports {
 
 namespace {
 
-std::string num(float x) { return shader::literal(x, "a scene value"); }
+std::string num(float x) { return scene_number(x); }
 
 std::string vec3_text(const glm::vec3& v) { return num(v.x) + ", " + num(v.y) + ", " + num(v.z); }
 
@@ -31,41 +29,10 @@ std::string camera_transform(const render::OrbitCamera& cam) {
            ", " + num(z.y) + ", " + num(x.z) + ", " + num(y.z) + ", " + num(z.z) + ", " + vec3_text(eye) + " )";
 }
 
-/// Half the side of a box around the emitter that holds every particle of its life: the shape,
-/// the top speed in every axis for the longest life, gravity's fall and the largest size.
-float reach(const fx::EffectSettings& s) {
-    const float shape = std::max({s.shape_size.x, s.shape_size.y, s.shape_size.z}) * 1.7321f;
-    const float move = s.speed_scale * (s.max_speed * 1.7321f * s.ttl_max + 0.5f * std::fabs(s.gravity) * s.ttl_max * s.ttl_max);
-    return shape + move + s.particle_size * std::max(s.size_start, s.size_end) * 2.0f + 0.5f;
-}
-
-/// amount, lifetime, explosiveness, one_shot for the settings (shader::unsupported has refused
-/// what does not map): a stream keeps the rate (amount / lifetime = emission_rate) and lives at
-/// least ttl_max; a burst is amount particles at once, every burst_interval or once.
-struct Emission {
-    uint32_t amount = 1;
-    float lifetime = 1.0f, explosiveness = 0.0f;
-    bool one_shot = false;
-};
-Emission emission(const fx::EffectSettings& s) {
-    Emission e;
-    if (s.emission_rate > 0.0f) {
-        const double want = std::ceil(static_cast<double>(s.emission_rate) * s.ttl_max);
-        e.amount = static_cast<uint32_t>(std::clamp(want, 1.0, static_cast<double>(s.max_particles)));
-        e.lifetime = static_cast<float>(e.amount / static_cast<double>(s.emission_rate));
-    } else {
-        e.amount = std::max<uint32_t>(1, std::min(s.burst_count, s.max_particles));
-        e.explosiveness = 1.0f;
-        e.one_shot = s.burst_interval <= 0.0f;
-        e.lifetime = e.one_shot ? s.ttl_max : s.burst_interval;
-    }
-    return e;
-}
-
 std::string effect_scene(const fx::CheckedEffect& effect, bool has_script) {
     const fx::EffectSettings& s = effect->settings;
-    const Emission e = emission(s);
-    const float r = reach(s);
+    const GodotEmission e = godot_emission(s);
+    const float r = godot_reach(s);
     std::string t = "[gd_scene load_steps=" + std::to_string(has_script ? 7 : 6) + " format=2]\n\n";
     t += "[ext_resource path=\"nfx_particles.shader\" type=\"Shader\" id=1]\n";
     t += "[ext_resource path=\"nfx_draw.shader\" type=\"Shader\" id=2]\n";
@@ -134,13 +101,7 @@ std::string project_file(const GodotRequest& q) {
 /// with mipmaps; a text resource needs no import step, so the scene opens as it is.
 std::string texture_resource(const render::Image& image) {
     std::string t = "[gd_resource type=\"ImageTexture\" load_steps=2 format=2]\n\n";
-    t += "[sub_resource type=\"Image\" id=1]\ndata = {\n\"data\": PoolByteArray( ";
-    t.reserve(t.size() + image.rgba.size() * 4 + 256);
-    for (size_t i = 0; i < image.rgba.size(); ++i) {
-        if (i > 0) t += ", ";
-        t += std::to_string(image.rgba[i]);
-    }
-    t += " ),\n\"format\": \"RGBA8\",\n\"height\": " + std::to_string(image.height) +
+    t += "[sub_resource type=\"Image\" id=1]\ndata = {\n\"data\": PoolByteArray( " + scene_bytes(image) + " ),\n\"format\": \"RGBA8\",\n\"height\": " + std::to_string(image.height) +
          ",\n\"mipmaps\": false,\n\"width\": " + std::to_string(image.width) + "\n}\n\n";
     t += "[resource]\nflags = 5\nimage = SubResource( 1 )\nsize = Vector2( " + std::to_string(image.width) + ", " +
          std::to_string(image.height) + " )\n";
@@ -171,12 +132,7 @@ std::string readme(const fx::CheckedEffect& effect, bool has_script) {
          "settings are shader parameters (Process Material > Shader Param), with neatfx's ranges.\n"
          "Changing `nfx_ttl_max` or the emission needs the node's Amount and Lifetime to follow\n"
          "(Amount / Lifetime is the emission rate; Lifetime must be at least the longest life).\n\n";
-    t += "Moving the node moves the emitter; particles already born stay where they are\n"
-         "(`local_coords` is off). The node's rotation and scale are ignored: neatfx effects are\n"
-         "y-up in world units. `nfx_seed` varies the random draws between copies.\n\n";
-    if (has_script)
-        t += "The network reads the time since the effect started; `effect.gd` on the node keeps\n"
-             "the shader's `nfx_effect_time` up to date. Keep the script on the node.\n\n";
+    t += readme_node_paragraphs(has_script);
     t += "## Colours and light\n\n"
          "neatfx colours are display (sRGB) colours; the draw pass (`nfx_draw.shader`) turns them\n"
          "into linear light as Godot expects. neatfx adds additive light in HDR and compresses it\n"
@@ -204,17 +160,13 @@ render::OrbitCamera godot_camera(const fx::CheckedEffect& effect, const GodotReq
 }
 
 GodotResult export_godot(const fx::CheckedEffect& effect, const GodotRequest& q) {
-    GodotResult r;
     if (q.width < 16 || q.height < 16 || q.width > 8192 || q.height > 8192) {
+        GodotResult r;
         r.error = "the preview size must be 16..8192 pixels a side";
         return r;
     }
-    if (std::string why = shader::unsupported(effect, shader::Backend::Godot); !why.empty()) {
-        r.error = why;
-        return r;
-    }
-    std::vector<std::pair<std::string, std::string>> files;  // name, bytes
-    try {
+    return export_scene(effect, shader::Backend::Godot, q, [&] {
+        SceneFiles files;
         const bool t_input = fx::effect_layout(effect.get()).has(fx::Input::T);
         files.emplace_back("nfx_particles.shader", shader::generate(effect, shader::Backend::Godot, q.seed));
         files.emplace_back("nfx_draw.shader", shader::godot_draw_shader(effect->settings.blend));
@@ -227,32 +179,8 @@ GodotResult export_godot(const fx::CheckedEffect& effect, const GodotRequest& q)
         files.emplace_back("preview.tscn", preview_scene(effect, q, godot_camera(effect, q)));
         files.emplace_back("project.godot", project_file(q));
         files.emplace_back("README.md", readme(effect, t_input));
-    } catch (const shader::GenerateError& e) {
-        r.error = e.what();
-        return r;
-    }
-    std::string warning;
-    std::filesystem::path texture;
-    if (!effect->settings.texture.empty()) texture = q.texture_dir / effect->settings.texture;
-    const render::Image image = render::load_texture_image(texture, &warning);
-    if (!warning.empty()) r.warnings.push_back(warning);
-    files.emplace_back("particle.tres", texture_resource(image));
-
-    std::error_code ec;
-    std::filesystem::create_directory(q.folder, ec);
-    if (!std::filesystem::is_directory(q.folder, ec)) {
-        r.error = q.folder.string() + ": not a folder and cannot be made";
-        return r;
-    }
-    for (const auto& [name, bytes] : files) {
-        const std::filesystem::path path = q.folder / name;
-        if (std::string err = io::write_file_atomic(path, bytes); !err.empty()) {
-            r.error = err;
-            return r;
-        }
-        r.files.push_back(path.string());
-    }
-    return r;
+        return files;
+    }, texture_resource);
 }
 
 }  // namespace neatfx::exports

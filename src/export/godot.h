@@ -12,24 +12,17 @@
 
 #include <glm/glm.hpp>
 
+#include "export/godot_scene.h"
 #include "fx/effect.h"
 #include "render/offscreen.h"
 
 namespace neatfx::exports {
 
-struct GodotRequest {
-    std::filesystem::path folder;  ///< written into (made if missing; its parent must exist)
-    uint32_t seed = 1;             ///< seeds the particles' draws (the shader's nfx_seed)
+/// The folder, seed and texture folder (GodotSceneRequest), and the preview's window and camera.
+struct GodotRequest : GodotSceneRequest {
     int width = 512, height = 512;  ///< the preview's window, pixels, 16..8192
     std::optional<render::CameraPose> camera;  ///< nullopt: auto-framed as `neatfx render` does
     glm::vec3 background{0.02f, 0.02f, 0.035f};  ///< the preview's background, rgb 0..1
-    std::filesystem::path texture_dir;  ///< the folder the effect's texture path is relative to
-};
-
-struct GodotResult {
-    std::string error;                  ///< "" on success; else what the scene cannot express
-    std::vector<std::string> warnings;  ///< e.g. a texture that fell back to the glow
-    std::vector<std::string> files;     ///< paths written, in order
 };
 
 /// The preview camera of `neatfx render` for the effect: the pose, or auto-framed for the

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "fx/effect.h"
 #include "shader/effect_code.h"
@@ -15,11 +16,13 @@ std::string file_header(const fx::Effect& effect, const std::string& what, const
 
 std::string generate_glsl(const fx::Effect& effect, uint32_t seed);
 std::string generate_godot(const fx::Effect& effect, uint32_t seed);
+std::string generate_godot4(const fx::Effect& effect, uint32_t seed);
 std::string generate_vfxgraph(const fx::Effect& effect, uint32_t seed);
 std::string generate_niagara(const fx::Effect& effect, uint32_t seed);
 
-/// What Godot 3's Particles node cannot do for these settings ("" when it can): a stream and
-/// bursts at once, bursts closer than the longest life, an effect that emits nothing.
-std::string godot_emission_problem(const fx::EffectSettings& s);
+/// What a Godot particle node cannot do for these settings ("" when it can): a stream and bursts
+/// at once, bursts closer than the longest life, an effect that emits nothing. `engine` ("Godot
+/// 3") and `node` ("Particles node") name it in the message.
+std::string godot_emission_problem(const fx::EffectSettings& s, std::string_view engine, std::string_view node);
 
 }  // namespace neatfx::shader

@@ -10,12 +10,13 @@ namespace neatfx::shader {
 
 namespace {
 
-constexpr std::array<std::string_view, kBackendCount> kNames = {"glsl", "godot", "vfxgraph", "niagara"};
+constexpr std::array<std::string_view, kBackendCount> kNames = {"glsl", "godot", "godot4", "vfxgraph", "niagara"};
 
 /// The engine feature each back end lacks for the classes it refuses.
 constexpr std::array<std::string_view, kBackendCount> kLacks = {
     "the GPU path simulates point particles only",
     "Godot 3's Particles node has no trails, ribbons or quads",
+    "Godot 4's GPUParticles3D has trails, but no curves or quads through coupled particles",
     "a VFX Graph particle is one point; beams and quads need coupled particles",
     "a Niagara particle is one point; beams and quads need coupled particles",
 };
@@ -31,14 +32,19 @@ std::optional<Backend> backend_from_name(std::string_view name) {
 }
 
 std::string unsupported(const fx::CheckedEffect& effect, Backend backend) {
-    const bool engines = backend == Backend::VfxGraph || backend == Backend::Niagara;
+    // These draw a trail behind each head particle themselves.
+    const bool trail_heads = backend == Backend::Godot4 || backend == Backend::VfxGraph || backend == Backend::Niagara;
     const std::string name(backend_name(backend));
-    if (std::string missing = unsupported_effect(effect.get(), engines); !missing.empty()) {
+    if (std::string missing = unsupported_effect(effect.get(), trail_heads); !missing.empty()) {
         if (missing.rfind("recurrent", 0) == 0) return name + ": " + missing + " cannot be generated";
         return name + ": " + missing + ": " + std::string(kLacks.at(static_cast<size_t>(backend)));
     }
     if (backend == Backend::Godot)
-        if (std::string p = godot_emission_problem(effect->settings); !p.empty()) return name + ": " + p;
+        if (std::string p = godot_emission_problem(effect->settings, "Godot 3", "Particles node"); !p.empty())
+            return name + ": " + p;
+    if (backend == Backend::Godot4)
+        if (std::string p = godot_emission_problem(effect->settings, "Godot 4", "GPUParticles3D"); !p.empty())
+            return name + ": " + p;
     return {};
 }
 
@@ -47,6 +53,7 @@ std::string generate(const fx::CheckedEffect& effect, Backend backend, uint32_t 
     switch (backend) {
         case Backend::Glsl: return generate_glsl(effect.get(), seed);
         case Backend::Godot: return generate_godot(effect.get(), seed);
+        case Backend::Godot4: return generate_godot4(effect.get(), seed);
         case Backend::VfxGraph: return generate_vfxgraph(effect.get(), seed);
         case Backend::Niagara: return generate_niagara(effect.get(), seed);
     }

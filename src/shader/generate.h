@@ -1,7 +1,7 @@
 // The shader generator: an effect's compiled network and update rule as source code for a GPU or
 // a game engine, always generated, never kept by hand. Back ends: a GLSL 4.3 compute shader (the
-// step of particle records in buffers), Godot 3 particle shaders, and HLSL for Unity's VFX
-// Graph and Unreal's Niagara. What each can express and why: docs/architecture.md ("Generated
+// step of particle records in buffers), Godot 3 and Godot 4 particle shaders, and HLSL for Unity's
+// VFX Graph and Unreal's Niagara. What each can express and why: docs/architecture.md ("Generated
 // shaders"); the engine guides are in docs/engines/.
 #pragma once
 
@@ -19,12 +19,13 @@ namespace neatfx::shader {
 enum class Backend : uint8_t {
     Glsl,     ///< GLSL 4.3 compute shader stepping particle records in buffers (glsl:: below)
     Godot,    ///< Godot 3 (GLES3) `shader_type particles;` for a Particles node's ShaderMaterial
+    Godot4,   ///< Godot 4 `shader_type particles;` (start() and process()) for a GPUParticles3D
     VfxGraph, ///< HLSL functions for Custom HLSL blocks of Unity's VFX Graph (Init and Update)
     Niagara,  ///< HLSL bodies for Custom HLSL nodes of Unreal Niagara scratch-pad modules
 };
-inline constexpr int kBackendCount = 4;
+inline constexpr int kBackendCount = 5;
 
-/// "glsl", "godot", "vfxgraph", "niagara": the names of `neatfx export`.
+/// "glsl", "godot", "godot4", "vfxgraph", "niagara": the names of `neatfx export`.
 std::string_view backend_name(Backend backend);
 std::optional<Backend> backend_from_name(std::string_view name);
 
@@ -60,6 +61,13 @@ std::string glsl_network_kernel(const net::Program& program);
 /// converted to linear light unless the uniform `display_colours` is set (the preview scene,
 /// whose viewport keeps 3D linear).
 std::string godot_draw_shader(fx::BlendMode blend);
+
+/// Godot 4 draw pass (`shader_type spatial;`): the texture `glow` (a `source_color` sampler)
+/// times COLOR (neatfx's sRGB turned into linear light), blended additively or by alpha. Without
+/// `trail`, camera-facing billboards sized by the particle transform; with it, the ribbons of a
+/// trail-enabled GPUParticles3D whose draw pass is a RibbonTrailMesh (`render_mode
+/// particle_trails`), fading toward the tail.
+std::string godot4_draw_shader(fx::BlendMode blend, bool trail);
 
 /// Godot 3 canvas shader of the preview scene: neatfx's tone curve (render/renderer.h,
 /// tone_curve) with knee `knee` over the HDR viewport's additive light, added to `background`

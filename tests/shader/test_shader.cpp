@@ -68,6 +68,7 @@ TEST_P(ShaderGolden, GeneratedTextEqualsItsGolden) {
 INSTANTIATE_TEST_SUITE_P(Backends, ShaderGolden,
                          ::testing::Values(GoldenCase{Backend::Glsl, "evolved.neatfx", "evolved.comp"},
                                            GoldenCase{Backend::Godot, "evolved.neatfx", "evolved.shader"},
+                                           GoldenCase{Backend::Godot4, "evolved.neatfx", "evolved.gdshader"},
                                            GoldenCase{Backend::VfxGraph, "evolved.neatfx", "evolved_vfxgraph.hlsl"},
                                            GoldenCase{Backend::Niagara, "evolved.neatfx", "evolved_niagara.hlsl"}),
                          [](const auto& info) { return std::string(backend_name(info.param.backend)); });
@@ -160,6 +161,46 @@ TEST(ShaderGenerate, ClassesABackendCannotExpressAreRefusedByName) {
               "godot: the trail class (trail points dropped behind every particle): Godot 3's Particles node "
               "has no trails, ribbons or quads");
     EXPECT_EQ(unsupported(trail, Backend::VfxGraph), "");  // the heads; the engine draws the trail
+    EXPECT_EQ(unsupported(trail, Backend::Godot4), "");    // the heads; trail ribbons draw the trail
+    EXPECT_EQ(unsupported(beam, Backend::Godot4),
+              "godot4: the beam class (curves through moving control points): Godot 4's GPUParticles3D has "
+              "trails, but no curves or quads through coupled particles");
+}
+
+TEST(ShaderGenerate, Godot4SpawnsInStartAndStepsInProcess) {
+    const fx::CheckedEffect e = load("evolved.neatfx");
+    const std::string four = generate(e, Backend::Godot4), three = generate(e, Backend::Godot);
+    const size_t start = four.find("\nvoid start() {\n"), process = four.find("\nvoid process() {\n");
+    ASSERT_NE(start, std::string::npos);
+    ASSERT_NE(process, std::string::npos);
+    EXPECT_LT(start, process);
+    // The spawn in start(), the network in process(); Godot 3's entry point and flag are gone.
+    EXPECT_GT(four.find("CUSTOM = vec4(0.0, 0.0, ttl, rnd);"), start);
+    EXPECT_LT(four.find("CUSTOM = vec4(0.0, 0.0, ttl, rnd);"), process);
+    EXPECT_GT(four.find("// the network:"), process);
+    EXPECT_EQ(four.find("RESTART)"), std::string::npos);
+    EXPECT_EQ(four.find("vertex()"), std::string::npos);
+    EXPECT_NE(three.find("if (RESTART) {"), std::string::npos);
+    // One generator: both versions read the same settings and write the same network.
+    auto network = [](const std::string& text) {
+        const size_t a = text.find("// the network:");
+        return text.substr(a, text.find("ACTIVE =") - a);
+    };
+    EXPECT_EQ(network(four), network(three));
+    EXPECT_NE(four.find("uniform float nfx_max_speed : hint_range(0.0, 1000.0)"), std::string::npos);
+}
+
+TEST(ShaderGenerate, Godot4DrawPassesReadTheTextureAsAColourAndTrailsAsRibbons) {
+    for (const fx::BlendMode blend : {fx::BlendMode::Additive, fx::BlendMode::Alpha}) {
+        for (const bool trail : {false, true}) {
+            const std::string text = godot4_draw_shader(blend, trail);
+            EXPECT_NE(text.find("shader_type spatial;"), std::string::npos);
+            EXPECT_NE(text.find("uniform sampler2D glow : source_color"), std::string::npos);
+            EXPECT_NE(text.find(blend == fx::BlendMode::Additive ? "blend_add" : "blend_mix"), std::string::npos);
+            EXPECT_EQ(text.find("particle_trails") != std::string::npos, trail);
+            EXPECT_EQ(text.find("INV_VIEW_MATRIX") != std::string::npos, !trail);  // billboards only
+        }
+    }
 }
 
 TEST(ShaderGenerate, GodotRefusesEmissionItsParticlesNodeCannotDo) {
@@ -178,6 +219,11 @@ TEST(ShaderGenerate, GodotRefusesEmissionItsParticlesNodeCannotDo) {
         x.settings.ttl_max = 2.0f;
     });
     EXPECT_NE(unsupported(close, Backend::Godot).find("burst_interval < ttl_max"), std::string::npos);
+    EXPECT_EQ(unsupported(e, Backend::Godot4), "");
+    EXPECT_EQ(unsupported(both, Backend::Godot4),
+              "godot4: a stream and bursts at once (emission_rate and burst_count): Godot 4's GPUParticles3D "
+              "emits evenly or all at once, not both");
+    EXPECT_NE(unsupported(close, Backend::Godot4).find("Godot 4 restarts every particle of a burst"), std::string::npos);
 }
 
 }  // namespace
