@@ -85,7 +85,7 @@ grep -l 'effect.gd' "$WORK"/*/effect.tscn >/dev/null 2>&1 || fail "no effect rea
 sed 's/^\( *\)VELOCITY = v \* .*;$/\1VELOCITY = colour;/' "$WORK/golden_evolved/nfx_particles.gdshader" >"$WORK/type_error.gdshader"
 cmp -s "$WORK/golden_evolved/nfx_particles.gdshader" "$WORK/type_error.gdshader" && fail "the type error was not made"
 
-files=("$SHADERS/golden/evolved.gdshader")
+files=("$SHADERS"/golden/*.gdshader)
 for d in "${exported[@]}"; do files+=("$WORK/$d/nfx_particles.gdshader" "$WORK/$d/nfx_draw.gdshader"); done
 timeout -k 5 240 node "$here/godot4/compile_gdshader.mjs" "${files[@]}" "$WORK/godot3/nfx_particles.shader" \
   "$WORK/godot3/nfx_draw.shader" "$WORK/type_error.gdshader" >"$WORK/compile.log" 2>&1 ||

@@ -1,6 +1,7 @@
-# The shader generator (src/shader/): golden text per back end (golden/, refreshed on purpose with
-# NEATFX_UPDATE_GOLDENS=1 build/tests/shader/test_shader), and compile tests of what `neatfx
-# export` writes: GLSL with glslangValidator, HLSL with its HLSL front end (Debian glslang-tools).
+# The shader generator (src/shader/): golden text per back end and of the Godot 4 draw passes
+# (golden/, refreshed on purpose with NEATFX_UPDATE_GOLDENS=1 build/tests/shader/test_shader), and
+# compile tests of what `neatfx export` writes: GLSL with glslangValidator, HLSL with its HLSL
+# front end (Debian glslang-tools).
 add_executable(test_shader test_shader.cpp)
 target_compile_options(test_shader PRIVATE ${NEATFX_WARNINGS})
 target_compile_definitions(test_shader PRIVATE NEATFX_SHADER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

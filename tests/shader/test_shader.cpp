@@ -42,6 +42,18 @@ fx::CheckedEffect edited(const fx::CheckedEffect& effect, void (*change)(fx::Eff
     return fx::CheckedEffect::check_or_throw(std::move(e));
 }
 
+/// Compares `text` with golden/`name`, or rewrites it under NEATFX_UPDATE_GOLDENS.
+void expect_golden(const std::string& text, const std::string& name, const std::string& what) {
+    const std::filesystem::path golden = kDir / "golden" / name;
+    if (std::getenv("NEATFX_UPDATE_GOLDENS") != nullptr) {
+        std::ofstream(golden, std::ios::binary) << text;
+        GTEST_SKIP() << "rewrote " << golden;
+    }
+    ASSERT_TRUE(std::filesystem::exists(golden)) << golden << " is missing (NEATFX_UPDATE_GOLDENS=1 makes it)";
+    EXPECT_EQ(text, read_text(golden)) << "the generated " << what << " changed; if on purpose, refresh with "
+                                       << "NEATFX_UPDATE_GOLDENS=1 and read the diff";
+}
+
 struct GoldenCase {
     Backend backend;
     const char* effect;
@@ -54,15 +66,7 @@ class ShaderGolden : public ::testing::TestWithParam<GoldenCase> {};
 
 TEST_P(ShaderGolden, GeneratedTextEqualsItsGolden) {
     const GoldenCase c = GetParam();
-    const std::string text = generate(load(c.effect), c.backend, 1);
-    const std::filesystem::path golden = kDir / "golden" / c.golden;
-    if (std::getenv("NEATFX_UPDATE_GOLDENS") != nullptr) {
-        std::ofstream(golden, std::ios::binary) << text;
-        GTEST_SKIP() << "rewrote " << golden;
-    }
-    ASSERT_TRUE(std::filesystem::exists(golden)) << golden << " is missing (NEATFX_UPDATE_GOLDENS=1 makes it)";
-    EXPECT_EQ(text, read_text(golden)) << "the generated " << backend_name(c.backend) << " code changed; if on "
-                                       << "purpose, refresh with NEATFX_UPDATE_GOLDENS=1 and read the diff";
+    expect_golden(generate(load(c.effect), c.backend, 1), c.golden, std::string(backend_name(c.backend)) + " code");
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, ShaderGolden,
@@ -72,6 +76,14 @@ INSTANTIATE_TEST_SUITE_P(Backends, ShaderGolden,
                                            GoldenCase{Backend::VfxGraph, "evolved.neatfx", "evolved_vfxgraph.hlsl"},
                                            GoldenCase{Backend::Niagara, "evolved.neatfx", "evolved_niagara.hlsl"}),
                          [](const auto& info) { return std::string(backend_name(info.param.backend)); });
+
+// The Godot 4 draw passes (billboards and trail ribbons), which tests/export/test_godot4.sh also
+// compiles in Godot 4.
+TEST(ShaderGolden, Godot4DrawPassesEqualTheirGoldens) {
+    expect_golden(godot4_draw_shader(fx::BlendMode::Additive, false), "godot4_draw.gdshader", "Godot 4 draw pass");
+    expect_golden(godot4_draw_shader(fx::BlendMode::Alpha, true), "godot4_draw_trail_alpha.gdshader",
+                  "Godot 4 trail draw pass");
+}
 
 TEST(ShaderLiteral, FloatsReadBackExactlyWithADotAndNoSuffix) {
     const float values[] = {0.0f, 1.0f, -2.5f, 0.1f, 1e-7f, 3e8f, 1.17549435e-38f, 1e-45f, 3.4028235e38f,
