@@ -42,6 +42,18 @@ fx::CheckedEffect edited(const fx::CheckedEffect& effect, void (*change)(fx::Eff
     return fx::CheckedEffect::check_or_throw(std::move(e));
 }
 
+/// Compares `text` with golden/`name`, or rewrites it under NEATFX_UPDATE_GOLDENS.
+void expect_golden(const std::string& text, const std::string& name, const std::string& what) {
+    const std::filesystem::path golden = kDir / "golden" / name;
+    if (std::getenv("NEATFX_UPDATE_GOLDENS") != nullptr) {
+        std::ofstream(golden, std::ios::binary) << text;
+        GTEST_SKIP() << "rewrote " << golden;
+    }
+    ASSERT_TRUE(std::filesystem::exists(golden)) << golden << " is missing (NEATFX_UPDATE_GOLDENS=1 makes it)";
+    EXPECT_EQ(text, read_text(golden)) << "the generated " << what << " changed; if on purpose, refresh with "
+                                       << "NEATFX_UPDATE_GOLDENS=1 and read the diff";
+}
+
 struct GoldenCase {
     Backend backend;
     const char* effect;
@@ -54,23 +66,24 @@ class ShaderGolden : public ::testing::TestWithParam<GoldenCase> {};
 
 TEST_P(ShaderGolden, GeneratedTextEqualsItsGolden) {
     const GoldenCase c = GetParam();
-    const std::string text = generate(load(c.effect), c.backend, 1);
-    const std::filesystem::path golden = kDir / "golden" / c.golden;
-    if (std::getenv("NEATFX_UPDATE_GOLDENS") != nullptr) {
-        std::ofstream(golden, std::ios::binary) << text;
-        GTEST_SKIP() << "rewrote " << golden;
-    }
-    ASSERT_TRUE(std::filesystem::exists(golden)) << golden << " is missing (NEATFX_UPDATE_GOLDENS=1 makes it)";
-    EXPECT_EQ(text, read_text(golden)) << "the generated " << backend_name(c.backend) << " code changed; if on "
-                                       << "purpose, refresh with NEATFX_UPDATE_GOLDENS=1 and read the diff";
+    expect_golden(generate(load(c.effect), c.backend, 1), c.golden, std::string(backend_name(c.backend)) + " code");
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, ShaderGolden,
                          ::testing::Values(GoldenCase{Backend::Glsl, "evolved.neatfx", "evolved.comp"},
                                            GoldenCase{Backend::Godot, "evolved.neatfx", "evolved.shader"},
+                                           GoldenCase{Backend::Godot4, "evolved.neatfx", "evolved.gdshader"},
                                            GoldenCase{Backend::VfxGraph, "evolved.neatfx", "evolved_vfxgraph.hlsl"},
                                            GoldenCase{Backend::Niagara, "evolved.neatfx", "evolved_niagara.hlsl"}),
                          [](const auto& info) { return std::string(backend_name(info.param.backend)); });
+
+// The Godot 4 draw passes (billboards and trail ribbons), which tests/export/test_godot4.sh also
+// compiles in Godot 4.
+TEST(ShaderGolden, Godot4DrawPassesEqualTheirGoldens) {
+    expect_golden(godot4_draw_shader(fx::BlendMode::Additive, false), "godot4_draw.gdshader", "Godot 4 draw pass");
+    expect_golden(godot4_draw_shader(fx::BlendMode::Alpha, true), "godot4_draw_trail_alpha.gdshader",
+                  "Godot 4 trail draw pass");
+}
 
 TEST(ShaderLiteral, FloatsReadBackExactlyWithADotAndNoSuffix) {
     const float values[] = {0.0f, 1.0f, -2.5f, 0.1f, 1e-7f, 3e8f, 1.17549435e-38f, 1e-45f, 3.4028235e38f,
@@ -160,6 +173,46 @@ TEST(ShaderGenerate, ClassesABackendCannotExpressAreRefusedByName) {
               "godot: the trail class (trail points dropped behind every particle): Godot 3's Particles node "
               "has no trails, ribbons or quads");
     EXPECT_EQ(unsupported(trail, Backend::VfxGraph), "");  // the heads; the engine draws the trail
+    EXPECT_EQ(unsupported(trail, Backend::Godot4), "");    // the heads; trail ribbons draw the trail
+    EXPECT_EQ(unsupported(beam, Backend::Godot4),
+              "godot4: the beam class (curves through moving control points): Godot 4's GPUParticles3D has "
+              "trails, but no curves or quads through coupled particles");
+}
+
+TEST(ShaderGenerate, Godot4SpawnsInStartAndStepsInProcess) {
+    const fx::CheckedEffect e = load("evolved.neatfx");
+    const std::string four = generate(e, Backend::Godot4), three = generate(e, Backend::Godot);
+    const size_t start = four.find("\nvoid start() {\n"), process = four.find("\nvoid process() {\n");
+    ASSERT_NE(start, std::string::npos);
+    ASSERT_NE(process, std::string::npos);
+    EXPECT_LT(start, process);
+    // The spawn in start(), the network in process(); Godot 3's entry point and flag are gone.
+    EXPECT_GT(four.find("CUSTOM = vec4(0.0, 0.0, ttl, rnd);"), start);
+    EXPECT_LT(four.find("CUSTOM = vec4(0.0, 0.0, ttl, rnd);"), process);
+    EXPECT_GT(four.find("// the network:"), process);
+    EXPECT_EQ(four.find("RESTART)"), std::string::npos);
+    EXPECT_EQ(four.find("vertex()"), std::string::npos);
+    EXPECT_NE(three.find("if (RESTART) {"), std::string::npos);
+    // One generator: both versions read the same settings and write the same network.
+    auto network = [](const std::string& text) {
+        const size_t a = text.find("// the network:");
+        return text.substr(a, text.find("ACTIVE =") - a);
+    };
+    EXPECT_EQ(network(four), network(three));
+    EXPECT_NE(four.find("uniform float nfx_max_speed : hint_range(0.0, 1000.0)"), std::string::npos);
+}
+
+TEST(ShaderGenerate, Godot4DrawPassesReadTheTextureAsAColourAndTrailsAsRibbons) {
+    for (const fx::BlendMode blend : {fx::BlendMode::Additive, fx::BlendMode::Alpha}) {
+        for (const bool trail : {false, true}) {
+            const std::string text = godot4_draw_shader(blend, trail);
+            EXPECT_NE(text.find("shader_type spatial;"), std::string::npos);
+            EXPECT_NE(text.find("uniform sampler2D glow : source_color"), std::string::npos);
+            EXPECT_NE(text.find(blend == fx::BlendMode::Additive ? "blend_add" : "blend_mix"), std::string::npos);
+            EXPECT_EQ(text.find("particle_trails") != std::string::npos, trail);
+            EXPECT_EQ(text.find("INV_VIEW_MATRIX") != std::string::npos, !trail);  // billboards only
+        }
+    }
 }
 
 TEST(ShaderGenerate, GodotRefusesEmissionItsParticlesNodeCannotDo) {
@@ -178,6 +231,11 @@ TEST(ShaderGenerate, GodotRefusesEmissionItsParticlesNodeCannotDo) {
         x.settings.ttl_max = 2.0f;
     });
     EXPECT_NE(unsupported(close, Backend::Godot).find("burst_interval < ttl_max"), std::string::npos);
+    EXPECT_EQ(unsupported(e, Backend::Godot4), "");
+    EXPECT_EQ(unsupported(both, Backend::Godot4),
+              "godot4: a stream and bursts at once (emission_rate and burst_count): Godot 4's GPUParticles3D "
+              "emits evenly or all at once, not both");
+    EXPECT_NE(unsupported(close, Backend::Godot4).find("Godot 4 restarts every particle of a burst"), std::string::npos);
 }
 
 }  // namespace
