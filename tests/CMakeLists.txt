@@ -1,6 +1,7 @@
 include(GoogleTest)
 add_subdirectory(neat)
 add_subdirectory(net)
+add_subdirectory(search)
 add_subdirectory(research)
 add_subdirectory(io)
 add_subdirectory(fx)

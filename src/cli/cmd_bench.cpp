@@ -212,6 +212,7 @@ void register_bench(CLI::App& app) {
     register_bench_sim(*bench);
     register_bench_variety(*bench);
     register_bench_evolve(*bench);
+    register_bench_evolve_to(*bench);
     register_bench_gpu(*bench);
 }
 

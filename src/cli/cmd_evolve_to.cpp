@@ -1,77 +1,118 @@
-// `neatfx evolve-to`: the nine evolved automatically toward a target effect (Session::evolve_toward),
-// from a reset of its class or from an effect file; the last nine are written to a folder.
+// `neatfx evolve-to TARGET [--seconds S | --evaluations N] [--seed S] [--json] -o DIR`: the
+// search toward a target effect (search/target_search.h); writes the nine closest candidates
+// that differ from each other, closest first. A bad target or budget writes nothing.
+#include <cctype>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
-#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "cli/effect_cli_util.h"
-#include "evo/variation.h"
-#include "iec/session.h"
+#include "cli/search_cli_util.h"
+#include "search/target_search.h"
 
 namespace neatfx::cli {
 
 namespace {
 
 struct EvolveToOptions {
-    std::string target, from, dir;
+    std::string target, dir;
     std::optional<uint64_t> seed;
-    int generations = 10;
-    double strength = 1.0;
+    std::optional<double> seconds;
+    std::optional<size_t> evaluations;
+    size_t threads = 0;
+    bool json = false;
+    search::SearchOptions tuning;  ///< population, strength spread, refinement share
 };
 
-int run_evolve_to(const EvolveToOptions& o) {
-    const uint64_t seed = seed_or_fresh(o.seed);
-    try {
-        const evo::EffectAsset target = io::load_effect(o.target);
-        net::ThreadPool pool;
-        iec::Session s(seed, target.effect->cls, &pool);
-        iec::EvolutionSettings e = s.evolution();
-        e.strength = o.strength;
-        if (std::string err = s.set_evolution(e); !err.empty()) throw evo::BreedError(err);
-        if (!o.from.empty())
-            if (std::string err = s.load_effect_as_seed(io::load_effect(o.from)); !err.empty())
-                throw io::EffectFileError(o.from + ": " + err);
-        const std::string name = target.metadata.name.empty() ? std::filesystem::path(o.target).stem().string()
-                                                              : target.metadata.name;
-        std::vector<double> closest;
-        if (std::string err = s.evolve_toward(target.effect, o.generations, name, &closest); !err.empty())
-            throw evo::BreedError(err);
-        std::printf("target %s: noise floor %.3f (its distance to itself with another seed)\n", name.c_str(),
-                    evo::noise_floor(target.effect));
-        for (size_t g = 0; g < closest.size(); ++g)
-            std::printf("  generation %2zu: closest %.3f\n", g, closest[g]);
-        std::filesystem::create_directories(o.dir);
-        for (int k = 0; k < iec::kCandidates; ++k) {
-            const auto out = std::filesystem::path(o.dir) / ("candidate_" + std::to_string(k + 1) + ".neatfx");
-            if (int rc = save_and_report(out.string(), s.candidate(k), seed); rc != 0) return rc;
-        }
-        std::printf("closest: candidate_%d.neatfx\n", s.selection().empty() ? 1 : s.selection().front() + 1);
-        return 0;
-    } catch (const io::EffectFileError& e) {
-        std::fprintf(stderr, "neatfx evolve-to: %s\n", e.what());
-    } catch (const evo::BreedError& e) {
-        std::fprintf(stderr, "neatfx evolve-to: %s\n", e.what());
-    } catch (const std::filesystem::filesystem_error& e) {
-        std::fprintf(stderr, "neatfx evolve-to: cannot create %s: %s\n", o.dir.c_str(), e.code().message().c_str());
-    }
+/// "" if `path` names something this command can aim at, else why not. Clips come later.
+std::string target_problem(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        return path.string() + ": a folder of frames is a reference clip; clips are not supported yet (give a .neatfx effect)";
+    std::string ext = path.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".gif" || ext == ".png")
+        return path.string() + ": reference clips (" + ext +
+               ") are not supported yet; give a .neatfx effect";
+    return "";
+}
+
+int fail(const std::string& why) {
+    std::fprintf(stderr, "neatfx evolve-to: %s\n", why.c_str());
     return 1;
+}
+
+int run_evolve_to(const EvolveToOptions& o) {
+    if (std::string why = target_problem(o.target); !why.empty()) return fail(why);
+    search::SearchOptions so = o.tuning;
+    so.seed = seed_or_fresh(o.seed);
+    so.evaluations = o.evaluations.value_or(0);
+    so.seconds = o.seconds.value_or(o.evaluations ? 0.0 : 10.0);
+    if (std::string err = search::validate_search(so); !err.empty()) return fail(err);
+    std::error_code ec;
+    if (std::filesystem::exists(o.dir, ec) && !std::filesystem::is_directory(o.dir, ec))
+        return fail(o.dir + ": exists and is not a folder");
+    evo::EffectAsset target;
+    try {
+        target = io::load_effect(o.target);
+    } catch (const io::EffectFileError& e) {
+        return fail(e.what());
+    }
+    net::ThreadPool pool(o.threads);
+    search::SearchResult r;
+    try {
+        r = search::search_toward(target, so, &pool);
+    } catch (const std::exception& e) {  // a bug in breeding (evo/ says so), never a bad input
+        return fail(e.what());
+    }
+    if (r.candidates.empty()) return fail("no candidate could be evaluated");
+    std::filesystem::create_directories(o.dir, ec);
+    if (ec) return fail("cannot create " + o.dir + ": " + ec.message());
+    for (size_t k = 0; k < r.candidates.size(); ++k) {
+        const auto out = std::filesystem::path(o.dir) / ("candidate_" + std::to_string(k + 1) + ".neatfx");
+        if (int rc = save_and_report(out.string(), r.candidates[k].asset, so.seed); rc != 0) return rc;
+    }
+    const double closed = search::closed_share(r.start, r.best, r.floor);
+    if (o.json) {
+        nlohmann::ordered_json j;
+        j["target"] = o.target;
+        j["floor"] = r.floor;
+        j["start"] = r.start;
+        j["best"] = r.best;
+        j["closed"] = closed;
+        j["evaluations"] = r.evaluations;
+        j["seconds"] = r.seconds;
+        std::printf("%s\n", j.dump().c_str());
+    } else {
+        std::printf("target %s: noise floor %.3f; closest of the first nine %.3f, closest found %.3f "
+                    "(closed %.2f of the way) in %zu evaluations, %.1f s (seed %llu)\n",
+                    o.target.c_str(), r.floor, r.start, r.best, closed, r.evaluations, r.seconds,
+                    static_cast<unsigned long long>(so.seed));
+    }
+    return 0;
 }
 
 }  // namespace
 
 void register_evolve_to(CLI::App& app) {
     auto o = std::make_shared<EvolveToOptions>();
-    auto* cmd = app.add_subcommand("evolve-to", "Evolve nine candidates automatically toward a target effect");
+    auto* cmd = app.add_subcommand("evolve-to", "Search for effects close to a target effect");
     cmd->add_option("target", o->target, "The effect to evolve toward (.neatfx)")->required();
-    cmd->add_option("--from", o->from, "Start from this effect (default: a reset of the target's class)");
-    cmd->add_option("--generations", o->generations, "Generations to run")->check(CLI::Range(1, iec::kMaxEvolveGenerations));
+    auto* sec = cmd->add_option("--seconds", o->seconds, "Time budget in seconds (default 10)");
+    cmd->add_option("--evaluations", o->evaluations,
+                    "Budget in candidate evaluations: the same seed gives the same result on any machine")
+        ->excludes(sec);
     cmd->add_option("--seed", o->seed, "Seed (default: a fresh one, printed)");
-    cmd->add_option("--strength", o->strength, "Size of each step: 1 = the editor's default, 0.5 small, 2 large")
-        ->check(CLI::Range(0.0, 100.0));
+    cmd->add_option("--threads", o->threads, "Threads, the caller included (default: one per core)")
+        ->check(CLI::Range(0, 256));
+    add_search_tuning(*cmd, o->tuning);
+    cmd->add_flag("--json", o->json, "End with one JSON line: target, floor, start, best, closed, evaluations, seconds");
     cmd->add_option("-o,--output", o->dir, "Output folder (candidate_1.neatfx ... candidate_9.neatfx)")->required();
     cmd->callback([o] { throw CLI::RuntimeError(run_evolve_to(*o)); });
 }

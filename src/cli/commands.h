@@ -19,6 +19,8 @@ void register_bench_sim(CLI::App& bench);
 void register_bench_variety(CLI::App& bench);
 /// `neatfx bench evolve`: the simulated designer and the targets (src/cli/cmd_bench_evolve.cpp).
 void register_bench_evolve(CLI::App& bench);
+/// `neatfx bench evolve-to`: the search toward each frozen target (src/cli/cmd_bench_evolve_to.cpp).
+void register_bench_evolve_to(CLI::App& bench);
 /// `neatfx bench gpu`: the generated GPU step against the CPU (src/cli/cmd_bench_gpu.cpp).
 void register_bench_gpu(CLI::App& bench);
 

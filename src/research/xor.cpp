@@ -35,8 +35,8 @@ double fitness_of(const std::array<float, 4>& out) {
 
 }  // namespace
 
-neat::NeatSettings xor_settings() {
-    neat::NeatSettings s;
+search::NeatSettings xor_settings() {
+    search::NeatSettings s;
     s.population_size = 150;
     // Tuned over 100 seeds (mean evaluations, lower is better): the original NEAT code's weight
     // mutation power 2.5 (0.5: ~15,000), the 2002 paper's large-population add-link rate 0.3
@@ -54,10 +54,10 @@ double xor_fitness(const neat::Genome& genome) { return fitness_of(outputs_of(ge
 
 bool xor_solved(const neat::Genome& genome) { return all_on_the_right_side(outputs_of(genome)); }
 
-XorRun run_xor(uint64_t seed, const neat::NeatSettings& settings, int max_generations) {
+XorRun run_xor(uint64_t seed, const search::NeatSettings& settings, int max_generations) {
     const std::string in[] = {"x0", "x1"}, out[] = {"xor"};
     const neat::MinimalLayout layout = neat::MinimalLayout::named(in, out);
-    neat::Population pop(settings, layout, neat::Activation::Sigmoid, neat::Activation::Sigmoid, seed);
+    search::Population pop(settings, layout, neat::Activation::Sigmoid, neat::Activation::Sigmoid, seed);
     XorRun run;
     run.seed = seed;
     for (int gen = 0; gen < max_generations; ++gen) {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "neat/genome.h"
-#include "research/population.h"
+#include "search/population.h"
 
 namespace neatfx::experiments {
 
@@ -31,7 +31,7 @@ struct XorSummary {
 };
 
 /// The settings the XOR experiment uses (2002 values where the paper gives them).
-neat::NeatSettings xor_settings();
+search::NeatSettings xor_settings();
 
 /// (4 - sum |target - output|)^2, in [0, 16].
 double xor_fitness(const neat::Genome& genome);
@@ -40,7 +40,7 @@ double xor_fitness(const neat::Genome& genome);
 bool xor_solved(const neat::Genome& genome);
 
 /// One run with `seed`, stopping at the first solver or after max_generations.
-XorRun run_xor(uint64_t seed, const neat::NeatSettings& settings, int max_generations = 500);
+XorRun run_xor(uint64_t seed, const search::NeatSettings& settings, int max_generations = 500);
 
 /// Aggregates runs (mean/median over solved runs).
 XorSummary summarize(const std::vector<XorRun>& runs);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The game runtime's symbols (ctest `capi.runtime_symbols`): libneatfx.so exports nothing but the
-# C API's nfx_* functions, and neither libneatfx.so nor libneatfx.a holds research code (XOR,
-# population, species, graph walk: src/research/). Usage: check_runtime_symbols.sh SO A [NM]
+# C API's nfx_* functions, and neither libneatfx.so nor libneatfx.a holds research code (XOR, graph
+# walk: src/research/) or the search (population, species, the search toward a target:
+# src/search/, the tools' library, not the game's). Usage: check_runtime_symbols.sh SO A [NM]
 set -u
 so=${1:?usage: check_runtime_symbols.sh libneatfx.so libneatfx.a [nm]}
 ar_lib=${2:?usage: check_runtime_symbols.sh libneatfx.so libneatfx.a [nm]}
@@ -9,12 +10,11 @@ nm=${3:-nm}
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
 
-# Demangled names (nm -C) that only research code defines, one extended regex per line.
+# Demangled names (nm -C) that only research and search code define, one extended regex per line.
 RESEARCH='
 neatfx::experiments::
 (^|[^A-Za-z_])(run_xor|xor_settings|xor_fitness|xor_solved|XorRun|XorSummary)([^A-Za-z_]|$)
-neatfx::neat::(Population|NeatSettings)([^A-Za-z_]|$)
-neatfx::neat::(Species|SpeciationState|speciate|compatibility_distance|adjust_threshold)([^A-Za-z_]|$)
+neatfx::search::
 GraphWalkNetwork
 (^|[^A-Za-z_])(fit_bench_genome|bench_effect)([^A-Za-z_]|$)
 '
@@ -48,8 +48,8 @@ check_no_research "$ar_lib"
 # 3. The archive's members: the core's objects and the C API, no research object files.
 members=$(ar t "$ar_lib") || { bad "ar t $ar_lib failed"; exit 1; }
 grep -qx 'neatfx_c.cpp.o' <<<"$members" || bad "$ar_lib: no neatfx_c.cpp.o member"
-research_objects=$(grep -E '^(xor|population|species|graph_walk)\.cpp\.o$' <<<"$members")
-[[ -z $research_objects ]] || bad "$ar_lib holds research objects: $(tr "\n" " " <<<"$research_objects")"
+research_objects=$(grep -E '^(xor|population|species|target_search|graph_walk)\.cpp\.o$' <<<"$members")
+[[ -z $research_objects ]] || bad "$ar_lib holds research or search objects: $(tr "\n" " " <<<"$research_objects")"
 
 [[ $fail -eq 0 ]] || exit 1
 echo "runtime symbols: ok ($api nfx_* exports, no research code in $(basename "$so") or $(basename "$ar_lib"))"

@@ -20,8 +20,10 @@ fx        neat net
 evo       neat net fx
 # core: effect and genome files, atomic writes
 io        neat net fx evo
-# XOR, population, species, graph walk, bench
-research  neat net fx evo io
+# optimizers of the tools: NEAT population and species, the search toward a target
+search    neat net fx evo io
+# XOR, graph walk, bench support
+research  neat net fx evo io search
 # the C API, the game runtime: the core only
 capi      public neat net fx evo io
 # shader generator over the model; never GL
@@ -30,14 +32,14 @@ shader    neat net fx
 render    neat net fx evo io shader
 # image and engine exports over render, shader and the core
 export    neat net fx evo io shader render
-# the evolution session, no GUI: the core only
-iec       neat net fx evo io
+# the evolution session, no GUI: the core and the search
+iec       neat net fx evo io search
 # the editor: all but cli
-app       neat net fx evo io research capi render shader export iec
+app       neat net fx evo io search research capi render shader export iec
 # the neatfx command: all
-cli       neat net fx evo io research capi render shader export iec app
+cli       neat net fx evo io search research capi render shader export iec app
 # benchmarks: all but app, cli
-bench     neat net fx evo io research capi render shader export iec
+bench     neat net fx evo io search research capi render shader export iec
 # examples/: what a game does, through the public C header only
 examples  public
 '

@@ -1,8 +1,6 @@
-# research/ (src/research/): speciation, the NEAT population loop, the XOR experiment and the
-# graph walk, in an executable of their own over neatfx_research.
+# research/ (src/research/): the XOR experiment and the graph walk, in an executable of their
+# own over neatfx_research.
 add_executable(test_research
-  test_species.cpp
-  test_population.cpp
   test_xor.cpp
   test_graph_walk.cpp
 )

@@ -4,11 +4,12 @@
 
 #include <numeric>
 
-#include "research/population.h"
+#include "search/population.h"
 #include "research/xor.h"
 
 using namespace neatfx;
 using namespace neatfx::neat;
+using namespace neatfx::search;
 
 namespace {
 
@@ -54,15 +55,15 @@ TEST(Population, AllZeroFitnessAndTotalStagnationStillBreed) {
 }
 
 TEST(Population, OffspringQuotasAddUpAndFollowSharedFitness) {
-    const auto q = Population::offspring_quotas({1.0, 2.0, 1.0}, {true, true, true}, 9);
+    const auto q = Selection::offspring_quotas({1.0, 2.0, 1.0}, {true, true, true}, 9);
     EXPECT_EQ(std::accumulate(q.begin(), q.end(), 0), 9);
     EXPECT_GT(q[1], q[0]);
-    const auto zero = Population::offspring_quotas({0.0, 0.0, 0.0}, {true, true, true}, 9);
+    const auto zero = Selection::offspring_quotas({0.0, 0.0, 0.0}, {true, true, true}, 9);
     EXPECT_EQ(zero, (std::vector<int>{3, 3, 3}));
-    const auto blocked = Population::offspring_quotas({5.0, 1.0, 1.0}, {false, true, true}, 7);
+    const auto blocked = Selection::offspring_quotas({5.0, 1.0, 1.0}, {false, true, true}, 7);
     EXPECT_EQ(blocked[0], 0);
     EXPECT_EQ(blocked[1] + blocked[2], 7);
-    const auto tiny = Population::offspring_quotas({1.0, 1.0, 1.0, 1.0}, {true, true, true, true}, 1);
+    const auto tiny = Selection::offspring_quotas({1.0, 1.0, 1.0, 1.0}, {true, true, true, true}, 1);
     EXPECT_EQ(std::accumulate(tiny.begin(), tiny.end(), 0), 1);
 }
 

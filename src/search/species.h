@@ -11,7 +11,7 @@
 #include "neat/genome.h"
 #include "neat/random.h"
 
-namespace neatfx::neat {
+namespace neatfx::search {
 
 struct CompatibilitySettings {
     double c1 = 1.0;   ///< excess coefficient (2002: 1.0)
@@ -22,11 +22,11 @@ struct CompatibilitySettings {
 };
 
 /// Compatibility distance between two genomes, >= 0; 0 for identical genomes.
-double compatibility_distance(const Genome& a, const Genome& b, const CompatibilitySettings& s);
+double compatibility_distance(const neat::Genome& a, const neat::Genome& b, const CompatibilitySettings& s);
 
 struct Species {
     uint32_t id = 0;
-    Genome representative;        ///< a member of the previous generation (2002: random)
+    neat::Genome representative;        ///< a member of the previous generation (2002: random)
     std::vector<int> members;     ///< indices into the population's genome list
     double best_fitness = -std::numeric_limits<double>::infinity();  ///< best ever seen
     uint64_t last_improved = 0;   ///< generation of the last best-fitness improvement
@@ -42,10 +42,10 @@ struct SpeciationState {
 /// Puts each genome into the first species whose representative is within the threshold, or
 /// into a new species; drops species left empty; then picks each species' next representative
 /// at random among its members.
-void speciate(std::span<const Genome> genomes, SpeciationState& state,
+void speciate(std::span<const neat::Genome> genomes, SpeciationState& state,
               const CompatibilitySettings& settings, uint64_t generation, Rng& rng);
 
 /// Moves the threshold by `step` towards the target species count, never below `min_threshold`.
 void adjust_threshold(SpeciationState& state, int target_species, double step, double min_threshold);
 
-}  // namespace neatfx::neat
+}  // namespace neatfx::search

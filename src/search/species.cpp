@@ -1,11 +1,11 @@
-#include "research/species.h"
+#include "search/species.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace neatfx::neat {
+namespace neatfx::search {
 
-double compatibility_distance(const Genome& a, const Genome& b, const CompatibilitySettings& s) {
+double compatibility_distance(const neat::Genome& a, const neat::Genome& b, const CompatibilitySettings& s) {
     const auto& ca = a.connections;
     const auto& cb = b.connections;
     size_t i = 0, j = 0;
@@ -30,7 +30,7 @@ double compatibility_distance(const Genome& a, const Genome& b, const Compatibil
     return delta;
 }
 
-void speciate(std::span<const Genome> genomes, SpeciationState& state,
+void speciate(std::span<const neat::Genome> genomes, SpeciationState& state,
               const CompatibilitySettings& settings, uint64_t generation, Rng& rng) {
     for (auto& sp : state.species) sp.members.clear();
     for (size_t g = 0; g < genomes.size(); ++g) {
@@ -64,4 +64,4 @@ void adjust_threshold(SpeciationState& state, int target_species, double step, d
     state.threshold = std::max(state.threshold, min_threshold);
 }
 
-}  // namespace neatfx::neat
+}  // namespace neatfx::search

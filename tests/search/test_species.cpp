@@ -1,10 +1,11 @@
 #include <gtest/gtest.h>
 
-#include "research/species.h"
+#include "search/species.h"
 #include "tests/neat/genome_builder.h"
 
 using namespace neatfx;
 using namespace neatfx::neat;
+using namespace neatfx::search;
 using neat::testing::make_genome;
 
 TEST(Compatibility, IdenticalGenomesAreAtDistanceZero) {

@@ -1,0 +1,13 @@
+# search/: the product's optimizers over the core: NEAT's population and speciation, and the
+# search toward a target effect. Linked by the CLI, research (XOR) and the tests; not by the game
+# runtime (libneatfx holds the core only: tests/capi/check_runtime_symbols.sh).
+add_library(neatfx_search STATIC
+  species.cpp
+  population.cpp
+  target_search.cpp
+)
+target_compile_options(neatfx_search PRIVATE ${NEATFX_WARNINGS})
+# As in the core: no fused multiply-adds, so the XOR figures and every search result are the
+# same with every compiler that honours it.
+target_compile_options(neatfx_search PRIVATE -ffp-contract=off)
+target_link_libraries(neatfx_search PUBLIC neatfx_core)

@@ -1,0 +1,56 @@
+#!/bin/sh
+# neatfx evolve-to: a short run writes the nine and ends with its JSON line; every bad target or
+# budget gets its error and writes nothing. Usage: test_evolve_to.sh NEATFX TARGET SCRATCH_DIR
+set -u
+neatfx=$1
+target=$2
+dir=$3
+. "$(dirname "$0")/../expect.sh"   # fail, expect CODE CMD..., contains TEXT
+
+# A short run: nine files, candidate_1 the closest, the JSON line last.
+expect 0 "$neatfx" evolve-to "$target" --evaluations 120 --seed 3 --json -o "$dir/run"
+last=$(tail -n 1 "$dir/out")
+for k in 1 2 3 4 5 6 7 8 9; do
+    [ -s "$dir/run/candidate_$k.neatfx" ] || fail "candidate_$k.neatfx was not written"
+done
+expect 0 "$neatfx" validate "$dir"/run/candidate_*.neatfx
+for key in '"target":' '"floor":' '"start":' '"best":' '"closed":' '"evaluations":120' '"seconds":'; do
+    case $last in *"$key"*) ;; *) fail "the last line lacks $key: $last" ;; esac
+done
+# The same seed and evaluations give the same files.
+expect 0 "$neatfx" evolve-to "$target" --evaluations 120 --seed 3 --threads 1 -o "$dir/again"
+cmp -s "$dir/run/candidate_1.neatfx" "$dir/again/candidate_1.neatfx" || fail "--seed 3 --evaluations 120 is not deterministic"
+
+# Bad targets and budgets: exit 1 with the reason, nothing written.
+printf 'not json' >"$dir/broken.neatfx"
+printf '{"format": {"name": "neatfx.effect", "version": 1}}' >"$dir/invalid.neatfx"
+printf 'GIF89a' >"$dir/clip.gif"
+printf 'png' >"$dir/sheet.png"
+mkdir -p "$dir/frames"
+bad() {  # bad TEXT ARGS...: exit 1, TEXT in the output, no output folder
+    text=$1; shift
+    expect 1 "$neatfx" evolve-to "$@" -o "$dir/none"
+    contains "$text"
+    [ -e "$dir/none" ] && { fail "evolve-to $* wrote $dir/none"; rm -rf "$dir/none"; }
+}
+bad "$dir/missing.neatfx: cannot open" "$dir/missing.neatfx" --evaluations 20
+bad "$dir/broken.neatfx: file: not valid JSON" "$dir/broken.neatfx" --evaluations 20
+bad "$dir/invalid.neatfx: " "$dir/invalid.neatfx" --evaluations 20
+bad "clips (.gif) are not supported yet" "$dir/clip.gif" --evaluations 20
+bad "clips (.png) are not supported yet" "$dir/sheet.png" --evaluations 20
+bad "a folder of frames is a reference clip; clips are not supported yet" "$dir/frames" --evaluations 20
+bad "evaluations: must be 9..10000000, got 5" "$target" --evaluations 5
+bad "evaluations: must be 9..10000000, got 99999999" "$target" --evaluations 99999999
+bad "seconds: must be in (0, 3600]" "$target" --seconds 100000
+bad "budget: give a number of evaluations or of seconds" "$target" --seconds 0
+bad "budget: give a number of evaluations or of seconds" "$target" --seconds -1
+printf 'x' >"$dir/file"
+expect 1 "$neatfx" evolve-to "$target" --evaluations 20 -o "$dir/file"
+contains "$dir/file: exists and is not a folder"
+# Usage errors: 2.
+expect 2 "$neatfx" evolve-to "$target" --seconds 1 --evaluations 20 -o "$dir/none"
+expect 2 "$neatfx" evolve-to "$target" --evaluations 20
+[ -e "$dir/none" ] && fail "a usage error wrote $dir/none"
+
+[ "$failures" = 0 ] && echo "all evolve-to CLI checks passed"
+[ "$failures" = 0 ]
