@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 
@@ -229,15 +230,22 @@ void refine_phase(const SearchOptions& o, double floor, Evaluator& eval, Rng& rn
     }
 }
 
+/// `v` as printf's %g writes it ("-1", "0.01", "1e+09").
+std::string shortest(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
 }  // namespace
 
 std::string validate_search(const SearchOptions& o) {
-    if (o.evaluations == 0 && !(o.seconds > 0.0)) return "budget: give a number of evaluations or of seconds";
+    if (o.evaluations == 0 && o.seconds == 0.0) return "budget: give a number of evaluations or of seconds";
     if (o.evaluations != 0 && (o.evaluations < kResults || o.evaluations > kMaxEvaluations))
         return "evaluations: must be " + std::to_string(kResults) + ".." + std::to_string(kMaxEvaluations) +
                ", got " + std::to_string(o.evaluations);
-    if (!(o.seconds >= 0.0 && o.seconds <= kMaxSeconds))
-        return "seconds: must be in (0, " + std::to_string(static_cast<int>(kMaxSeconds)) + "]";
+    if (o.seconds != 0.0 && !(o.seconds >= kMinSeconds && o.seconds <= kMaxSeconds))
+        return "seconds: must be in [0.1, 3600], got " + shortest(o.seconds);
     if (o.population < 2 || o.population > 10000) return "population: must be 2..10000";
     if (!(o.strength_spread >= 1.0 && o.strength_spread <= 100.0)) return "strength_spread: must be in [1, 100]";
     if (!(o.refine_share >= 0.0 && o.refine_share <= 1.0)) return "refine_share: must be in [0, 1]";

@@ -17,6 +17,7 @@
 namespace neatfx::search {
 
 inline constexpr size_t kMaxEvaluations = 10'000'000;  ///< the largest evaluation budget
+inline constexpr double kMinSeconds = 0.1;             ///< the smallest time budget
 inline constexpr double kMaxSeconds = 3600.0;          ///< the largest time budget
 inline constexpr size_t kResults = 9;                  ///< candidates a search hands back
 

@@ -41,9 +41,10 @@ bad "clips (.png) are not supported yet" "$dir/sheet.png" --evaluations 20
 bad "a folder of frames is a reference clip; clips are not supported yet" "$dir/frames" --evaluations 20
 bad "evaluations: must be 9..10000000, got 5" "$target" --evaluations 5
 bad "evaluations: must be 9..10000000, got 99999999" "$target" --evaluations 99999999
-bad "seconds: must be in (0, 3600]" "$target" --seconds 100000
+bad "seconds: must be in [0.1, 3600], got 100000" "$target" --seconds 100000
 bad "budget: give a number of evaluations or of seconds" "$target" --seconds 0
-bad "budget: give a number of evaluations or of seconds" "$target" --seconds -1
+bad "seconds: must be in [0.1, 3600], got -1" "$target" --seconds -1
+bad "seconds: must be in [0.1, 3600], got 0.01" "$target" --seconds 0.01
 printf 'x' >"$dir/file"
 expect 1 "$neatfx" evolve-to "$target" --evaluations 20 -o "$dir/file"
 contains "$dir/file: exists and is not a folder"

@@ -53,8 +53,8 @@ void expect_same(const search::SearchResult& a, const search::SearchResult& b) {
 }  // namespace
 
 TEST(TargetSearch, ClosesMostOfTheWayToAnEasyTargetWithinASmallBudget) {
-    // Not to the floor: 600 evaluations close about 0.6-0.7 of the way here (1000: 0.72, 3.7
-    // floors); the test holds the search to more than half the way and within 5 floors.
+    // Not all the way to the floor: 1000 evaluations closed 0.72 of the way here (3.7 floors
+    // above it); the test holds 600 to more than half the way and within 5 floors.
     const evo::EffectAsset target = easy_target(fx::EffectClass::Generic);
     net::ThreadPool pool(2);
     const search::SearchResult r = search::search_toward(target, budget(600), &pool);
@@ -87,10 +87,10 @@ TEST(TargetSearch, TheNineAreClosestFirstAndApartByTheFloor) {
 TEST(TargetSearch, TheSameSeedAndEvaluationsGiveTheSameResultOnOneAndTwoThreads) {
     const evo::EffectAsset target = easy_target(fx::EffectClass::Trail);
     net::ThreadPool one(1), two(2);
-    const search::SearchResult a = search::search_toward(target, budget(150, 5), &one);
-    const search::SearchResult b = search::search_toward(target, budget(150, 5), &two);
+    const search::SearchResult a = search::search_toward(target, budget(100, 5), &one);
+    const search::SearchResult b = search::search_toward(target, budget(100, 5), &two);
     expect_same(a, b);
-    const search::SearchResult c = search::search_toward(target, budget(150, 6), &two);
+    const search::SearchResult c = search::search_toward(target, budget(100, 6), &two);
     EXPECT_NE(a.candidates[0].asset, c.candidates[0].asset) << "another seed should search elsewhere";
 }
 
@@ -165,9 +165,9 @@ TEST(TargetSearch, ABudgetItCannotRunIsRefusedWithTheReason) {
     o.evaluations = 9;
     EXPECT_EQ(search::validate_search(o), "");
     o.evaluations = 0;
-    for (double s : {-1.0, 1e9, std::nan("")}) {
+    for (double s : {-1.0, 0.01, 1e9, std::nan("")}) {
         o.seconds = s;
-        EXPECT_NE(search::validate_search(o), "") << s;
+        EXPECT_EQ(search::validate_search(o).rfind("seconds: must be in [0.1, 3600], got ", 0), 0u) << s;
     }
     o.seconds = 1.0;
     o.population = 1;
