@@ -1,6 +1,7 @@
 // `neatfx bench evolve [--seeds N] [--generations G] [--json]`: the evolvability benchmark
 // (research/evolve.h) over the frozen targets in bench/targets/, judged by the benchmark's own
-// descriptor and by 64x64 renders at two times. `--write-targets DIR` writes the targets' files.
+// descriptor and by 64x64 renders at two times; each strategy also as a share of the oracle's
+// ceiling. `--write-targets DIR` writes the targets' files.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -26,7 +27,7 @@ namespace {
 
 struct EvolveCliOptions {
     bool json = false, no_render = false;
-    int seeds = 3, generations = 20;
+    int seeds = 8, generations = 20;
     uint64_t seed = 1;
     double strength = 1.0;
     std::string targets = std::string(NEATFX_SOURCE_DIR) + "/bench/targets";
@@ -83,6 +84,33 @@ nlohmann::ordered_json per_strategy(const std::array<std::vector<double>, resear
         for (size_t j = 0; j < judges.size(); ++j) by_judge[judges[j]] = v[static_cast<size_t>(s)][j];
         out[std::string(research::strategy_name(static_cast<research::Strategy>(s)))] = by_judge;
     }
+    return out;
+}
+
+/// Per strategy and judge: the standard deviation over runs (seeds) of a run's share closed after
+/// 20 generations, averaged over the targets.
+std::array<std::vector<double>, research::kStrategyCount> seed_spread(const research::EvolveFigures& f) {
+    std::array<std::vector<double>, research::kStrategyCount> out;
+    for (size_t s = 0; s < research::kStrategyCount; ++s)
+        for (size_t j = 0; j < f.judges.size(); ++j) {
+            const size_t runs = f.targets.empty() ? 0 : f.targets[0].closed20_runs[s][j].size();
+            std::vector<double> by_run(runs, 0.0);
+            for (const auto& t : f.targets)
+                for (size_t r = 0; r < runs; ++r) by_run[r] += t.closed20_runs[s][j][r] / f.targets.size();
+            double mean = 0, var = 0;
+            for (double x : by_run) mean += x / runs;
+            for (double x : by_run) var += (x - mean) * (x - mean) / std::max<size_t>(1, runs - 1);
+            out[s].push_back(std::sqrt(var));
+        }
+    return out;
+}
+
+/// a[s][j] / b[j] per strategy and judge (0 where b is not positive).
+std::array<std::vector<double>, research::kStrategyCount> over(
+    const std::array<std::vector<double>, research::kStrategyCount>& a, const std::vector<double>& b) {
+    std::array<std::vector<double>, research::kStrategyCount> out;
+    for (size_t s = 0; s < research::kStrategyCount; ++s)
+        for (size_t j = 0; j < b.size(); ++j) out[s].push_back(b[j] > 0 ? a[s][j] / b[j] : 0.0);
     return out;
 }
 
@@ -146,11 +174,11 @@ int run_bench_evolve(const EvolveCliOptions& o) {
             }
     }
     out["targets"] = per_target;
+    const auto gap_vs_random = over(gap, gap[size_t(research::Strategy::Random)]);
+    const auto share_of_oracle = over(mean20, mean20[size_t(research::Strategy::Oracle)]);
+    const auto spread = seed_spread(f);
     nlohmann::ordered_json ratio = nlohmann::ordered_json::object();
-    for (size_t j = 0; j < f.judges.size(); ++j)
-        ratio[f.judges[j]] = gap[size_t(research::Strategy::Random)][j] > 0
-                                 ? gap[size_t(research::Strategy::Offspring)][j] / gap[size_t(research::Strategy::Random)][j]
-                                 : 0.0;
+    for (size_t j = 0; j < f.judges.size(); ++j) ratio[f.judges[j]] = gap_vs_random[size_t(research::Strategy::Offspring)][j];
     nlohmann::ordered_json rates = nlohmann::ordered_json::object();
     for (int s = 0; s < research::kStrategyCount; ++s)
         rates[std::string(research::strategy_name(static_cast<research::Strategy>(s)))] = {
@@ -165,7 +193,10 @@ int run_bench_evolve(const EvolveCliOptions& o) {
     latency["threads"] = std::thread::hardware_concurrency();
     out["overall"] = {{"closed_after_10", per_strategy(mean10, f.judges)},
                       {"closed_after_20", per_strategy(mean20, f.judges)},
+                      {"closed_after_20_spread_over_seeds", per_strategy(spread, f.judges)},
+                      {"closed_after_20_share_of_oracle", per_strategy(share_of_oracle, f.judges)},
                       {"gap_after_20", per_strategy(gap, f.judges)},
+                      {"gap_over_random", per_strategy(gap_vs_random, f.judges)},
                       {"gap_offspring_over_random", ratio},
                       {"candidates", rates},
                       {"latency_ms", latency}};
@@ -174,17 +205,29 @@ int run_bench_evolve(const EvolveCliOptions& o) {
         return 0;
     }
     std::printf("closed after 20 generations (share of the way to the noise floor), judge %s:\n", f.judges.back().c_str());
-    std::printf("%-10s %-8s %10s %10s %10s\n", "target", "class", "offspring", "mutation", "random");
+    std::printf("%-10s %-8s", "target", "class");
+    for (int s = 0; s < research::kStrategyCount; ++s)
+        std::printf(" %10s", std::string(research::strategy_name(static_cast<research::Strategy>(s))).c_str());
+    std::printf("\n");
     const size_t jl = f.judges.size() - 1;
-    for (const auto& t : f.targets)
-        std::printf("%-10s %-8s %10.2f %10.2f %10.2f\n", t.name.c_str(), std::string(fx::class_name(t.cls)).c_str(),
-                    t.closed20[0][jl], t.closed20[1][jl], t.closed20[2][jl]);
-    for (size_t j = 0; j < f.judges.size(); ++j)
-        std::printf("overall (%s): after 10: %.2f %.2f %.2f; after 20: %.2f %.2f %.2f; gap offspring / random %.2f\n",
-                    f.judges[j].c_str(), mean10[0][j], mean10[1][j], mean10[2][j], mean20[0][j], mean20[1][j],
-                    mean20[2][j], ratio[f.judges[j]].get<double>());
-    std::printf("duds %.3f %.3f %.3f, near-duplicates %.3f %.3f %.3f (offspring, mutation, random)\n", f.duds[0],
-                f.duds[1], f.duds[2], f.near_duplicates[0], f.near_duplicates[1], f.near_duplicates[2]);
+    for (const auto& t : f.targets) {
+        std::printf("%-10s %-8s", t.name.c_str(), std::string(fx::class_name(t.cls)).c_str());
+        for (size_t s = 0; s < research::kStrategyCount; ++s) std::printf(" %10.2f", t.closed20[s][jl]);
+        std::printf("\n");
+    }
+    for (size_t j = 0; j < f.judges.size(); ++j) {
+        std::printf("overall (%s), per strategy: closed after 10 / after 20 (spread over seeds), share of oracle, gap / random's\n",
+                    f.judges[j].c_str());
+        for (size_t s = 0; s < research::kStrategyCount; ++s)
+            std::printf("  %-10s %.2f / %.2f (%.2f), %.2f, %.2f\n",
+                        std::string(research::strategy_name(static_cast<research::Strategy>(s))).c_str(), mean10[s][j],
+                        mean20[s][j], spread[s][j], share_of_oracle[s][j], gap_vs_random[s][j]);
+    }
+    std::printf("duds, near-duplicates:");
+    for (size_t s = 0; s < research::kStrategyCount; ++s)
+        std::printf(" %s %.3f %.3f;", std::string(research::strategy_name(static_cast<research::Strategy>(s))).c_str(),
+                    f.duds[s], f.near_duplicates[s]);
+    std::printf("\n");
     for (int c = 0; c < fx::kEffectClassCount; ++c) {
         const auto i = static_cast<size_t>(c);
         std::printf("latency %-8s reset %6.1f ms, new generation %6.1f ms fresh, %6.1f ms after 30 generations\n",

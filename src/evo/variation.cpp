@@ -111,6 +111,30 @@ double noise_floor(const fx::CheckedEffect& effect) {
     return descriptor_distance(describe(effect), describe(effect, other));
 }
 
+std::vector<PoolMember> breeding_pool(std::span<const EffectAsset> parents, size_t size,
+                                      const BreedSettings& breed, double step, int round, Rng& rng) {
+    // Mutants of each parent in turn, (with several parents) every third a crossover of a random
+    // pair, each at a strength spread log-uniformly around the designer's, so the behaviour
+    // steps cover the target from both sides.
+    std::vector<PoolMember> out;
+    for (size_t k = 0; k < size; ++k) {
+        BreedSettings b = breed;
+        const double spread = std::exp(rng.uniform(std::log(0.2), std::log(4.0)));
+        b.strength = std::clamp(std::ldexp(breed.strength * spread * step, round), 0.02, 100.0);
+        const size_t p = k % parents.size();
+        if (parents.size() > 1 && k % 3 == 2) {
+            EffectAsset child = offspring(parents, b, rng.next());
+            size_t from = 0;
+            for (size_t q = 0; q < parents.size(); ++q)
+                if (!child.lineage.parents.empty() && parents[q].lineage.id == child.lineage.parents[0]) from = q;
+            out.push_back({std::move(child), from, parents.size()});
+        } else {
+            out.push_back({mutate(parents[p], b, rng.next()), p, p});
+        }
+    }
+    return out;
+}
+
 std::vector<EffectAsset> diverse_offspring(std::span<const EffectAsset> parents, size_t count,
                                            const BreedSettings& breed, const VariationOptions& o,
                                            uint64_t seed, net::ThreadPool* pool) {
@@ -123,10 +147,8 @@ std::vector<EffectAsset> diverse_offspring(std::span<const EffectAsset> parents,
         pd.push_back(describe(p.effect));
         floor.push_back(std::max(noise_floor(p.effect), 1e-3));
     }
-    // The pool: mutants of each parent in turn, and (with several parents) crossovers of random
-    // pairs, each at a strength spread log-uniformly around the designer's, so the behaviour
-    // steps cover the target from both sides. A pool with too few that show a change (small
-    // weight-only steps of refine) is followed by one at twice the strength, up to kMaxPools.
+    // Pools until enough show a change (small weight-only steps of refine), each at twice the
+    // strength of the one before, up to kMaxPools.
     constexpr int kMaxPools = 3;
     std::vector<EffectAsset> cands;
     std::vector<size_t> parent_of;  // the parent a candidate's step is measured from
@@ -138,24 +160,10 @@ std::vector<EffectAsset> diverse_offspring(std::span<const EffectAsset> parents,
     const size_t n = std::max(o.pool, count);
     for (int round = 0; round < kMaxPools && good < count; ++round) {
         const size_t first = cands.size();
-        for (size_t k = 0; k < n; ++k) {
-            BreedSettings b = breed;
-            const double spread = std::exp(rng.uniform(std::log(0.2), std::log(4.0)));
-            b.strength = std::clamp(std::ldexp(breed.strength * spread * o.step, round), 0.02, 100.0);
-            const bool cross = parents.size() > 1 && k % 3 == 2;
-            if (cross) {
-                cands.push_back(offspring(parents, b, rng.next()));
-                size_t from = 0;
-                for (size_t p = 0; p < parents.size(); ++p)
-                    if (!cands.back().lineage.parents.empty() && parents[p].lineage.id == cands.back().lineage.parents[0]) from = p;
-                parent_of.push_back(from);
-                group.push_back(parents.size());
-            } else {
-                const size_t p = k % parents.size();
-                cands.push_back(mutate(parents[p], b, rng.next()));
-                parent_of.push_back(p);
-                group.push_back(p);
-            }
+        for (PoolMember& m : breeding_pool(parents, n, breed, o.step, round, rng)) {
+            cands.push_back(std::move(m.child));
+            parent_of.push_back(m.parent);
+            group.push_back(m.group);
         }
         const std::vector<Descriptor> more = describe_all(std::span(cands).subspan(first), pool);
         for (size_t i = first; i < cands.size(); ++i) {

@@ -41,6 +41,20 @@ struct VariationOptions {
     double step = 1.0;
 };
 
+/// A candidate of a breeding pool: the child, the parent its step is measured from, and its
+/// group (the mutants of parent p are group p, crossovers of two parents group P).
+struct PoolMember {
+    EffectAsset child;
+    size_t parent = 0;
+    size_t group = 0;
+};
+
+/// What diverse_offspring picks from: `size` children of `parents` (not empty), each at a
+/// strength spread log-uniformly over 0.2-4 times breed.strength x `step` x 2^`round`: mutants of
+/// each parent in turn, with several parents every third a crossover of two.
+std::vector<PoolMember> breeding_pool(std::span<const EffectAsset> parents, size_t size,
+                                      const BreedSettings& breed, double step, int round, Rng& rng);
+
 /// `count` offspring of `parents` (one: mutants; several: crossovers and mutants of each), picked
 /// from the pool to lie about `options.step` from their parent and apart from each other; a
 /// kept parent is not among them. `breed` gives the rates (its strength is varied in the pool).

@@ -39,6 +39,27 @@ std::vector<evo::EffectAsset> nine_random(fx::EffectClass cls, Rng& rng) {
     return evo::editor_reset(cls, fx::default_settings(cls), {}, 9, rng.next(), &shared_pool());
 }
 
+/// The oracle's eight: the parent's breeding pool as the editor draws it at `strength`, and of it
+/// the eight closest to the selector's target.
+std::vector<evo::EffectAsset> oracle_eight(const evo::EffectAsset& parent, const evo::Descriptor& target,
+                                           double strength, uint64_t seed) {
+    evo::BreedSettings b;  // as editor_offspring: the pool spreads the strength around the step
+    const evo::VariationOptions vo;
+    Rng rng(seed);
+    std::vector<evo::PoolMember> pool =
+        evo::breeding_pool(std::span<const evo::EffectAsset>(&parent, 1), vo.pool, b, strength, 0, rng);
+    std::vector<double> dist(pool.size());
+    shared_pool().run(pool.size(), [&](size_t i, size_t) {
+        dist[i] = evo::descriptor_distance(evo::describe(pool[i].child.effect), target);
+    });
+    std::vector<size_t> order(pool.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return dist[x] < dist[y]; });
+    std::vector<evo::EffectAsset> out;
+    for (size_t i = 0; i < order.size() && out.size() < 8; ++i) out.push_back(std::move(pool[order[i]].child));
+    return out;
+}
+
 /// The selector: the designer's eye, the descriptor at its default resolution.
 struct Selector {
     evo::Descriptor target;
@@ -61,6 +82,7 @@ std::string_view strategy_name(Strategy s) {
         case Strategy::Offspring: return "offspring";
         case Strategy::Mutation: return "mutation";
         case Strategy::Random: return "random";
+        case Strategy::Oracle: return "oracle";
     }
     return "offspring";
 }
@@ -124,6 +146,7 @@ EvolveFigures measure_evolvability(const std::vector<Target>& targets, const std
         for (int si = 0; si < kStrategyCount; ++si) {
             const auto strategy = static_cast<Strategy>(si);
             std::vector<double> c10(judges.size()), c20(judges.size()), g20(judges.size());
+            std::vector<std::vector<double>> runs(judges.size());
             for (int run = 0; run < o.seeds; ++run) {
                 Rng rng(o.seed * 7919 + ti * 104729 + static_cast<uint64_t>(run) * 31);
                 std::vector<evo::EffectAsset> nine = nine_random(tf.cls, rng);
@@ -154,6 +177,8 @@ EvolveFigures measure_evolvability(const std::vector<Target>& targets, const std
                         fresh = nine_random(tf.cls, rng);
                     } else if (strategy == Strategy::Offspring) {
                         fresh = offspring(pick, 8, rng.next());
+                    } else if (strategy == Strategy::Oracle) {
+                        fresh = oracle_eight(pick, selector.target, o.strength, rng.next());
                     } else {
                         for (int k = 0; k < 8; ++k) fresh.push_back(evo::mutate(pick, {}, rng.next()));
                     }
@@ -178,12 +203,14 @@ EvolveFigures measure_evolvability(const std::vector<Target>& targets, const std
                     const double span = std::max(1e-9, r.judged0[j] - tf.floor[j]);
                     c10[j] += (r.judged0[j] - r.judged10[j]) / span / o.seeds;
                     c20[j] += (r.judged0[j] - r.judged20[j]) / span / o.seeds;
+                    runs[j].push_back((r.judged0[j] - r.judged20[j]) / span);
                     g20[j] += std::max(0.0, r.judged20[j] - tf.floor[j]) / o.seeds;
                 }
             }
             tf.closed10[static_cast<size_t>(si)] = c10;
             tf.closed20[static_cast<size_t>(si)] = c20;
             tf.gap20[static_cast<size_t>(si)] = g20;
+            tf.closed20_runs[static_cast<size_t>(si)] = runs;
         }
         f.targets.push_back(std::move(tf));
     }

@@ -18,8 +18,9 @@ enum class Strategy : uint8_t {
     Offspring,  ///< the editor's new generation (keep the parent, eight offspring)
     Mutation,   ///< plain mutation: the parent and eight evo::mutate children
     Random,     ///< nine new random candidates a generation (the best so far is kept)
+    Oracle,     ///< the ceiling: the parent and the 8 of the editor's breeding pool closest to the target
 };
-inline constexpr int kStrategyCount = 3;
+inline constexpr int kStrategyCount = 4;
 std::string_view strategy_name(Strategy s);
 
 /// An independent measure of how close a candidate is to the target: `distance(candidate, seed)`
@@ -52,6 +53,8 @@ struct TargetFigures {
     /// [strategy][judge]: mean share of the way from the best of the first nine to the floor
     /// closed after 10 and after 20 generations, and the gap left above the floor after 20.
     std::array<std::vector<double>, kStrategyCount> closed10, closed20, gap20;
+    /// [strategy][judge][run]: the share closed after 20 generations by each run (seed).
+    std::array<std::vector<std::vector<double>>, kStrategyCount> closed20_runs;
 };
 
 struct EvolveFigures {
