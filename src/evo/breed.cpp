@@ -88,11 +88,14 @@ std::string at(const char* what, size_t i) { return std::string(what) + "[" + st
 
 }  // namespace
 
+const double kOutputActivationRate = 0.05;
+
 neat::MutationSettings default_mutation() {
     neat::MutationSettings m;
     m.add_node_prob = 0.1;
     m.add_connection_prob = 0.15;
     m.activation_change_prob = 0.05;
+    m.output_activation_prob = kOutputActivationRate;
     return m;
 }
 
@@ -103,7 +106,7 @@ std::string validate_breed(const BreedSettings& e) {
         {"weight_mutate_prob", m.weight_mutate_prob},   {"weight_perturb_prob", m.weight_perturb_prob},
         {"add_connection_prob", m.add_connection_prob}, {"add_node_prob", m.add_node_prob},
         {"toggle_enable_prob", m.toggle_enable_prob},   {"activation_change_prob", m.activation_change_prob},
-        {"node_activation_prob", m.node_activation_prob}};
+        {"node_activation_prob", m.node_activation_prob}, {"output_activation_prob", m.output_activation_prob}};
     for (const auto& [name, v] : probs)
         if (bad(v, 0.0, 1.0)) return std::string("evolution.") + name + ": must be a probability in [0, 1]";
     if (bad(m.weight_perturb_power, 0.0, 100.0)) return "evolution.weight_perturb_power: must be in [0, 100]";
@@ -133,11 +136,12 @@ neat::MutationSettings effective_mutation(const BreedSettings& e) {
         m.weight_perturb_prob = 1.0;
         m.weight_perturb_power = e.refine_power * s;
         m.add_connection_prob = m.add_node_prob = m.toggle_enable_prob = 0.0;
-        m.activation_change_prob = m.node_activation_prob = 0.0;
+        m.activation_change_prob = m.node_activation_prob = m.output_activation_prob = 0.0;
         return m;
     }
     for (double* p : {&m.weight_mutate_prob, &m.add_connection_prob, &m.add_node_prob,
-                      &m.toggle_enable_prob, &m.activation_change_prob, &m.node_activation_prob})
+                      &m.toggle_enable_prob, &m.activation_change_prob, &m.node_activation_prob,
+                      &m.output_activation_prob})
         *p = std::min(1.0, *p * s);
     m.weight_perturb_prob = 1.0 - std::min(1.0, (1.0 - m.weight_perturb_prob) * s);  // replacements
     m.weight_perturb_power *= s;

@@ -20,9 +20,13 @@ struct BreedError : std::invalid_argument {
 
 /// The rates every breeder starts with: the 2002 paper's weight mutation (0.8 of offspring,
 /// each weight perturbed with probability 0.9 by a gaussian of 0.5, else replaced), structural
-/// rates raised for nine offspring (add node 0.1, add connection 0.15) and a new hidden
-/// activation with probability 0.05.
+/// rates raised for nine offspring (add node 0.1, add connection 0.15), a new hidden activation
+/// with probability 0.05 and a new output activation with kOutputActivationRate.
 neat::MutationSettings default_mutation();
+
+/// The chance that a mutation of strength 1 gives the outputs another function (chosen with
+/// `neatfx bench evolve`: docs/architecture.md, "Guided variation").
+extern const double kOutputActivationRate;
 
 /// The largest strength validate_breed accepts; steered strengths (iec's Surprise me) are capped
 /// at it.

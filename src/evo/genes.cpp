@@ -36,12 +36,48 @@ void keep_consistent(fx::EffectSettings& s) {
     if (s.ttl_max < s.ttl_min) std::swap(s.ttl_max, s.ttl_min);
 }
 
+/// The emission pattern's rows (fx::EmissionPattern).
+struct PatternRows {
+    const fx::SettingField& rate = *fx::find_setting("emission_rate");
+    const fx::SettingField& count = *fx::find_setting("burst_count");
+    const fx::SettingField& interval = *fx::find_setting("burst_interval");
+};
+const PatternRows& pattern_rows() {
+    static const PatternRows rows;
+    return rows;
+}
+
+bool bursts(const fx::EffectSettings& s) { return s.burst_count > 0; }
+
+/// True if row `f` means nothing in the pattern `s` has (a stream's burst size, bursts' rate).
+bool idle_in_pattern(const fx::SettingField& f, const fx::EffectSettings& s) {
+    const PatternRows& p = pattern_rows();
+    if (&f == &p.rate) return bursts(s);
+    return (&f == &p.count || &f == &p.interval) && !bursts(s);
+}
+
+/// A new pattern: bursts of a share of the budget every second or two, or a stream.
+void draw_pattern(fx::EffectSettings& s, bool with_bursts, Rng& rng) {
+    const PatternRows& p = pattern_rows();
+    if (with_bursts) {
+        const double share = draw_number(p.count, p.count.gene, rng);
+        s.burst_count = std::max<uint32_t>(1, static_cast<uint32_t>(s.max_particles * share));
+        s.burst_interval = static_cast<float>(draw_number(p.interval, p.interval.gene, rng));
+        s.emission_rate = 0.0f;
+    } else {
+        s.burst_count = 0;
+        s.burst_interval = 0.0f;
+        s.emission_rate = static_cast<float>(draw_number(p.rate, p.rate.gene, rng));
+    }
+}
+
 }  // namespace
 
 void draw_genes(fx::EffectSettings& s, fx::EffectClass cls, bool paper_layouts, Rng& rng) {
     const size_t c = static_cast<size_t>(cls);
     for (const fx::SettingField& f : fx::settings_schema()) {
-        if (!touches(f, cls, paper_layouts)) continue;
+        if (!touches(f, cls, paper_layouts) || &f == &pattern_rows().count || &f == &pattern_rows().interval)
+            continue;
         const fx::GeneSpec& g = f.gene;
         switch (f.type) {
             case fx::FieldType::Count:
@@ -60,24 +96,17 @@ void draw_genes(fx::EffectSettings& s, fx::EffectClass cls, bool paper_layouts, 
     // Particles born at one point of a fixed velocity field all follow one path: a point spawn
     // (or a line) gets the per-particle random input, so its particles fan out.
     if (!paper_layouts && (s.shape == fx::Shape::Point || s.shape == fx::Shape::Line)) s.input_random = true;
-    // The emission pattern: a stream, or bursts of a share of the budget every second or two.
-    if (cls != fx::EffectClass::Beam) {
-        if (rng.chance(0.25)) {
-            s.burst_count = std::max<uint32_t>(1, static_cast<uint32_t>(s.max_particles * rng.uniform(0.2, 0.5)));
-            s.burst_interval = static_cast<float>(rng.uniform(0.8, 2.2));
-            s.emission_rate = 0.0f;
-        } else {
-            s.burst_count = 0;
-            s.burst_interval = 0.0f;
-        }
-    }
+    if (pattern_rows().count.applies_to(cls) && rng.chance(fx::kEmissionPattern.bursts)) draw_pattern(s, true, rng);
+    else if (pattern_rows().count.applies_to(cls)) s.burst_count = 0, s.burst_interval = 0.0f;
     keep_consistent(s);
 }
 
 bool mutate_genes(fx::EffectSettings& s, fx::EffectClass cls, double strength, bool paper_layouts, Rng& rng) {
-    bool changed = false;
+    const fx::EffectSettings before_all = s;
     for (const fx::SettingField& f : fx::settings_schema()) {
-        if (!touches(f, cls, paper_layouts) || !rng.chance(std::min(1.0, f.gene.rate * strength))) continue;
+        if (!touches(f, cls, paper_layouts) || idle_in_pattern(f, s) ||
+            !rng.chance(std::min(1.0, f.gene.rate * strength)))
+            continue;
         const fx::GeneSpec& g = f.gene;
         const double before = fx::field_value(s, f);
         double v = before;
@@ -97,10 +126,14 @@ bool mutate_genes(fx::EffectSettings& s, fx::EffectClass cls, double strength, b
             case fx::FieldType::Text: break;
         }
         fx::set_field_value(s, f, v);
-        changed = changed || fx::field_value(s, f) != before;
+    }
+    if (pattern_rows().count.applies_to(cls)) {
+        // Stepping keeps bursts bursts (at least one particle); the switch draws the other pattern.
+        if (bursts(before_all)) s.burst_count = std::max<uint32_t>(1, s.burst_count);
+        if (rng.chance(std::min(1.0, fx::kEmissionPattern.rate * strength))) draw_pattern(s, !bursts(s), rng);
     }
     keep_consistent(s);
-    return changed;
+    return s != before_all;
 }
 
 bool is_gene(const fx::SettingField& field) { return field.gene.gene; }

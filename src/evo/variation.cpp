@@ -111,18 +111,27 @@ double noise_floor(const fx::CheckedEffect& effect) {
     return descriptor_distance(describe(effect), describe(effect, other));
 }
 
+const size_t kImmigrantEvery = 10;
+
 std::vector<PoolMember> breeding_pool(std::span<const EffectAsset> parents, size_t size,
                                       const BreedSettings& breed, double step, int round, Rng& rng) {
     // Mutants of each parent in turn, (with several parents) every third a crossover of a random
-    // pair, each at a strength spread log-uniformly around the designer's, so the behaviour
-    // steps cover the target from both sides.
+    // pair, every kImmigrantEvery-th a reset immigrant, each at a strength spread log-uniformly
+    // around the designer's, so the behaviour steps cover the target from both sides.
     std::vector<PoolMember> out;
     for (size_t k = 0; k < size; ++k) {
         BreedSettings b = breed;
         const double spread = std::exp(rng.uniform(std::log(0.2), std::log(4.0)));
         b.strength = std::clamp(std::ldexp(breed.strength * spread * step, round), 0.02, 100.0);
         const size_t p = k % parents.size();
-        if (parents.size() > 1 && k % 3 == 2) {
+        if (!breed.refine && k % kImmigrantEvery == kImmigrantEvery - 1) {
+            // Crossed with a fresh reset candidate (the parent's designer-fixed settings), then
+            // mutated: a way out of the parent's traits that no small step reaches.
+            const fx::Effect& pe = parents[p].effect.get();
+            const EffectAsset pair[] = {parents[p], reset_candidates(pe.cls, pe.settings, breed.mutation.allowed_activations,
+                                                                     1, rng, breed.paper_layouts)[0]};
+            out.push_back({offspring(pair, b, rng.next()), p, p});
+        } else if (parents.size() > 1 && k % 3 == 2) {
             EffectAsset child = offspring(parents, b, rng.next());
             size_t from = 0;
             for (size_t q = 0; q < parents.size(); ++q)

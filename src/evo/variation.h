@@ -41,8 +41,12 @@ struct VariationOptions {
     double step = 1.0;
 };
 
+/// One in this many of a breeding pool is a reset immigrant (chosen with `neatfx bench evolve`:
+/// docs/architecture.md, "Guided variation").
+extern const size_t kImmigrantEvery;
+
 /// A candidate of a breeding pool: the child, the parent its step is measured from, and its
-/// group (the mutants of parent p are group p, crossovers of two parents group P).
+/// group (the mutants and immigrants of parent p are group p, crossovers of two parents group P).
 struct PoolMember {
     EffectAsset child;
     size_t parent = 0;
@@ -51,7 +55,9 @@ struct PoolMember {
 
 /// What diverse_offspring picks from: `size` children of `parents` (not empty), each at a
 /// strength spread log-uniformly over 0.2-4 times breed.strength x `step` x 2^`round`: mutants of
-/// each parent in turn, with several parents every third a crossover of two.
+/// each parent in turn, with several parents every third a crossover of two, and every
+/// kImmigrantEvery-th a reset immigrant (a parent crossed with a fresh reset candidate, mutated;
+/// none under refine, which changes weights only).
 std::vector<PoolMember> breeding_pool(std::span<const EffectAsset> parents, size_t size,
                                       const BreedSettings& breed, double step, int round, Rng& rng);
 

@@ -111,8 +111,12 @@ constexpr GeneSpec gene(double lo, double hi, double step, double rate, bool log
     return {true, lo, hi, step, rate, log_scale, keep_default};
 }
 
-/// A gene drawn with the emission pattern (a stream or bursts: evo/genes.cpp), never on its own.
-constexpr GeneSpec kPatternGene = gene(0, 0, 0, 0);
+
+}  // namespace
+
+const EmissionPattern kEmissionPattern{0.25, 0.04};
+
+namespace {
 
 const std::vector<SettingField>& schema_table() {
   static const std::vector<SettingField> table = [] {
@@ -131,10 +135,11 @@ const std::vector<SettingField>& schema_table() {
                gene(40, 600, 0.3, 0.1, true)),
         count("burst_count", &S::burst_count, 0, 4000000, all(0), G::Emission, kEmitters, 1,
               "Burst size", "Extra particles emitted at once at the start, and at every burst.",
-              kPatternGene),
+              gene(0.2, 0.5, 0.3, 0.08, true)),  // with bursts; reset range: shares of the budget
         number("burst_interval", &S::burst_interval, "s", 0, 3600, all(0), G::Emission, kEmitters,
                0.01, "%.2f s", "Time between bursts",
-               "Seconds from one burst to the next; 0 bursts once, at the start.", kPatternGene),
+               "Seconds from one burst to the next; 0 bursts once, at the start.",
+               gene(0.8, 2.2, 0.25, 0.08, true)),  // with bursts
         number("ttl_min", &S::ttl_min, "s", 0.01, 3600, all(1.5), G::Emission, kAllClasses, 0.02,
                "%.2f s", "Lifetime (shortest)",
                "How long the shortest-lived particles live, in seconds.",

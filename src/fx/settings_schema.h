@@ -35,7 +35,10 @@ inline constexpr uint8_t kAllClasses = 0x0F;
 /// [reset_lo, reset_hi] (on a log scale when `log_scale`); a mutation adds a gaussian step of
 /// `step` (log units when log_scale) with probability `rate`. Flag: a reset sets it with
 /// probability reset_hi, a mutation flips it with probability `rate`. Choice: a reset draws an
-/// index in [reset_lo, reset_hi], a mutation redraws with probability `rate`.
+/// index in [reset_lo, reset_hi], a mutation redraws with probability `rate`. The emission
+/// pattern's rows (emission_rate for a stream, burst_count and burst_interval for bursts) are
+/// drawn and stepped only in their pattern, burst_count's reset range in shares of the particle
+/// budget (EmissionPattern).
 struct GeneSpec {
     bool gene = false;  ///< false: designer-fixed (the same for all nine and the next reset)
     double reset_lo = 0.0, reset_hi = 0.0;
@@ -44,6 +47,15 @@ struct GeneSpec {
     bool log_scale = false;
     double keep_default = 0.0;
 };
+
+/// The emission pattern, one gene over the rows above: a steady stream (burst_count 0), or bursts
+/// (emission_rate 0). A reset draws bursts with probability `bursts`; a mutation switches the
+/// pattern with probability `rate` times the strength, drawing the new pattern's rows afresh.
+struct EmissionPattern {
+    double bursts = 0.0;
+    double rate = 0.0;
+};
+extern const EmissionPattern kEmissionPattern;  ///< chosen with `neatfx bench evolve`
 
 struct SettingField {
     std::string_view key;  ///< file key; "shape_size.x" is the x of the object "shape_size"

@@ -81,6 +81,15 @@ bool mutate_activation(Genome& genome, const MutationSettings& settings, Rng& rn
     return true;
 }
 
+bool mutate_output_activation(Genome& genome, const MutationSettings& settings, Rng& rng) {
+    const Activation next = pick_other(allowed(settings), genome.output_activation, rng);
+    if (next == genome.output_activation) return false;
+    genome.output_activation = next;
+    for (auto& n : genome.nodes)
+        if (n.kind == NodeKind::Output) n.activation = next;
+    return true;
+}
+
 bool mutate_node_activation(Genome& genome, const MutationSettings& settings, Rng& rng) {
     std::vector<size_t> hidden;
     for (size_t i = 0; i < genome.nodes.size(); ++i)
@@ -106,6 +115,9 @@ bool mutate(Genome& genome, const MutationSettings& settings, Rng& rng) {
         if (rng.chance(settings.toggle_enable_prob)) mutate_toggle_enable(genome, settings, rng);
     }
     if (rng.chance(settings.activation_change_prob)) mutate_activation(genome, settings, rng);
+    // Drawn only when on, so settings without it (XOR's) keep their random sequence.
+    if (settings.output_activation_prob > 0.0 && rng.chance(settings.output_activation_prob))
+        mutate_output_activation(genome, settings, rng);
     if (genome.per_node_activation && rng.chance(settings.node_activation_prob))
         mutate_node_activation(genome, settings, rng);
     return structural;

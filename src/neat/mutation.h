@@ -1,6 +1,7 @@
 // NEAT mutations (Stanley and Miikkulainen 2002, section 3.1): weight perturbation, add
 // connection, add node (split), toggle enable, and the NEAT Particles paper's genome-level
-// hidden activation function (section III-B), plus the CPPN-style per-node option.
+// hidden activation function (section III-B), the output nodes' function, plus the CPPN-style
+// per-node option.
 #pragma once
 
 #include <vector>
@@ -21,6 +22,7 @@ struct MutationSettings {
     double add_node_prob = 0.03;        ///< 2002: 0.03
     double toggle_enable_prob = 0.0;    ///< flip one gene's enabled flag
     double activation_change_prob = 0.0;  ///< pick a new genome-level hidden activation
+    double output_activation_prob = 0.0;  ///< pick a new function for the output nodes
     double node_activation_prob = 0.0;  ///< per-node option: change one hidden node's function
     int add_connection_tries = 20;      ///< random pairs tried before add-connection gives up
     bool feed_forward = true;           ///< never create a cycle (recurrence off)
@@ -52,6 +54,10 @@ bool mutate_toggle_enable(Genome& genome, const MutationSettings& settings, Rng&
 
 /// Picks a different genome-level hidden activation from the allowed set.
 bool mutate_activation(Genome& genome, const MutationSettings& settings, Rng& rng);
+
+/// Gives the output nodes a different function from the allowed set (the genome's
+/// output_activation and each output node's own field).
+bool mutate_output_activation(Genome& genome, const MutationSettings& settings, Rng& rng);
 
 /// Per-node option: gives one hidden node a different function from the allowed set.
 bool mutate_node_activation(Genome& genome, const MutationSettings& settings, Rng& rng);

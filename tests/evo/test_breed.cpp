@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <string>
 
 #include "evo/breed.h"
+#include "evo/reset.h"
+#include "fx/settings_schema.h"
+#include "neat/genome.h"
 #include "tests/evo/sample_assets.h"
 
 namespace neatfx::evo {
@@ -148,6 +152,73 @@ TEST(Breed, OffspringOfSeveralParentsCrossesTwoDistinctOnesThenMutates) {
     }
     // One parent: exactly mutate().
     EXPECT_EQ(offspring(std::span<const EffectAsset>(parents.data(), 1), {}, 4), mutate(parents[0], {}, 4));
+}
+
+/// `base` with the emission pattern `bursts` (a stream of 200/s, or 300 every 1.5 s).
+EffectAsset with_pattern(const EffectAsset& base, bool bursts) {
+    fx::Effect e = base.effect.edit();
+    e.settings.burst_count = bursts ? 300 : 0;
+    e.settings.burst_interval = bursts ? 1.5f : 0.0f;
+    e.settings.emission_rate = bursts ? 0.0f : 200.0f;
+    EffectAsset out = base;
+    out.effect = fx::CheckedEffect::check_or_throw(std::move(e));
+    return out;
+}
+
+// No frozen trait: for every gene row of the schema table that a class uses, and for the output
+// activation, some mutant of a fixed parent changes it, and every mutant stays valid. The rows of
+// the emission pattern are checked among the mutants that kept the parent's pattern (a stream's
+// rate, bursts' size and interval), so a row with rate 0 fails here, and the pattern switches too.
+TEST(Breed, EveryGeneOfTheSchemaAndTheOutputActivationMutate) {
+    constexpr int kChildren = 1000;
+    for (int c = 0; c < fx::kEffectClassCount; ++c) {
+        const auto cls = static_cast<fx::EffectClass>(c);
+        Rng rng(70 + static_cast<uint64_t>(c));
+        const EffectAsset base = reset_candidates(cls, fx::default_settings(cls), {}, 1, rng)[0];
+        const bool has_pattern = fx::find_setting("burst_count")->applies_to(cls);
+        std::set<std::string_view> changed;
+        int switched = 0, output_changed = 0;
+        for (const bool bursts : {false, true}) {
+            if (bursts && !has_pattern) continue;
+            const EffectAsset parent = has_pattern ? with_pattern(base, bursts) : base;
+            const fx::EffectSettings& ps = parent.effect->settings;
+            for (int k = 0; k < kChildren; ++k) {
+                const EffectAsset child = mutate(parent, {}, 1000 * static_cast<uint64_t>(c) + static_cast<uint64_t>(k));
+                const fx::Effect& e = child.effect.get();
+                ASSERT_EQ(fx::check_effect(e), "");
+                ASSERT_EQ(neat::check_genome(e.genome, /*feed_forward=*/true), "");
+                output_changed += e.genome.output_activation != parent.effect->genome.output_activation;
+                const bool same_pattern = (e.settings.burst_count > 0) == bursts;
+                switched += !same_pattern;
+                for (const fx::SettingField& f : fx::settings_schema()) {
+                    if (f.type == fx::FieldType::Text) continue;
+                    const double v = fx::field_value(e.settings, f);
+                    ASSERT_TRUE(std::isfinite(v)) << f.key;
+                    ASSERT_GE(v, f.lo) << f.key;
+                    ASSERT_LE(v, f.hi) << f.key;
+                    if (!f.gene.gene) EXPECT_EQ(v, fx::field_value(ps, f)) << f.key << " is designer-fixed";
+                    else if (same_pattern && v != fx::field_value(ps, f)) changed.insert(f.key);
+                }
+                if (e.settings.emission_rate == 0.0f && has_pattern) ASSERT_GE(e.settings.burst_count, 1u);
+            }
+        }
+        for (const fx::SettingField& f : fx::settings_schema())
+            if (f.gene.gene && f.applies_to(cls))
+                EXPECT_TRUE(changed.count(f.key)) << fx::class_name(cls) << ": gene " << f.key << " never mutated";
+        EXPECT_GT(output_changed, 0) << fx::class_name(cls) << ": the output activation never mutated";
+        if (has_pattern) EXPECT_GT(switched, 0) << fx::class_name(cls) << ": stream and bursts never switched";
+    }
+}
+
+TEST(Breed, RefineKeepsTheOutputActivationAndTheSettings) {
+    const EffectAsset parent = sample_effect(fx::EffectClass::Generic, 5);
+    BreedSettings b;
+    b.refine = true;
+    for (uint64_t seed = 1; seed <= 50; ++seed) {
+        const EffectAsset child = mutate(parent, b, seed);
+        EXPECT_EQ(child.effect->genome.output_activation, parent.effect->genome.output_activation);
+        EXPECT_EQ(child.effect->settings, parent.effect->settings);
+    }
 }
 
 }  // namespace

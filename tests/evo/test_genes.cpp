@@ -2,6 +2,7 @@
 // rarely, and a genome refitted when the ports change.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "evo/genes.h"
@@ -29,6 +30,11 @@ TEST(Genes, ADrawStaysInTheSchemasResetRangesAndLeavesFixedFieldsAlone) {
                     EXPECT_EQ(v, fx::field_value(before, f)) << f.key << " is designer-fixed";
                 } else if (f.key == "emission_rate" && s.burst_count > 0) {
                     EXPECT_EQ(v, 0.0) << "bursts instead of a stream";
+                } else if ((f.key == "burst_count" || f.key == "burst_interval") && s.burst_count == 0) {
+                    EXPECT_EQ(v, 0.0) << "a stream has no bursts";
+                } else if (f.key == "burst_count") {  // drawn as a share of the particle budget
+                    EXPECT_GE(v, std::floor(f.gene.reset_lo * s.max_particles) - 1e-6);
+                    EXPECT_LE(v, f.gene.reset_hi * s.max_particles + 1e-6);
                 } else if (f.gene.reset_hi > f.gene.reset_lo && v != fx::field_value(before, f)) {
                     EXPECT_GE(v, f.gene.reset_lo - 1e-6) << f.key;
                     EXPECT_LE(v, f.gene.reset_hi + 1e-6) << f.key;

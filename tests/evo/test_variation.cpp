@@ -88,8 +88,40 @@ TEST(Variation, OffspringAreNoDudsNoCopiesAndDeterministic) {
         const Descriptor d = describe(k.effect);
         EXPECT_STREQ(dud_reason(d), "");
         EXPECT_GT(descriptor_distance(d, pd), floor) << "a copy of the parent";
-        EXPECT_EQ(k.lineage.parents, std::vector<std::string>{parent.lineage.id});
+        // A mutant's one parent, or a reset immigrant's two: the parent and a fresh candidate.
+        ASSERT_FALSE(k.lineage.parents.empty());
+        EXPECT_LE(k.lineage.parents.size(), 2u);
+        EXPECT_EQ(std::count(k.lineage.parents.begin(), k.lineage.parents.end(), parent.lineage.id), 1);
     }
+}
+
+TEST(Variation, ATenthOfAPoolAreResetImmigrantsDeterministicInTheSeed) {
+    const std::vector<EffectAsset> reset = reset_of(fx::EffectClass::Plane, 50);
+    const EffectAsset& parent = reset[0];
+    auto pool_of = [&](const BreedSettings& b, uint64_t seed) {
+        Rng rng(seed);
+        return breeding_pool(std::span(&parent, 1), 40, b, 1.0, 0, rng);
+    };
+    const std::vector<PoolMember> pool = pool_of(BreedSettings{}, 3);
+    ASSERT_EQ(pool.size(), 40u);
+    size_t immigrants = 0;
+    for (size_t k = 0; k < pool.size(); ++k) {
+        const auto& parents = pool[k].child.lineage.parents;
+        EXPECT_EQ(pool[k].parent, 0u);
+        EXPECT_EQ(fx::check_effect(pool[k].child.effect.get()), "");
+        ASSERT_GE(parents.size(), 1u);
+        EXPECT_EQ(std::count(parents.begin(), parents.end(), parent.lineage.id), 1);
+        if (parents.size() == 2) ++immigrants;
+    }
+    EXPECT_EQ(immigrants, 40 / kImmigrantEvery);
+    const std::vector<PoolMember> again = pool_of(BreedSettings{}, 3), other = pool_of(BreedSettings{}, 4);
+    for (size_t k = 0; k < pool.size(); ++k) EXPECT_EQ(pool[k].child, again[k].child);
+    size_t same = 0;
+    for (size_t k = 0; k < pool.size(); ++k) same += pool[k].child.effect == other[k].child.effect;
+    EXPECT_LT(same, pool.size());
+    BreedSettings refine;
+    refine.refine = true;
+    for (const PoolMember& m : pool_of(refine, 3)) EXPECT_EQ(m.child.lineage.parents.size(), 1u) << "refine: weights only";
 }
 
 TEST(Variation, StrengthSetsTheStepFromTheParent) {

@@ -109,7 +109,10 @@ TEST(Session, KeepParentOffMakesAllNineOffspring) {
     s.new_generation();
     for (const auto& c : s.candidates()) {
         EXPECT_NE(c.lineage.id, parent.lineage.id);
-        EXPECT_EQ(c.lineage.parents, std::vector<std::string>{parent.lineage.id});
+        // A mutant's one parent, or a reset immigrant's two (the parent and a fresh candidate).
+        ASSERT_FALSE(c.lineage.parents.empty());
+        EXPECT_LE(c.lineage.parents.size(), 2u);
+        EXPECT_EQ(std::count(c.lineage.parents.begin(), c.lineage.parents.end(), parent.lineage.id), 1);
         EXPECT_NE(c.effect, parent.effect);
     }
 }
@@ -234,6 +237,8 @@ TEST(Session, SeveralSelectedParentsGiveCrossoversAndMutantsOfEach) {
         if (parents == std::set<std::string>{ida, idb}) {
             ++crossed;
             EXPECT_TRUE(hidden.count(ha) && hidden.count(hb)) << "crossover " << k << " lacks a parent's node";
+        } else if (parents.size() == 2 && (parents.count(ida) + parents.count(idb)) == 1) {
+            // A reset immigrant: one parent crossed with a fresh reset candidate.
         } else if (parents == std::set<std::string>{ida}) {
             ++of_a;
             EXPECT_TRUE(hidden.count(ha)) << k;
@@ -486,6 +491,8 @@ TEST(Session, OffspringInheritTheirParentsSettingsAndTheKeptParentIsThePick) {
         const fx::EffectSettings& c = s.candidate(k).effect->settings;
         EXPECT_EQ(c.max_particles, parent.effect->settings.max_particles);
         EXPECT_EQ(c.blend, parent.effect->settings.blend);
+        // A reset immigrant may have the fresh candidate's genes; the designer-fixed ones stay.
+        if (s.candidate(k).lineage.parents.size() == 2) continue;
         // Genes mutate with small probabilities: most of each child's are its parent's.
         int genes = 0, same = 0;
         for (const fx::SettingField& f : fx::settings_schema()) {
@@ -554,7 +561,9 @@ TEST(Session, OpenEffectSeedsARootWithTheFileAndEightOffspring) {
     EXPECT_EQ(s.settings().emission_rate, 77.0f);
     EXPECT_EQ(io::effect_to_json(s.candidate(0)), io::effect_to_json(file));
     for (int k = 1; k < kCandidates; ++k) {
-        EXPECT_EQ(s.candidate(k).lineage.parents, std::vector<std::string>{file.lineage.id});
+        const auto& parents = s.candidate(k).lineage.parents;  // a mutant's, or an immigrant's two
+        EXPECT_EQ(std::count(parents.begin(), parents.end(), file.lineage.id), 1);
+        EXPECT_LE(parents.size(), 2u);
         EXPECT_EQ(fx::check_effect(s.candidate(k).effect.get()), "");
     }
     // An effect a file cannot hold is refused with a message.

@@ -111,3 +111,33 @@ TEST(Mutation, PerNodeActivationChangesOnlyTheChosenHiddenNode) {
     EXPECT_EQ(g.nodes.back().activation, Activation::Gaussian);
     EXPECT_EQ(g.hidden_activation, Activation::Tanh);
 }
+
+TEST(Mutation, OutputActivationChangePicksAnotherFunctionForEveryOutput) {
+    Rng rng(7);
+    Genome g = minimal_genome(test_layout(2, 3, true), Activation::Sine, Activation::Sine, 1.0, rng);
+    MutationSettings s;
+    s.allowed_activations = {Activation::Sine, Activation::Tanh};
+    ASSERT_TRUE(mutate_output_activation(g, s, rng));
+    EXPECT_EQ(g.output_activation, Activation::Tanh);
+    EXPECT_EQ(g.hidden_activation, Activation::Sine);
+    for (const auto& n : g.nodes)
+        if (n.kind == NodeKind::Output) EXPECT_EQ(n.activation, Activation::Tanh);
+    s.allowed_activations = {Activation::Tanh};
+    EXPECT_FALSE(mutate_output_activation(g, s, rng));  // no other function to pick
+}
+
+TEST(Mutation, AtRateOneEveryMutationGivesTheOutputsAnotherFunction) {
+    MutationSettings s;
+    s.output_activation_prob = 1.0;
+    s.add_node_prob = 0.3;
+    Rng rng(8);
+    Genome g = minimal(rng);
+    for (int k = 0; k < 50; ++k) {
+        const Activation before = g.output_activation;
+        const Activation hidden = g.hidden_activation;
+        mutate(g, s, rng);
+        EXPECT_NE(g.output_activation, before);
+        EXPECT_EQ(g.hidden_activation, hidden);  // activation_change_prob is 0
+        EXPECT_EQ(check_genome(g, true), "");
+    }
+}
