@@ -17,6 +17,7 @@
 
 #include "app/style.h"
 #include "app/words.h"
+#include "io/readable_text.h"
 #include "render/offscreen.h"
 
 namespace neatfx::app {
@@ -168,8 +169,8 @@ View App::view() const {
 
 // --- actions ---------------------------------------------------------------------------------
 
-void App::info(const std::string& text) { status_ = {text, false, (window_ ? glfwGetTime() : 0.0) + 4.0}; }
-void App::error(const std::string& text) { status_ = {text, true, (window_ ? glfwGetTime() : 0.0) + 8.0}; }
+void App::info(const std::string& text) { status_ = {io::readable_text(text), false, (window_ ? glfwGetTime() : 0.0) + 4.0}; }
+void App::error(const std::string& text) { status_ = {io::readable_text(text), true, (window_ ? glfwGetTime() : 0.0) + 8.0}; }
 void App::report(const std::string& result, const std::string& ok) {
     if (!result.empty()) error(result);
     else if (!ok.empty()) info(ok);

@@ -3,5 +3,6 @@ target_sources(neatfx_core PRIVATE
   bounded_read.cpp
   genome_json.cpp
   effect_file.cpp
+  readable_text.cpp
 )
 target_link_libraries(neatfx_core PUBLIC nlohmann_json::nlohmann_json)

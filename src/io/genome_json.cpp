@@ -237,7 +237,7 @@ neat::Genome load_genome(const std::filesystem::path& path, bool feed_forward) {
     try {
         j = json::parse(in);
     } catch (const json::parse_error& e) {
-        throw GenomeJsonError(path.string() + ": not valid JSON: " + e.what());
+        throw GenomeJsonError(readable_text(path.string() + ": not valid JSON: " + e.what()));
     }
     return genome_from_json(j, path.filename().string(), feed_forward);
 }

@@ -11,11 +11,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/readable_text.h"
+
 namespace neatfx::io {
 
 template <class Error>
 [[noreturn]] void json_fail(const std::string& where, const std::string& what) {
-    throw Error(where + ": " + what);
+    throw Error(readable_text(where + ": " + what));  // `what` may quote bytes of the file
 }
 
 /// true or false.

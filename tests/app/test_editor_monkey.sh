@@ -5,7 +5,8 @@
 # confirmed, typing anywhere). The editor must stay alive (under ASan + UBSan in the sanitizer
 # pass, any report fails), and after kill -9 the session must reopen as it was autosaved.
 # Before the beam run: the crash of issue 19, Surprise me with a strength of 30 kept in the
-# session file, must give a new generation and a message.
+# session file, must give a new generation and a message. Before the trail run: a PNG opened as
+# an effect must give a message, with its bytes written as \xNN.
 #
 #   test_editor_monkey.sh NEATFX WORKDIR     (NEATFX_MONKEY_SECONDS per class, 20 by default)
 set -euo pipefail
@@ -107,6 +108,18 @@ for i in 0 1 2 3; do
     wait_for "a generation from Surprise me" state_is '.generations == 2 and .current == 1'
     alive "Shift+N with strength 30"
     state_is '.status | test("surprise me")' >/dev/null || fail "status after Shift+N: $(jq -r .status "$CAP/state.json")"
+  fi
+
+  if [ "$cls" = trail ]; then
+    # Found by this test in CI: a PNG opened as an effect gave a message quoting its bytes,
+    # and the state's JSON threw on the byte 0x89.
+    note "trail: Ctrl+O on a PNG named like an effect"
+    printf '\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR' >"$HOME/picture.neatfx"
+    xdotool key ctrl+o sleep 0.3 type --delay 20 "$HOME/picture.neatfx"
+    xdotool key Return
+    wait_for "the Open error in the status bar" state_is '.status | test("not valid JSON")'
+    alive "Ctrl+O on a PNG"
+    state_is '.status | test("\\\\x89")' >/dev/null || fail "the byte is not written as \\x89: $(jq -r .status "$CAP/state.json")"
   fi
 
   note "$cls: $SECONDS_PER_CLASS s of random input (seed $((1000 + i)), actions in $ACTIONS)"

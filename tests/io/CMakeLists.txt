@@ -4,6 +4,7 @@ add_executable(test_io
   test_effect_file.cpp
   test_file_format_doc.cpp
   test_atomic_write.cpp
+  test_readable_text.cpp
 )
 target_compile_options(test_io PRIVATE ${NEATFX_WARNINGS})
 target_compile_definitions(test_io PRIVATE NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
