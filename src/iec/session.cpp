@@ -11,6 +11,7 @@
 #include "fx/layout.h"
 #include "evo/genes.h"
 #include "evo/reset.h"
+#include "io/readable_text.h"
 #include "evo/variation.h"
 #include "fx/settings_schema.h"
 #include "io/effect_file.h"
@@ -20,22 +21,12 @@ namespace neatfx::iec {
 
 std::string clean_text(const std::string& in, size_t max_bytes) {
     std::string out;
-    const auto byte = [&](size_t i) { return i < in.size() ? static_cast<unsigned char>(in[i]) : 0u; };
     for (size_t i = 0; i < in.size();) {
-        const unsigned c = byte(i);
-        size_t n = 0;
-        unsigned lo = 0x80, hi = 0xBF;  // range of the first continuation byte
-        if (c >= 0x20 && c < 0x7F) n = 1;
-        else if (c >= 0xC2 && c <= 0xDF) n = 2;
-        else if (c >= 0xE0 && c <= 0xEF) n = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
-        else if (c >= 0xF0 && c <= 0xF4) n = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
-        bool ok = n > 0;
-        for (size_t k = 1; ok && k < n; ++k) {
-            const unsigned b = byte(i + k);
-            ok = k == 1 ? (b >= lo && b <= hi) : (b >= 0x80 && b <= 0xBF);
-        }
+        const auto c = static_cast<unsigned char>(in[i]);
+        size_t n = io::utf8_sequence_length(in, i);
+        const bool ok = n > 1 || (n == 1 && c >= 0x20 && c != 0x7F);
         if (!ok) n = 1;
-        if (out.size() + (ok ? n : 1) > max_bytes) break;
+        if (out.size() + n > max_bytes) break;
         if (ok) out.append(in, i, n);
         else out.push_back('?');
         i += n;

@@ -1,14 +1,11 @@
-// readable_text: a UTF-8 validator (RFC 3629: no overlongs, no surrogates, at most U+10FFFF)
-// that escapes what it refuses.
+// readable_text and the UTF-8 validator it is built on (also used by iec::clean_text).
 #include "io/readable_text.h"
 
 #include <cstdio>
 
 namespace neatfx::io {
-namespace {
 
-/// The length of the valid UTF-8 sequence at `text[i]`, or 0 if none starts there.
-size_t sequence_length(std::string_view text, size_t i) {
+size_t utf8_sequence_length(std::string_view text, size_t i) {
     const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
     const unsigned char b = byte(i);
     if (b < 0x80) return 1;
@@ -30,14 +27,12 @@ size_t sequence_length(std::string_view text, size_t i) {
     return n;
 }
 
-}  // namespace
-
 std::string readable_text(std::string_view text) {
     std::string out;
     out.reserve(text.size());
     for (size_t i = 0; i < text.size();) {
         const auto b = static_cast<unsigned char>(text[i]);
-        const size_t n = sequence_length(text, i);
+        const size_t n = utf8_sequence_length(text, i);
         const bool control = n == 1 && (b < 0x20 || b == 0x7F) && b != '\t' && b != '\n';
         if (n == 0 || control) {
             char hex[5];

@@ -11,4 +11,8 @@ namespace neatfx::io {
 
 std::string readable_text(std::string_view text);
 
+/// The length of the well-formed UTF-8 sequence (RFC 3629: no overlongs, no surrogates, at most
+/// U+10FFFF) that starts at `text[at]`, or 0 if none does. Control bytes count as sequences.
+size_t utf8_sequence_length(std::string_view text, size_t at);
+
 }  // namespace neatfx::io
