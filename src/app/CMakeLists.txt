@@ -41,7 +41,7 @@ if(NEATFX_SANITIZE)
 endif()
 
 # The pure parts (no GL, no ImGui) in a library of their own, so unit tests link nothing else.
-add_library(neatfx_app_core STATIC frame_rate.cpp network_graph.cpp preferences.cpp probe.cpp settings_edit.cpp words.cpp)
+add_library(neatfx_app_core STATIC folder_listing.cpp frame_rate.cpp history_tree.cpp network_graph.cpp preferences.cpp probe.cpp settings_edit.cpp words.cpp)
 target_compile_options(neatfx_app_core PRIVATE ${NEATFX_WARNINGS})
 target_link_libraries(neatfx_app_core PUBLIC neatfx_core nlohmann_json::nlohmann_json)
 
@@ -50,11 +50,14 @@ add_library(neatfx_app STATIC
   candidates.cpp
   dialogs.cpp
   favourites_panel.cpp
+  file_browser.cpp
   files.cpp
   gl_target.cpp
   help_overlay.cpp
   history_panel.cpp
+  thumbnails.cpp
   input.cpp
+  library_panel.cpp
   main_screen.cpp
   number_field.cpp
   settings_panel.cpp
@@ -65,5 +68,6 @@ add_library(neatfx_app STATIC
   zoom_view.cpp
 )
 target_compile_options(neatfx_app PRIVATE ${NEATFX_WARNINGS})
+target_compile_definitions(neatfx_app PRIVATE NEATFX_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
 target_link_libraries(neatfx_app PUBLIC neatfx_app_core neatfx_iec neatfx_render neatfx_export neatfx_imgui_backends
                       PkgConfig::APP_EPOXY nlohmann_json::nlohmann_json)

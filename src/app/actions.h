@@ -31,7 +31,8 @@ struct View {
     int quality_level = 0;  ///< frame_rate.h's drawing level
     bool adaptive_quality = true;
     const Preferences* prefs = nullptr;  ///< never null while panels draw
-    std::filesystem::path effects_folder;  ///< where Save, Open and Export start
+    std::filesystem::path effects_folder;  ///< where Open and Export start: the folder last used
+    std::filesystem::path effects_home;    ///< the effects folder (XDG data): where Save starts
     std::filesystem::path session_path;
     render::RenderStyle style;  ///< how candidates are drawn now
 };
@@ -65,6 +66,10 @@ public:
     /// A typed path is made full (preferences.h) and Save adds .neatfx.
     virtual void save_effect(const std::filesystem::path& typed, const std::string& name) = 0;
     virtual void open_effect(const std::filesystem::path& typed) = 0;
+    /// open_effect of a preset: not a recent file, and Open's folder stays where it was.
+    virtual void open_preset(const std::filesystem::path& path) = 0;
+    /// A new generation seeded by a starred candidate (slot 1 it, eight mutants), as Open does.
+    virtual void seed_from_star(int generation, int slot) = 0;
     /// Starts exporting candidate `slot` in the background (one export at a time).
     virtual void start_export(int slot, exports::Request request) = 0;
     virtual void cancel_export() = 0;

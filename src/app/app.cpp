@@ -162,6 +162,7 @@ View App::view() const {
     v.adaptive_quality = frame_rate_.adaptive;
     v.prefs = &prefs_;
     v.effects_folder = effects_folder();
+    v.effects_home = default_effects_dir();
     v.session_path = disk_->path();
     v.style = view_style();
     return v;
@@ -329,11 +330,14 @@ void App::frame_ui() {
         tab("Effect", "The selected candidate's settings, and those shared by all nine",
             [&] { settings_panel_.Draw(session_, view(), *this, probe_); });
         tab("Evolve", "How offspring are made from the candidates you pick", [&] { settings_panel_.DrawEvolution(session_, *this); });
-        tab("History", "Every generation so far, as a tree: click one to go back to it", [&] { history_panel_.Draw(session_, *this); });
+        tab("History", "Every generation so far, as a tree: click one to go back to it", [&] { history_panel_.Draw(session_, *this, thumbnails_, probe_); });
         tab("Stars", "Your favourite candidates: name them, go back to them", [&] { favourites_panel_.Draw(session_, *this, probe_); });
+        tab("Library", "Presets, your stars and recent files, to start a new generation from",
+            [&] { library_panel_.Draw(session_, view(), *this, thumbnails_, probe_); });
         ImGui::EndTabBar();
     }
     ImGui::EndChild();
+    thumbnails_.draw_queued(*renderer_, prefs_.background, view_style(), 1);  // one a frame: the rest wait
 
     // Status bar.
     const double now = glfwGetTime();
@@ -346,7 +350,7 @@ void App::frame_ui() {
         ImGui::TextDisabled("%s  |  %zu particles  |  %.0f fps  |  F1 help", session_.label(session_.current()).c_str(),
                             candidates_.particle_count(), fps_);
     }
-    dialogs_.Draw(session_, view(), *this, probe_);
+    dialogs_.Draw(session_, view(), *this, thumbnails_, probe_);
     help_overlay_.Draw(view(), *this, probe_);
     ImGui::End();
     handle_keys();

@@ -21,6 +21,7 @@
 #include "app/frame_rate.h"
 #include "app/help_overlay.h"
 #include "app/history_panel.h"
+#include "app/library_panel.h"
 #include "app/input.h"
 #include "app/main_screen.h"
 #include "app/preferences.h"
@@ -100,6 +101,8 @@ public:
     void rename_favourite(int generation, int slot, const std::string& name) override;
     void unstar(int generation, int slot) override;
     void save_effect(const std::filesystem::path& typed, const std::string& name) override;
+    void seed_from_star(int generation, int slot) override;
+    void open_preset(const std::filesystem::path& path) override;
     void open_effect(const std::filesystem::path& typed) override;
     void start_export(int slot, exports::Request request) override;
     void cancel_export() override;
@@ -122,9 +125,12 @@ private:
     void info(const std::string& text);
     /// The slot Save/Export act on: the zoomed one in zoom mode, else the first selected; -1.
     int target_slot() const;
-    /// Where Save, Open and Export start: the folder last used (preferences), else
+    /// Where Open and Export start: the folder last used (preferences), else
     /// default_effects_dir(). Typed relative paths are inside it (files.cpp).
     std::filesystem::path effects_folder() const;
+    /// Open and the library: the effect at `typed` seeds a new generation; `remember` makes it a
+    /// recent file (and its folder Open's).
+    void open_seed(const std::filesystem::path& typed, bool remember);
     /// How candidates are drawn now: the view preferences and the quality level.
     render::RenderStyle view_style() const;
     /// True while the keyboard belongs to a text field, a dialog, or one about to open: no
@@ -182,6 +188,8 @@ private:
     ZoomView zoom_view_;
     SettingsPanel settings_panel_;
     HistoryPanel history_panel_;
+    LibraryPanel library_panel_;
+    Thumbnails thumbnails_;  ///< the pictures of the history, the file browser and the library
     FavouritesPanel favourites_panel_;
     HelpOverlay help_overlay_;
 

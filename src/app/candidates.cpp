@@ -40,6 +40,13 @@ float fitted_grid_spacing(float distance) {
     return 10.0f * decade;
 }
 
+fx::System warmed_system(const fx::CheckedEffect& effect) {
+    fx::System system(effect, kCandidateSeed);
+    const uint64_t warm = render::steps_for_time(kWarmupSeconds);
+    while (system.steps() < warm) system.step_fixed();
+    return system;
+}
+
 int Candidates::sync(const iec::Session& session) {
     std::vector<int> changed;
     std::array<std::string, iec::kCandidates> keys;
@@ -56,9 +63,7 @@ int Candidates::sync(const iec::Session& session) {
         v.key = keys[static_cast<size_t>(slot)];
         v.error.clear();
         try {
-            v.system.emplace(effect, kCandidateSeed);
-            const uint64_t warm = render::steps_for_time(kWarmupSeconds);
-            while (v.system->steps() < warm) v.system->step_fixed();
+            v.system.emplace(warmed_system(effect));
             v.own = render::auto_frame(effect, kCandidateSeed, kFov, kCellAspect);
             v.camera = v.own;
             v.look = look_words(evo::describe(effect), effect->cls);

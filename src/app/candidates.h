@@ -42,6 +42,9 @@ inline constexpr double kWarmupSeconds = 1.0;
 /// Width / height the auto-framing plans for (a grid cell is about this shape).
 inline constexpr float kCellAspect = 1.5f;
 
+/// `effect` as a grid cell starts it: seeded with kCandidateSeed and run kWarmupSeconds ahead.
+fx::System warmed_system(const fx::CheckedEffect& effect);
+
 struct CandidateView {
     std::optional<fx::System> system;  ///< empty when the effect cannot run (error says why)
     std::string error;

@@ -16,14 +16,15 @@ namespace neatfx::app {
 
 namespace {
 
-std::string candidate_file_name(const iec::Session& session, const View& view, int slot, const char* ext) {
+/// The candidate's name (or lineage id) as a file name in `folder` (none: the name alone).
+std::string candidate_file_name(const iec::Session& session, const std::filesystem::path& folder, int slot, const char* ext) {
     const auto& f = session.candidate(slot);
     std::string base = f.metadata.name.empty() ? "effect-" + (f.lineage.id.empty() ? std::to_string(slot + 1) : f.lineage.id)
                                                : f.metadata.name;
     for (char& c : base) {
         if (c == '/' || c == '\\' || c == ' ') c = '_';
     }
-    return (view.effects_folder / (base + ext)).string();
+    return (folder / (base + ext)).string();
 }
 
 /// Enter in a path field, or the button: true when the dialog should act.
@@ -82,13 +83,14 @@ exports::Request export_request(const Dialogs& t, const View& view) {
 void Dialogs::RequestSave(const iec::Session& session, const View& view, Actions& act) {
     const int slot = view.target_slot;
     if (slot < 0) return act.error("select a candidate to save (click it), or zoom into one");
-    std::snprintf(save_path, sizeof save_path, "%s", candidate_file_name(session, view, slot, ".neatfx").c_str());
+    std::snprintf(save_path, sizeof save_path, "%s", candidate_file_name(session, {}, slot, ".neatfx").c_str());
     open_save = text_pending = true;
     replace_asked.clear();
 }
 
 void Dialogs::RequestOpen(const View& view) {
     if (open_path[0] == '\0') std::snprintf(open_path, sizeof open_path, "%s/", view.effects_folder.string().c_str());
+    if (open_browser.folder.empty()) open_browser.folder = view.effects_folder;
     open_open = text_pending = true;
 }
 
@@ -97,12 +99,12 @@ void Dialogs::RequestExport(const iec::Session& session, const View& view, Actio
     const int slot = view.target_slot;
     if (slot < 0) return act.error("select a candidate to export (click it), or zoom into one");
     const char* ext = export_kind == 0 ? ".png" : export_kind == 1 ? ".gif" : "-flipbook.png";
-    std::snprintf(export_path, sizeof export_path, "%s", candidate_file_name(session, view, slot, ext).c_str());
+    std::snprintf(export_path, sizeof export_path, "%s", candidate_file_name(session, view.effects_folder, slot, ext).c_str());
     open_export = text_pending = true;
     replace_asked.clear();
 }
 
-void Dialogs::Draw(const iec::Session& session, const View& view, Actions& act, Probe& probe) {
+void Dialogs::Draw(const iec::Session& session, const View& view, Actions& act, Thumbnails& thumbnails, Probe& probe) {
     if (open_save) ImGui::OpenPopup("Save effect");
     if (open_open) ImGui::OpenPopup("Open effect");
     if (open_export) ImGui::OpenPopup("Export");
@@ -114,18 +116,23 @@ void Dialogs::Draw(const iec::Session& session, const View& view, Actions& act, 
 
     if (ImGui::BeginPopupModal("Save effect", nullptr, flags)) {
         ImGui::Text("Candidate %d to a .neatfx effect file (the folder is created):", view.target_slot + 1);
-        ImGui::TextDisabled("A name without a folder goes into %s", view.effects_folder.string().c_str());
-        bool go = path_field("Path", save_path, sizeof save_path, text_pending);
+        bool go = path_field("File", save_path, sizeof save_path, text_pending);
         ImGui::SetNextItemWidth(520.0f);
-        ImGui::InputTextWithHint("Name", "stored in the file's metadata", save_name, sizeof save_name);
-        const std::filesystem::path full = effect_file_path(save_path, view.effects_folder);
-        ImGui::TextDisabled("%s", full.string().c_str());
+        go |= ImGui::InputTextWithHint("Name", "stored in the file's metadata", save_name, sizeof save_name,
+                                       ImGuiInputTextFlags_EnterReturnsTrue);
+        probe.rect("save_dialog/name", last_item_rect());
+        const FileBrowser::Pick pick =
+            save_browser.Draw(view.prefs->recent_folders, view.effects_home, 200.0f, thumbnails, probe, ImGui::GetTime());
+        if (!pick.path.empty()) std::snprintf(save_path, sizeof save_path, "%s", pick.path.filename().string().c_str());
+        const std::filesystem::path full = effect_file_path(save_path, save_browser.folder);
+        ImGui::TextDisabled("Saves %s", full.string().c_str());
+        probe.value("save_dialog/path", full.string());
         go |= ImGui::Button(replace_asked == full.string() ? "Replace" : "Save");
         ImGui::SameLine();
         if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
         go = may_write(go, full, replace_asked);
         if (go) {
-            act.save_effect(save_path, save_name);
+            act.save_effect(full, save_name);
             ImGui::CloseCurrentPopup();
         }
         ImGui::EndPopup();
@@ -133,6 +140,10 @@ void Dialogs::Draw(const iec::Session& session, const View& view, Actions& act, 
     if (ImGui::BeginPopupModal("Open effect", nullptr, flags)) {
         ImGui::TextUnformatted("A .neatfx file seeds a new generation: it in slot 1 and eight mutants.");
         bool go = path_field("Path", open_path, sizeof open_path, text_pending);
+        const FileBrowser::Pick pick =
+            open_browser.Draw(view.prefs->recent_folders, view.effects_home, 260.0f, thumbnails, probe, ImGui::GetTime());
+        if (!pick.path.empty()) std::snprintf(open_path, sizeof open_path, "%s", pick.path.string().c_str());
+        go |= pick.confirm;
         go |= ImGui::Button("Open");
         ImGui::SameLine();
         if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
@@ -154,7 +165,7 @@ void Dialogs::Draw(const iec::Session& session, const View& view, Actions& act, 
         ImGui::RadioButton("Flipbook (8x8 sprite sheet + .json)", &export_kind, 2);
         if (export_kind != before && slot >= 0) {
             const char* ext = export_kind == 0 ? ".png" : export_kind == 1 ? ".gif" : "-flipbook.png";
-            std::snprintf(export_path, sizeof export_path, "%s", candidate_file_name(session, view, slot, ext).c_str());
+            std::snprintf(export_path, sizeof export_path, "%s", candidate_file_name(session, view.effects_folder, slot, ext).c_str());
         }
         bool go = path_field("Path", export_path, sizeof export_path, text_pending);
         ImGui::SetNextItemWidth(160.0f);

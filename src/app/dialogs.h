@@ -1,12 +1,15 @@
-// The Save, Open and Export dialogs (each a path field that starts in the effects folder; Save
-// and Export ask before replacing a file; the export runs in the background), and the export's
-// progress bar with its Cancel button at the start of the status bar.
+// The Save, Open and Export dialogs (a path field; Save and Open with a file browser, Save
+// starting in the effects folder and Open in the folder last used; Save and Export ask before
+// replacing a file; the export runs in the background), and the export's progress bar with its
+// Cancel button at the start of the status bar.
 #pragma once
 
 #include <string>
 
 #include "app/actions.h"
+#include "app/file_browser.h"
 #include "app/probe.h"
+#include "app/thumbnails.h"
 
 namespace neatfx::app {
 
@@ -22,13 +25,14 @@ struct Dialogs {
     int export_size = 512;
     int export_frames = 48;
     float export_fps = 24.0f;
+    FileBrowser open_browser, save_browser;  ///< each keeps its folder while the editor runs
 
     /// Ctrl+S, Ctrl+O, Ctrl+E and the toolbar's buttons: the dialog opens next frame.
     void RequestSave(const iec::Session& session, const View& view, Actions& act);
     void RequestOpen(const View& view);
     void RequestExport(const iec::Session& session, const View& view, Actions& act);
     /// The popups (every frame, after the rest of the UI).
-    void Draw(const iec::Session& session, const View& view, Actions& act, Probe& probe);
+    void Draw(const iec::Session& session, const View& view, Actions& act, Thumbnails& thumbnails, Probe& probe);
     /// The running export's phase, counts and progress bar, and its Cancel button.
     void DrawExportProgress(const View& view, Actions& act, Probe& probe);
 };

@@ -78,6 +78,8 @@ Preferences load_preferences(const std::filesystem::path& path, std::string* war
         if (bg.size() == 3) p.background = glm::vec4(bg[0], bg[1], bg[2], 1.0f);
         read(j, "recent_folders", p.recent_folders, [](const std::vector<std::string>& v) { return v.size() <= 64; }, &bad);
         if (p.recent_folders.size() > kMaxRecentFolders) p.recent_folders.resize(kMaxRecentFolders);
+        read(j, "recent_files", p.recent_files, [](const std::vector<std::string>& v) { return v.size() <= 64; }, &bad);
+        if (p.recent_files.size() > kMaxRecentFiles) p.recent_files.resize(kMaxRecentFiles);
     }
     if (!bad.empty() && warning != nullptr) *warning = "preferences " + path.string() + ": " + bad + "; the defaults are used";
     return p;
@@ -96,7 +98,8 @@ std::string save_preferences(const std::filesystem::path& path, const Preference
                     {"hint_done", p.hint_done},
                     {"adaptive_quality", p.adaptive_quality},
                     {"last_folder", p.last_folder},
-                    {"recent_folders", p.recent_folders}};
+                    {"recent_folders", p.recent_folders},
+                    {"recent_files", p.recent_files}};
     return io::write_file_atomic(path, j.dump(2) + "\n");
 }
 
@@ -124,13 +127,26 @@ std::filesystem::path effect_file_path(const std::string& typed, const std::file
     return p;
 }
 
+namespace {
+
+void put_first(std::vector<std::string>& list, const std::string& item, size_t cap) {
+    list.erase(std::remove(list.begin(), list.end(), item), list.end());
+    list.insert(list.begin(), item);
+    if (list.size() > cap) list.resize(cap);
+}
+
+}  // namespace
+
 void remember_folder(Preferences& prefs, const std::string& folder) {
     if (folder.empty()) return;
     prefs.last_folder = folder;
-    auto& r = prefs.recent_folders;
-    r.erase(std::remove(r.begin(), r.end(), folder), r.end());
-    r.insert(r.begin(), folder);
-    if (r.size() > kMaxRecentFolders) r.resize(kMaxRecentFolders);
+    put_first(prefs.recent_folders, folder, kMaxRecentFolders);
+}
+
+void remember_file(Preferences& prefs, const std::filesystem::path& file) {
+    if (file.empty()) return;
+    put_first(prefs.recent_files, file.string(), kMaxRecentFiles);
+    remember_folder(prefs, file.parent_path().string());
 }
 
 }  // namespace neatfx::app

@@ -12,6 +12,7 @@
 namespace neatfx::app {
 
 inline constexpr size_t kMaxRecentFolders = 8;
+inline constexpr size_t kMaxRecentFiles = 12;
 
 struct Preferences {
     bool ground_grid = true;                            ///< a floor under every effect
@@ -24,6 +25,7 @@ struct Preferences {
     bool adaptive_quality = true;                       ///< cheaper drawing when frames get slow
     std::string last_folder;                            ///< Save, Open, Export and the library
     std::vector<std::string> recent_folders;            ///< newest first, at most kMaxRecentFolders
+    std::vector<std::string> recent_files;              ///< effects opened or saved, newest first, at most kMaxRecentFiles
 
     friend bool operator==(const Preferences&, const Preferences&) = default;
 };
@@ -50,5 +52,8 @@ std::filesystem::path effect_file_path(const std::string& typed, const std::file
 /// `folder` first in the recent list (moved up when there), trimmed to kMaxRecentFolders; it
 /// becomes the last folder too.
 void remember_folder(Preferences& prefs, const std::string& folder);
+/// `file` first in the recent files (moved up when there), trimmed to kMaxRecentFiles; its
+/// folder is remembered too.
+void remember_file(Preferences& prefs, const std::filesystem::path& file);
 
 }  // namespace neatfx::app

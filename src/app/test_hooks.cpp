@@ -46,6 +46,7 @@ nlohmann::json App::test_state() const {
     j["cameras"] = cams;
     j["status"] = status_.text;
     j["tab"] = side_tab_;
+    j["thumbnails_waiting"] = thumbnails_.queued();
     j["typing"] = settings_panel_.typing.id != 0;
     j["keyboard_taken"] = keyboard_taken();
     nlohmann::json favs = nlohmann::json::array();

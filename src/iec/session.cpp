@@ -424,30 +424,40 @@ const Generation& Session::generation(int index) const {
 }
 
 std::string Session::label(int index) const {
-    const Generation& g = generation(index);
-    const std::string head = "Gen " + std::to_string(std::clamp(index, 0, generation_count() - 1));
-    switch (g.origin) {
-        case Origin::Random: return head + " (random)";
-        case Origin::Seed: return head + " (opened " + (g.source.empty() ? "effect" : g.source) + ")";
-        case Origin::Edit: return head + " (edited from " + std::to_string(g.parent) + (g.source.empty() ? "" : ": " + g.source) + ")";
-        case Origin::Offspring: break;
-    }
-    std::string s = head + " (from " + std::to_string(g.parent);
-    if (g.bred_from.size() > 1) s += ", " + std::to_string(g.bred_from.size()) + " parents";
-    if (!g.source.empty()) s += ", " + g.source;  // "toward fire" (evolve_toward)
-    return s + ")";
+    return history_list()[static_cast<size_t>(std::clamp(index, 0, generation_count() - 1))].label;
 }
 
 std::vector<HistoryEntry> Session::history_list() const {
     std::vector<HistoryEntry> out;
     out.reserve(state_.generations.size());
+    int bred = 0;
     for (size_t i = 0; i < state_.generations.size(); ++i) {
+        const Generation& g = state_.generations[i];
         HistoryEntry h;
         h.index = static_cast<int>(i);
-        h.parent = state_.generations[i].parent;
-        h.depth = h.parent < 0 ? 0 : out[static_cast<size_t>(h.parent)].depth + 1;
-        h.label = label(h.index);
+        h.parent = g.parent;  // always an earlier index: generations are only appended
+        const HistoryEntry* up = h.parent < 0 ? nullptr : &out[static_cast<size_t>(h.parent)];
+        h.depth = up == nullptr ? 0 : up->depth + 1;
         h.current = h.index == state_.current;
+        const bool edit = g.origin == Origin::Edit && up != nullptr;
+        h.number = edit ? up->number : bred++;
+        h.node = edit ? up->node : h.index;
+        h.edit = edit ? up->edit + 1 : 0;
+        const std::string head = "Gen " + std::to_string(h.number);
+        const std::string from = up == nullptr ? "" : std::to_string(up->number);
+        switch (g.origin) {
+            case Origin::Random: h.label = head + " (random)"; break;
+            case Origin::Seed: h.label = head + " (opened " + (g.source.empty() ? "effect" : g.source) + ")"; break;
+            case Origin::Edit:
+                h.label = head + ", edit " + std::to_string(h.edit) + (g.source.empty() ? "" : ": " + g.source);
+                break;
+            case Origin::Offspring:
+                h.label = head + " (from " + from;
+                if (g.bred_from.size() > 1) h.label += ", " + std::to_string(g.bred_from.size()) + " parents";
+                if (!g.source.empty()) h.label += ", " + g.source;  // "toward fire" (evolve_toward)
+                h.label += ")";
+                break;
+        }
         out.push_back(std::move(h));
     }
     return out;

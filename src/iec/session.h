@@ -99,8 +99,13 @@ struct HistoryEntry {
     int index = 0;       ///< generation index (go_to's argument)
     int parent = -1;     ///< parent index, -1 for a root
     int depth = 0;       ///< steps from its root (0 for a root)
-    std::string label;   ///< "Gen 7 (from 6)", "Gen 0 (random)", "Gen 3 (opened fire)", ...
+    std::string label;   ///< "Gen 7 (from 6)", "Gen 0 (random)", "Gen 3 (opened fire)", "Gen 3, edit 2: ttl", ...
     bool current = false;
+    /// The generation as a designer counts it: the bred ones (every origin but Edit) 0, 1, 2, ...
+    /// in the order they were made; an edit has the number of the generation it changed.
+    int number = 0;
+    int node = 0;  ///< the bred generation an edit folds into (through edits only); its own index if bred
+    int edit = 0;  ///< 0 for a bred generation; k for the k-th edit in a row on its node
 };
 
 /// Well-formed UTF-8 (RFC 3629) without control characters, at most `max_bytes`: other bytes
@@ -214,7 +219,7 @@ public:
     const Generation& generation(int index) const;  ///< index clamped to the tree
     std::vector<HistoryEntry> history_list() const;  ///< every generation, in index order
     std::vector<int> children(int index) const;       ///< child indices, ascending
-    std::string label(int index) const;
+    std::string label(int index) const;  ///< history_list()[index].label
     bool can_undo() const { return !state_.undo.empty(); }
     bool can_redo() const { return !state_.redo.empty(); }
     fx::EffectClass cls() const { return state_.cls; }

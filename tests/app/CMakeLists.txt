@@ -1,7 +1,7 @@
 # The editor (src/app/): the pure parts (network-graph layout, words, panel commits, preferences,
 # frame times), and the real window under Xvfb driven by
 # xdotool (tests/app/test_editor.sh; it fails when Xvfb, xdotool or jq is missing).
-add_executable(test_app test_network_graph.cpp test_editor_logic.cpp)
+add_executable(test_app test_network_graph.cpp test_editor_logic.cpp test_history_tree.cpp test_folder_listing.cpp)
 target_compile_options(test_app PRIVATE ${NEATFX_WARNINGS})
 target_link_libraries(test_app PRIVATE neatfx_app_core GTest::gtest_main)
 gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60)

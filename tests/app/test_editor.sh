@@ -30,6 +30,8 @@ rm -rf "$WORK"
 mkdir -p "$WORK"
 SESSION=$WORK/session.json
 CAP=$WORK/cap
+export NEATFX_PRESETS_DIR=$WORK/presets   # the Library's presets: one is copied in below
+mkdir -p "$NEATFX_PRESETS_DIR"
 # shellcheck source=tests/app/editor_harness.sh
 source "$(dirname "$0")/editor_harness.sh"
 
@@ -303,5 +305,47 @@ xdotool key r
 wait_for "a reset in the class on screen" session_is '(.generations | length) == 9 and .current == 8 and .class == "generic"'
 session_is '[.generations[8].candidates[].class] | unique == ["generic"]' >/dev/null \
   || fail "R after undoing the class: $(jq -c '[.generations[8].candidates[].class]' "$SESSION")"
+
+# --- 5. the history tree, the library, the file browser -----------------------------------------
+note "History tab: a node per bred generation with its edits folded in, each with its thumbnail"
+BRED=$(jq '[.generations[] | select(.origin != "edit")] | length' "$SESSION")
+EDITS=$(jq '[.generations[] | select(.origin == "edit")] | length' "$SESSION")
+[ "$EDITS" -ge 1 ] || fail "the session holds no edit to fold"
+click_at '.tabs.History'
+wait_for "a tree of $BRED nodes ($EDITS edits folded in)" state_is ".tab == \"History\" and .history.nodes == $BRED"
+wait_for "every thumbnail drawn" state_is '.thumbnails_waiting == 0'
+TREE=$(capture history)
+# shellcheck disable=SC2046
+PICTURES=$("$REGIONS" "$TREE.png" $(jq -r '.history.rows | map("\(.[0]|floor),\(.[1]|floor),40,40") | join(" ")' "$TREE.json"))
+LIT=$(echo "$PICTURES" | awk '$2 > 0.01' | wc -l)
+note "thumbnails lit: $LIT of $BRED"
+[ "$LIT" -ge $(((BRED + 1) / 2)) ] || fail "only $LIT of $BRED thumbnails show an effect: $PICTURES"
+TARGET=$(jq '.history.targets[0]' "$TREE.json")
+click_at '.history.rows[0]'
+wait_for "back at the first node (generation $TARGET)" session_is ".current == $TARGET"
+session_is "$TARGET == 0 or .generations[$TARGET].origin == \"edit\"" >/dev/null \
+  || fail "the first node went to generation $TARGET, which is not generation 0 or one of its edits"
+
+note "Library tab: a preset, the star campfire and campfire.neatfx among the recent files"
+cp "$SAVED" "$NEATFX_PRESETS_DIR/fire preset.neatfx"
+click_at '.tabs.Library'
+wait_for "the library's three lists" state_is '.tab == "Library" and .library.preset_count == 1 and .library.star_count == 1 and .library.recent_count >= 1'
+wait_for "every thumbnail drawn" state_is '.thumbnails_waiting == 0'
+LIBRARY=$(capture library)
+N0=$(jq '.generations | length' "$SESSION")
+click_at '.library.stars[0]'
+wait_for "a generation seeded by the star" session_is "(.generations | length) == $((N0 + 1)) and .generations[-1].origin == \"seed\" and .generations[-1].source == \"campfire\""
+click_at '.library.presets[0]'
+wait_for "a generation seeded by the preset" session_is "(.generations | length) == $((N0 + 2)) and .generations[-1].source == \"fire preset.neatfx\""
+
+note "Ctrl+O: the browser lists the effects folder; a double click on campfire.neatfx opens it"
+xdotool key ctrl+o
+wait_for "the browser in $EFFECTS" state_is ".browser.folder == \"$EFFECTS\" and .browser.file_count >= 1"
+BROWSER=$(capture browser)
+read -r X Y < <(jq -r '.browser.files[0] | "\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)"' "$CAP/state.json")
+xdotool mousemove --window "$WID" "$X" "$Y" click --repeat 2 --delay 80 1
+wait_for "campfire.neatfx opened" session_is "(.generations | length) == $((N0 + 3)) and .generations[-1].source == \"campfire.neatfx\""
+wait_for "the dialog closed" state_is '.keyboard_taken == false'
+note "history $TREE.png, library $LIBRARY.png, browser $BROWSER.png"
 kill_editor
-note "ok: screenshots in $WORK (grid-1.png, zoom.png, exporting.png, cancelled.png, reopened-1.png, typed.png, stars.png, ...)"
+note "ok: screenshots in $WORK (grid-1.png, zoom.png, exporting.png, cancelled.png, reopened-1.png, typed.png, stars.png, history.png, library.png, browser.png, ...)"

@@ -110,6 +110,15 @@ TEST(Preferences, SavedAndLoadedBackWithTheUmasksMode) {
     remember_folder(p, "/tmp/b");
     remember_folder(p, "/tmp/a");
     EXPECT_EQ(p.recent_folders, (std::vector<std::string>{"/tmp/a", "/tmp/b"}));
+    remember_file(p, "/tmp/c/fire.neatfx");
+    remember_file(p, "/tmp/a/smoke.neatfx");
+    remember_file(p, "/tmp/c/fire.neatfx");
+    EXPECT_EQ(p.recent_files, (std::vector<std::string>{"/tmp/c/fire.neatfx", "/tmp/a/smoke.neatfx"}));
+    EXPECT_EQ(p.recent_folders, (std::vector<std::string>{"/tmp/c", "/tmp/a", "/tmp/b"}));
+    EXPECT_EQ(p.last_folder, "/tmp/c");
+    for (int i = 0; i < 20; ++i) remember_file(p, "/tmp/f" + std::to_string(i) + ".neatfx");
+    EXPECT_EQ(p.recent_files.size(), kMaxRecentFiles);
+    EXPECT_EQ(p.recent_files.front(), "/tmp/f19.neatfx");
     const mode_t old = ::umask(022);
     const std::string err = save_preferences(path, p);
     ::umask(old);

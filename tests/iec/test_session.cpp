@@ -439,7 +439,7 @@ TEST(Session, FixedSettingsApplyToAllNineAsOneUndoableEditAndToTheNextReset) {
     ASSERT_EQ(s.set_settings(st), "");
     ASSERT_EQ(s.generation_count(), 2);
     EXPECT_EQ(s.generation(1).origin, Origin::Edit);
-    EXPECT_EQ(s.label(1), "Gen 1 (edited from 0: settings of all nine)");
+    EXPECT_EQ(s.label(1), "Gen 0, edit 1: settings of all nine");
     for (const auto& c : s.candidates()) {
         EXPECT_EQ(c.effect->settings.blend, fx::BlendMode::Alpha);
         EXPECT_EQ(c.effect->settings.texture, "spark.png");
@@ -451,6 +451,33 @@ TEST(Session, FixedSettingsApplyToAllNineAsOneUndoableEditAndToTheNextReset) {
     ASSERT_EQ(s.redo(), "");
     ASSERT_EQ(s.reset(), "");
     for (const auto& c : s.candidates()) EXPECT_EQ(c.effect->settings.texture, "spark.png");
+}
+
+TEST(Session, EditsFoldIntoTheGenerationTheyChangedAndAreNotCounted) {
+    Session s(15);
+    fx::EffectSettings st = s.settings();
+    st.max_particles = 700;
+    ASSERT_EQ(s.set_settings(st), "");  // 1: an edit of Gen 0
+    st.max_particles = 600;
+    ASSERT_EQ(s.set_settings(st), "");  // 2: a second edit in a row
+    s.select(3);
+    ASSERT_EQ(s.new_generation(), "");  // 3: bred from the edited nine
+    ASSERT_EQ(s.go_to(0), "");
+    s.select(1);
+    ASSERT_EQ(s.new_generation(), "");  // 4: a branch from the unedited Gen 0
+    const auto list = s.history_list();
+    ASSERT_EQ(list.size(), 5u);
+    EXPECT_EQ(list[1].label, "Gen 0, edit 1: settings of all nine");
+    EXPECT_EQ(list[2].label, "Gen 0, edit 2: settings of all nine");
+    EXPECT_EQ(list[3].label, "Gen 1 (from 0)");
+    EXPECT_EQ(list[4].label, "Gen 2 (from 0)");
+    const std::vector<int> numbers{list[0].number, list[1].number, list[2].number, list[3].number, list[4].number};
+    EXPECT_EQ(numbers, (std::vector<int>{0, 0, 0, 1, 2}));
+    const std::vector<int> nodes{list[0].node, list[1].node, list[2].node, list[3].node, list[4].node};
+    EXPECT_EQ(nodes, (std::vector<int>{0, 0, 0, 3, 4}));
+    EXPECT_EQ(list[2].edit, 2);
+    EXPECT_EQ(list[3].edit, 0);
+    EXPECT_TRUE(list[4].current);
 }
 
 TEST(Session, GenesAreEditedPerCandidateAndHistoryKeepsEachGenerationsSettings) {
