@@ -1,8 +1,10 @@
-# search/ (src/search/): speciation, the NEAT population loop and the search toward a target.
+# search/ (src/search/): speciation, the NEAT population loop and the search toward a target,
+# in the background too.
 add_executable(test_search
   test_species.cpp
   test_population.cpp
   test_target_search.cpp
+  test_background.cpp
 )
 target_compile_options(test_search PRIVATE ${NEATFX_WARNINGS})
 target_include_directories(test_search PRIVATE ${PROJECT_SOURCE_DIR})  # tests/neat helpers
