@@ -69,12 +69,13 @@ std::string_view origin_name(Origin o) {
         case Origin::Offspring: return "offspring";
         case Origin::Seed: return "seed";
         case Origin::Edit: return "edit";
+        case Origin::Search: return "search";
     }
     return "random";
 }
 
 std::optional<Origin> origin_from_name(std::string_view name) {
-    for (Origin o : {Origin::Random, Origin::Offspring, Origin::Seed, Origin::Edit})
+    for (Origin o : {Origin::Random, Origin::Offspring, Origin::Seed, Origin::Edit, Origin::Search})
         if (origin_name(o) == name) return o;
     return std::nullopt;
 }
@@ -439,11 +440,12 @@ std::string Session::label(int index) const {
         case Origin::Random: return head + " (random)";
         case Origin::Seed: return head + " (opened " + (g.source.empty() ? "effect" : g.source) + ")";
         case Origin::Edit: return head + " (edited from " + std::to_string(g.parent) + (g.source.empty() ? "" : ": " + g.source) + ")";
+        case Origin::Search: return head + " (from " + std::to_string(g.parent) + ", " + g.source + ")";
         case Origin::Offspring: break;
     }
     std::string s = head + " (from " + std::to_string(g.parent);
     if (g.bred_from.size() > 1) s += ", " + std::to_string(g.bred_from.size()) + " parents";
-    if (!g.source.empty()) s += ", " + g.source;  // "toward fire" (evolve_toward)
+    if (!g.source.empty()) s += ", " + g.source;
     return s + ")";
 }
 

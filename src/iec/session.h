@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -21,6 +22,7 @@
 #include "evo/variation.h"
 #include "net/thread_pool.h"
 #include "neat/random.h"
+#include "search/target_search.h"
 
 namespace neatfx::iec {
 
@@ -45,9 +47,10 @@ enum class Origin : uint8_t {
     Offspring,  ///< new_generation: bred from `bred_from` slots of the parent generation
     Seed,       ///< load_effect_as_seed: an opened effect in slot 0 and eight mutants of it
     Edit,       ///< a settings edit: the parent's nine with some settings changed (`source` says which)
+    Search,     ///< enter_search: the nine a search toward a target handed back (`source`: "toward NAME")
 };
 
-/// Stable lower-case names ("random", "offspring", "seed") and their inverse.
+/// Stable lower-case names ("random", "offspring", "seed", "edit", "search") and their inverse.
 std::string_view origin_name(Origin o);
 std::optional<Origin> origin_from_name(std::string_view name);
 
@@ -114,9 +117,6 @@ enum class Steer : uint8_t {
     SurpriseMe,   ///< four times it: far jumps
 };
 
-/// The most generations one evolve_toward run adds.
-inline constexpr int kMaxEvolveGenerations = 200;
-
 class Session {
 public:
     /// A session whose first generation (index 0, not undoable) is nine random minimal
@@ -141,14 +141,20 @@ public:
     /// docs/architecture.md, "Guided variation"). `steer` scales that step: MoreLikeThis explores
     /// near the pick, SurpriseMe jumps far. "select a candidate first" when nothing is selected.
     std::string new_generation(Steer steer = Steer::AsSet);
-    /// Evolves the nine toward `target` for `generations` generations (1..kMaxEvolveGenerations),
-    /// as a simulated designer would: each generation's candidate closest to it by the behaviour
-    /// descriptor is picked (and selected) and bred; a target of another class starts from a
-    /// reset of its class. The run is one branch of the tree, labelled "toward `name`", and one
-    /// undo step goes back to where it started. `closest` (optional) gets the distance of the
-    /// closest candidate after each generation. A sentence on misuse, else "".
-    std::string evolve_toward(const fx::CheckedEffect& target, int generations, const std::string& name,
-                              std::vector<double>* closest = nullptr);
+    /// The options evolve_toward searches with for a budget of `evaluations` or `seconds`
+    /// (search::SearchOptions' defaults otherwise): the seed is the session generator's next draw,
+    /// which enter_search takes, so a cancelled search leaves the generator as it was.
+    search::SearchOptions toward_options(size_t evaluations, double seconds) const;
+    /// Enters the nine a finished search::search_toward handed back (closest first, apart from
+    /// each other) as one new generation, a child of the one on screen labelled "toward `name`",
+    /// with the closest selected; its class becomes the session's. One undo step goes back. A
+    /// cancelled search, or one with fewer than nine candidates, is refused and changes nothing.
+    std::string enter_search(const search::SearchResult& result, const std::string& name);
+    /// Both on this thread: search::search_toward(target, toward_options(...), pool, progress,
+    /// cancel), then enter_search. A failed or cancelled search says why and changes nothing.
+    std::string evolve_toward(const evo::EffectAsset& target, size_t evaluations, double seconds,
+                              const std::string& name, net::ThreadPool* pool = nullptr,
+                              const search::SearchProgress& progress = {}, const std::atomic<bool>* cancel = nullptr);
     /// Nine new random minimal candidates of class cls() and settings(), as a new root.
     std::string reset();
     /// A reset in class `cls`, which later resets keep, with cls's default settings (as when the
@@ -252,9 +258,6 @@ private:
     /// Runs a step that breeds, resets or describes (evo/ may throw): "" when it returned, else a
     /// sentence naming the failure. Actions call it before changing the state, so they never throw.
     static std::string caught(const std::function<void()>& step);
-    /// evolve_toward's generations, appended to the tree (may throw); the last one's index.
-    int evolve_run(const fx::CheckedEffect& target, int generations, const std::string& name,
-                   std::vector<double>* closest);
     /// `values` holds one entry for every slot, or one per slot.
     std::string edit(std::span<const int> slots, std::span<const fx::EffectSettings> values, evo::SettingsPart part,
                      const std::string& what);

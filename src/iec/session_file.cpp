@@ -201,7 +201,7 @@ Generation generation_from_json(const json& j, const std::string& w, size_t coun
     Generation g;
     g.parent = static_cast<int>(get_int(j["parent"], dot(w, "parent"), -1, static_cast<int64_t>(count)));
     const auto origin = origin_from_name(get_string(j["origin"], dot(w, "origin"), 64));
-    if (!origin) fail(dot(w, "origin"), "expected random, offspring or seed");
+    if (!origin) fail(dot(w, "origin"), "expected random, offspring, seed, edit or search");
     g.origin = *origin;
     g.bred_from = get_ints(j["bred_from"], dot(w, "bred_from"), kCandidates, 0, kCandidates - 1);
     g.selection = get_ints(j["selection"], dot(w, "selection"), kCandidates, 0, kCandidates - 1);

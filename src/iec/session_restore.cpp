@@ -49,9 +49,9 @@ std::string Session::restore(SessionState st) {
         const std::string w = at("generations", i);
         if (g.parent < -1 || g.parent >= static_cast<int>(i))
             return w + ".parent: " + std::to_string(g.parent) + " is not -1 or an earlier generation";
-        const bool has_parent = g.origin == Origin::Offspring || g.origin == Origin::Edit;
+        const bool has_parent = g.origin == Origin::Offspring || g.origin == Origin::Edit || g.origin == Origin::Search;
         if (has_parent != (g.parent >= 0))
-            return w + ".parent: offspring and edits have a parent generation, random and seed roots do not";
+            return w + ".parent: offspring and edits have a parent generation, as do searches; random and seed roots do not";
         if (g.origin == Origin::Offspring && g.bred_from.empty()) return w + ".bred_from: empty";
         if (g.origin != Origin::Offspring && !g.bred_from.empty()) return w + ".bred_from: only offspring have one";
         if (std::string err = check_slots(g.bred_from, w + ".bred_from"); !err.empty()) return err;
