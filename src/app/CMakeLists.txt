@@ -62,8 +62,10 @@ add_library(neatfx_app STATIC
   style.cpp
   test_hooks.cpp
   toolbar.cpp
+  toward.cpp
+  toward_dialog.cpp
   zoom_view.cpp
 )
 target_compile_options(neatfx_app PRIVATE ${NEATFX_WARNINGS})
-target_link_libraries(neatfx_app PUBLIC neatfx_app_core neatfx_iec neatfx_render neatfx_export neatfx_imgui_backends
+target_link_libraries(neatfx_app PUBLIC neatfx_app_core neatfx_iec neatfx_search neatfx_render neatfx_export neatfx_imgui_backends
                       PkgConfig::APP_EPOXY nlohmann_json::nlohmann_json)

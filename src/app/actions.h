@@ -13,10 +13,20 @@
 #include "export/background.h"
 #include "iec/session.h"
 #include "render/renderer.h"
+#include "search/background.h"
 
 namespace neatfx::app {
 
 enum class Mode { Grid, Zoom };
+
+/// What "Evolve toward" aims at (toward_dialog.h picks it).
+struct TowardTarget {
+    enum class Kind { Candidate, Star, File };
+    Kind kind = Kind::Candidate;
+    int generation = 0;          ///< Star: the starred candidate's generation
+    int slot = 0;                ///< Candidate: a slot of the generation on screen; Star: its slot
+    std::filesystem::path file;  ///< File: a typed path (made full as Open's)
+};
 
 /// The editor's state a panel reads, besides the session (App fills it in each frame).
 struct View {
@@ -27,6 +37,8 @@ struct View {
     float playback_speed = 1.0f;  ///< animation speed, times real time
     bool show_help = false;
     const exports::BackgroundExport* export_job = nullptr;  ///< the running export, if any
+    const search::BackgroundSearch* toward_job = nullptr;  ///< the running Evolve toward, if any
+    std::string toward_name;  ///< what it searches toward ("fire", "candidate 3")
     double fps = 0.0;
     int quality_level = 0;  ///< frame_rate.h's drawing level
     bool adaptive_quality = true;
@@ -60,6 +72,11 @@ public:
     virtual void toggle_star(int slot) = 0;
     virtual void rename_favourite(int generation, int slot, const std::string& name) = 0;
     virtual void unstar(int generation, int slot) = 0;
+    /// Starts a search toward `target` for `seconds` in the background (one at a time, on threads
+    /// of its own); when it ends, its nine enter the history as one branch (one undo step).
+    virtual void start_evolve_toward(const TowardTarget& target, double seconds) = 0;
+    /// Stops the running search; the session stays as it was.
+    virtual void cancel_evolve_toward() = 0;
 
     // --- files ---------------------------------------------------------------------------------
     /// A typed path is made full (preferences.h) and Save adds .neatfx.

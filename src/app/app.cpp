@@ -56,6 +56,7 @@ bool display_available() {
 App::App(AppOptions o) : options_(std::move(o)) {}
 
 App::~App() {
+    toward_job_.reset();  // cancels and joins a running search
     export_job_.reset();  // cancels and joins a running export
     renderer_.reset();
     candidates_ = Candidates(pool_);  // the GL objects go while the context is current
@@ -157,6 +158,8 @@ View App::view() const {
     v.playback_speed = playback_speed_;
     v.show_help = show_help_;
     v.export_job = export_job_.get();
+    v.toward_job = toward_job_.get();
+    v.toward_name = toward_name_;
     v.fps = fps_;
     v.quality_level = frame_rate_.level();
     v.adaptive_quality = frame_rate_.adaptive;
@@ -338,11 +341,15 @@ void App::frame_ui() {
     // Status bar.
     const double now = glfwGetTime();
     const bool show_status = !status_.text.empty() && now < status_.until;
-    if (export_job_) dialogs_.DrawExportProgress(view(), *this, probe_);  // and the status message after it
-    if (export_job_ && show_status) ImGui::SameLine();
+    // The running jobs' progress and Cancel, then the status message after them.
+    if (export_job_) dialogs_.DrawExportProgress(view(), *this, probe_);
+    if (export_job_ && toward_job_) ImGui::SameLine();
+    if (toward_job_) TowardDialog::DrawProgress(view(), *this, probe_);
+    const bool busy = export_job_ || toward_job_;
+    if (busy && show_status) ImGui::SameLine();
     if (show_status) {
         ImGui::TextColored(status_.error ? kColourError : kColourInfo, "%s", status_.text.c_str());
-    } else if (!export_job_) {
+    } else if (!busy) {
         ImGui::TextDisabled("%s  |  %zu particles  |  %.0f fps  |  F1 help", session_.label(session_.current()).c_str(),
                             candidates_.particle_count(), fps_);
     }
@@ -378,6 +385,7 @@ int App::run() {
 
         sync_candidates();
         poll_export();
+        poll_toward();
         if (!paused_) {
             candidates_.step(dt * playback_speed_);
         } else if (step_once_) {

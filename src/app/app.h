@@ -33,6 +33,7 @@
 #include "iec/session_autosave.h"
 #include "net/thread_pool.h"
 #include "render/renderer.h"
+#include "search/background.h"
 
 struct GLFWwindow;
 
@@ -103,6 +104,8 @@ public:
     void open_effect(const std::filesystem::path& typed) override;
     void start_export(int slot, exports::Request request) override;
     void cancel_export() override;
+    void start_evolve_toward(const TowardTarget& target, double seconds) override;
+    void cancel_evolve_toward() override;
     void zoom(int slot) override;
     void unzoom() override;
     void restart_all() override;
@@ -147,6 +150,8 @@ private:
     void sync_candidates();
     /// Reports a finished export and drops it (each frame).
     void poll_export();
+    /// Enters a finished search's nine (or reports its cancel or failure) and drops it (each frame).
+    void poll_toward();
 
     AppOptions options_;
     GLFWwindow* window_ = nullptr;
@@ -198,6 +203,21 @@ private:
         std::string path;            ///< its output file
         uint64_t frames_during = 0;  ///< window frames drawn while it ran
     } last_export_;
+
+    /// The running Evolve toward (on its own thread and thread pool), if any, and its target's name.
+    std::unique_ptr<search::BackgroundSearch> toward_job_;
+    std::string toward_name_;
+    uint64_t toward_started_frame_ = 0;
+    double toward_cancel_asked_ = 0.0;  ///< glfwGetTime() of the Cancel
+    /// The last finished Evolve toward, for --test-capture's state.json.
+    struct TowardRecord {
+        int count = 0;               ///< searches ended this run
+        std::string outcome;         ///< "entered", "cancelled" or "failed"
+        std::string target;          ///< its target's name
+        size_t evaluations = 0;      ///< candidates it tried
+        uint64_t frames_during = 0;  ///< window frames drawn while it ran
+        int cancel_ms = 0;           ///< from Cancel to the first frame that saw it end
+    } last_toward_;
 
     int capture_count_ = 0;
     bool capture_requested_ = false;

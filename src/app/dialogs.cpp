@@ -180,6 +180,7 @@ void Dialogs::Draw(const iec::Session& session, const View& view, Actions& act, 
         }
         ImGui::EndPopup();
     }
+    toward.Draw(session, view, act, probe);
 }
 
 void Dialogs::DrawExportProgress(const View& view, Actions& act, Probe& probe) {

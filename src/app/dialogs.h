@@ -1,12 +1,13 @@
 // The Save, Open and Export dialogs (each a path field that starts in the effects folder; Save
 // and Export ask before replacing a file; the export runs in the background), and the export's
-// progress bar with its Cancel button at the start of the status bar.
+// progress bar with its Cancel button at the start of the status bar; they hold Evolve toward's.
 #pragma once
 
 #include <string>
 
 #include "app/actions.h"
 #include "app/probe.h"
+#include "app/toward_dialog.h"
 
 namespace neatfx::app {
 
@@ -22,12 +23,13 @@ struct Dialogs {
     int export_size = 512;
     int export_frames = 48;
     float export_fps = 24.0f;
+    TowardDialog toward;  ///< Evolve toward (toward_dialog.h)
 
     /// Ctrl+S, Ctrl+O, Ctrl+E and the toolbar's buttons: the dialog opens next frame.
     void RequestSave(const iec::Session& session, const View& view, Actions& act);
     void RequestOpen(const View& view);
     void RequestExport(const iec::Session& session, const View& view, Actions& act);
-    /// The popups (every frame, after the rest of the UI).
+    /// The popups, Evolve toward's too (every frame, after the rest of the UI).
     void Draw(const iec::Session& session, const View& view, Actions& act, Probe& probe);
     /// The running export's phase, counts and progress bar, and its Cancel button.
     void DrawExportProgress(const View& view, Actions& act, Probe& probe);

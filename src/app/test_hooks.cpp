@@ -60,6 +60,20 @@ nlohmann::json App::test_state() const {
     } else {
         j["export"] = nullptr;
     }
+    // The running search (its target, and whether progress has shown) and the last one ended.
+    if (toward_job_) {
+        j["toward"]["target"] = toward_name_;
+        j["toward"]["started"] = toward_job_->evaluations() > 0;
+        j["toward"]["cancelling"] = toward_job_->cancelling();
+    } else {
+        j["toward"] = nullptr;
+    }
+    j["last_toward"] = {{"count", last_toward_.count},
+                        {"outcome", last_toward_.outcome},
+                        {"target", last_toward_.target},
+                        {"evaluations", last_toward_.evaluations},
+                        {"frames_during", last_toward_.frames_during},
+                        {"cancel_ms", last_toward_.cancel_ms}};
     j["last_export"] = {{"count", last_export_.count},
                         {"outcome", last_export_.outcome},
                         {"path", last_export_.path},

@@ -57,6 +57,12 @@ void Toolbar::Draw(const iec::Session& session, const View& view, Actions& act, 
                          "made in the background", view.target_slot >= 0 && !view.export_job)) {
         dialogs.RequestExport(session, view, act);
     }
+    if (button("Evolve toward...", "Search for nine effects close to a reference (the selected candidate, a star or an "
+                                   "effect file) in the background; they come in as a new generation",
+               !view.toward_job)) {
+        dialogs.toward.Request(session, view, act);
+    }
+    probe.rect("toolbar/evolve_toward", last_item_rect());
     separator();
     if (button(view.paused ? "Play (Space)" : "Pause (Space)", "Stop or restart the animation of the nine")) act.set_paused(!view.paused);
     if (button("Step", "One frame forward while paused (.)", view.paused)) act.step_once();

@@ -18,6 +18,12 @@ add_test(NAME app_editor_xvfb
 # context exits normally; the test kills the editor with SIGKILL anyway, but stays safe.
 set_tests_properties(app_editor_xvfb PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
+# Evolve toward with real input: a star as the target, the nine entered, Ctrl+Z, a cancelled run.
+add_test(NAME app_evolve_toward_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_evolve_toward.sh $<TARGET_FILE:neatfx>
+                 $<TARGET_FILE:image_regions> ${CMAKE_CURRENT_BINARY_DIR}/toward)
+set_tests_properties(app_evolve_toward_xvfb PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
 # Every slider and drag clamps a typed value (a source check: nothing built).
 add_test(NAME app_sliders_clamp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sliders_clamp.sh ${PROJECT_SOURCE_DIR})
 

@@ -1,7 +1,7 @@
 # Shared by the editor's Xvfb tests (sourced): a private X server, the editor started and killed,
 # waits on conditions, and clicks and captures at the rectangles the editor reports (state.json).
-# The caller sets NEATFX, WORK (made empty) and SESSION; EDITOR_SEED and EDITOR_CLASS pick a
-# new session's seed (11) and class (generic).
+# The caller sets NEATFX, WORK (made empty) and SESSION (and REGIONS, image_regions, for
+# check_nine_cells); EDITOR_SEED and EDITOR_CLASS pick a new session's seed (11) and class (generic).
 TIMEOUT=${NEATFX_TEST_TIMEOUT:-90}
 umask 022                        # the exported file's mode is checked against it
 export XDG_DATA_HOME=$WORK/data  # the dialogs' default folders: never the user's own
@@ -118,4 +118,27 @@ click_at() {
   local x y
   read -r x y < <(jq -r "$1 | \"\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)\"" "$CAP/state.json")
   xdotool mousemove --window "$WID" "$x" "$y" click 1
+}
+
+# check_nine_cells NAME: every candidate shows an effect. A cell counts once it is lit (over 0.2%
+# of its pixels) in one of up to 8 captures about half a second apart: an effect that emits in
+# bursts can be dark between two of them, but none of the nine may stay dark throughout.
+check_nine_cells() {
+  local seen=(0 0 0 0 0 0 0 0 0) shot out lit i k
+  for shot in 1 2 3 4 5 6 7 8; do
+    k=$(capture "$1-$shot")
+    # shellcheck disable=SC2046
+    out=$("$REGIONS" "$k.png" $(rect_args "$k.json" '.cell_images'))
+    echo "$out" | sed "s/^/   $1 $shot, cell: /"
+    i=0
+    while read -r _ frac _; do
+      awk -v f="$frac" 'BEGIN { exit !(f > 0.002) }' && seen[i]=1
+      i=$((i + 1))
+    done <<< "$out"
+    lit=0
+    for i in 0 1 2 3 4 5 6 7 8; do lit=$((lit + seen[i])); done
+    [ "$lit" -eq 9 ] && return 0
+    sleep 0.5
+  done
+  fail "$1: only $lit of 9 cells showed an effect in 8 captures"
 }

@@ -33,29 +33,6 @@ CAP=$WORK/cap
 # shellcheck source=tests/app/editor_harness.sh
 source "$(dirname "$0")/editor_harness.sh"
 
-# check_nine_cells NAME: every candidate shows an effect. A cell counts once it is lit (over 0.2%
-# of its pixels) in one of up to 8 captures about half a second apart: an effect that emits in
-# bursts can be dark between two of them, but none of the nine may stay dark throughout.
-check_nine_cells() {
-  local seen=(0 0 0 0 0 0 0 0 0) shot out lit i k
-  for shot in 1 2 3 4 5 6 7 8; do
-    k=$(capture "$1-$shot")
-    # shellcheck disable=SC2046
-    out=$("$REGIONS" "$k.png" $(rect_args "$k.json" '.cell_images'))
-    echo "$out" | sed "s/^/   $1 $shot, cell: /"
-    i=0
-    while read -r _ frac _; do
-      awk -v f="$frac" 'BEGIN { exit !(f > 0.002) }' && seen[i]=1
-      i=$((i + 1))
-    done <<< "$out"
-    lit=0
-    for i in 0 1 2 3 4 5 6 7 8; do lit=$((lit + seen[i])); done
-    [ "$lit" -eq 9 ] && return 0
-    sleep 0.5
-  done
-  fail "$1: only $lit of 9 cells showed an effect in 8 captures"
-}
-
 # --- 1. a fresh session: click, N, double-click (zoom), Esc, Ctrl+Z -----------------------------
 note "editor on :$DISP, session $SESSION"
 start_editor "$WORK/cap1"

@@ -1,0 +1,31 @@
+// The Evolve toward dialog (a target: the selected candidate, a star or an effect file; a budget
+// in seconds) and the running search's progress bar with its Cancel button in the status bar.
+#pragma once
+
+#include <string>
+
+#include "app/actions.h"
+#include "app/probe.h"
+
+namespace neatfx::app {
+
+/// The budgets the dialog offers, seconds.
+inline constexpr int kTowardBudgets[] = {2, 5, 10, 30, 60};
+
+struct TowardDialog {
+    bool open = false;  ///< the popup opens next frame
+    TowardTarget::Kind kind = TowardTarget::Kind::Candidate;
+    int star = 0;       ///< index into the session's favourites
+    int seconds = 10;   ///< one of kTowardBudgets
+    char path[1024] = "";
+
+    /// The toolbar's button: the dialog opens next frame, on the selected candidate when there
+    /// is one, else on the first star, else on a file.
+    void Request(const iec::Session& session, const View& view, Actions& act);
+    /// The popup (every frame, after the rest of the UI).
+    void Draw(const iec::Session& session, const View& view, Actions& act, Probe& probe);
+    /// The running search's target, count and progress bar (its share of the budget), and Cancel.
+    static void DrawProgress(const View& view, Actions& act, Probe& probe);
+};
+
+}  // namespace neatfx::app

@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# Evolve toward in the real editor under Xvfb, driven by real X input (xdotool), checked by the
+# editor's state (--test-capture), its screenshots and the session file it autosaves.
+#
+#   test_evolve_toward.sh NEATFX IMAGE_REGIONS WORKDIR
+#
+# Steps: click candidate 3 and star it (F); the toolbar's Evolve toward...; the star as the
+# target, 2 s; Start. While it runs the status bar shows its progress and the window keeps
+# drawing; when it ends, nine new candidates (all lit) are generation 1, a search child of
+# generation 0 with the closest selected; Ctrl+Z returns to generation 0 with candidate 3 picked.
+# Then the selected candidate as the target with 60 s, cancelled with a click on Cancel while it
+# runs: the session (and its file) stay as they were.
+set -euo pipefail
+
+NEATFX=$1
+REGIONS=$2
+WORK=$3
+rm -rf "$WORK"
+mkdir -p "$WORK"
+SESSION=$WORK/session.json
+CAP=$WORK/cap
+# shellcheck source=tests/app/editor_harness.sh
+source "$(dirname "$0")/editor_harness.sh"
+
+note "editor on :$DISP, session $SESSION"
+start_editor "$WORK/cap"
+wait_for "the session file" session_is '.generations | length == 1'
+wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
+
+read -r X Y < <(cell_xy 2)
+note "click candidate 3 at $X,$Y and star it (F)"
+xdotool mousemove --window "$WID" "$X" "$Y" click 1
+wait_for "candidate 3 selected" state_is '.selection == [2]'
+xdotool key f
+wait_for "candidate 3 starred" state_is '.favourites == [{"generation": 0, "slot": 2, "name": ""}]'
+
+# open_toward: the toolbar's button, and the dialog open.
+open_toward() {
+  click_at .toolbar.evolve_toward
+  wait_for "the Evolve toward dialog" state_is '.toward_dialog.kind != null'
+}
+
+note "Evolve toward...: the star, 2 s, Start"
+open_toward
+state_is '.toward_dialog.kind == "candidate"' >/dev/null \
+  || fail "the dialog did not start on the selected candidate: $(jq -c .toward_dialog "$CAP/state.json")"
+click_at .toward_dialog.star
+wait_for "the star chosen" state_is '.toward_dialog.kind == "star"'
+click_at .toward_dialog.budget_2
+wait_for "2 s chosen" state_is '.toward_dialog.seconds == 2'
+capture toward-dialog >/dev/null
+click_at .toward_dialog.start
+wait_for "the search to start or end" state_is '.toward != null or .last_toward.count == 1'
+wait_for "progress in the status bar" state_is '(.toward.started == true and .toward.bar != null) or .last_toward.count == 1'
+if state_is '.toward != null' >/dev/null 2>&1; then
+  RUNNING=$(capture toward-running)
+  jq -e '.toward.bar != null' "$RUNNING.json" >/dev/null && note "captured during the search ($WORK/toward-running.png)"
+fi
+wait_for "the search to end" state_is '.last_toward.count == 1 and .toward == null'
+state_is '.last_toward.outcome == "entered"' >/dev/null || fail "the search: $(jq -c '{last_toward, status}' "$CAP/state.json")"
+DRAWN=$(jq -r .last_toward.frames_during "$CAP/state.json")
+TRIED=$(jq -r .last_toward.evaluations "$CAP/state.json")
+note "the search tried $TRIED candidates; the window drew $DRAWN frames meanwhile"
+[ "$DRAWN" -ge 3 ] || fail "the window drew only $DRAWN frames during a 2 s search: it blocked"
+state_is '.last_toward.target == "the star, candidate 3 of Gen 0"' >/dev/null \
+  || fail "the target's name: $(jq -r .last_toward.target "$CAP/state.json")"
+state_is '.status | startswith("Nine toward the star, candidate 3 of Gen 0, the closest first")' >/dev/null \
+  || fail "status after the search: $(jq -r .status "$CAP/state.json")"
+wait_for "generation 1 on screen" state_is '.generations == 2 and .current == 1 and .selection == [0]'
+wait_for "generation 1 saved" session_is '.current == 1 and (.generations | length) == 2'
+session_is '.generations[1].origin == "search" and .generations[1].parent == 0 and .generations[1].source == "toward the star, candidate 3 of Gen 0" and .undo == [0]' >/dev/null \
+  || fail "generation 1: $(jq -c '{undo, g1: (.generations[1] | {origin, parent, source, selection})}' "$SESSION")"
+# Nine new effects: none of generation 0's, no two the same.
+session_is '.generations[0].candidates as $old | (.generations[1].candidates | unique | length) == 9 and ([.generations[1].candidates[] | IN($old[])] | any | not)' >/dev/null \
+  || fail "the search's nine are not nine new effects"
+wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
+check_nine_cells toward
+
+note "Ctrl+Z: back to generation 0, candidate 3 picked"
+xdotool key ctrl+z
+wait_for "back at generation 0" state_is '.current == 0 and .selection == [2]'
+wait_for "undo saved" session_is '.current == 0 and .redo == [1]'
+
+note "Evolve toward... the selected candidate for 60 s, and Cancel"
+cp "$SESSION" "$WORK/before-cancel.json"
+open_toward
+click_at .toward_dialog.budget_60
+wait_for "60 s chosen" state_is '.toward_dialog.seconds == 60 and .toward_dialog.kind == "candidate"'
+click_at .toward_dialog.start
+wait_for "progress in the status bar" state_is '.toward.started == true and .toward.cancel_button != null'
+click_at .toward.cancel_button
+wait_for "the search to end" state_is '.last_toward.count == 2 and .toward == null'
+state_is '.last_toward.outcome == "cancelled" and .status == "Evolve toward cancelled: nothing changed"' >/dev/null \
+  || fail "the cancel: $(jq -c '{last_toward, status}' "$CAP/state.json")"
+note "cancelled after $(jq -r .last_toward.evaluations "$CAP/state.json") candidates; $(jq -r .last_toward.cancel_ms "$CAP/state.json") ms from Cancel to the frame that saw it end"
+state_is '.generations == 2 and .current == 0 and .selection == [2]' >/dev/null \
+  || fail "the session moved: $(jq -c '{generations, current, selection}' "$CAP/state.json")"
+capture cancelled >/dev/null
+cmp -s "$SESSION" "$WORK/before-cancel.json" || fail "a cancelled search changed the session file"
+kill_editor
+note "ok: screenshots in $WORK (toward-dialog.png, toward-running.png, toward-1.png, cancelled.png)"
