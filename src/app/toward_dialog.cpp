@@ -66,6 +66,7 @@ void TowardDialog::Draw(const iec::Session& session, const View& view, Actions& 
     if (kind == K::File) {
         ImGui::SetNextItemWidth(420.0f);
         ImGui::InputText("Path##toward", path, sizeof path, ImGuiInputTextFlags_AutoSelectAll);
+        probe.rect("toward_dialog/path", last_item_rect());
     }
     ImGui::Separator();
     ImGui::AlignTextToFramePadding();

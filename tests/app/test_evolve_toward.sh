@@ -9,7 +9,9 @@
 # drawing; when it ends, nine new candidates (all lit) are generation 1, a search child of
 # generation 0 with the closest selected; Ctrl+Z returns to generation 0 with candidate 3 picked.
 # Then the selected candidate as the target with 60 s, cancelled with a click on Cancel while it
-# runs: the session (and its file) stay as they were.
+# runs: the session (and its file) stay as they were. Then a typed file that does not exist (its
+# error, nothing starts) and bench/targets/campfire.neatfx typed (a third generation, "toward
+# campfire").
 set -euo pipefail
 
 NEATFX=$1
@@ -21,6 +23,7 @@ SESSION=$WORK/session.json
 CAP=$WORK/cap
 # shellcheck source=tests/app/editor_harness.sh
 source "$(dirname "$0")/editor_harness.sh"
+SOURCE_DIR=$(cd "$(dirname "$0")/../.." && pwd)
 
 note "editor on :$DISP, session $SESSION"
 start_editor "$WORK/cap"
@@ -97,5 +100,31 @@ state_is '.generations == 2 and .current == 0 and .selection == [2]' >/dev/null 
   || fail "the session moved: $(jq -c '{generations, current, selection}' "$CAP/state.json")"
 capture cancelled >/dev/null
 cmp -s "$SESSION" "$WORK/before-cancel.json" || fail "a cancelled search changed the session file"
+
+note "Evolve toward... a file that does not exist: its error, nothing changes"
+open_toward
+click_at .toward_dialog.file
+wait_for "a file chosen" state_is '.toward_dialog.kind == "file" and .toward_dialog.path != null'
+click_at .toward_dialog.path
+xdotool type --delay 20 "$WORK/missing.neatfx"
+click_at .toward_dialog.start
+wait_for "the error" state_is '.status | contains("missing.neatfx") and contains("cannot open")'
+state_is '.toward == null and .generations == 2 and .last_toward.count == 2' >/dev/null \
+  || fail "a missing file started something: $(jq -c '{toward, generations, last_toward}' "$CAP/state.json")"
+
+note "Evolve toward... bench/targets/campfire.neatfx, typed, 2 s"
+open_toward
+click_at .toward_dialog.file
+wait_for "a file chosen" state_is '.toward_dialog.kind == "file" and .toward_dialog.path != null'
+click_at .toward_dialog.path
+xdotool type --delay 20 "$SOURCE_DIR/bench/targets/campfire.neatfx"
+click_at .toward_dialog.budget_2
+wait_for "2 s chosen" state_is '.toward_dialog.seconds == 2'
+click_at .toward_dialog.start
+wait_for "the search to end" state_is '.last_toward.count == 3 and .toward == null'
+state_is '.last_toward.outcome == "entered" and .last_toward.target == "campfire" and .generations == 3 and .current == 2' >/dev/null \
+  || fail "the file's search: $(jq -c '{last_toward, generations, current, status}' "$CAP/state.json")"
+wait_for "generation 2 saved" session_is '.current == 2 and .generations[2].source == "toward campfire" and .generations[2].parent == 0'
+capture toward-campfire >/dev/null
 kill_editor
-note "ok: screenshots in $WORK (toward-dialog.png, toward-running.png, toward-1.png, cancelled.png)"
+note "ok: screenshots in $WORK (toward-dialog.png, toward-running.png, toward-1.png, cancelled.png, toward-campfire.png)"
