@@ -423,6 +423,7 @@ int App::run() {
         if (last_frame) break;
     }
     if (options_.bench_frames > 0) print_bench();
+    toward_job_.reset();  // closing the editor cancels a search: its nine never enter
     if (export_job_) {  // closing the editor cancels the export (one already writing completes)
         export_job_->cancel();
         export_job_->wait();
