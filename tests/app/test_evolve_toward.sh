@@ -101,23 +101,24 @@ state_is '.generations == 2 and .current == 0 and .selection == [2]' >/dev/null 
 capture cancelled >/dev/null
 cmp -s "$SESSION" "$WORK/before-cancel.json" || fail "a cancelled search changed the session file"
 
+# file_target PATH: the dialog open on a file, PATH typed over the path it proposes.
+file_target() {
+  open_toward
+  click_at .toward_dialog.file
+  wait_for "a file chosen" state_is '.toward_dialog.kind == "file" and .toward_dialog.path != null'
+  click_at .toward_dialog.path
+  xdotool type --delay 20 "$1"
+}
+
 note "Evolve toward... a file that does not exist: its error, nothing changes"
-open_toward
-click_at .toward_dialog.file
-wait_for "a file chosen" state_is '.toward_dialog.kind == "file" and .toward_dialog.path != null'
-click_at .toward_dialog.path
-xdotool type --delay 20 "$WORK/missing.neatfx"
+file_target "$WORK/missing.neatfx"
 click_at .toward_dialog.start
 wait_for "the error" state_is '.status | contains("missing.neatfx") and contains("cannot open")'
 state_is '.toward == null and .generations == 2 and .last_toward.count == 2' >/dev/null \
   || fail "a missing file started something: $(jq -c '{toward, generations, last_toward}' "$CAP/state.json")"
 
 note "Evolve toward... bench/targets/campfire.neatfx, typed, 2 s"
-open_toward
-click_at .toward_dialog.file
-wait_for "a file chosen" state_is '.toward_dialog.kind == "file" and .toward_dialog.path != null'
-click_at .toward_dialog.path
-xdotool type --delay 20 "$SOURCE_DIR/bench/targets/campfire.neatfx"
+file_target "$SOURCE_DIR/bench/targets/campfire.neatfx"
 click_at .toward_dialog.budget_2
 wait_for "2 s chosen" state_is '.toward_dialog.seconds == 2'
 click_at .toward_dialog.start
