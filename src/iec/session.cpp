@@ -60,12 +60,13 @@ std::string_view origin_name(Origin o) {
         case Origin::Offspring: return "offspring";
         case Origin::Seed: return "seed";
         case Origin::Edit: return "edit";
+        case Origin::Search: return "search";
     }
     return "random";
 }
 
 std::optional<Origin> origin_from_name(std::string_view name) {
-    for (Origin o : {Origin::Random, Origin::Offspring, Origin::Seed, Origin::Edit})
+    for (Origin o : {Origin::Random, Origin::Offspring, Origin::Seed, Origin::Edit, Origin::Search})
         if (origin_name(o) == name) return o;
     return std::nullopt;
 }
@@ -451,10 +452,11 @@ std::vector<HistoryEntry> Session::history_list() const {
             case Origin::Edit:
                 h.label = head + ", edit " + std::to_string(h.edit) + (g.source.empty() ? "" : ": " + g.source);
                 break;
+            case Origin::Search: h.label = head + " (from " + from + ", " + g.source + ")"; break;  // "toward fire"
             case Origin::Offspring:
                 h.label = head + " (from " + from;
                 if (g.bred_from.size() > 1) h.label += ", " + std::to_string(g.bred_from.size()) + " parents";
-                if (!g.source.empty()) h.label += ", " + g.source;  // "toward fire" (evolve_toward)
+                if (!g.source.empty()) h.label += ", " + g.source;
                 h.label += ")";
                 break;
         }
