@@ -88,6 +88,55 @@ std::vector<size_t> spread_picks(const std::vector<Descriptor>& d, const std::ve
 /// Refine (weights only) steps this share of the strength's step: small, still above the floor.
 constexpr double kRefineStep = 0.5;
 
+/// The Thompson-style draws of the model's target lie about this share of a gallery's spread
+/// from the estimate (per feature), so the model's picks differ.
+constexpr double kThompsonSpread = 0.5;
+
+/// A structural mutant: more (or fewer) nodes or connection genes than its parent.
+bool structural(const EffectAsset& child, const EffectAsset& parent) {
+    const neat::Genome& a = child.effect->genome;
+    const neat::Genome& b = parent.effect->genome;
+    return a.nodes.size() != b.nodes.size() || a.connections.size() != b.connections.size();
+}
+
+/// A trusted model's picks: up to `model_picks` the good candidates closest to a draw of its
+/// target each, then one structural mutant closest to the estimate; none within `gap` of an
+/// anchor or an earlier pick.
+std::vector<size_t> model_picks(const DesignerEstimate& model, const std::vector<Descriptor>& d,
+                                const std::vector<bool>& ok, const std::vector<bool>& is_structural,
+                                const std::vector<const Descriptor*>& anchors, double gap, size_t count, Rng& rng) {
+    std::vector<std::vector<double>> x(d.size());
+    for (size_t i = 0; i < d.size(); ++i)
+        if (ok[i]) x[i] = model.scaled(d[i]);
+    std::vector<size_t> picks;
+    auto apart = [&](size_t i) {
+        for (const Descriptor* a : anchors)
+            if (descriptor_distance(d[i], *a) < gap) return false;
+        for (size_t p : picks)
+            if (p == i || descriptor_distance(d[i], d[p]) < gap) return false;
+        return true;
+    };
+    auto closest = [&](const std::vector<double>& t, bool structural_only) {
+        size_t best = d.size();
+        double best_cost = 0;
+        for (size_t i = 0; i < d.size(); ++i) {
+            if (!ok[i] || (structural_only && !is_structural[i]) || !apart(i)) continue;
+            const double c = model.cost(x[i], t);
+            if (best == d.size() || c < best_cost) best = i, best_cost = c;
+        }
+        return best;
+    };
+    std::vector<double> t(model.target.size());
+    for (size_t j = 0; j + 1 < count; ++j) {
+        for (size_t k = 0; k < t.size(); ++k) t[k] = model.target[k] + kThompsonSpread * model.spread[k] * rng.normal();
+        const size_t best = closest(t, false);
+        if (best == d.size()) break;
+        picks.push_back(best);
+    }
+    if (const size_t s = closest(model.target, true); s != d.size()) picks.push_back(s);
+    return picks;
+}
+
 /// Resets: two picks closer than this (a typical noise floor, bench/targets) are near-copies.
 constexpr double kResetGap = 0.1;
 
@@ -189,12 +238,27 @@ std::vector<EffectAsset> diverse_offspring(std::span<const EffectAsset> parents,
     for (const auto& x : pd) anchors.push_back(&x);
     double gap = 0;  // the smallest parent noise floor: closer than that is a copy
     for (double x : floor) gap = gap == 0 ? x : std::min(gap, x);
-    std::vector<size_t> picks = spread_picks(d, ok, rel, anchors, group, gap, count);
+    // What the designer rejected is never offered again: nothing within its parent's floor of it.
+    std::vector<bool> banned(cands.size(), false);
+    std::vector<size_t> picks;
+    if (o.listening) {
+        for (size_t i = 0; i < cands.size(); ++i)
+            for (const Descriptor& r : o.listening->rejected)
+                if (descriptor_distance(d[i], r) <= floor[parent_of[i]]) banned[i] = true, ok[i] = false;
+        if (o.listening->model.trusted() && count > kModelPicks) {
+            std::vector<bool> is_structural(cands.size());
+            for (size_t i = 0; i < cands.size(); ++i) is_structural[i] = structural(cands[i], parents[parent_of[i]]);
+            picks = model_picks(o.listening->model, d, ok, is_structural, anchors, gap, kModelPicks + 1, rng);
+            for (size_t p : picks) anchors.push_back(&d[p]);
+        }
+    }
+    std::vector<size_t> spread = spread_picks(d, ok, rel, anchors, group, gap, count - picks.size());
+    picks.insert(picks.end(), spread.begin(), spread.end());
     // Not enough good ones (a parent whose every mutant is a dud): fill with the rest, the ones
     // that are no dud first, each kind by its step from the parent, largest first.
     std::vector<size_t> rest;
     for (size_t i = 0; i < cands.size(); ++i)
-        if (std::find(picks.begin(), picks.end(), i) == picks.end()) rest.push_back(i);
+        if (!banned[i] && std::find(picks.begin(), picks.end(), i) == picks.end()) rest.push_back(i);
     std::stable_sort(rest.begin(), rest.end(), [&](size_t a, size_t b) {
         return dud[a] != dud[b] ? dud[b] : step[a] > step[b];
     });
@@ -236,7 +300,8 @@ std::vector<EffectAsset> diverse_reset(fx::EffectClass cls, const fx::EffectSett
 }
 
 std::vector<EffectAsset> editor_offspring(std::span<const EffectAsset> parents, size_t count,
-                                          const BreedSettings& breed, uint64_t seed, net::ThreadPool* pool) {
+                                          const BreedSettings& breed, uint64_t seed, net::ThreadPool* pool,
+                                          const Listening* listening) {
     if (std::string err = validate_breed(breed); !err.empty()) throw BreedError(err);
     if (breed.strength <= 0.0) {  // clones, as evo::offspring makes them at strength 0
         Rng rng(seed);
@@ -248,6 +313,7 @@ std::vector<EffectAsset> editor_offspring(std::span<const EffectAsset> parents, 
     b.strength = 1.0;  // the step is the variation's; the pool spreads the mutation strength
     VariationOptions o;
     o.step = breed.strength * (breed.refine ? kRefineStep : 1.0);
+    o.listening = listening;
     return diverse_offspring(parents, count, b, o, seed, pool);
 }
 

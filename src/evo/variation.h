@@ -10,6 +10,7 @@
 
 #include "evo/breed.h"
 #include "evo/descriptor.h"
+#include "evo/designer_model.h"
 #include "net/thread_pool.h"
 
 namespace neatfx::evo {
@@ -39,7 +40,15 @@ struct VariationOptions {
     /// Behaviour step in units of kStepFloors x the parent's noise floor: 0.5 small, 1 medium,
     /// 2 large; "surprise me" 4. Must be finite and > 0.
     double step = 1.0;
+    /// The designer model (optional): no pick lies within its parent's noise floor of a rejected
+    /// candidate, and while the model is trusted kModelPicks of the picks are the pool's closest
+    /// to Thompson-style draws of its target, one is a structural mutant, and the rest spread.
+    const Listening* listening = nullptr;
 };
+
+/// Picks of a trusted model's nine (of eight offspring): the rest are a structural mutant (an
+/// added node or connection: NEAT's complexification goes on) and spread picks.
+inline constexpr size_t kModelPicks = 5;
 
 /// One in this many of a breeding pool is a reset immigrant (chosen with `neatfx bench evolve`:
 /// docs/architecture.md, "Guided variation").
@@ -78,9 +87,10 @@ std::vector<EffectAsset> diverse_reset(fx::EffectClass cls, const fx::EffectSett
 /// The editor's offspring, which the CLI and the C API share: `count` children of `parents` at
 /// the designer's strength `breed.strength` (0: clones; 1: the default step; 0.5 small, 2 large
 /// change; refine: weights only, at half that step), picked by diverse_offspring from a pool of
-/// the default size.
+/// the default size; `listening` (optional) is what the designer did so far (VariationOptions).
 std::vector<EffectAsset> editor_offspring(std::span<const EffectAsset> parents, size_t count,
-                                          const BreedSettings& breed, uint64_t seed, net::ThreadPool* pool = nullptr);
+                                          const BreedSettings& breed, uint64_t seed, net::ThreadPool* pool = nullptr,
+                                          const Listening* listening = nullptr);
 
 /// The editor's reset: `count` random candidates of class `cls` by diverse_reset, with the
 /// allowed activations and layouts of `breed`.
