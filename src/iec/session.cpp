@@ -103,7 +103,8 @@ std::array<evo::EffectAsset, kCandidates> Session::random_candidates() {
 }
 
 std::array<evo::EffectAsset, kCandidates> Session::breed(std::span<const evo::EffectAsset> parents,
-                                                         bool keep_first, Steer steer) {
+                                                         bool keep_first, Steer steer,
+                                                         const evo::Listening* listening) {
     // A candidate is a whole effect: offspring inherit their parents' settings (and mutate their
     // genes), and a kept parent is exactly the candidate that was picked.
     std::array<evo::EffectAsset, kCandidates> out;
@@ -112,7 +113,8 @@ std::array<evo::EffectAsset, kCandidates> Session::breed(std::span<const evo::Ef
     evo::BreedSettings b = state_.evolution;
     if (steer == Steer::MoreLikeThis) b.strength /= 3.0;
     if (steer == Steer::SurpriseMe) b.strength = std::min(b.strength * 4.0, evo::kMaxStrength);
-    std::vector<evo::EffectAsset> kids = evo::editor_offspring(parents, out.size() - slot, b, state_.rng.next(), pool_);
+    std::vector<evo::EffectAsset> kids =
+        evo::editor_offspring(parents, out.size() - slot, b, state_.rng.next(), pool_, listening);
     for (auto& k : kids) out[slot++] = std::move(k);
     return out;
 }
@@ -184,7 +186,8 @@ std::string Session::select(int slot, bool additive) {
     const std::vector<int> before = sel;
     if (!additive) sel.clear();
     if (std::find(sel.begin(), sel.end(), slot) == sel.end()) sel.push_back(slot);
-    if (sel != before) changed();
+    const bool unrejected = std::erase(cur().rejected, slot) > 0;  // picked: no longer rejected
+    if (sel != before || unrejected) changed();
     return "";
 }
 
@@ -192,7 +195,7 @@ std::string Session::toggle_select(int slot) {
     if (slot < 0 || slot >= kCandidates) return no_slot(slot);
     auto& sel = cur().selection;
     const auto it = std::find(sel.begin(), sel.end(), slot);
-    if (it == sel.end()) sel.push_back(slot);
+    if (it == sel.end()) sel.push_back(slot), std::erase(cur().rejected, slot);
     else sel.erase(it);
     changed();
     return "";
@@ -202,6 +205,23 @@ void Session::clear_selection() {
     if (cur().selection.empty()) return;
     cur().selection.clear();
     changed();
+}
+
+std::string Session::toggle_reject(int slot) {
+    if (slot < 0 || slot >= kCandidates) return no_slot(slot);
+    auto& rej = cur().rejected;
+    if (std::erase(rej, slot) == 0) {
+        rej.push_back(slot);
+        std::erase(cur().selection, slot);  // rejected: never bred
+    }
+    changed();
+    return "";
+}
+
+std::span<const int> Session::rejected() const { return cur().rejected; }
+
+bool Session::is_rejected(int slot) const {
+    return std::find(cur().rejected.begin(), cur().rejected.end(), slot) != cur().rejected.end();
 }
 
 std::string Session::new_generation(Steer steer) {
@@ -214,7 +234,10 @@ std::string Session::new_generation(Steer steer) {
     g.parent = state_.current;
     g.origin = Origin::Offspring;
     g.bred_from = cur().selection;
-    if (std::string err = caught([&] { g.candidates = breed(parents, state_.evolution.keep_parent, steer); });
+    if (std::string err = caught([&] {
+            const evo::Listening listening = evo::listen_to(galleries());
+            g.candidates = breed(parents, state_.evolution.keep_parent, steer, &listening);
+        });
         !err.empty())
         return err;
     push_generation(std::move(g));

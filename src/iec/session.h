@@ -57,7 +57,8 @@ struct Generation {
     Origin origin = Origin::Random;
     std::vector<int> bred_from;  ///< Offspring: the parent's slots selected, in selection order
     std::array<evo::EffectAsset, kCandidates> candidates;
-    std::vector<int> selection;  ///< slots selected in this generation now, in click order
+    std::vector<int> selection;  ///< slots selected in this generation now, in click order (favourite first)
+    std::vector<int> rejected;   ///< slots rejected ("Not this") in this generation, in order; never selected
     std::string source;          ///< Seed: the opened effect's name or file; Edit: what changed
 };
 
@@ -132,13 +133,20 @@ public:
     std::string toggle_select(int slot);
     /// Nothing selected.
     void clear_selection();
+    /// "Not this": rejects slot `slot` (dropping it from the selection), or takes a rejection back.
+    /// Rejected candidates are never bred, and the designer model reads them (new_generation).
+    /// Like the selection, a mark on the generation: going back to it shows it again.
+    std::string toggle_reject(int slot);
+    std::span<const int> rejected() const;  ///< slots rejected in the current generation
+    bool is_rejected(int slot) const;
 
     // --- generations ------------------------------------------------------------------------
     /// Nine offspring of the selected candidates, as a new child of the current generation
     /// (which becomes current, with an empty selection): keep_parent puts the first selected
     /// parent, exactly as picked, in slot 0, and evo::editor_offspring gives the rest (mutants
     /// of each parent and, with several, crossovers; picked to differ, at the strength's step;
-    /// docs/architecture.md, "Guided variation"). `steer` scales that step: MoreLikeThis explores
+    /// docs/architecture.md, "Guided variation"), listening to the designer model fitted to the
+    /// galleries from the root to here (galleries()). `steer` scales that step: MoreLikeThis explores
     /// near the pick, SurpriseMe jumps far. "select a candidate first" when nothing is selected.
     std::string new_generation(Steer steer = Steer::AsSet);
     /// Evolves the nine toward `target` for `generations` generations (1..kMaxEvolveGenerations),
@@ -225,6 +233,11 @@ public:
     /// nullptr: this thread). Not part of the session's state: results do not depend on it.
     void set_thread_pool(net::ThreadPool* pool) { pool_ = pool; }
 
+    /// What the designer model reads: the generations from the root to the current one (the
+    /// last evo::kModelHistory), each with what was shown, the selection (favourite first) and the
+    /// rejections. Undo and go_to rewind it, since it follows the path to the generation on screen.
+    std::vector<evo::Gallery> galleries() const;
+
     // --- persistence --------------------------------------------------------------------------
     /// Everything, with the RNG state; what save_session writes.
     const SessionState& state() const { return state_; }
@@ -247,7 +260,8 @@ private:
     explicit Session(Unset) {}  ///< no generation yet: only for restored()
     std::array<evo::EffectAsset, kCandidates> random_candidates();
     std::array<evo::EffectAsset, kCandidates> breed(std::span<const evo::EffectAsset> parents,
-                                                    bool keep_first, Steer steer = Steer::AsSet);
+                                                    bool keep_first, Steer steer = Steer::AsSet,
+                                                    const evo::Listening* listening = nullptr);
     void push_generation(Generation g);
     /// Runs a step that breeds, resets or describes (evo/ may throw): "" when it returned, else a
     /// sentence naming the failure. Actions call it before changing the state, so they never throw.
@@ -263,7 +277,14 @@ private:
     Generation& cur() { return state_.generations[static_cast<size_t>(state_.current)]; }
     const Generation& cur() const { return state_.generations[static_cast<size_t>(state_.current)]; }
     void changed() { ++revision_; }
+    /// The descriptors of generation `index`'s nine, described once (a cache, not state).
+    const std::array<evo::Descriptor, kCandidates>& described(int index) const;
 
+    struct Described {
+        std::array<std::string, kCandidates> ids;  ///< the candidates' lineage ids when described
+        std::array<evo::Descriptor, kCandidates> d;
+    };
+    mutable std::vector<Described> described_;  ///< by generation index
     SessionState state_;
     uint64_t revision_ = 0, saved_revision_ = 0;
     net::ThreadPool* pool_ = nullptr;  ///< describes breeding pools in parallel (not session state)

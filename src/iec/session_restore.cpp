@@ -1,4 +1,5 @@
 // Session::restore's checks of a whole session state (iec/session.h), apart from the actions.
+#include <algorithm>
 #include <array>
 #include <string>
 #include <utility>
@@ -56,6 +57,10 @@ std::string Session::restore(SessionState st) {
         if (g.origin != Origin::Offspring && !g.bred_from.empty()) return w + ".bred_from: only offspring have one";
         if (std::string err = check_slots(g.bred_from, w + ".bred_from"); !err.empty()) return err;
         if (std::string err = check_slots(g.selection, w + ".selection"); !err.empty()) return err;
+        if (std::string err = check_slots(g.rejected, w + ".rejected"); !err.empty()) return err;
+        for (size_t k = 0; k < g.rejected.size(); ++k)
+            if (std::find(g.selection.begin(), g.selection.end(), g.rejected[k]) != g.selection.end())
+                return w + "." + at("rejected", k) + ": slot " + std::to_string(g.rejected[k]) + " is also selected";
         if (g.source.size() > kMaxSourceBytes) return w + ".source: longer than " + std::to_string(kMaxSourceBytes) + " bytes";
         for (size_t k = 0; k < g.candidates.size(); ++k) {  // each a CheckedEffect already
             if (g.candidates[k].effect->cls != g.candidates[0].effect->cls)
@@ -86,6 +91,7 @@ std::string Session::restore(SessionState st) {
                 return w + ": the same candidate as " + at("favourites", e);
     }
     state_ = std::move(st);
+    described_.clear();
     changed();
     mark_saved();
     return "";
