@@ -13,6 +13,7 @@
 
 #include "cli/commands.h"
 #include "io/effect_file.h"
+#include "io/readable_text.h"
 #include "render/gl_context.h"
 #include "render/offscreen.h"
 #include "research/evolve.h"
@@ -32,6 +33,7 @@ struct EvolveCliOptions {
     double strength = 1.0;
     std::string targets = std::string(NEATFX_SOURCE_DIR) + "/bench/targets";
     std::string write_targets;
+    std::vector<std::string> strategies;  ///< names; empty: all
 };
 
 /// The render judge: 64x64 frames at 1.0 and 2.5 s seen from one fixed camera (not auto-framed:
@@ -77,9 +79,10 @@ struct RenderJudge {
 };
 
 nlohmann::ordered_json per_strategy(const std::array<std::vector<double>, research::kStrategyCount>& v,
-                                    const std::vector<std::string>& judges) {
+                                    const std::vector<std::string>& judges, const std::array<bool, research::kStrategyCount>& ran) {
     nlohmann::ordered_json out = nlohmann::ordered_json::object();
     for (int s = 0; s < research::kStrategyCount; ++s) {
+        if (!ran[static_cast<size_t>(s)]) continue;
         nlohmann::ordered_json by_judge = nlohmann::ordered_json::object();
         for (size_t j = 0; j < judges.size(); ++j) by_judge[judges[j]] = v[static_cast<size_t>(s)][j];
         out[std::string(research::strategy_name(static_cast<research::Strategy>(s)))] = by_judge;
@@ -93,6 +96,10 @@ std::array<std::vector<double>, research::kStrategyCount> seed_spread(const rese
     std::array<std::vector<double>, research::kStrategyCount> out;
     for (size_t s = 0; s < research::kStrategyCount; ++s)
         for (size_t j = 0; j < f.judges.size(); ++j) {
+            if (!f.ran[s]) {
+                out[s].push_back(0.0);
+                continue;
+            }
             const size_t runs = f.targets.empty() ? 0 : f.targets[0].closed20_runs[s][j].size();
             std::vector<double> by_run(runs, 0.0);
             for (const auto& t : f.targets)
@@ -151,6 +158,20 @@ int run_bench_evolve(const EvolveCliOptions& o) {
     eo.seeds = o.seeds;
     eo.seed = o.seed;
     eo.strength = o.strength;
+    if (!o.strategies.empty()) {
+        eo.strategies.fill(false);
+        for (const std::string& name : o.strategies) {
+            int found = -1;
+            for (int s = 0; s < research::kStrategyCount; ++s)
+                if (research::strategy_name(static_cast<research::Strategy>(s)) == name) found = s;
+            if (found < 0) {
+                std::fprintf(stderr, "neatfx bench evolve: --strategies: unknown strategy \"%s\" (offspring, mutation, "
+                             "random, oracle, listening, ranking, rejecting)\n", io::readable_text(name).c_str());
+                return 2;
+            }
+            eo.strategies[static_cast<size_t>(found)] = true;
+        }
+    }
     const research::EvolveFigures f = research::measure_evolvability(targets, judges, eo);
 
     nlohmann::ordered_json out = nlohmann::ordered_json::object();
@@ -163,9 +184,9 @@ int run_bench_evolve(const EvolveCliOptions& o) {
     nlohmann::ordered_json per_target = nlohmann::ordered_json::array();
     for (const auto& t : f.targets) {
         per_target.push_back({{"name", t.name}, {"class", std::string(fx::class_name(t.cls))}, {"floor", t.floor},
-                              {"closed_after_10", per_strategy(t.closed10, f.judges)},
-                              {"closed_after_20", per_strategy(t.closed20, f.judges)},
-                              {"gap_after_20", per_strategy(t.gap20, f.judges)}});
+                              {"closed_after_10", per_strategy(t.closed10, f.judges, f.ran)},
+                              {"closed_after_20", per_strategy(t.closed20, f.judges, f.ran)},
+                              {"gap_after_20", per_strategy(t.gap20, f.judges, f.ran)}});
         for (size_t s = 0; s < research::kStrategyCount; ++s)
             for (size_t j = 0; j < f.judges.size(); ++j) {
                 mean10[s][j] += t.closed10[s][j] / f.targets.size();
@@ -181,22 +202,24 @@ int run_bench_evolve(const EvolveCliOptions& o) {
     for (size_t j = 0; j < f.judges.size(); ++j) ratio[f.judges[j]] = gap_vs_random[size_t(research::Strategy::Offspring)][j];
     nlohmann::ordered_json rates = nlohmann::ordered_json::object();
     for (int s = 0; s < research::kStrategyCount; ++s)
-        rates[std::string(research::strategy_name(static_cast<research::Strategy>(s)))] = {
+        if (f.ran[static_cast<size_t>(s)]) rates[std::string(research::strategy_name(static_cast<research::Strategy>(s)))] = {
             {"duds", f.duds[static_cast<size_t>(s)]}, {"near_duplicates", f.near_duplicates[static_cast<size_t>(s)]}};
     nlohmann::ordered_json latency = nlohmann::ordered_json::object();
     for (int c = 0; c < fx::kEffectClassCount; ++c) {
         const auto i = static_cast<size_t>(c);
         latency[std::string(fx::class_name(static_cast<fx::EffectClass>(c)))] = {
             {"reset", f.reset_ms[i]}, {"new_generation_fresh", f.generation_ms_fresh[i]},
-            {"new_generation_after_30", f.generation_ms_30[i]}};
+            {"new_generation_after_30", f.generation_ms_30[i]},
+            {"new_generation_listening_after_30", f.listening_ms_30[i]},
+            {"model_trusted_after_30", f.listening_trusted[i]}};
     }
     latency["threads"] = std::thread::hardware_concurrency();
-    out["overall"] = {{"closed_after_10", per_strategy(mean10, f.judges)},
-                      {"closed_after_20", per_strategy(mean20, f.judges)},
-                      {"closed_after_20_spread_over_seeds", per_strategy(spread, f.judges)},
-                      {"closed_after_20_share_of_oracle", per_strategy(share_of_oracle, f.judges)},
-                      {"gap_after_20", per_strategy(gap, f.judges)},
-                      {"gap_over_random", per_strategy(gap_vs_random, f.judges)},
+    out["overall"] = {{"closed_after_10", per_strategy(mean10, f.judges, f.ran)},
+                      {"closed_after_20", per_strategy(mean20, f.judges, f.ran)},
+                      {"closed_after_20_spread_over_seeds", per_strategy(spread, f.judges, f.ran)},
+                      {"closed_after_20_share_of_oracle", per_strategy(share_of_oracle, f.judges, f.ran)},
+                      {"gap_after_20", per_strategy(gap, f.judges, f.ran)},
+                      {"gap_over_random", per_strategy(gap_vs_random, f.judges, f.ran)},
                       {"gap_offspring_over_random", ratio},
                       {"candidates", rates},
                       {"latency_ms", latency}};
@@ -207,32 +230,35 @@ int run_bench_evolve(const EvolveCliOptions& o) {
     std::printf("closed after 20 generations (share of the way to the noise floor), judge %s:\n", f.judges.back().c_str());
     std::printf("%-10s %-8s", "target", "class");
     for (int s = 0; s < research::kStrategyCount; ++s)
-        std::printf(" %10s", std::string(research::strategy_name(static_cast<research::Strategy>(s))).c_str());
+        if (f.ran[static_cast<size_t>(s)]) std::printf(" %10s", std::string(research::strategy_name(static_cast<research::Strategy>(s))).c_str());
     std::printf("\n");
     const size_t jl = f.judges.size() - 1;
     for (const auto& t : f.targets) {
         std::printf("%-10s %-8s", t.name.c_str(), std::string(fx::class_name(t.cls)).c_str());
-        for (size_t s = 0; s < research::kStrategyCount; ++s) std::printf(" %10.2f", t.closed20[s][jl]);
+        for (size_t s = 0; s < research::kStrategyCount; ++s)
+            if (f.ran[s]) std::printf(" %10.2f", t.closed20[s][jl]);
         std::printf("\n");
     }
     for (size_t j = 0; j < f.judges.size(); ++j) {
         std::printf("overall (%s), per strategy: closed after 10 / after 20 (spread over seeds), share of oracle, gap / random's\n",
                     f.judges[j].c_str());
         for (size_t s = 0; s < research::kStrategyCount; ++s)
-            std::printf("  %-10s %.2f / %.2f (%.2f), %.2f, %.2f\n",
+            if (f.ran[s]) std::printf("  %-10s %.2f / %.2f (%.2f), %.2f, %.2f\n",
                         std::string(research::strategy_name(static_cast<research::Strategy>(s))).c_str(), mean10[s][j],
                         mean20[s][j], spread[s][j], share_of_oracle[s][j], gap_vs_random[s][j]);
     }
     std::printf("duds, near-duplicates:");
     for (size_t s = 0; s < research::kStrategyCount; ++s)
-        std::printf(" %s %.3f %.3f;", std::string(research::strategy_name(static_cast<research::Strategy>(s))).c_str(),
+        if (f.ran[s]) std::printf(" %s %.3f %.3f;", std::string(research::strategy_name(static_cast<research::Strategy>(s))).c_str(),
                     f.duds[s], f.near_duplicates[s]);
     std::printf("\n");
     for (int c = 0; c < fx::kEffectClassCount; ++c) {
         const auto i = static_cast<size_t>(c);
-        std::printf("latency %-8s reset %6.1f ms, new generation %6.1f ms fresh, %6.1f ms after 30 generations\n",
+        std::printf("latency %-8s reset %6.1f ms, new generation %6.1f ms fresh, %6.1f ms after 30 generations, "
+                    "%6.1f ms listening after 30 (model %s)\n",
                     std::string(fx::class_name(static_cast<fx::EffectClass>(c))).c_str(), f.reset_ms[i],
-                    f.generation_ms_fresh[i], f.generation_ms_30[i]);
+                    f.generation_ms_fresh[i], f.generation_ms_30[i], f.listening_ms_30[i],
+                    f.listening_trusted[i] ? "trusted" : "not trusted");
     }
     return 0;
 }
@@ -249,6 +275,9 @@ void register_bench_evolve(CLI::App& bench) {
     cmd->add_option("--write-targets", o->write_targets, "Write the targets' files to DIR and exit");
     cmd->add_option("--strength", o->strength, "The designer's strength for the offspring (1: the editor's default)")
         ->check(CLI::Range(0.01, 100.0));
+    cmd->add_option("--strategies", o->strategies, "Only these strategies (offspring mutation random oracle "
+                                                   "listening ranking rejecting; default all)")
+        ->delimiter(',');
     cmd->add_flag("--no-render", o->no_render, "Judge by the descriptor only (no OpenGL)");
     cmd->add_flag("--json", o->json, "Print JSON");
     cmd->callback([o] { throw CLI::RuntimeError(run_bench_evolve(*o)); });

@@ -34,6 +34,33 @@ std::vector<evo::EffectAsset> editor_offspring(const evo::EffectAsset& parent, s
     return evo::editor_offspring(std::span<const evo::EffectAsset>(&parent, 1), count, b, seed, &shared_pool());
 }
 
+/// A designer who tells the session more than one pick: the shown nine ranked by distance (the
+/// closest first), `picks` of them selected in that order and the `rejects` farthest rejected,
+/// recorded in `history`; the next nine are the favourite and the editor's eight of the
+/// selected, listening to the history, as iec::Session::new_generation makes them.
+std::vector<evo::EffectAsset> listening_nine(const std::vector<evo::EffectAsset>& shown,
+                                             const std::vector<double>& distance,
+                                             std::vector<evo::Descriptor> described, size_t picks, size_t rejects,
+                                             std::vector<evo::Gallery>& history, double strength, uint64_t seed) {
+    std::vector<size_t> order(shown.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return distance[a] < distance[b]; });
+    evo::Gallery g;
+    g.shown = std::move(described);
+    g.picked.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(std::min(picks, order.size())));
+    for (size_t k = 0; k < rejects && k + g.picked.size() < order.size(); ++k) g.rejected.push_back(order[order.size() - 1 - k]);
+    history.push_back(std::move(g));
+    if (history.size() > evo::kModelHistory) history.erase(history.begin());
+    const evo::Listening listening = evo::listen_to(history);
+    std::vector<evo::EffectAsset> parents;
+    for (size_t p : history.back().picked) parents.push_back(shown[p]);
+    evo::BreedSettings b;
+    b.strength = strength;
+    std::vector<evo::EffectAsset> nine = {parents[0]};
+    for (auto& k : evo::editor_offspring(parents, 8, b, seed, &shared_pool(), &listening)) nine.push_back(std::move(k));
+    return nine;
+}
+
 /// The editor's reset: the first nine of every run, and the Random strategy's nine.
 std::vector<evo::EffectAsset> nine_random(fx::EffectClass cls, Rng& rng) {
     return evo::editor_reset(cls, fx::default_settings(cls), {}, 9, rng.next(), &shared_pool());
@@ -83,6 +110,9 @@ std::string_view strategy_name(Strategy s) {
         case Strategy::Mutation: return "mutation";
         case Strategy::Random: return "random";
         case Strategy::Oracle: return "oracle";
+        case Strategy::Listening: return "listening";
+        case Strategy::Ranking: return "ranking";
+        case Strategy::Rejecting: return "rejecting";
     }
     return "offspring";
 }
@@ -117,6 +147,7 @@ EvolveFigures measure_evolvability(const std::vector<Target>& targets, const std
                                    const EvolveOptions& o) {
     EvolveFigures f;
     for (const Judge& j : judges) f.judges.push_back(j.name);
+    f.ran = o.strategies;
     const auto offspring = o.offspring ? o.offspring
                                        : [&o](const evo::EffectAsset& p, size_t n, uint64_t seed) {
                                              return editor_offspring(p, n, seed, o.strength);
@@ -145,6 +176,7 @@ EvolveFigures measure_evolvability(const std::vector<Target>& targets, const std
         }
         for (int si = 0; si < kStrategyCount; ++si) {
             const auto strategy = static_cast<Strategy>(si);
+            if (!o.strategies[static_cast<size_t>(si)]) continue;
             std::vector<double> c10(judges.size()), c20(judges.size()), g20(judges.size());
             std::vector<std::vector<double>> runs(judges.size());
             for (int run = 0; run < o.seeds; ++run) {
@@ -169,11 +201,21 @@ EvolveFigures measure_evolvability(const std::vector<Target>& targets, const std
                 };
                 Run r;
                 judge_all(pick, r.judged0);
+                std::vector<evo::Gallery> history;  // the listening strategies' designer
+                std::vector<evo::EffectAsset> shown = nine;
                 for (int g = 1; g <= o.generations; ++g) {
                     std::vector<evo::EffectAsset> fresh;
                     evo::Descriptor parent_d;
                     selector.distance(pick, &parent_d);
-                    if (strategy == Strategy::Random) {
+                    if (strategy == Strategy::Listening || strategy == Strategy::Ranking || strategy == Strategy::Rejecting) {
+                        std::vector<double> dist;
+                        std::vector<evo::Descriptor> described(shown.size());
+                        for (size_t i = 0; i < shown.size(); ++i) dist.push_back(selector.distance(shown[i], &described[i]));
+                        const bool ranks = strategy != Strategy::Listening;
+                        shown = listening_nine(shown, dist, std::move(described), ranks ? 3 : 1,
+                                               strategy == Strategy::Rejecting ? 3 : 0, history, o.strength, rng.next());
+                        fresh.assign(shown.begin() + 1, shown.end());
+                    } else if (strategy == Strategy::Random) {
                         fresh = nine_random(tf.cls, rng);
                     } else if (strategy == Strategy::Offspring) {
                         fresh = offspring(pick, 8, rng.next());
@@ -238,6 +280,22 @@ EvolveFigures measure_evolvability(const std::vector<Target>& targets, const std
         t0 = Clock::now();
         kids = offspring(kids[3], 8, rng.next());
         f.generation_ms_30[static_cast<size_t>(c)] = ms_since(t0);
+        // The same 30 generations listening: a designer after a fixed effect (the reset's last).
+        const evo::Descriptor aim = evo::describe(nine.back().effect);
+        std::vector<evo::Gallery> history;
+        std::vector<evo::EffectAsset> shown = nine;
+        for (int g = 0; g <= 30; ++g) {  // the last one timed, describing the nine shown included
+            if (g == 30) t0 = Clock::now();
+            std::vector<double> dist;
+            std::vector<evo::Descriptor> described(shown.size());
+            for (size_t i = 0; i < shown.size(); ++i) {
+                described[i] = evo::describe(shown[i].effect);
+                dist.push_back(evo::descriptor_distance(described[i], aim));
+            }
+            shown = listening_nine(shown, dist, std::move(described), 1, 3, history, o.strength, rng.next());
+        }
+        f.listening_ms_30[static_cast<size_t>(c)] = ms_since(t0);
+        f.listening_trusted[static_cast<size_t>(c)] = evo::estimate_designer(history).trusted();
     }
     return f;
 }

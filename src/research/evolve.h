@@ -19,8 +19,11 @@ enum class Strategy : uint8_t {
     Mutation,   ///< plain mutation: the parent and eight evo::mutate children
     Random,     ///< nine new random candidates a generation (the best so far is kept)
     Oracle,     ///< the ceiling: the parent and the 8 of the editor's breeding pool closest to the target
+    Listening,  ///< the editor with the designer model: one pick a generation
+    Ranking,    ///< the editor with the model: the top 3 selected in order (bred from all three)
+    Rejecting,  ///< as Ranking, and the 3 farthest rejected
 };
-inline constexpr int kStrategyCount = 4;
+inline constexpr int kStrategyCount = 7;
 std::string_view strategy_name(Strategy s);
 
 /// An independent measure of how close a candidate is to the target: `distance(candidate, seed)`
@@ -40,6 +43,8 @@ struct EvolveOptions {
     int seeds = 3;            ///< runs per target and strategy
     uint64_t seed = 1;
     double strength = 1.0;  ///< the designer's strength control for the Offspring strategy
+    /// The strategies run (others are left out of the figures: run() false); all by default.
+    std::array<bool, kStrategyCount> strategies{true, true, true, true, true, true, true};
     /// The editor's offspring of one parent (slot 0 is the parent itself, added by the caller):
     /// `count` children; the default is the editor's operator.
     std::function<std::vector<evo::EffectAsset>(const evo::EffectAsset& parent, size_t count, uint64_t seed)>
@@ -59,11 +64,17 @@ struct TargetFigures {
 
 struct EvolveFigures {
     std::vector<std::string> judges;
+    std::array<bool, kStrategyCount> ran{};  ///< which strategies were run
     std::vector<TargetFigures> targets;
     std::array<double, kStrategyCount> duds{}, near_duplicates{};  ///< shares of the new candidates
     /// Per class, ms on this machine's cores: the Offspring strategy's eight for a fresh parent
     /// and for one 30 generations in, and the editor's reset.
     std::array<double, fx::kEffectClassCount> generation_ms_fresh{}, generation_ms_30{}, reset_ms{};
+    /// Per class, ms: a new generation 30 generations into a session that listens (the designer
+    /// model fitted to its history, a designer picking the closest to a fixed effect and rejecting
+    /// the farthest), and whether the model was trusted there.
+    std::array<double, fx::kEffectClassCount> listening_ms_30{};
+    std::array<bool, fx::kEffectClassCount> listening_trusted{};
 };
 
 /// Runs the benchmark over `targets` with `judges` (the first is usually descriptor_judge()).
