@@ -40,6 +40,9 @@ class Actions {
 public:
     // --- the session: each reports its outcome -----------------------------------------------
     virtual void select(int slot, bool additive) = 0;
+    /// "Not this": rejects candidate `slot`, or takes the rejection back (-1: the cell under the
+    /// mouse, else the target slot).
+    virtual void toggle_reject(int slot) = 0;
     virtual void new_generation(iec::Steer steer) = 0;
     /// The strength control's step (words.h: small, medium, large), for later generations.
     virtual void set_change(double strength) = 0;

@@ -216,6 +216,14 @@ void App::toggle_star(int slot) {
         report(session_.star(g, slot), "Candidate " + std::to_string(slot + 1) + " is a favourite: name it in the Stars tab");
     }
 }
+void App::toggle_reject(int slot) {
+    if (slot < 0) slot = mode_ == Mode::Grid && main_screen_.hovered >= 0 ? main_screen_.hovered : target_slot();
+    if (slot < 0) return error("point at a candidate to reject it (X), or use its Not this button");
+    const bool was = session_.is_rejected(slot);
+    report(session_.toggle_reject(slot),
+           was ? "Candidate " + std::to_string(slot + 1) + " is no longer rejected"
+               : "Not this: candidate " + std::to_string(slot + 1) + " is rejected and will not be bred");
+}
 void App::rename_favourite(int generation, int slot, const std::string& name) {
     report(session_.rename_favourite(generation, slot, name), name.empty() ? "" : "Named \"" + name + "\"");
 }

@@ -97,6 +97,7 @@ public:
                          const std::string& what) override;
     void set_settings(const fx::EffectSettings& settings, const std::string& what) override;
     void toggle_star(int slot) override;
+    void toggle_reject(int slot) override;
     void rename_favourite(int generation, int slot, const std::string& name) override;
     void unstar(int generation, int slot) override;
     void save_effect(const std::filesystem::path& typed, const std::string& name) override;

@@ -23,7 +23,8 @@ void HelpOverlay::Draw(const View& view, Actions& act, Probe& probe) {
     }
     static const char* const rows[][2] = {
         {"click", "pick the candidate you like"},
-        {"Ctrl-click or Shift-click", "pick several (or drop one): their offspring are crossed"},
+        {"Ctrl-click or Shift-click", "pick several (or drop one), your favourite first: their offspring are crossed, and the order tells evolution what you like most"},
+        {"X, or Not this in a cell", "reject the candidate under the mouse: it is never bred, and evolution steers away from it (again: take it back)"},
         {"N", "new generation: nine variations of what you picked"},
         {"M", "more like this: nine close variations of what you picked"},
         {"Shift+N", "surprise me: nine bold variations of what you picked"},

@@ -77,6 +77,7 @@ void MainScreen::Draw(const iec::Session& session, const View& view, Stage& stag
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const bool hovered_window = ImGui::IsWindowHovered() && !ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId);
     const ImVec2 mouse = ImGui::GetMousePos();
+    hovered = -1;
 
     for (int slot = 0; slot < iec::kCandidates; ++slot) {
         const int row = slot / 3, column = slot % 3;
@@ -128,6 +129,26 @@ void MainScreen::Draw(const iec::Session& session, const View& view, Stage& stag
         const bool starred = session.favourite(session.current(), slot) != nullptr;
         probe.rect("star_buttons/" + std::to_string(slot), {star0.x, star0.y, star1.x - star0.x, star1.y - star0.y});
         const bool star_hot = hovered && mouse.x >= star0.x && mouse.x < star1.x && mouse.y >= star0.y && mouse.y < star1.y;
+        if (hovered) this->hovered = slot;
+        // Not this: a small button left of the star; a rejected cell is dimmed and crossed.
+        const bool rejected = session.is_rejected(slot);
+        const char* reject_label = rejected ? "Rejected" : "Not this";
+        const ImVec2 rs = ImGui::CalcTextSize(reject_label);
+        const ImVec2 rej1(star0.x - 6.0f, star1.y), rej0(rej1.x - rs.x - 12.0f, star0.y);
+        probe.rect("reject_buttons/" + std::to_string(slot), {rej0.x, rej0.y, rej1.x - rej0.x, rej1.y - rej0.y});
+        if (rejected) {
+            dl->AddRectFilled(p0, img1, IM_COL32(0, 0, 0, 170), 6.0f, ImDrawFlags_RoundCornersTop);
+            dl->AddLine(ImVec2(p0.x + 12, p0.y + 12), ImVec2(img1.x - 12, img1.y - 12), col(kColourError, 0.7f), 3.0f);
+            dl->AddLine(ImVec2(img1.x - 12, p0.y + 12), ImVec2(p0.x + 12, img1.y - 12), col(kColourError, 0.7f), 3.0f);
+        }
+        const bool reject_hot = hovered && mouse.x >= rej0.x && mouse.x < rej1.x && mouse.y >= rej0.y && mouse.y < rej1.y;
+        if (rejected || hovered) {
+            dl->AddRectFilled(rej0, rej1, col(rejected ? kColourError : ImVec4(0, 0, 0, 0.6f), reject_hot ? 0.95f : 0.7f), 4.0f);
+            dl->AddText(ImVec2(rej0.x + 6.0f, rej0.y + (rej1.y - rej0.y - rs.y) * 0.5f), IM_COL32(235, 235, 235, 255), reject_label);
+            if (reject_hot)
+                ImGui::SetTooltip(rejected ? "Rejected: never bred, evolution steers away from it. Click (or X) to take it back"
+                                           : "Not this (X): never breed it, and steer away from it");
+        }
         if (starred || hovered) {
             draw_star(dl, star_c, kStarRadius, starred ? col(kColourStar) : col(ImVec4(1, 1, 1, star_hot ? 0.9f : 0.45f)), starred);
             if (star_hot) ImGui::SetTooltip(starred ? "A favourite (Stars tab): click to remove the star" : "Mark as a favourite (F)");
@@ -150,6 +171,7 @@ void MainScreen::Draw(const iec::Session& session, const View& view, Stage& stag
             for (const Click& c : stage.clicks) {
                 if (c.button != 0 || !inside(c, p0, p1)) continue;
                 if (inside(c, star0, star1)) act.toggle_star(slot);
+                else if (inside(c, rej0, rej1)) act.toggle_reject(slot);
                 else if (c.double_click) act.zoom(slot);
                 else act.select(slot, c.ctrl || c.shift);
             }

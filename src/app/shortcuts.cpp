@@ -49,6 +49,7 @@ void App::handle_keys() {
             case GLFW_KEY_T: set_refine(!session_.evolution().refine); break;
             case GLFW_KEY_R: reset(); break;
             case GLFW_KEY_F: toggle_star(-1); break;
+            case GLFW_KEY_X: toggle_reject(-1); break;
             case GLFW_KEY_Z:
             case GLFW_KEY_ENTER:
             case GLFW_KEY_KP_ENTER:

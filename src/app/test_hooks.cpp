@@ -32,6 +32,11 @@ nlohmann::json App::test_state() const {
     j["current"] = session_.current();
     j["generations"] = session_.generation_count();
     j["selection"] = std::vector<int>(session_.selection().begin(), session_.selection().end());
+    j["rejected"] = std::vector<int>(session_.rejected().begin(), session_.rejected().end());
+    nlohmann::json ids = nlohmann::json::array();  // the nine's lineage ids: which effects are shown
+    for (int s = 0; s < iec::kCandidates; ++s) ids.push_back(session_.candidate(s).lineage.id);
+    j["candidate_ids"] = ids;
+    j["hovered"] = main_screen_.hovered;  // the cell X rejects
     j["help"] = show_help_;
     j["paused"] = paused_;
     nlohmann::json live = nlohmann::json::array();

@@ -18,6 +18,12 @@ add_test(NAME app_editor_xvfb
 # context exits normally; the test kills the editor with SIGKILL anyway, but stays safe.
 set_tests_properties(app_editor_xvfb PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
+# "Not this" with real input: rejected candidates are gone from the next nine (test_editor_reject.sh).
+add_test(NAME app_editor_reject_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_editor_reject.sh $<TARGET_FILE:neatfx>
+                 ${CMAKE_CURRENT_BINARY_DIR}/editor_reject)
+set_tests_properties(app_editor_reject_xvfb PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
 # Every slider and drag clamps a typed value (a source check: nothing built).
 add_test(NAME app_sliders_clamp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sliders_clamp.sh ${PROJECT_SOURCE_DIR})
 

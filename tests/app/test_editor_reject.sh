@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# "Not this" in the editor under Xvfb, with real X input (xdotool), checked by the state the
+# editor reports (--test-capture) and the session file it autosaves.
+#
+#   test_editor_reject.sh NEATFX WORKDIR
+#
+# Steps: X over candidate 3 rejects it; a click on candidate 7's Not this button rejects it; a
+# click on candidate 5 and a ctrl-click on candidate 1 select them in that order (5 the
+# favourite); N. Check: the new nine hold neither rejected effect, slot 1 is candidate 5 kept, and
+# generation 1 was bred from [4, 0] in that order; Ctrl+Z shows generation 0 again with its two
+# rejections and its selection. A second X over a rejected candidate takes the rejection back.
+set -euo pipefail
+
+NEATFX=$1
+WORK=$2
+rm -rf "$WORK"
+mkdir -p "$WORK"
+SESSION=$WORK/session.json
+CAP=$WORK/cap
+# shellcheck source=tests/app/editor_harness.sh
+source "$(dirname "$0")/editor_harness.sh"
+
+start_editor "$WORK/cap1"
+wait_for "the session file" session_is '.generations | length == 1'
+wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
+IDS=$(jq -c .candidate_ids "$CAP/state.json")
+
+read -r X Y < <(cell_xy 2)
+note "X over candidate 3 at $X,$Y"
+xdotool mousemove --window "$WID" "$X" "$Y"
+wait_for "the pointer over candidate 3" state_is '.hovered == 2'
+xdotool key x
+wait_for "candidate 3 rejected" state_is '.rejected == [2]'
+
+note "Not this on candidate 7"
+click_at '.reject_buttons[6]'
+wait_for "candidate 7 rejected" state_is '.rejected == [2, 6]'
+capture rejected >/dev/null
+
+note "click candidate 5, ctrl-click candidate 1: a ranking, 5 first"
+read -r X Y < <(cell_xy 4)
+xdotool mousemove --window "$WID" "$X" "$Y" click 1
+wait_for "candidate 5 selected" state_is '.selection == [4]'
+read -r X Y < <(cell_xy 0)
+xdotool mousemove --window "$WID" "$X" "$Y" keydown ctrl click 1 keyup ctrl
+wait_for "candidates 5 and 1 selected" state_is '.selection == [4, 0]'
+
+note "N"
+xdotool key n
+wait_for "generation 1" state_is '.generations == 2 and .current == 1'
+for slot in 2 6; do
+  gone=$(echo "$IDS" | jq -r ".[$slot]")
+  jq -e --arg id "$gone" '.candidate_ids | index($id) == null' "$CAP/state.json" >/dev/null \
+    || fail "rejected candidate $((slot + 1)) ($gone) is among the new nine: $(jq -c .candidate_ids "$CAP/state.json")"
+done
+kept=$(echo "$IDS" | jq -r '.[4]')
+state_is ".candidate_ids[0] == \"$kept\"" >/dev/null || fail "slot 1 is not the favourite, candidate 5, kept"
+state_is '.rejected == [] and .selection == []' >/dev/null || fail "the new generation starts with marks: $(jq -c '[.rejected, .selection]' "$CAP/state.json")"
+wait_for "generation 1 saved, bred from [4, 0] in order" session_is '.generations[1].bred_from == [4, 0]'
+
+note "Ctrl+Z: generation 0 with its rejections and selection"
+xdotool key ctrl+z
+wait_for "generation 0 again" state_is '.current == 0 and .rejected == [2, 6] and .selection == [4, 0]'
+
+note "X again over candidate 3: the rejection taken back"
+read -r X Y < <(cell_xy 2)
+xdotool mousemove --window "$WID" "$X" "$Y"
+wait_for "the pointer over candidate 3" state_is '.hovered == 2'
+xdotool key x
+wait_for "candidate 3 no longer rejected" state_is '.rejected == [6]'
+note "ok: screenshot of the rejected cells in $WORK/rejected.png"
