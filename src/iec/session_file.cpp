@@ -184,6 +184,7 @@ json generation_head_json(const Generation& g) {
     j["origin"] = std::string(origin_name(g.origin));
     j["bred_from"] = g.bred_from;
     j["selection"] = g.selection;
+    j["rejected"] = g.rejected;
     j["source"] = g.source;
     j["candidates"] = nullptr;
     return j;
@@ -197,7 +198,7 @@ json candidates_to_json(const std::array<evo::EffectAsset, kCandidates>& candida
 
 Generation generation_from_json(const json& j, const std::string& w, size_t count,
                                 std::optional<uint64_t> legacy_salt) {
-    require_keys(j, w, {"parent", "origin", "bred_from", "selection", "source", "candidates"});
+    require_keys(j, w, {"parent", "origin", "bred_from", "selection", "rejected", "source", "candidates"});
     Generation g;
     g.parent = static_cast<int>(get_int(j["parent"], dot(w, "parent"), -1, static_cast<int64_t>(count)));
     const auto origin = origin_from_name(get_string(j["origin"], dot(w, "origin"), 64));
@@ -205,6 +206,7 @@ Generation generation_from_json(const json& j, const std::string& w, size_t coun
     g.origin = *origin;
     g.bred_from = get_ints(j["bred_from"], dot(w, "bred_from"), kCandidates, 0, kCandidates - 1);
     g.selection = get_ints(j["selection"], dot(w, "selection"), kCandidates, 0, kCandidates - 1);
+    g.rejected = get_ints(j["rejected"], dot(w, "rejected"), kCandidates, 0, kCandidates - 1);
     g.source = get_string(j["source"], dot(w, "source"), kMaxSourceBytes);
     const std::string wc = dot(w, "candidates");
     const json& cands = j["candidates"];
@@ -217,6 +219,19 @@ Generation generation_from_json(const json& j, const std::string& w, size_t coun
         }
     }
     return g;
+}
+
+// --- the migration to version 4 ---------------------------------------------------------------
+
+/// Version 3 -> 4: a generation of version 4 also holds the designer's rejections ("Not this",
+/// slots in order); an older one had none, so it gains an empty list (a "rejected" key in it is
+/// an unknown field of its version). Copies one generation's object.
+json generation_as_v4(const json& j, const std::string& w, int64_t version) {
+    if (version >= 4 || !j.is_object()) return j;
+    if (j.contains("rejected")) fail(dot(w, "rejected"), "unknown field");
+    json out = j;
+    out["rejected"] = json::array();
+    return out;
 }
 
 // --- favourites (version 3; older files have none) ---------------------------------------------
@@ -324,7 +339,8 @@ Session session_from_json(const json& j) {
     if (gens.empty()) fail("generations", "a session holds at least one generation");
     const auto n = static_cast<int64_t>(gens.size());
     for (size_t i = 0; i < gens.size(); ++i)
-        st.generations.push_back(generation_from_json(gens[i], at("generations", i), gens.size(), legacy_salt));
+        st.generations.push_back(generation_from_json(generation_as_v4(gens[i], at("generations", i), version),
+                                                      at("generations", i), gens.size(), legacy_salt));
     st.current = static_cast<int>(get_int(j["current"], "current", 0, std::max<int64_t>(0, n - 1)));
     st.undo = get_ints(j["undo"], "undo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
     st.redo = get_ints(j["redo"], "redo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # "Not this" in the editor under Xvfb, with real X input (xdotool), checked by the state the
-# editor reports (--test-capture) and the session file it autosaves.
+# editor reports (--test-capture) and the session file it autosaves (which keeps the rejections).
 #
 #   test_editor_reject.sh NEATFX WORKDIR
 #
@@ -57,6 +57,8 @@ kept=$(echo "$IDS" | jq -r '.[4]')
 state_is ".candidate_ids[0] == \"$kept\"" >/dev/null || fail "slot 1 is not the favourite, candidate 5, kept"
 state_is '.rejected == [] and .selection == []' >/dev/null || fail "the new generation starts with marks: $(jq -c '[.rejected, .selection]' "$CAP/state.json")"
 wait_for "generation 1 saved, bred from [4, 0] in order" session_is '.generations[1].bred_from == [4, 0]'
+session_is '.generations[0].rejected == [2, 6]' >/dev/null \
+  || fail "the session file does not keep the rejections: $(jq -c '.generations[0].rejected' "$SESSION")"
 
 note "Ctrl+Z: generation 0 with its rejections and selection"
 xdotool key ctrl+z

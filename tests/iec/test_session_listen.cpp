@@ -1,6 +1,7 @@
 // The session listens (iec/session.h): rejections are marks that are never bred and never come
 // back, the history the designer model reads follows the path to the generation on screen (undo
-// rewinds it), and a ranked selection keeps its order.
+// rewinds it), a ranked selection keeps its order, and the session file keeps the rejections
+// (format 4; a format-3 file loads with none).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +10,8 @@
 #include "evo/descriptor.h"
 #include "evo/variation.h"
 #include "iec/session.h"
+#include "iec/session_file.h"
+#include "session_test_util.h"
 
 namespace neatfx::iec {
 namespace {
@@ -98,6 +101,44 @@ TEST(SessionListen, TheSameSeedAndChoicesGiveTheSameNine) {
         return std::vector<evo::EffectAsset>(s.candidates().begin(), s.candidates().end());
     };
     EXPECT_EQ(run(), run());
+}
+
+TEST(SessionListen, RejectionsAreSavedAndAFormatThreeSessionLoadsWithNone) {
+    Session s(5);
+    ASSERT_EQ(s.toggle_reject(3), "");
+    ASSERT_EQ(s.toggle_reject(1), "");
+    ASSERT_EQ(s.select(0), "");
+    const std::string text = session_to_text(s);
+    const Session back = session_from_text(text);
+    EXPECT_EQ(back.generation(0).rejected, (std::vector<int>{3, 1}));
+    EXPECT_EQ(session_to_text(back), text);
+    nlohmann::json both = nlohmann::json::parse(text);
+    both["generations"][0]["rejected"] = {0};  // a slot both selected and rejected
+    try {
+        (void)session_from_json(both);
+        ADD_FAILURE() << "a rejected slot that is also selected loaded";
+    } catch (const SessionFileError& e) {
+        EXPECT_STREQ(e.what(), "generations[0].rejected[0]: slot 0 is also selected");
+    }
+
+    // Stored by the build before rejections (format 3): a ranked selection, no "rejected" key.
+    const std::filesystem::path file = std::filesystem::path(NEATFX_SOURCE_DIR) / "tests/iec/data/v3/generic_ranked.session";
+    const nlohmann::json old = nlohmann::json::parse(testing::read_text(file));
+    ASSERT_EQ(old["format"]["version"], 3);
+    const Session v3 = load_session(file);
+    ASSERT_EQ(v3.generation_count(), static_cast<int>(old["generations"].size()));
+    EXPECT_EQ(v3.generation(0).selection, (std::vector<int>{4, 0}));
+    EXPECT_EQ(v3.generation(1).bred_from, (std::vector<int>{4, 0}));
+    const nlohmann::json now = nlohmann::json::parse(session_to_text(v3));
+    EXPECT_EQ(now["format"]["version"], kSessionFormatVersion);
+    for (size_t g = 0; g < old["generations"].size(); ++g) {
+        EXPECT_TRUE(v3.generation(static_cast<int>(g)).rejected.empty());
+        EXPECT_EQ(now["generations"][g]["rejected"], nlohmann::json::array());
+        EXPECT_EQ(now["generations"][g]["candidates"], old["generations"][g]["candidates"]) << g;
+    }
+    nlohmann::json early = old;  // format 3 had no rejections: the key is unknown there
+    early["generations"][1]["rejected"] = nlohmann::json::array();
+    EXPECT_THROW((void)session_from_json(early), SessionFileError);
 }
 
 }  // namespace
