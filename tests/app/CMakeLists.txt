@@ -23,6 +23,11 @@ add_test(NAME app_evolve_toward_xvfb
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_evolve_toward.sh $<TARGET_FILE:neatfx>
                  $<TARGET_FILE:image_regions> ${CMAKE_CURRENT_BINARY_DIR}/toward)
 set_tests_properties(app_evolve_toward_xvfb PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+# "Not this" with real input: rejected candidates are gone from the next nine (test_editor_reject.sh).
+add_test(NAME app_editor_reject_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_editor_reject.sh $<TARGET_FILE:neatfx>
+                 ${CMAKE_CURRENT_BINARY_DIR}/editor_reject)
+set_tests_properties(app_editor_reject_xvfb PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
 # Every slider and drag clamps a typed value (a source check: nothing built).
 add_test(NAME app_sliders_clamp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sliders_clamp.sh ${PROJECT_SOURCE_DIR})
