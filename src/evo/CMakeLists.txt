@@ -3,6 +3,7 @@ target_sources(neatfx_core PRIVATE
   breed.cpp
   descriptor.cpp
   genes.cpp
+  pins.cpp
   reset.cpp
   variation.cpp
 )

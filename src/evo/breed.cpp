@@ -44,26 +44,29 @@ EffectAsset make_child(const EffectAsset& base, fx::Effect effect,
     return child;
 }
 
-void require_valid(const BreedSettings& s) {
+/// The settings (validate_breed) and the pins, for children of class `cls`.
+void require_valid(const BreedSettings& s, fx::EffectClass cls) {
     if (std::string err = validate_breed(s); !err.empty()) throw BreedError(err);
+    if (std::string err = check_pins(s.pins, cls); !err.empty()) throw BreedError(err);
 }
 
-/// The genome and the settings genes (the genome refitted if the input set changed).
+/// The genome and the settings genes, then the pins (the genome refitted if the network's ports
+/// changed). Strength 0 clones; refine changes weights only; both still take the pins.
 void mutate_effect(fx::Effect& e, const BreedSettings& s, Rng& rng) {
-    if (s.strength <= 0.0) return;  // strength 0: clones
     const neat::MutationSettings m = effective_mutation(s);
-    if (s.refine) {
-        neat::mutate_weights(e.genome, m, rng);
-        return;
-    }
+    const bool full = s.strength > 0.0 && !s.refine;
+    if (s.strength > 0.0 && s.refine) neat::mutate_weights(e.genome, m, rng);
     const uint64_t before = neat::genome_hash(e.genome);
-    neat::mutate(e.genome, m, rng);
+    const fx::EffectSettings settings_before = e.settings;
+    if (full) neat::mutate(e.genome, m, rng);
     const fx::NetworkLayout layout = fx::effect_layout(e);
-    const bool settings_changed = mutate_genes(e.settings, e.cls, s.strength, s.paper_layouts, rng);
+    if (full) mutate_genes(e.settings, e.cls, s.strength, s.paper_layouts, rng);
+    apply_pins(e.settings, s.pins);
     const fx::NetworkLayout next = fx::effect_layout(e);
     if (next.inputs != layout.inputs || next.outputs != layout.outputs)
         e.genome = fit_to_layout(e.genome, next, 1.0, rng);
-    if (!settings_changed && neat::genome_hash(e.genome) == before) neat::mutate_weights(e.genome, m, rng);
+    if (full && e.settings == settings_before && neat::genome_hash(e.genome) == before)
+        neat::mutate_weights(e.genome, m, rng);
 }
 
 void require_same_class(const EffectAsset& a, const EffectAsset& b) {
@@ -149,7 +152,7 @@ neat::MutationSettings effective_mutation(const BreedSettings& e) {
 }
 
 EffectAsset mutate(const EffectAsset& parent, const BreedSettings& settings, uint64_t seed) {
-    require_valid(settings);
+    require_valid(settings, parent.effect->cls);
     Rng rng(seed);
     fx::Effect e = parent.effect.edit();
     mutate_effect(e, settings, rng);
@@ -169,7 +172,7 @@ EffectAsset offspring(std::span<const EffectAsset> parents, const BreedSettings&
                       uint64_t seed) {
     if (parents.empty()) throw BreedError("offspring: no parent");
     if (parents.size() == 1) return mutate(parents[0], settings, seed);
-    require_valid(settings);
+    require_valid(settings, parents[0].effect->cls);
     Rng rng(seed);
     const uint64_t ia = rng.below(parents.size());
     uint64_t ib = rng.below(parents.size() - 1);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "evo/asset.h"
+#include "evo/pins.h"
 #include "neat/mutation.h"
 
 namespace neatfx::evo {
@@ -47,6 +48,9 @@ struct BreedSettings {
     /// Keep the paper's network inputs and outputs: no mutation turns an option (Age, Rnd, T,
     /// Size, A, corner rise) on or off, and resets draw none.
     bool paper_layouts = false;
+    /// Genes every child gets at the designer's value (evo/pins.h), after mutation and
+    /// crossover, at strength 0 and under refine too; resets (editor_reset) draw them pinned.
+    Pins pins;
 
     friend bool operator==(const BreedSettings&, const BreedSettings&) = default;
 };
@@ -61,9 +65,9 @@ std::string validate_breed(const BreedSettings& settings);
 neat::MutationSettings effective_mutation(const BreedSettings& settings);
 
 /// A mutated child of `parent`: its genome and, with their small schema rates, its settings genes
-/// (a changed input set adds or drops those inputs' nodes). A mutation that changed nothing is
-/// followed by a weight mutation (nine slots are too few to waste on a copy), except at strength
-/// 0, which clones; refine changes weights only. Lineage:
+/// (a changed input set adds or drops those inputs' nodes), then the pinned genes set to their
+/// pins. A mutation that changed nothing is followed by a weight mutation (nine slots are too few
+/// to waste on a copy), except at strength 0, which clones; refine changes weights only. Lineage:
 /// parents = {parent id}, generation + 1, an id from the seed. Throws BreedError for settings
 /// validate_breed refuses.
 EffectAsset mutate(const EffectAsset& parent, const BreedSettings& settings, uint64_t seed);
@@ -75,7 +79,8 @@ EffectAsset mutate(const EffectAsset& parent, const BreedSettings& settings, uin
 EffectAsset cross(const EffectAsset& a, const EffectAsset& b, uint64_t seed);
 
 /// One offspring as the editor makes it: one parent is mutated; of several, a random pair of
-/// distinct parents is crossed and the child mutated. `parents` must not be empty.
+/// distinct parents is crossed and the child mutated (with the pins, as mutate). `parents` must
+/// not be empty.
 EffectAsset offspring(std::span<const EffectAsset> parents, const BreedSettings& settings,
                       uint64_t seed);
 

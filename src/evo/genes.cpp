@@ -138,6 +138,11 @@ bool mutate_genes(fx::EffectSettings& s, fx::EffectClass cls, double strength, b
 
 bool is_gene(const fx::SettingField& field) { return field.gene.gene; }
 
+bool in_emission_pattern(const fx::SettingField& field) {
+    const PatternRows& p = pattern_rows();
+    return &field == &p.rate || &field == &p.count || &field == &p.interval;
+}
+
 std::optional<fx::CheckedEffect> with_settings(const fx::CheckedEffect& effect, const fx::EffectSettings& values,
                                                SettingsPart part, Rng& rng, std::string* error) {
     fx::Effect e = effect.edit();

@@ -27,6 +27,10 @@ enum class SettingsPart : uint8_t { Genes, Fixed };
 /// True if field `key`'s row is a gene (fx/settings_schema.h).
 bool is_gene(const fx::SettingField& field);
 
+/// True for the emission pattern's rows (emission_rate, burst_count, burst_interval: one gene,
+/// fx::kEmissionPattern).
+bool in_emission_pattern(const fx::SettingField& field);
+
 /// `effect` with the `part` fields of `values` and its own others; its genome is refitted (new
 /// inputs weighted from `rng`) when the input set changes. nullopt with *error when the result
 /// is invalid (a range, ttl_max < ttl_min).

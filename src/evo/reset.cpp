@@ -1,6 +1,7 @@
 // Random candidates (evo/reset.h).
 #include "evo/reset.h"
 
+#include "evo/breed.h"
 #include "evo/genes.h"
 #include "neat/markings.h"
 
@@ -8,7 +9,8 @@ namespace neatfx::evo {
 
 std::vector<EffectAsset> reset_candidates(fx::EffectClass cls, const fx::EffectSettings& settings,
                                           std::span<const neat::Activation> allowed, size_t count,
-                                          Rng& rng, bool paper_layouts) {
+                                          Rng& rng, bool paper_layouts, std::span<const Pin> pins) {
+    if (std::string err = check_pins(pins, cls); !err.empty()) throw BreedError(err);
     const std::span<const neat::Activation> acts =
         allowed.empty() ? std::span<const neat::Activation>(neat::kPaperActivations) : allowed;
     std::vector<EffectAsset> out(count);
@@ -17,6 +19,7 @@ std::vector<EffectAsset> reset_candidates(fx::EffectClass cls, const fx::EffectS
         e.cls = cls;
         e.settings = settings;
         draw_genes(e.settings, cls, paper_layouts, rng);
+        apply_pins(e.settings, pins);
         // The chosen function at the outputs, so it shapes the look from the start; position
         // weights wide enough to reach its curves, the bias half as wide so that where a
         // particle is matters more than one constant push (docs/architecture.md, "Resets").

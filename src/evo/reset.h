@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "evo/asset.h"
+#include "evo/pins.h"
 #include "neat/activation.h"
 
 namespace neatfx::evo {
@@ -16,11 +17,12 @@ inline constexpr double kResetWeightRange = 2.0;
 inline constexpr double kResetBiasShare = 0.5;
 
 /// `count` random effects of class `cls`: the designer-fixed fields of `settings`, every settings
-/// gene drawn per candidate (evo/genes.h; `paper_layouts`: the paper's inputs and outputs), and a
-/// minimal genome whose activation, drawn from `allowed` (empty: the paper's Table I set),
-/// shapes the look from the start (docs/architecture.md, "Resets"); each with a new id.
+/// gene drawn per candidate (evo/genes.h; `paper_layouts`: the paper's inputs and outputs) and
+/// then the `pins` (checked: BreedError), and a minimal genome whose activation, drawn from
+/// `allowed` (empty: the paper's Table I set), shapes the look from the start
+/// (docs/architecture.md, "Resets"); each with a new id.
 std::vector<EffectAsset> reset_candidates(fx::EffectClass cls, const fx::EffectSettings& settings,
                                           std::span<const neat::Activation> allowed, size_t count,
-                                          Rng& rng, bool paper_layouts = false);
+                                          Rng& rng, bool paper_layouts = false, std::span<const Pin> pins = {});
 
 }  // namespace neatfx::evo

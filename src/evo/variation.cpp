@@ -205,9 +205,8 @@ std::vector<EffectAsset> diverse_offspring(std::span<const EffectAsset> parents,
 }
 
 std::vector<EffectAsset> diverse_reset(fx::EffectClass cls, const fx::EffectSettings& settings,
-                                       std::span<const neat::Activation> allowed, size_t count,
-                                       bool paper_layouts, const VariationOptions& o, uint64_t seed,
-                                       net::ThreadPool* pool) {
+                                       const BreedSettings& breed, size_t count, const VariationOptions& o,
+                                       uint64_t seed, net::ThreadPool* pool) {
     Rng rng(seed);
     // Pools until `count` are no duds (a class or a set of activations that makes many duds gets
     // up to kMaxPools pools; after that the picks are filled with the rest).
@@ -218,7 +217,8 @@ std::vector<EffectAsset> diverse_reset(fx::EffectClass cls, const fx::EffectSett
     size_t good = 0;
     for (int round = 0; round < kMaxPools && good < count; ++round) {
         std::vector<EffectAsset> more =
-            reset_candidates(cls, settings, allowed, std::max(o.pool, count), rng, paper_layouts);
+            reset_candidates(cls, settings, breed.mutation.allowed_activations, std::max(o.pool, count), rng,
+                             breed.paper_layouts, breed.pins);
         const std::vector<Descriptor> dm = describe_all(more, pool);
         for (size_t i = 0; i < more.size(); ++i) {
             cands.push_back(std::move(more[i]));
@@ -254,7 +254,7 @@ std::vector<EffectAsset> editor_offspring(std::span<const EffectAsset> parents, 
 std::vector<EffectAsset> editor_reset(fx::EffectClass cls, const fx::EffectSettings& settings,
                                       const BreedSettings& breed, size_t count, uint64_t seed,
                                       net::ThreadPool* pool) {
-    return diverse_reset(cls, settings, breed.mutation.allowed_activations, count, breed.paper_layouts, {}, seed, pool);
+    return diverse_reset(cls, settings, breed, count, {}, seed, pool);
 }
 
 }  // namespace neatfx::evo

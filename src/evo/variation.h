@@ -68,12 +68,12 @@ std::vector<EffectAsset> diverse_offspring(std::span<const EffectAsset> parents,
                                            const BreedSettings& breed, const VariationOptions& options,
                                            uint64_t seed, net::ThreadPool* pool = nullptr);
 
-/// `count` random candidates of class `cls` (evo::reset_candidates' draws) picked from a pool to
-/// be no duds and as unlike each other as possible.
+/// `count` random candidates of class `cls` (evo::reset_candidates' draws, with the allowed
+/// activations, layouts and pins of `breed`) picked from a pool to be no duds and as unlike each
+/// other as possible.
 std::vector<EffectAsset> diverse_reset(fx::EffectClass cls, const fx::EffectSettings& settings,
-                                       std::span<const neat::Activation> allowed, size_t count,
-                                       bool paper_layouts, const VariationOptions& options, uint64_t seed,
-                                       net::ThreadPool* pool = nullptr);
+                                       const BreedSettings& breed, size_t count, const VariationOptions& options,
+                                       uint64_t seed, net::ThreadPool* pool = nullptr);
 
 /// The editor's offspring, which the CLI and the C API share: `count` children of `parents` at
 /// the designer's strength `breed.strength` (0: clones; 1: the default step; 0.5 small, 2 large
@@ -83,7 +83,7 @@ std::vector<EffectAsset> editor_offspring(std::span<const EffectAsset> parents, 
                                           const BreedSettings& breed, uint64_t seed, net::ThreadPool* pool = nullptr);
 
 /// The editor's reset: `count` random candidates of class `cls` by diverse_reset, with the
-/// allowed activations and layouts of `breed`.
+/// allowed activations, layouts and pins of `breed`.
 std::vector<EffectAsset> editor_reset(fx::EffectClass cls, const fx::EffectSettings& settings,
                                       const BreedSettings& breed, size_t count, uint64_t seed,
                                       net::ThreadPool* pool = nullptr);

@@ -19,7 +19,7 @@ VarietyFigures measure_variety(fx::EffectClass cls, const VarietyOptions& o) {
         // The editor's reset (iec::Session::reset): a pool of random candidates, duds out, spread.
         const std::vector<evo::EffectAsset> nine = o.plain
             ? [&] { Rng rng(o.seed + static_cast<uint64_t>(r)); return evo::reset_candidates(cls, fx::default_settings(cls), {}, 9, rng); }()
-            : evo::diverse_reset(cls, fx::default_settings(cls), {}, 9, false, {}, o.seed + static_cast<uint64_t>(r), o.pool);
+            : evo::diverse_reset(cls, fx::default_settings(cls), evo::BreedSettings{}, 9, {}, o.seed + static_cast<uint64_t>(r), o.pool);
         std::vector<evo::Descriptor> d;
         std::set<evo::MotionKind> kinds;
         for (const auto& c : nine) {
