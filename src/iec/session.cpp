@@ -94,22 +94,25 @@ Session::Session(uint64_t seed, fx::EffectClass cls, net::ThreadPool* pool) : po
     state_.current = 0;
 }
 
-std::array<evo::EffectAsset, kCandidates> Session::random_candidates() {
+std::array<evo::EffectAsset, kCandidates> Session::random_candidates(const evo::Pins& pins) {
+    evo::BreedSettings b = state_.evolution;
+    b.pins = pins;
     std::vector<evo::EffectAsset> fresh =
-        evo::editor_reset(state_.cls, state_.settings, state_.evolution, kCandidates, state_.rng.next(), pool_);
+        evo::editor_reset(state_.cls, state_.settings, b, kCandidates, state_.rng.next(), pool_);
     std::array<evo::EffectAsset, kCandidates> out;
     std::move(fresh.begin(), fresh.end(), out.begin());
     return out;
 }
 
 std::array<evo::EffectAsset, kCandidates> Session::breed(std::span<const evo::EffectAsset> parents,
-                                                         bool keep_first, Steer steer) {
+                                                         bool keep_first, Steer steer, const evo::Pins& pins) {
     // A candidate is a whole effect: offspring inherit their parents' settings (and mutate their
-    // genes), and a kept parent is exactly the candidate that was picked.
+    // genes, the pinned ones held), and a kept parent is exactly the candidate that was picked.
     std::array<evo::EffectAsset, kCandidates> out;
     size_t slot = 0;
     if (keep_first) out[slot++] = parents[0];
     evo::BreedSettings b = state_.evolution;
+    b.pins = pins;
     if (steer == Steer::MoreLikeThis) b.strength /= 3.0;
     if (steer == Steer::SurpriseMe) b.strength = std::min(b.strength * 4.0, evo::kMaxStrength);
     std::vector<evo::EffectAsset> kids = evo::editor_offspring(parents, out.size() - slot, b, state_.rng.next(), pool_);
@@ -134,7 +137,8 @@ void Session::sync_fixed_settings() {
 }
 
 std::string Session::edit(std::span<const int> slots, std::span<const fx::EffectSettings> values,
-                          evo::SettingsPart part, const std::string& what) {
+                          evo::SettingsPart part, const std::string& what,
+                          std::span<const fx::SettingField* const> pin) {
     if (values.size() != 1 && values.size() != slots.size())
         return "one set of settings, or one per candidate (" + std::to_string(slots.size()) + ")";
     for (const fx::EffectSettings& v : values)
@@ -157,7 +161,22 @@ std::string Session::edit(std::span<const int> slots, std::span<const fx::Effect
         changed_any = changed_any || !(*next == c.effect);
         c.effect = std::move(*next);
     }
-    if (!changed_any) return "";
+    if (!values.empty()) g.pins = evo::pin_fields(g.pins, pin, values[0], g.candidates[0].effect->cls);
+    if (!changed_any && g.pins == cur().pins) return "";
+    push_generation(std::move(g));
+    return "";
+}
+
+std::string Session::edit_pins(evo::Pins pins, const std::string& what) {
+    if (pins == cur().pins) return "";
+    if (state_.generations.size() >= kMaxGenerations)
+        return "this session holds the most generations it can; open the effect in a new session";
+    Generation g = cur();
+    g.parent = state_.current;
+    g.origin = Origin::Edit;
+    g.bred_from.clear();
+    g.source = clean_text(what, kMaxSourceBytes);
+    g.pins = std::move(pins);
     push_generation(std::move(g));
     return "";
 }
@@ -214,7 +233,8 @@ std::string Session::new_generation(Steer steer) {
     g.parent = state_.current;
     g.origin = Origin::Offspring;
     g.bred_from = cur().selection;
-    if (std::string err = caught([&] { g.candidates = breed(parents, state_.evolution.keep_parent, steer); });
+    g.pins = cur().pins;
+    if (std::string err = caught([&] { g.candidates = breed(parents, state_.evolution.keep_parent, steer, g.pins); });
         !err.empty())
         return err;
     push_generation(std::move(g));
@@ -226,7 +246,8 @@ std::string Session::reset() {
         return "this session holds the most generations it can; start a new session";
     Generation g;
     g.origin = Origin::Random;
-    if (std::string err = caught([&] { g.candidates = random_candidates(); }); !err.empty()) return err;
+    if (cur().candidates[0].effect->cls == state_.cls) g.pins = cur().pins;  // another class: none
+    if (std::string err = caught([&] { g.candidates = random_candidates(g.pins); }); !err.empty()) return err;
     push_generation(std::move(g));
     return "";
 }
@@ -290,7 +311,7 @@ std::string Session::load_effect_as_seed(const evo::EffectAsset& file, const std
     Generation g;
     g.origin = Origin::Seed;
     g.source = clean_text(source.empty() ? seed.metadata.name : source, kMaxSourceBytes);
-    if (std::string err = caught([&] { g.candidates = breed(std::span<const evo::EffectAsset>(&seed, 1), true); });
+    if (std::string err = caught([&] { g.candidates = breed(std::span<const evo::EffectAsset>(&seed, 1), true, Steer::AsSet, {}); });
         !err.empty())
         return err;
     state_.cls = seed.effect->cls;
@@ -340,21 +361,30 @@ std::string Session::set_settings(const fx::EffectSettings& settings) {
 }
 
 std::string Session::edit_candidates(std::span<const int> slots, const fx::EffectSettings& values,
-                                     const std::string& what) {
-    return edit(slots, std::span(&values, 1), evo::SettingsPart::Genes, what);
+                                     const std::string& what, std::span<const fx::SettingField* const> pin) {
+    return edit(slots, std::span(&values, 1), evo::SettingsPart::Genes, what, pin);
 }
 
 std::string Session::edit_candidates(std::span<const int> slots, std::span<const fx::EffectSettings> values,
-                                     const std::string& what) {
+                                     const std::string& what, std::span<const fx::SettingField* const> pin) {
     if (values.size() != slots.size())
         return "one set of settings per candidate: " + std::to_string(values.size()) + " for " +
                std::to_string(slots.size());
-    return edit(slots, values, evo::SettingsPart::Genes, what);
+    return edit(slots, values, evo::SettingsPart::Genes, what, pin);
 }
+
+std::string Session::unpin(std::string_view key) {
+    const evo::Pin* p = evo::find_pin(cur().pins, key);
+    if (p == nullptr) return "";
+    return edit_pins(evo::unpin(cur().pins, key), "unpinned " + std::string(p->field->label));
+}
+
+std::string Session::clear_pins() { return edit_pins({}, "cleared the pins"); }
 
 std::string Session::set_evolution(const EvolutionSettings& evolution) {
     if (std::string err = evo::validate_breed(evolution); !err.empty()) return err;
     state_.evolution = evolution;
+    state_.evolution.pins.clear();  // the generation's (Generation::pins)
     changed();
     return "";
 }

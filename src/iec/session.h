@@ -18,6 +18,7 @@
 #include "evo/asset.h"
 #include "evo/breed.h"
 #include "evo/genes.h"
+#include "evo/pins.h"
 #include "evo/variation.h"
 #include "net/thread_pool.h"
 #include "neat/random.h"
@@ -30,7 +31,8 @@ inline constexpr size_t kMaxUndo = 10000;          ///< undo (and redo) entries;
 inline constexpr size_t kMaxSourceBytes = 4096;    ///< Generation::source text
 
 /// How offspring are made: the breeding settings (evo/breed.h) and whether the parent is kept.
-/// Edited by the editor's evolution panel; checked by set_evolution.
+/// Edited by the editor's evolution panel; checked by set_evolution. Its `pins` stay empty: the
+/// pins are the generation's (Generation::pins), which breeding is given.
 struct EvolutionSettings : evo::BreedSettings {
     /// Put the (first selected) parent unchanged into slot 0 of the new generation, so a good
     /// candidate is never lost.
@@ -59,6 +61,10 @@ struct Generation {
     std::array<evo::EffectAsset, kCandidates> candidates;
     std::vector<int> selection;  ///< slots selected in this generation now, in click order
     std::string source;          ///< Seed: the opened effect's name or file; Edit: what changed
+    /// Genes the designer set by hand (evo/pins.h): every offspring of this generation, and a
+    /// reset of its class, gets them. Inherited by children and resets of the class; an edit
+    /// pins what it sets, unpin and clear_pins take them off; a seed or another class starts with none.
+    evo::Pins pins;
 };
 
 /// A starred candidate: slot `slot` of generation `generation`, with the designer's name for it.
@@ -149,7 +155,9 @@ public:
     /// closest candidate after each generation. A sentence on misuse, else "".
     std::string evolve_toward(const fx::CheckedEffect& target, int generations, const std::string& name,
                               std::vector<double>* closest = nullptr);
-    /// Nine new random minimal candidates of class cls() and settings(), as a new root.
+    /// Nine new random minimal candidates of class cls() and settings(), as a new root. A reset in
+    /// the class on screen keeps its pins (the nine draw everything else), one in another class
+    /// (reset_as) starts with none; either is one undo step.
     std::string reset();
     /// A reset in class `cls`, which later resets keep, with cls's default settings (as when the
     /// designer picks another class): one undo step gives back the generation and class before.
@@ -181,13 +189,23 @@ public:
     std::string set_settings(const fx::EffectSettings& settings);
     /// The gene fields of `values` (shape, sizes, emission, lifetimes, speed, life curves,
     /// inputs, ...) for the candidates in `slots`, as one edit (`what` names it in the history);
-    /// a changed input set refits their genomes. The other candidates keep theirs.
+    /// a changed input set refits their genomes. The other candidates keep theirs. The rows in
+    /// `pin` (the ones the designer set by hand) become pinned at their values in `values`
+    /// (evo::pin_fields; Generation::pins).
     std::string edit_candidates(std::span<const int> slots, const fx::EffectSettings& values,
-                                const std::string& what = "");
+                                const std::string& what = "", std::span<const fx::SettingField* const> pin = {});
     /// The same with one set of values per slot (`values[k]` for `slots[k]`, the sizes equal),
-    /// so one field edited across several candidates keeps each one's other genes.
+    /// so one field edited across several candidates keeps each one's other genes; pins take
+    /// their values from `values[0]`.
     std::string edit_candidates(std::span<const int> slots, std::span<const fx::EffectSettings> values,
-                                const std::string& what = "");
+                                const std::string& what = "", std::span<const fx::SettingField* const> pin = {});
+    /// Takes the pin off row `key` (with the rest of its emission pattern), as one edit: offspring
+    /// may vary it again. "" also when it was not pinned (then nothing changes).
+    std::string unpin(std::string_view key);
+    /// Takes every pin off, as one edit ("" also when there were none).
+    std::string clear_pins();
+    /// The pins of the generation on screen, in schema order.
+    std::span<const evo::Pin> pins() const { return cur().pins; }
     /// New evolution settings (checked by evo::validate_breed), used by later new_generation.
     std::string set_evolution(const EvolutionSettings& evolution);
 
@@ -245,9 +263,11 @@ public:
 private:
     struct Unset {};
     explicit Session(Unset) {}  ///< no generation yet: only for restored()
-    std::array<evo::EffectAsset, kCandidates> random_candidates();
-    std::array<evo::EffectAsset, kCandidates> breed(std::span<const evo::EffectAsset> parents,
-                                                    bool keep_first, Steer steer = Steer::AsSet);
+    /// Nine of a reset of cls() and settings(), each with `pins`.
+    std::array<evo::EffectAsset, kCandidates> random_candidates(const evo::Pins& pins = {});
+    /// A kept first parent (exactly as picked) and offspring, each with `pins`.
+    std::array<evo::EffectAsset, kCandidates> breed(std::span<const evo::EffectAsset> parents, bool keep_first,
+                                                    Steer steer, const evo::Pins& pins);
     void push_generation(Generation g);
     /// Runs a step that breeds, resets or describes (evo/ may throw): "" when it returned, else a
     /// sentence naming the failure. Actions call it before changing the state, so they never throw.
@@ -255,9 +275,11 @@ private:
     /// evolve_toward's generations, appended to the tree (may throw); the last one's index.
     int evolve_run(const fx::CheckedEffect& target, int generations, const std::string& name,
                    std::vector<double>* closest);
-    /// `values` holds one entry for every slot, or one per slot.
+    /// `values` holds one entry for every slot, or one per slot; the rows of `pin` are pinned.
     std::string edit(std::span<const int> slots, std::span<const fx::EffectSettings> values, evo::SettingsPart part,
-                     const std::string& what);
+                     const std::string& what, std::span<const fx::SettingField* const> pin = {});
+    /// The generation on screen again as an Edit node with `pins` (unpin, clear_pins).
+    std::string edit_pins(evo::Pins pins, const std::string& what);
     void sync_fixed_settings();  ///< state_.settings' fixed fields from the generation on screen
     void move_to(int index);  ///< current = index, pushing the old one onto undo, clearing redo
     Generation& cur() { return state_.generations[static_cast<size_t>(state_.current)]; }

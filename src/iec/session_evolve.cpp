@@ -78,7 +78,9 @@ int Session::evolve_run(const fx::CheckedEffect& target, int generations, const 
         g.origin = Origin::Offspring;
         g.bred_from = {slot};
         g.source = label;
-        g.candidates = breed(std::span<const evo::EffectAsset>(&nine[static_cast<size_t>(slot)], 1), /*keep_first=*/true);
+        g.pins = state_.generations[static_cast<size_t>(from)].pins;  // none after a reset of another class
+        g.candidates = breed(std::span<const evo::EffectAsset>(&nine[static_cast<size_t>(slot)], 1), /*keep_first=*/true,
+                             Steer::AsSet, g.pins);
         nine = g.candidates;
         state_.generations.push_back(std::move(g));
         from = static_cast<int>(state_.generations.size()) - 1;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "fx/effect.h"
+#include "evo/pins.h"
 #include "fx/layout.h"
 #include "iec/session.h"
 
@@ -41,6 +42,7 @@ std::string Session::restore(SessionState st) {
     if (static_cast<int>(st.cls) >= fx::kEffectClassCount) return "class: unknown class";
     if (std::string err = fx::validate_settings(st.settings); !err.empty()) return "settings." + err;
     if (std::string err = evo::validate_breed(st.evolution); !err.empty()) return err;
+    if (!st.evolution.pins.empty()) return "evolution.pins: the pins are the generations' (Generation::pins)";
     const size_t n = st.generations.size();
     if (n == 0) return "generations: a session holds at least one generation";
     if (n > kMaxGenerations) return "generations: more than " + std::to_string(kMaxGenerations);
@@ -61,6 +63,7 @@ std::string Session::restore(SessionState st) {
             if (g.candidates[k].effect->cls != g.candidates[0].effect->cls)
                 return w + "." + at("candidates", k) + ": class differs from candidates[0]";
         }
+        if (std::string err = evo::check_pins(g.pins, g.candidates[0].effect->cls); !err.empty()) return w + "." + err;
     }
     if (st.current < 0 || static_cast<size_t>(st.current) >= n)
         return "current: " + std::to_string(st.current) + " is not a generation index";

@@ -6,6 +6,7 @@ add_executable(test_iec
   test_autosave.cpp
   test_session_autosave.cpp
   test_session_marks.cpp
+  test_session_pins.cpp
 )
 target_compile_options(test_iec PRIVATE ${NEATFX_WARNINGS})
 target_compile_definitions(test_iec PRIVATE NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
