@@ -9,8 +9,10 @@
 #include <tuple>
 #include <utility>
 
+#include "evo/pins.h"
 #include "fx/effect.h"
 #include "fx/layout.h"
+#include "fx/settings_schema.h"
 #include "io/atomic_write.h"
 #include "io/bounded_read.h"
 #include "io/effect_file.h"
@@ -86,7 +88,7 @@ constexpr MutField kMutFields[] = {
     {"weight_limit", &M::weight_limit},                 {"add_connection_prob", &M::add_connection_prob},
     {"add_node_prob", &M::add_node_prob},               {"toggle_enable_prob", &M::toggle_enable_prob},
     {"activation_change_prob", &M::activation_change_prob},
-    {"node_activation_prob", &M::node_activation_prob},
+    {"node_activation_prob", &M::node_activation_prob}, {"output_activation_prob", &M::output_activation_prob},
 };
 
 json evolution_to_json(const EvolutionSettings& e) {
@@ -108,7 +110,7 @@ EvolutionSettings evolution_from_json(const json& j) {
     require_keys(j, w, {"weight_mutate_prob", "weight_perturb_prob", "weight_perturb_power",
                         "weight_replace_range", "weight_limit", "add_connection_prob", "add_node_prob",
                         "toggle_enable_prob", "activation_change_prob", "node_activation_prob",
-                        "add_connection_tries", "allowed_activations", "strength", "refine",
+                        "output_activation_prob", "add_connection_tries", "allowed_activations", "strength", "refine",
                         "refine_power", "keep_parent"});
     EvolutionSettings e;
     for (const auto& f : kMutFields) e.mutation.*f.member = get_double(j[f.name], dot(w, f.name));
@@ -176,6 +178,41 @@ Rng rng_from_json(const json& j) {
 
 // --- generations ------------------------------------------------------------------------------
 
+// --- pins (version 4; older files have none) ----------------------------------------------------
+
+/// [{"key": "velocity_frame", "value": "cylinder"}, ...]: each value as the effect file writes
+/// its row (io::field_to_json: a Choice by name, a Flag as true or false).
+json pins_to_json(const evo::Pins& pins, fx::EffectClass cls) {
+    json a = json::array();
+    for (const evo::Pin& p : pins) {
+        fx::EffectSettings s = fx::default_settings(cls);
+        fx::set_field_value(s, *p.field, p.value);
+        a.push_back({{"key", std::string(p.field->key)}, {"value", io::field_to_json(s, *p.field)}});
+    }
+    return a;
+}
+
+/// The pins of a generation; their rows and ranges are checked by Session::restore.
+evo::Pins pins_from_json(const json& j, const std::string& where) {
+    evo::Pins out;
+    const json& a = get_array(j, where, fx::settings_schema().size());
+    for (size_t k = 0; k < a.size(); ++k) {
+        const std::string w = at(where, k);
+        require_keys(a[k], w, {"key", "value"});
+        const std::string key = get_string(a[k]["key"], dot(w, "key"), 64);
+        const fx::SettingField* f = fx::find_setting(key);
+        if (f == nullptr || f->type == fx::FieldType::Text) fail(dot(w, "key"), "unknown setting \"" + key + "\"");
+        fx::EffectSettings s;
+        try {
+            io::field_from_json(a[k]["value"], dot(w, "value"), *f, s);
+        } catch (const io::EffectFileError& e) {
+            throw SessionFileError(e.what());
+        }
+        out.push_back({f, fx::field_value(s, *f)});
+    }
+    return out;
+}
+
 /// A generation's object with "candidates" null: the caller fills it in (session_to_json) or
 /// splices in cached text (SessionTextCache).
 json generation_head_json(const Generation& g) {
@@ -185,6 +222,7 @@ json generation_head_json(const Generation& g) {
     j["bred_from"] = g.bred_from;
     j["selection"] = g.selection;
     j["source"] = g.source;
+    j["pins"] = pins_to_json(g.pins, g.candidates[0].effect->cls);
     j["candidates"] = nullptr;
     return j;
 }
@@ -197,7 +235,7 @@ json candidates_to_json(const std::array<evo::EffectAsset, kCandidates>& candida
 
 Generation generation_from_json(const json& j, const std::string& w, size_t count,
                                 std::optional<uint64_t> legacy_salt) {
-    require_keys(j, w, {"parent", "origin", "bred_from", "selection", "source", "candidates"});
+    require_keys(j, w, {"parent", "origin", "bred_from", "selection", "source", "pins", "candidates"});
     Generation g;
     g.parent = static_cast<int>(get_int(j["parent"], dot(w, "parent"), -1, static_cast<int64_t>(count)));
     const auto origin = origin_from_name(get_string(j["origin"], dot(w, "origin"), 64));
@@ -206,6 +244,7 @@ Generation generation_from_json(const json& j, const std::string& w, size_t coun
     g.bred_from = get_ints(j["bred_from"], dot(w, "bred_from"), kCandidates, 0, kCandidates - 1);
     g.selection = get_ints(j["selection"], dot(w, "selection"), kCandidates, 0, kCandidates - 1);
     g.source = get_string(j["source"], dot(w, "source"), kMaxSourceBytes);
+    g.pins = pins_from_json(j["pins"], dot(w, "pins"));
     const std::string wc = dot(w, "candidates");
     const json& cands = j["candidates"];
     if (!cands.is_array() || cands.size() != kCandidates) fail(wc, "expected an array of 9 effects");
@@ -260,6 +299,25 @@ json session_head_json(const SessionState& s) {
 
 std::string dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
 
+/// Version 3 -> 4: pins came in, each generation's (a version-3 session has none), and the
+/// evolution settings' output_activation_prob, which version 3 did not save: such a session
+/// bred with the default, so it gets evo::kOutputActivationRate. Leaves what is not an object
+/// for the reader to refuse by name.
+void migrate_3_to_4(json& j) {
+    if (j["evolution"].is_object()) {
+        if (j["evolution"].contains("output_activation_prob"))
+            fail("evolution.output_activation_prob", "unknown field (format 3 did not save it)");
+        j["evolution"]["output_activation_prob"] = evo::kOutputActivationRate;
+    }
+    if (!j["generations"].is_array()) return;
+    for (size_t i = 0; i < j["generations"].size(); ++i) {
+        json& g = j["generations"][i];
+        if (!g.is_object()) continue;
+        if (g.contains("pins")) fail(dot(at("generations", i), "pins"), "unknown field (format 3 had no pins)");
+        g["pins"] = json::array();
+    }
+}
+
 /// Appends `object` as dump() writes it (compact, keys in the object's sorted order), with the
 /// text `fill(out)` appends in place of the value of key `hole`.
 template <class Fill>
@@ -275,6 +333,28 @@ void append_object_with_hole(std::string& out, const json& object, const char* h
         else out += dump(value);
     }
     out += '}';
+}
+
+/// Reads a session of the newest format (an older one migrated first; `version` is the file's:
+/// versions before 3 have no favourites, `legacy_salt` renames a version-1 file's hidden nodes).
+Session read_session(const json& j, int64_t version, std::optional<uint64_t> legacy_salt) {
+    SessionState st;
+    std::tie(st.cls, st.settings) = class_settings_from_json(j["class"], j["settings"]);
+    st.evolution = evolution_from_json(j["evolution"]);
+    st.rng = rng_from_json(j["rng"]);
+    const json& gens = get_array(j["generations"], "generations", kMaxGenerations);
+    if (gens.empty()) fail("generations", "a session holds at least one generation");
+    const auto n = static_cast<int64_t>(gens.size());
+    for (size_t i = 0; i < gens.size(); ++i)
+        st.generations.push_back(generation_from_json(gens[i], at("generations", i), gens.size(), legacy_salt));
+    st.current = static_cast<int>(get_int(j["current"], "current", 0, std::max<int64_t>(0, n - 1)));
+    st.undo = get_ints(j["undo"], "undo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
+    st.redo = get_ints(j["redo"], "redo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
+    if (version >= 3) st.favourites = favourites_from_json(j["favourites"], gens.size());
+    std::string err;
+    std::optional<Session> session = Session::restored(std::move(st), &err);
+    if (!session) throw SessionFileError(err);
+    return std::move(*session);
 }
 
 }  // namespace
@@ -316,23 +396,10 @@ Session session_from_json(const json& j) {
         require_keys(j, "", {"format", "class", "settings", "evolution", "rng", "generations",
                              "current", "undo", "redo", "favourites"}, /*allow_x=*/true);
     }
-    SessionState st;
-    std::tie(st.cls, st.settings) = class_settings_from_json(j["class"], j["settings"]);
-    st.evolution = evolution_from_json(j["evolution"]);
-    st.rng = rng_from_json(j["rng"]);
-    const json& gens = get_array(j["generations"], "generations", kMaxGenerations);
-    if (gens.empty()) fail("generations", "a session holds at least one generation");
-    const auto n = static_cast<int64_t>(gens.size());
-    for (size_t i = 0; i < gens.size(); ++i)
-        st.generations.push_back(generation_from_json(gens[i], at("generations", i), gens.size(), legacy_salt));
-    st.current = static_cast<int>(get_int(j["current"], "current", 0, std::max<int64_t>(0, n - 1)));
-    st.undo = get_ints(j["undo"], "undo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
-    st.redo = get_ints(j["redo"], "redo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
-    if (version >= 3) st.favourites = favourites_from_json(j["favourites"], gens.size());
-    std::string err;
-    std::optional<Session> session = Session::restored(std::move(st), &err);
-    if (!session) throw SessionFileError(err);
-    return std::move(*session);
+    if (version == kSessionFormatVersion) return read_session(j, version, legacy_salt);
+    json migrated = j;  // an older format is brought to the newest first, on a copy
+    migrate_3_to_4(migrated);
+    return read_session(migrated, version, legacy_salt);
 }
 
 std::string session_to_text(const Session& session) { return dump(session_to_json(session)) + "\n"; }

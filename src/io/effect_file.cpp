@@ -94,6 +94,8 @@ std::pair<std::string_view, std::string_view> split_key(std::string_view key) {
     return {key.substr(0, dot), key.substr(dot + 1)};
 }
 
+}  // namespace
+
 json field_to_json(const fx::EffectSettings& s, const fx::SettingField& f) {
     switch (f.type) {
         case fx::FieldType::Count: return s.*f.count;
@@ -127,8 +129,6 @@ void field_from_json(const json& v, const std::string& w, const fx::SettingField
         case fx::FieldType::Text: s.*f.text = get_string(v, w, static_cast<size_t>(f.hi)); return;
     }
 }
-
-}  // namespace
 
 json settings_to_json(const fx::EffectSettings& s) {
     json j = json::object();

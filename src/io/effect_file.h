@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "evo/asset.h"
+#include "fx/settings_schema.h"
 
 namespace neatfx::io {
 
@@ -54,6 +55,13 @@ void save_effect(const std::filesystem::path& path, const evo::EffectAsset& asse
 
 /// The "settings" object: every schema field, Vec3 components as {"x", "y", "z"}.
 nlohmann::json settings_to_json(const fx::EffectSettings& settings);
+
+/// One field of `settings` as that object writes it (a Choice by name, a Flag as true or false).
+nlohmann::json field_to_json(const fx::EffectSettings& settings, const fx::SettingField& field);
+/// Reads one field so written into `settings`; EffectFileError naming `where` for a wrong type or
+/// name (ranges are check_effect's).
+void field_from_json(const nlohmann::json& j, const std::string& where, const fx::SettingField& field,
+                     fx::EffectSettings& settings);
 
 /// Reads the fields present in `j` over `settings` (start from the class defaults); refuses
 /// unknown fields and wrong types, naming "settings.FIELD" (ranges are check_effect's).

@@ -135,7 +135,7 @@ TEST(SessionEdit, OneFieldAcrossSeveralCandidatesKeepsEachOnesOtherGenes) {
     EXPECT_EQ(s.generation_count(), 2);
 }
 
-TEST(SessionFavourites, VersionTwoSessionsLoadWithNoFavouritesAndSaveAsVersionThree) {
+TEST(SessionFavourites, VersionTwoSessionsLoadWithNoFavouritesAndSaveAsTheCurrentVersion) {
     // Stored by the build before favourites (format 2); a "favourites" key was not part of it.
     const std::filesystem::path dir = std::filesystem::path(NEATFX_SOURCE_DIR) / "tests/iec/data/v2";
     int files = 0;
@@ -149,7 +149,7 @@ TEST(SessionFavourites, VersionTwoSessionsLoadWithNoFavouritesAndSaveAsVersionTh
         EXPECT_EQ(s.generation_count(), static_cast<int>(old["generations"].size()));
         EXPECT_TRUE(s.favourites().empty());
         const json now = json::parse(session_to_text(s));
-        EXPECT_EQ(now["format"]["version"], 3);
+        EXPECT_EQ(now["format"]["version"], kSessionFormatVersion);
         EXPECT_EQ(now["favourites"], json::array());
         for (size_t g = 0; g < old["generations"].size(); ++g) {  // the tree and its effects as they were
             const json &a = old["generations"][g], &b = now["generations"][g];

@@ -1,16 +1,25 @@
 // Pins in the session (iec/session.h, Generation::pins): a gene set by hand in an edit is pinned,
 // every way the session breeds keeps it, a reset of the class keeps it and one of another class
-// drops it, and unpin, clear and undo / redo move the pins with the generations.
+// drops it, unpin, clear and undo / redo move the pins with the generations, and the session file
+// keeps them (format 4; a stored format-3 file loads with none).
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "evo/breed.h"
 #include "fx/settings_schema.h"
 #include "iec/session.h"
+#include "iec/session_file.h"
+#include "session_test_util.h"
 
 namespace neatfx::iec {
 namespace {
+
+using nlohmann::json;
 
 const fx::SettingField* const kFrame[] = {fx::find_setting("velocity_frame")};
 
@@ -96,7 +105,7 @@ TEST(SessionPins, AResetKeepsThePinsOfItsClassAndAnotherClassDropsThem) {
     EXPECT_EQ(s.cls(), fx::EffectClass::Generic);
 }
 
-TEST(SessionPins, UnpinAndClearAreUndoSteps) {
+TEST(SessionPins, UnpinAndClearAreUndoStepsAndTheSessionFileKeepsThePins) {
     Session s(33, fx::EffectClass::Generic);
     const int slot = not_cylinder(s);
     ASSERT_GE(slot, 0);
@@ -134,7 +143,78 @@ TEST(SessionPins, UnpinAndClearAreUndoSteps) {
         left = not_cylinder(s) >= 0;
     }
     EXPECT_TRUE(left) << "with the pin cleared the frame can change again";
-    EXPECT_TRUE(s.generation(cleared).pins.empty());
+    // The pins are in the session file, per generation, as the effect file writes their rows.
+    const std::string text = session_to_text(s);
+    const json j = json::parse(text);
+    EXPECT_EQ(j["generations"][bred]["pins"], json::parse(R"([{"key": "velocity_frame", "value": "cylinder"}])"));
+    EXPECT_EQ(j["generations"][cleared]["pins"], json::array());
+    const Session back = session_from_text(text);
+    EXPECT_EQ(back.generation(bred).pins, s.generation(bred).pins);
+    EXPECT_TRUE(back.generation(cleared).pins.empty());
+    EXPECT_EQ(session_to_text(back), text);
+}
+
+TEST(SessionPins, EveryKindOfPinAndTheOutputActivationRateRoundTrip) {
+    Session s(35, fx::EffectClass::Plane);
+    fx::EffectSettings v = s.candidate(1).effect->settings;
+    v.shape = fx::Shape::Ring;
+    v.input_time = !v.input_time;
+    v.speed_scale = 1.75f;
+    v.emission_rate = 42.5f;
+    v.output_rise = true;
+    std::vector<const fx::SettingField*> rows;
+    for (const char* key : {"shape", "input_time", "speed_scale", "emission_rate", "output_rise"})
+        rows.push_back(fx::find_setting(key));
+    const int slots[] = {1};
+    ASSERT_EQ(s.edit_candidates(slots, std::span(&v, 1), "five", rows), "");
+    ASSERT_EQ(s.pins().size(), 7u) << "the emission pattern's three rows";
+    EvolutionSettings e = s.evolution();
+    e.mutation.output_activation_prob = 0.125;
+    ASSERT_EQ(s.set_evolution(e), "");
+    const std::string text = session_to_text(s);
+    EXPECT_EQ(json::parse(text)["evolution"]["output_activation_prob"], 0.125);
+    const Session back = session_from_text(text);
+    EXPECT_EQ(back.generation(1).pins, s.generation(1).pins);
+    EXPECT_EQ(back.evolution().mutation.output_activation_prob, 0.125);
+    EXPECT_EQ(session_to_text(back), text);
+}
+
+TEST(SessionPins, VersionThreeSessionsLoadWithNoPinsAndTheDefaultOutputActivationRate) {
+    // Stored by the build before pins (format 3): no "pins" in a generation, and the evolution
+    // settings without output_activation_prob (those sessions bred with the default).
+    const std::filesystem::path dir = std::filesystem::path(NEATFX_SOURCE_DIR) / "tests/iec/data/v3";
+    int files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        if (entry.path().extension() != ".session") continue;
+        ++files;
+        const json old = json::parse(testing::read_text(entry.path()));
+        ASSERT_EQ(old["format"]["version"], 3);
+        ASSERT_FALSE(old["evolution"].contains("output_activation_prob"));
+        const Session s = load_session(entry.path());
+        ASSERT_EQ(s.generation_count(), static_cast<int>(old["generations"].size()));
+        for (int g = 0; g < s.generation_count(); ++g) EXPECT_TRUE(s.generation(g).pins.empty()) << g;
+        EXPECT_EQ(s.evolution().mutation.output_activation_prob, evo::kOutputActivationRate);
+        const json now = json::parse(session_to_text(s));
+        EXPECT_EQ(now["format"]["version"], kSessionFormatVersion);
+        for (auto it = old["evolution"].begin(); it != old["evolution"].end(); ++it)
+            EXPECT_EQ(now["evolution"][it.key()], it.value()) << it.key();
+        EXPECT_EQ(now["evolution"]["output_activation_prob"], evo::kOutputActivationRate);
+        for (size_t g = 0; g < old["generations"].size(); ++g) {  // the tree and its effects as they were
+            const json &a = old["generations"][g], &b = now["generations"][g];
+            for (const char* k : {"parent", "origin", "selection", "bred_from", "source", "candidates"})
+                EXPECT_EQ(b[k], a[k]) << g << k;
+            EXPECT_EQ(b["pins"], json::array());
+        }
+        for (const char* k : {"current", "undo", "redo", "rng", "class", "settings", "favourites"})
+            EXPECT_EQ(now[k], old[k]) << k;
+        json with_pins = old;
+        with_pins["generations"][0]["pins"] = json::array();
+        EXPECT_THROW((void)session_from_json(with_pins), SessionFileError) << "format 3 had no pins";
+        json with_rate = old;
+        with_rate["evolution"]["output_activation_prob"] = 0.05;
+        EXPECT_THROW((void)session_from_json(with_rate), SessionFileError) << "format 3 did not save the rate";
+    }
+    EXPECT_GE(files, 1);
 }
 
 TEST(SessionPins, RestoreRefusesPinsTheClassCannotHave) {
