@@ -51,9 +51,13 @@ public:
     virtual void undo() = 0;
     virtual void redo() = 0;
     virtual void go_to(int generation) = 0;
-    /// Gene edits of some candidates (`values[k]` for `slots[k]`); `what` names them.
+    /// Gene edits of some candidates (`values[k]` for `slots[k]`); `what` names them, and the
+    /// rows of `pin` (the ones the designer set) become pinned.
     virtual void edit_candidates(std::span<const int> slots, std::span<const fx::EffectSettings> values,
-                                 const std::string& what) = 0;
+                                 const std::string& what, std::span<const fx::SettingField* const> pin) = 0;
+    /// Takes the pin off setting `key` / off every setting (one undo step each).
+    virtual void unpin(const std::string& key) = 0;
+    virtual void clear_pins() = 0;
     /// The fields shared by all nine; `what` names them.
     virtual void set_settings(const fx::EffectSettings& settings, const std::string& what) = 0;
     /// Stars candidate `slot` of the generation on screen, or removes its star (-1: the target slot).

@@ -17,6 +17,7 @@
 
 #include "app/style.h"
 #include "app/words.h"
+#include "fx/settings_schema.h"
 #include "io/readable_text.h"
 #include "render/offscreen.h"
 
@@ -232,9 +233,16 @@ void App::go_to(int generation) {
     if (result.empty()) mode_ = Mode::Grid;  // the zoomed slot now holds another effect
     report(result, "Back at " + session_.label(generation) + " (a new generation branches)");
 }
-void App::edit_candidates(std::span<const int> slots, std::span<const fx::EffectSettings> values, const std::string& what) {
-    report(session_.edit_candidates(slots, values, what), what + " changed (Ctrl+Z undoes it)");
+void App::edit_candidates(std::span<const int> slots, std::span<const fx::EffectSettings> values, const std::string& what,
+                          std::span<const fx::SettingField* const> pin) {
+    report(session_.edit_candidates(slots, values, what, pin),
+           what + " changed" + (pin.empty() ? "" : " and pinned: offspring keep it") + " (Ctrl+Z undoes it)");
 }
+void App::unpin(const std::string& key) {
+    const fx::SettingField* f = fx::find_setting(key);
+    report(session_.unpin(key), (f ? std::string(f->label) : key) + " unpinned: offspring may vary it again (Ctrl+Z pins it)");
+}
+void App::clear_pins() { report(session_.clear_pins(), "Every pin is off: offspring may vary those settings again (Ctrl+Z pins them)"); }
 void App::set_settings(const fx::EffectSettings& settings, const std::string& what) {
     report(session_.set_settings(settings), what + " changed for all nine (Ctrl+Z undoes it)");
 }

@@ -94,7 +94,9 @@ public:
     void redo() override;
     void go_to(int generation) override;
     void edit_candidates(std::span<const int> slots, std::span<const fx::EffectSettings> values,
-                         const std::string& what) override;
+                         const std::string& what, std::span<const fx::SettingField* const> pin) override;
+    void unpin(const std::string& key) override;
+    void clear_pins() override;
     void set_settings(const fx::EffectSettings& settings, const std::string& what) override;
     void toggle_star(int slot) override;
     void rename_favourite(int generation, int slot, const std::string& name) override;

@@ -12,6 +12,7 @@
 #include "app/style.h"
 #include "app/words.h"
 #include "evo/genes.h"
+#include "evo/pins.h"
 #include "fx/settings_schema.h"
 #include "neat/activation.h"
 
@@ -41,7 +42,8 @@ std::string field_tip(const fx::SettingField& f, bool gene) {
         t += "\n" + format_value(f, f.lo) + " to " + format_value(f, f.hi);
         t += "\nDrag to change, or click and type a number (Enter to apply, Esc to cancel).";
     }
-    t += gene ? "\nEach candidate has its own; offspring inherit it and sometimes vary it."
+    t += gene ? "\nEach candidate has its own; offspring inherit it and sometimes vary it.\n"
+                "Setting it by hand pins it: offspring then keep your value."
               : "\nThe same for all nine and for the next reset.";
     return t;
 }
@@ -76,6 +78,7 @@ FieldEdit field_widget(NumberTyping& typing, Probe& probe, const fx::SettingFiel
                         f.set_choice(s, static_cast<int>(i));
                         e.done = true;
                     }
+                    probe.rect("choices/" + std::string(f.key) + "/" + std::string(f.choices[i]), last_item_rect());
                 }
                 ImGui::EndCombo();
             }
@@ -92,6 +95,37 @@ FieldEdit field_widget(NumberTyping& typing, Probe& probe, const fx::SettingFiel
     probe.rect("fields/" + std::string(f.key), last_item_rect());
     tip(field_tip(f, gene));
     return e;
+}
+
+/// The gutter beside a gene: a pin when `pin` is set (a click takes it off: true), else blank
+/// space of the same width, so the fields stay in line.
+bool pin_marker(const fx::SettingField& f, const evo::Pin* pin, const fx::EffectSettings& shown, int shown_slot,
+                Probe& probe) {
+    const float h = ImGui::GetFrameHeight(), w = h * 0.75f;
+    if (pin == nullptr) {
+        ImGui::Dummy(ImVec2(w, h));
+        ImGui::SameLine();
+        return false;
+    }
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    const bool clicked = ImGui::InvisibleButton("##pin", ImVec2(w, h));
+    probe.rect("pin_markers/" + std::string(f.key), last_item_rect());
+    // A drawing pin: a round head on a short needle, brighter under the pointer.
+    const ImU32 colour = ImGui::GetColorU32(ImGui::IsItemHovered() ? ImVec4(1.0f, 0.9f, 0.6f, 1.0f) : kColourAccent);
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    const ImVec2 head(at.x + w * 0.5f, at.y + h * 0.36f);
+    draw->AddLine(head, ImVec2(head.x, at.y + h * 0.86f), colour, 2.0f);
+    draw->AddCircleFilled(head, h * 0.2f, colour);
+    const std::string value = spaced(format_value(f, pin->value));
+    std::string t = std::string(f.label) + " is pinned at " + value +
+                    ": you set it, so every offspring (and a reset of this class) keeps it.";
+    if (fx::field_value(shown, f) != pin->value)
+        t += "\nCandidate " + std::to_string(shown_slot + 1) + " has " + spaced(format_value(f, fx::field_value(shown, f))) +
+             "; its offspring get " + value + ".";
+    if (evo::in_emission_pattern(f)) t += "\nPinned with the rest of the emission pattern.";
+    tip(t + "\nClick to unpin it: offspring may vary it again (Ctrl+Z pins it back).");
+    ImGui::SameLine();
+    return clicked;
 }
 
 std::string slot_list(const std::vector<int>& slots) {
@@ -171,9 +205,26 @@ void SettingsPanel::Draw(const iec::Session& session, const View& view, Actions&
     } else {
         ImGui::TextDisabled("showing candidate %d's values; changes go to all of them", shown + 1);
     }
+    // Actions that change the session wait for the end of Draw: the session's references stay valid.
+    const auto pins = session.pins();
+    bool clear_pins = false;
+    nlohmann::json pinned = nlohmann::json::array();
+    for (const evo::Pin& p : pins) pinned.push_back(std::string(p.field->key));
+    probe.value("pinned", pinned);
+    if (pins.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("A setting you change is pinned: offspring keep your value.");
+        ImGui::PopStyleColor();
+    } else {
+        clear_pins = ImGui::SmallButton("Clear pins");
+        probe.rect("fields/clear_pins", last_item_rect());
+        tip("Unpin every setting: offspring may vary them again (Ctrl+Z pins them back).");
+        ImGui::SameLine();
+        ImGui::TextColored(kColourAccent, "%zu pinned: offspring keep them", pins.size());
+    }
 
     // The genes, by schema group, then the shared fields.
-    std::string done_key;
+    std::string done_key, unpin_key;
     auto draw_group = [&](bool gene, fx::EffectSettings& s, bool enabled) {
         for (int g = 0; g < fx::kGroupCount; ++g) {
             const auto group = static_cast<fx::Group>(g);
@@ -183,6 +234,8 @@ void SettingsPanel::Draw(const iec::Session& session, const View& view, Actions&
                 if (!headed) heading(std::string(fx::group_name(group)).c_str());
                 headed = true;
                 ImGui::PushID(f.key.data(), f.key.data() + f.key.size());
+                if (gene && pin_marker(f, evo::find_pin(pins, f.key), shown_effect.settings, shown, probe))
+                    unpin_key = std::string(f.key);
                 ImGui::BeginDisabled(!enabled);
                 const FieldEdit e = field_widget(typing, probe, f, s, gene);
                 ImGui::EndDisabled();
@@ -227,7 +280,7 @@ void SettingsPanel::Draw(const iec::Session& session, const View& view, Actions&
                 values.push_back(v);
             }
             const std::string what = field_names(fields) + (all_nine ? " of all nine" : " of " + slot_list(slots));
-            act.edit_candidates(slots, values, what);
+            act.edit_candidates(slots, values, what, fields);
             if (!why.empty()) {
                 note = why;
                 note_key = gene_key;
@@ -247,6 +300,8 @@ void SettingsPanel::Draw(const iec::Session& session, const View& view, Actions&
             act.set_settings(v, field_names(fields));
         }
     }
+    if (!unpin_key.empty()) act.unpin(unpin_key);
+    else if (clear_pins) act.clear_pins();
     if (!note.empty()) last_note = note;
     probe.value("settings_note", last_note);
 }

@@ -1,10 +1,8 @@
-// The settings panel. Effect: the genes of the selected candidate (or of the zoomed one, or of
-// all nine when "Apply to all nine" is ticked) through Session::edit_candidates, each target
-// keeping its other genes, then the fields shared by all nine through Session::set_settings;
-// every field from the schema table (fx/settings_schema.h) with its label, unit and tooltip.
-// Evolution: how offspring are made. Edits go to a draft and commit when the control is
-// released (one drag, one undo step); an invalid combination is made valid and explained next
-// to the field.
+// The settings panel. Effect: the genes of the selected candidate (or the zoomed one, or all nine
+// with "Apply to all nine") through Session::edit_candidates, each target keeping its other genes
+// and the genes set by hand pinned (a pin beside each; a click unpins), then the fields shared by
+// all nine through Session::set_settings; every field from the schema table. Evolution: how
+// offspring are made. Edits commit when the control is released (one drag, one undo step).
 #pragma once
 
 #include <string>

@@ -52,6 +52,9 @@ nlohmann::json App::test_state() const {
     for (const iec::Favourite& f : session_.favourites())
         favs.push_back({{"generation", f.generation}, {"slot", f.slot}, {"name", f.name}});
     j["favourites"] = favs;
+    nlohmann::json pins = nlohmann::json::array();  // the generation's pinned settings, by key
+    for (const evo::Pin& p : session_.pins()) pins.push_back(std::string(p.field->key));
+    j["pins"] = pins;
     // The running export's phase (not its counts: the state is rewritten when it changes) and
     // the last finished one, with the window frames drawn while it ran.
     if (export_job_) {

@@ -1,6 +1,6 @@
 # The editor (src/app/): the pure parts (network-graph layout, words, panel commits, preferences,
-# frame times), and the real window under Xvfb driven by
-# xdotool (tests/app/test_editor.sh; it fails when Xvfb, xdotool or jq is missing).
+# frame times), and the real window under Xvfb driven by xdotool (tests/app/test_editor.sh,
+# test_editor_pins.sh; they fail when Xvfb, xdotool or jq is missing).
 add_executable(test_app test_network_graph.cpp test_editor_logic.cpp)
 target_compile_options(test_app PRIVATE ${NEATFX_WARNINGS})
 target_link_libraries(test_app PRIVATE neatfx_app_core GTest::gtest_main)
@@ -17,6 +17,12 @@ add_test(NAME app_editor_xvfb
 # Under ASan, LeakSanitizer's tracer crashes (signal 11) when a process that held a Mesa GLX
 # context exits normally; the test kills the editor with SIGKILL anyway, but stays safe.
 set_tests_properties(app_editor_xvfb PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
+# Pins: a motion frame set by a click is kept by every offspring (tests/app/test_editor_pins.sh).
+add_test(NAME app_editor_pins
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_editor_pins.sh $<TARGET_FILE:neatfx>
+                 ${CMAKE_CURRENT_BINARY_DIR}/pins)
+set_tests_properties(app_editor_pins PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
 # Every slider and drag clamps a typed value (a source check: nothing built).
 add_test(NAME app_sliders_clamp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sliders_clamp.sh ${PROJECT_SOURCE_DIR})
