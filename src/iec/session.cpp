@@ -136,6 +136,15 @@ void Session::sync_fixed_settings() {
     }
 }
 
+Generation Session::edit_node(const std::string& what) const {
+    Generation g = cur();
+    g.parent = state_.current;
+    g.origin = Origin::Edit;
+    g.bred_from.clear();
+    g.source = clean_text(what, kMaxSourceBytes);
+    return g;
+}
+
 std::string Session::edit(std::span<const int> slots, std::span<const fx::EffectSettings> values,
                           evo::SettingsPart part, const std::string& what,
                           std::span<const fx::SettingField* const> pin) {
@@ -145,11 +154,7 @@ std::string Session::edit(std::span<const int> slots, std::span<const fx::Effect
         if (std::string err = fx::validate_settings(v); !err.empty()) return "settings." + err;
     if (state_.generations.size() >= kMaxGenerations)
         return "this session holds the most generations it can; open the effect in a new session";
-    Generation g = cur();
-    g.parent = state_.current;
-    g.origin = Origin::Edit;
-    g.bred_from.clear();
-    g.source = clean_text(what, kMaxSourceBytes);
+    Generation g = edit_node(what);
     bool changed_any = false;
     for (size_t k = 0; k < slots.size(); ++k) {
         const int slot = slots[k];
@@ -171,11 +176,7 @@ std::string Session::edit_pins(evo::Pins pins, const std::string& what) {
     if (pins == cur().pins) return "";
     if (state_.generations.size() >= kMaxGenerations)
         return "this session holds the most generations it can; open the effect in a new session";
-    Generation g = cur();
-    g.parent = state_.current;
-    g.origin = Origin::Edit;
-    g.bred_from.clear();
-    g.source = clean_text(what, kMaxSourceBytes);
+    Generation g = edit_node(what);
     g.pins = std::move(pins);
     push_generation(std::move(g));
     return "";

@@ -278,6 +278,8 @@ private:
     /// `values` holds one entry for every slot, or one per slot; the rows of `pin` are pinned.
     std::string edit(std::span<const int> slots, std::span<const fx::EffectSettings> values, evo::SettingsPart part,
                      const std::string& what, std::span<const fx::SettingField* const> pin = {});
+    /// The generation on screen copied as an Edit node under it, `what` naming the edit.
+    Generation edit_node(const std::string& what) const;
     /// The generation on screen again as an Edit node with `pins` (unpin, clear_pins).
     std::string edit_pins(evo::Pins pins, const std::string& what);
     void sync_fixed_settings();  ///< state_.settings' fixed fields from the generation on screen

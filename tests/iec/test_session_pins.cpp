@@ -23,19 +23,22 @@ using nlohmann::json;
 
 const fx::SettingField* const kFrame[] = {fx::find_setting("velocity_frame")};
 
-/// Candidate `slot`'s settings with the cylinder frame, edited in and pinned as the panel does.
-std::string set_cylinder(Session& s, int slot) {
-    fx::EffectSettings v = s.candidate(slot).effect->settings;
-    v.velocity_frame = fx::VelocityFrame::Cylinder;
-    const int slots[] = {slot};
-    return s.edit_candidates(slots, std::span(&v, 1), "Motion frame of " + std::to_string(slot + 1), kFrame);
-}
-
 /// The first slot whose frame is not the cylinder (-1: none).
 int not_cylinder(const Session& s) {
     for (int k = 0; k < kCandidates; ++k)
         if (s.candidate(k).effect->settings.velocity_frame != fx::VelocityFrame::Cylinder) return k;
     return -1;
+}
+
+/// Selects the first candidate that is not a cylinder and gives it the cylinder frame, edited in
+/// and pinned as the panel does. Its slot, or -1 when that failed.
+int pin_cylinder(Session& s) {
+    const int slot = not_cylinder(s);
+    if (slot < 0 || !s.select(slot).empty()) return -1;
+    fx::EffectSettings v = s.candidate(slot).effect->settings;
+    v.velocity_frame = fx::VelocityFrame::Cylinder;
+    const int slots[] = {slot};
+    return s.edit_candidates(slots, std::span(&v, 1), "Motion frame of " + std::to_string(slot + 1), kFrame).empty() ? slot : -1;
 }
 
 void expect_all_cylinder(const Session& s, const std::string& after) {
@@ -48,10 +51,8 @@ const evo::Pin kCylinderPin{fx::find_setting("velocity_frame"), static_cast<doub
 
 TEST(SessionPins, AnEditPinsAndEveryWayOfBreedingKeepsThePin) {
     Session s(31, fx::EffectClass::Generic);
-    const int slot = not_cylinder(s);
+    const int slot = pin_cylinder(s);
     ASSERT_GE(slot, 0);
-    ASSERT_EQ(s.select(slot), "");
-    ASSERT_EQ(set_cylinder(s, slot), "");
     ASSERT_EQ(s.generation_count(), 2) << "the edit is one undo step";
     ASSERT_EQ(std::vector<evo::Pin>(s.pins().begin(), s.pins().end()), std::vector<evo::Pin>{kCylinderPin});
     EXPECT_EQ(s.selection().front(), slot) << "the edited candidate stays selected";
@@ -92,9 +93,7 @@ TEST(SessionPins, AnEditPinsAndEveryWayOfBreedingKeepsThePin) {
 
 TEST(SessionPins, AResetKeepsThePinsOfItsClassAndAnotherClassDropsThem) {
     Session s(32, fx::EffectClass::Generic);
-    const int slot = not_cylinder(s);
-    ASSERT_GE(slot, 0);
-    ASSERT_EQ(set_cylinder(s, slot), "");
+    ASSERT_GE(pin_cylinder(s), 0);
     ASSERT_EQ(s.reset(), "");
     expect_all_cylinder(s, "R");
     EXPECT_EQ(s.pins().size(), 1u);
@@ -107,10 +106,7 @@ TEST(SessionPins, AResetKeepsThePinsOfItsClassAndAnotherClassDropsThem) {
 
 TEST(SessionPins, UnpinAndClearAreUndoStepsAndTheSessionFileKeepsThePins) {
     Session s(33, fx::EffectClass::Generic);
-    const int slot = not_cylinder(s);
-    ASSERT_GE(slot, 0);
-    ASSERT_EQ(s.select(slot), "");
-    ASSERT_EQ(set_cylinder(s, slot), "");
+    ASSERT_GE(pin_cylinder(s), 0);
     ASSERT_EQ(s.new_generation(), "");
     expect_all_cylinder(s, "N");
     const int bred = s.current();
