@@ -55,7 +55,7 @@ void App::start_evolve_toward(const TowardTarget& target, double seconds) {
             break;
         }
     }
-    const search::SearchOptions o = session_.toward_options(0, seconds);
+    const search::SearchOptions o = session_.toward_options(0, seconds, asset.effect->cls);
     if (const std::string bad = search::validate_search(o); !bad.empty()) return error("evolve toward: " + bad);
     toward_name_ = iec::clean_text(name, 120);
     toward_started_frame_ = frame_;

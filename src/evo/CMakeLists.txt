@@ -4,6 +4,7 @@ target_sources(neatfx_core PRIVATE
   descriptor.cpp
   designer_model.cpp
   genes.cpp
+  pins.cpp
   reset.cpp
   variation.cpp
 )

@@ -19,6 +19,7 @@
 #include "evo/asset.h"
 #include "evo/breed.h"
 #include "evo/genes.h"
+#include "evo/pins.h"
 #include "evo/variation.h"
 #include "net/thread_pool.h"
 #include "neat/random.h"
@@ -32,7 +33,8 @@ inline constexpr size_t kMaxUndo = 10000;          ///< undo (and redo) entries;
 inline constexpr size_t kMaxSourceBytes = 4096;    ///< Generation::source text
 
 /// How offspring are made: the breeding settings (evo/breed.h) and whether the parent is kept.
-/// Edited by the editor's evolution panel; checked by set_evolution.
+/// Edited by the editor's evolution panel; checked by set_evolution. Its `pins` stay empty: the
+/// pins are the generation's (Generation::pins), which breeding is given.
 struct EvolutionSettings : evo::BreedSettings {
     /// Put the (first selected) parent unchanged into slot 0 of the new generation, so a good
     /// candidate is never lost.
@@ -63,6 +65,10 @@ struct Generation {
     std::vector<int> selection;  ///< slots selected in this generation now, in click order (favourite first)
     std::vector<int> rejected;   ///< slots rejected ("Not this") in this generation, in order; never selected
     std::string source;          ///< Seed: the opened effect's name or file; Edit: what changed
+    /// Genes the designer set by hand (evo/pins.h): every offspring of this generation, and a
+    /// reset of its class, gets them. Inherited by children and resets of the class; an edit
+    /// pins what it sets, unpin and clear_pins take them off; a seed or another class starts with none.
+    evo::Pins pins;
 };
 
 /// A starred candidate: slot `slot` of generation `generation`, with the designer's name for it.
@@ -156,8 +162,9 @@ public:
     std::string new_generation(Steer steer = Steer::AsSet);
     /// The options evolve_toward searches with for a budget of `evaluations` or `seconds`
     /// (search::SearchOptions' defaults otherwise): the seed is the session generator's next draw,
-    /// which enter_search takes, so a cancelled search leaves the generator as it was.
-    search::SearchOptions toward_options(size_t evaluations, double seconds) const;
+    /// which enter_search takes, so a cancelled search leaves the generator as it was; the pins
+    /// on screen when the target is of their class.
+    search::SearchOptions toward_options(size_t evaluations, double seconds, fx::EffectClass target_cls) const;
     /// Enters the nine a finished search::search_toward handed back (closest first, apart from
     /// each other) as one new generation, a child of the one on screen labelled "toward `name`",
     /// with the closest selected; its class becomes the session's. One undo step goes back. A
@@ -168,7 +175,9 @@ public:
     std::string evolve_toward(const evo::EffectAsset& target, size_t evaluations, double seconds,
                               const std::string& name, net::ThreadPool* pool = nullptr,
                               const search::SearchProgress& progress = {}, const std::atomic<bool>* cancel = nullptr);
-    /// Nine new random minimal candidates of class cls() and settings(), as a new root.
+    /// Nine new random minimal candidates of class cls() and settings(), as a new root. A reset in
+    /// the class on screen keeps its pins (the nine draw everything else), one in another class
+    /// (reset_as) starts with none; either is one undo step.
     std::string reset();
     /// A reset in class `cls`, which later resets keep, with cls's default settings (as when the
     /// designer picks another class): one undo step gives back the generation and class before.
@@ -200,13 +209,23 @@ public:
     std::string set_settings(const fx::EffectSettings& settings);
     /// The gene fields of `values` (shape, sizes, emission, lifetimes, speed, life curves,
     /// inputs, ...) for the candidates in `slots`, as one edit (`what` names it in the history);
-    /// a changed input set refits their genomes. The other candidates keep theirs.
+    /// a changed input set refits their genomes. The other candidates keep theirs. The rows in
+    /// `pin` (the ones the designer set by hand) become pinned at their values in `values`
+    /// (evo::pin_fields; Generation::pins).
     std::string edit_candidates(std::span<const int> slots, const fx::EffectSettings& values,
-                                const std::string& what = "");
+                                const std::string& what = "", std::span<const fx::SettingField* const> pin = {});
     /// The same with one set of values per slot (`values[k]` for `slots[k]`, the sizes equal),
-    /// so one field edited across several candidates keeps each one's other genes.
+    /// so one field edited across several candidates keeps each one's other genes; pins take
+    /// their values from `values[0]`.
     std::string edit_candidates(std::span<const int> slots, std::span<const fx::EffectSettings> values,
-                                const std::string& what = "");
+                                const std::string& what = "", std::span<const fx::SettingField* const> pin = {});
+    /// Takes the pin off row `key` (with the rest of its emission pattern), as one edit: offspring
+    /// may vary it again. "" also when it was not pinned (then nothing changes).
+    std::string unpin(std::string_view key);
+    /// Takes every pin off, as one edit ("" also when there were none).
+    std::string clear_pins();
+    /// The pins of the generation on screen, in schema order.
+    std::span<const evo::Pin> pins() const { return cur().pins; }
     /// New evolution settings (checked by evo::validate_breed), used by later new_generation.
     std::string set_evolution(const EvolutionSettings& evolution);
 
@@ -269,17 +288,24 @@ public:
 private:
     struct Unset {};
     explicit Session(Unset) {}  ///< no generation yet: only for restored()
-    std::array<evo::EffectAsset, kCandidates> random_candidates();
-    std::array<evo::EffectAsset, kCandidates> breed(std::span<const evo::EffectAsset> parents,
-                                                    bool keep_first, Steer steer = Steer::AsSet,
+    /// Nine of a reset of cls() and settings(), each with `pins`.
+    std::array<evo::EffectAsset, kCandidates> random_candidates(const evo::Pins& pins = {});
+    /// A kept first parent (exactly as picked) and offspring, each with `pins`; `listening` (the
+    /// designer model) chooses among the pool when given.
+    std::array<evo::EffectAsset, kCandidates> breed(std::span<const evo::EffectAsset> parents, bool keep_first,
+                                                    Steer steer, const evo::Pins& pins,
                                                     const evo::Listening* listening = nullptr);
     void push_generation(Generation g);
     /// Runs a step that breeds, resets or describes (evo/ may throw): "" when it returned, else a
     /// sentence naming the failure. Actions call it before changing the state, so they never throw.
     static std::string caught(const std::function<void()>& step);
-    /// `values` holds one entry for every slot, or one per slot.
+    /// `values` holds one entry for every slot, or one per slot; the rows of `pin` are pinned.
     std::string edit(std::span<const int> slots, std::span<const fx::EffectSettings> values, evo::SettingsPart part,
-                     const std::string& what);
+                     const std::string& what, std::span<const fx::SettingField* const> pin = {});
+    /// The generation on screen copied as an Edit node under it, `what` naming the edit.
+    Generation edit_node(const std::string& what) const;
+    /// The generation on screen again as an Edit node with `pins` (unpin, clear_pins).
+    std::string edit_pins(evo::Pins pins, const std::string& what);
     void sync_fixed_settings();  ///< state_.settings' fixed fields from the generation on screen
     void move_to(int index);  ///< current = index, pushing the old one onto undo, clearing redo
     Generation& cur() { return state_.generations[static_cast<size_t>(state_.current)]; }

@@ -7,8 +7,9 @@
 
 namespace neatfx::iec {
 
-search::SearchOptions Session::toward_options(size_t evaluations, double seconds) const {
+search::SearchOptions Session::toward_options(size_t evaluations, double seconds, fx::EffectClass target_cls) const {
     search::SearchOptions o;
+    if (target_cls == cur().candidates[0].effect->cls) o.pins = cur().pins;  // a class of its own: none
     Rng peek = state_.rng;  // enter_search takes this draw
     o.seed = peek.next();
     o.evaluations = evaluations;
@@ -31,6 +32,7 @@ std::string Session::enter_search(const search::SearchResult& result, const std:
         g.candidates[k] = result.candidates[k].asset;
         if (g.candidates[k].effect->cls != g.candidates[0].effect->cls) return "the search's candidates differ in class";
     }
+    if (g.candidates[0].effect->cls == cur().candidates[0].effect->cls) g.pins = cur().pins;
     g.selection = {0};  // the closest, to breed from at once
     state_.rng.next();  // the seed toward_options gave
     push_generation(std::move(g));
@@ -40,7 +42,7 @@ std::string Session::enter_search(const search::SearchResult& result, const std:
 std::string Session::evolve_toward(const evo::EffectAsset& target, size_t evaluations, double seconds,
                                    const std::string& name, net::ThreadPool* pool,
                                    const search::SearchProgress& progress, const std::atomic<bool>* cancel) {
-    const search::SearchOptions o = toward_options(evaluations, seconds);
+    const search::SearchOptions o = toward_options(evaluations, seconds, target.effect->cls);
     if (std::string err = search::validate_search(o); !err.empty()) return "evolve toward: " + err;
     search::SearchResult result;
     // The search may fail (evo/ throws): nothing has changed then, and the message says why.

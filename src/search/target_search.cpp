@@ -142,8 +142,9 @@ void neat_phase(const evo::EffectAsset& target, const SearchOptions& o, double f
     const fx::EffectClass cls = target.effect->cls;
     Selection selection(effect_neat_settings(o.population));
     std::vector<evo::EffectAsset> pop =
-        evo::reset_candidates(cls, target.effect->settings, {}, static_cast<size_t>(o.population), rng);
+        evo::reset_candidates(cls, target.effect->settings, {}, static_cast<size_t>(o.population), rng, false, o.pins);
     evo::BreedSettings breed;
+    breed.pins = o.pins;
     const double half_spread = 0.5 * std::log(o.strength_spread);
     for (bool first = true;; first = false) {
         const std::vector<double> distance = eval.run(pop);
@@ -193,6 +194,7 @@ evo::EffectAsset es_child(const evo::EffectAsset& parent, double sigma, bool gen
             }
     }
     evo::BreedSettings b;
+    b.pins = o.pins;
     b.refine = true;
     b.refine_power = sigma;
     return evo::mutate(parent, b, rng.next());

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "evo/asset.h"
+#include "evo/pins.h"
 #include "net/thread_pool.h"
 
 namespace neatfx::search {
@@ -34,6 +35,7 @@ struct SearchOptions {
     double refine_share = 0.4; ///< of the budget, the last share goes to refinement
     int refine_parents = 3;    ///< the best few refined, each apart from the others
     int refine_children = 8;   ///< lambda, per parent and step
+    evo::Pins pins;            ///< genes every candidate keeps (the designer's, evo/pins.h)
 };
 
 /// "" if `o` can run, else "FIELD: what is wrong" (a budget must be given and be in range).

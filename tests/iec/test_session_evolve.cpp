@@ -70,7 +70,7 @@ TEST(EvolveToward, TheSearchsNineEnterAsOneBranchAndOneUndoGoesBack) {
     const evo::EffectAsset vortex = target("vortex");
     const std::array<evo::EffectAsset, kCandidates> before = s.generation(0).candidates;
     // What the session searches with, run beside it: the nine it enters are exactly these.
-    const search::SearchResult direct = search::search_toward(vortex, s.toward_options(300, 0.0));
+    const search::SearchResult direct = search::search_toward(vortex, s.toward_options(300, 0.0, vortex.effect->cls));
     ASSERT_EQ(s.evolve_toward(vortex, 300, 0.0, "vortex"), "");
     ASSERT_EQ(s.generation_count(), 2);
     ASSERT_EQ(s.current(), 1);
