@@ -43,8 +43,15 @@ std::string write_png(const std::filesystem::path& path, const Image& image) {
     return io::write_file_atomic(path, *bytes);
 }
 
-std::optional<Image> read_image(const std::filesystem::path& path, std::string* error) {
+std::optional<Image> read_image(const std::filesystem::path& path, std::string* error, size_t max_pixels) {
     int w = 0, h = 0, channels = 0;
+    if (max_pixels > 0 && stbi_info(path.string().c_str(), &w, &h, &channels) != 0 &&
+        size_t(w) * size_t(h) > max_pixels) {
+        if (error != nullptr)
+            *error = path.string() + ": " + std::to_string(w) + "x" + std::to_string(h) +
+                     " pixels is more than the " + std::to_string(max_pixels) + " allowed";
+        return std::nullopt;
+    }
     stbi_uc* data = stbi_load(path.string().c_str(), &w, &h, &channels, 4);
     if (data == nullptr) {
         if (error != nullptr) {

@@ -36,7 +36,9 @@ std::optional<std::string> encode_png(const Image& image);
 std::string write_png(const std::filesystem::path& path, const Image& image);
 
 /// Reads a PNG (or any format stb_image knows) as RGBA8; nullopt with *error set on failure.
-std::optional<Image> read_image(const std::filesystem::path& path, std::string* error = nullptr);
+/// With `max_pixels` > 0, an image of more pixels is refused from its header, before decoding.
+std::optional<Image> read_image(const std::filesystem::path& path, std::string* error = nullptr,
+                                size_t max_pixels = 0);
 
 /// Premultiplied-alpha pixels to straight alpha in place: rgb = min(255, rgb * 255 / a); fully
 /// transparent pixels get rgb 0 (bleed_into_transparent fills them afterwards).

@@ -32,14 +32,16 @@ shader    neat net fx
 render    neat net fx evo io shader
 # image and engine exports over render, shader and the core
 export    neat net fx evo io shader render
+# reference clips read into frames, their image descriptor: over the images of render
+clip      neat net fx evo io shader render
 # the evolution session, no GUI: the core and the search
 iec       neat net fx evo io search
 # the editor: all but cli
 app       neat net fx evo io search research capi render shader export iec
 # the neatfx command: all
-cli       neat net fx evo io search research capi render shader export iec app
+cli       neat net fx evo io search research capi render shader export clip iec app
 # benchmarks: all but app, cli
-bench     neat net fx evo io search research capi render shader export iec
+bench     neat net fx evo io search research capi render shader export clip iec
 # examples/: what a game does, through the public C header only
 examples  public
 '
