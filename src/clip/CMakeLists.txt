@@ -3,6 +3,7 @@
 find_package(GIF 5 REQUIRED)
 add_library(neatfx_clip STATIC
   clip.cpp
+  descriptor.cpp
 )
 target_compile_options(neatfx_clip PRIVATE ${NEATFX_WARNINGS})
 target_compile_options(neatfx_clip PRIVATE -ffp-contract=off)
