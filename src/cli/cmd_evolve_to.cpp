@@ -1,7 +1,7 @@
 // `neatfx evolve-to TARGET [--seconds S | --evaluations N] [--seed S] [--json] -o DIR`: the
-// search toward a target effect (search/target_search.h); writes the nine closest candidates
-// that differ from each other, closest first. A bad target or budget writes nothing.
-#include <cctype>
+// search toward a target effect or a reference clip (search/target_search.h, clip/target.h);
+// writes the nine closest candidates that differ from each other, closest first. A bad target
+// or budget writes nothing.
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -14,6 +14,9 @@
 #include "cli/commands.h"
 #include "cli/effect_cli_util.h"
 #include "cli/search_cli_util.h"
+#include "clip/clip.h"
+#include "clip/target.h"
+#include "neat/random.h"
 #include "search/target_search.h"
 
 namespace neatfx::cli {
@@ -22,6 +25,7 @@ namespace {
 
 struct EvolveToOptions {
     std::string target, dir;
+    std::string cls = "generic";  ///< the candidates' class for a clip target
     std::optional<uint64_t> seed;
     std::optional<double> seconds;
     std::optional<size_t> evaluations;
@@ -30,26 +34,12 @@ struct EvolveToOptions {
     search::SearchOptions tuning;  ///< population, strength spread, refinement share
 };
 
-/// "" if `path` names something this command can aim at, else why not. Clips come later.
-std::string target_problem(const std::filesystem::path& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        return path.string() + ": a folder of frames is a reference clip; clips are not supported yet (give a .neatfx effect)";
-    std::string ext = path.extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".gif" || ext == ".png")
-        return path.string() + ": reference clips (" + ext +
-               ") are not supported yet; give a .neatfx effect";
-    return "";
-}
-
 int fail(const std::string& why) {
     std::fprintf(stderr, "neatfx evolve-to: %s\n", why.c_str());
     return 1;
 }
 
 int run_evolve_to(const EvolveToOptions& o) {
-    if (std::string why = target_problem(o.target); !why.empty()) return fail(why);
     search::SearchOptions so = o.tuning;
     so.seed = seed_or_fresh(o.seed);
     so.evaluations = o.evaluations.value_or(0);
@@ -59,15 +49,29 @@ int run_evolve_to(const EvolveToOptions& o) {
     if (std::filesystem::exists(o.dir, ec) && !std::filesystem::is_directory(o.dir, ec))
         return fail(o.dir + ": exists and is not a folder");
     evo::EffectAsset target;
+    std::optional<clip::ClipTarget> clip_target;
+    search::TargetDistance by_clip;
     try {
-        target = io::load_effect(o.target);
+        if (clip::is_clip_path(o.target)) {
+            clip_target = clip::clip_target(clip::read_clip(o.target));
+            // The candidates' class and default settings: a random effect of the class is the
+            // template the search breeds from (only its class and settings are used).
+            Rng rng(so.seed);
+            target.effect = fx::random_effect(*fx::class_from_name(o.cls), rng);
+            by_clip.distance = [&](const fx::CheckedEffect& e) { return clip::clip_distance(*clip_target, e); };
+            by_clip.floor = clip::kNoiseFloor;
+        } else {
+            target = io::load_effect(o.target);
+        }
     } catch (const io::EffectFileError& e) {
+        return fail(e.what());
+    } catch (const clip::ClipError& e) {
         return fail(e.what());
     }
     net::ThreadPool pool(o.threads);
     search::SearchResult r;
     try {
-        r = search::search_toward(target, so, &pool);
+        r = clip_target ? search::search_toward(target, by_clip, so, &pool) : search::search_toward(target, so, &pool);
     } catch (const std::exception& e) {  // a bug in breeding (evo/ says so), never a bad input
         return fail(e.what());
     }
@@ -103,7 +107,12 @@ int run_evolve_to(const EvolveToOptions& o) {
 void register_evolve_to(CLI::App& app) {
     auto o = std::make_shared<EvolveToOptions>();
     auto* cmd = app.add_subcommand("evolve-to", "Search for effects close to a target effect");
-    cmd->add_option("target", o->target, "The effect to evolve toward (.neatfx)")->required();
+    cmd->add_option("target", o->target,
+                    "The effect (.neatfx) or reference clip (.gif, a flipbook .png with its .json, a folder of .png frames)")
+        ->required();
+    cmd->add_option("--class", o->cls, "Class of the candidates for a clip target")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"generic", "beam", "plane", "trail"}));
     auto* sec = cmd->add_option("--seconds", o->seconds, "Time budget in seconds (default 10)");
     cmd->add_option("--evaluations", o->evaluations,
                     "Budget in candidate evaluations: the same seed gives the same result on any machine")

@@ -35,6 +35,12 @@ void check_size(const std::filesystem::path& path, int w, int h, size_t frames) 
                          " are more than the " + std::to_string(kMaxPixels) + " pixels a clip may have");
 }
 
+/// giflib's message for `code` (it has none for some failures, a header cut short among them).
+std::string gif_error(int code) {
+    const char* why = GifErrorString(code);
+    return why ? why : "not a GIF, or cut short";
+}
+
 struct GifCloser {
     void operator()(GifFileType* gif) const {
         int err = 0;
@@ -60,7 +66,7 @@ void draw_gif_image(GifFileType* gif, const ColorMapObject& cmap, int transparen
     }
     for (int y : rows) {
         if (DGifGetLine(gif, line.data(), d.Width) == GIF_ERROR)
-            refuse(path, std::string("truncated or corrupt image data (") + GifErrorString(gif->Error) + ")");
+            refuse(path, "truncated or corrupt image data (" + gif_error(gif->Error) + ")");
         for (int x = 0; x < d.Width; ++x) {
             const int index = line[size_t(x)];
             if (index == transparent || index >= cmap.ColorCount) continue;
@@ -92,33 +98,34 @@ Clip read_clip(const std::filesystem::path& path) {
 Clip read_gif(const std::filesystem::path& path) {
     int err = 0;
     std::unique_ptr<GifFileType, GifCloser> gif(DGifOpenFileName(path.string().c_str(), &err));
-    if (!gif) refuse(path, std::string("cannot read the GIF (") + GifErrorString(err) + ")");
+    if (!gif) refuse(path, "cannot read the GIF (" + gif_error(err) + ")");
     const int w = gif->SWidth, h = gif->SHeight;
     check_size(path, w, h, 1);
     Clip clip;
     render::Image canvas(w, h);
     GraphicsControlBlock gcb{DISPOSAL_UNSPECIFIED, false, 0, NO_TRANSPARENT_COLOR};
+    long delay_cs = 0;  ///< the frames' delays, centiseconds (a writer may spread them unevenly)
     for (;;) {
         GifRecordType type = UNDEFINED_RECORD_TYPE;
         if (DGifGetRecordType(gif.get(), &type) == GIF_ERROR)
-            refuse(path, std::string("corrupt GIF (") + GifErrorString(gif->Error) + ")");
+            refuse(path, "corrupt GIF (" + gif_error(gif->Error) + ")");
         if (type == TERMINATE_RECORD_TYPE) break;
         if (type == EXTENSION_RECORD_TYPE) {
             int code = 0;
             GifByteType* ext = nullptr;
             if (DGifGetExtension(gif.get(), &code, &ext) == GIF_ERROR)
-                refuse(path, std::string("corrupt GIF extension (") + GifErrorString(gif->Error) + ")");
+                refuse(path, "corrupt GIF extension (" + gif_error(gif->Error) + ")");
             if (code == GRAPHICS_EXT_FUNC_CODE && ext != nullptr && ext[0] >= 4)
                 DGifExtensionToGCB(ext[0], ext + 1, &gcb);
             while (ext != nullptr)
                 if (DGifGetExtensionNext(gif.get(), &ext) == GIF_ERROR)
-                    refuse(path, std::string("corrupt GIF extension (") + GifErrorString(gif->Error) + ")");
+                    refuse(path, "corrupt GIF extension (" + gif_error(gif->Error) + ")");
             continue;
         }
         if (type != IMAGE_DESC_RECORD_TYPE) continue;
         check_size(path, w, h, clip.frames.size() + 1);
         if (DGifGetImageDesc(gif.get()) == GIF_ERROR)
-            refuse(path, std::string("corrupt GIF frame (") + GifErrorString(gif->Error) + ")");
+            refuse(path, "corrupt GIF frame (" + gif_error(gif->Error) + ")");
         const GifImageDesc& d = gif->Image;
         if (d.Left < 0 || d.Top < 0 || d.Width < 1 || d.Height < 1 || d.Width > w - d.Left || d.Height > h - d.Top)
             refuse(path, "frame " + std::to_string(clip.frames.size() + 1) + " lies outside the " +
@@ -128,7 +135,7 @@ Clip read_gif(const std::filesystem::path& path) {
         const render::Image before = gcb.DisposalMode == DISPOSE_PREVIOUS ? canvas : render::Image();
         draw_gif_image(gif.get(), *cmap, gcb.TransparentColor, canvas, path);
         clip.frames.push_back(canvas);
-        if (clip.fps == 0.0 && gcb.DelayTime > 0) clip.fps = 100.0 / gcb.DelayTime;
+        delay_cs += gcb.DelayTime > 0 ? gcb.DelayTime : 0;
         if (gcb.DisposalMode == DISPOSE_BACKGROUND) {
             for (int y = d.Top; y < d.Top + d.Height; ++y)
                 std::fill_n(canvas.pixel(d.Left, y), size_t(d.Width) * 4, uint8_t{0});
@@ -138,6 +145,7 @@ Clip read_gif(const std::filesystem::path& path) {
         gcb = GraphicsControlBlock{DISPOSAL_UNSPECIFIED, false, 0, NO_TRANSPARENT_COLOR};
     }
     if (clip.frames.empty()) refuse(path, "the GIF has no frames");
+    if (delay_cs > 0) clip.fps = 100.0 * double(clip.frames.size()) / double(delay_cs);
     return clip;
 }
 

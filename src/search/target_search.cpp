@@ -62,9 +62,11 @@ double fitness_of(double distance, double floor) {
 /// Evaluates batches on the pool within the budget, and keeps the closest seen.
 class Evaluator {
 public:
-    Evaluator(const evo::EffectAsset& target, const SearchOptions& o, net::ThreadPool& pool,
-              const std::atomic<bool>* cancel)
-        : o_(o), pool_(pool), cancel_(cancel), t0_(Clock::now()), want_(evo::describe(target.effect)) {}
+    /// Toward `target`'s behaviour, or by `fitness` when it is given.
+    Evaluator(const evo::EffectAsset& target, const TargetDistance* fitness, const SearchOptions& o,
+              net::ThreadPool& pool, const std::atomic<bool>* cancel)
+        : o_(o), pool_(pool), cancel_(cancel), t0_(Clock::now()), fitness_(fitness),
+          want_(fitness ? evo::Descriptor{} : evo::describe(target.effect)) {}
 
     /// Evaluates `batch` (all of it, or what the budget has left) and returns the distances in
     /// batch order; kInf where not evaluated. The evaluated enter the archive.
@@ -78,7 +80,7 @@ public:
         pool_.run(n, [&](size_t i, size_t) {
             if (cancelled() || (o_.seconds > 0.0 && Clock::now() >= deadline)) return;
             d[i] = evo::describe(batch[i].effect);
-            const double v = evo::descriptor_distance(d[i], want_);
+            const double v = fitness_ ? fitness_->distance(batch[i].effect) : evo::descriptor_distance(d[i], want_);
             distance[i] = std::isfinite(v) && d[i].finite ? v : kInf;
             evaluated[i] = 1;
         });
@@ -111,6 +113,7 @@ private:
     net::ThreadPool& pool_;
     const std::atomic<bool>* cancel_;
     Clock::time_point t0_;
+    const TargetDistance* fitness_;
     evo::Descriptor want_;
     size_t done_ = 0;
     std::vector<Scored> archive_;  ///< the closest, closest first
@@ -259,24 +262,40 @@ double closed_share(double start, double best, double floor) {
     return span > 0.0 ? (start - best) / span : 0.0;
 }
 
-SearchResult search_toward(const evo::EffectAsset& target, const SearchOptions& o, net::ThreadPool* pool,
-                           const SearchProgress& progress, const std::atomic<bool>* cancel) {
+namespace {
+
+/// Both searches: toward `target`'s behaviour, or by `fitness` when it is given.
+SearchResult run_search(const evo::EffectAsset& target, const TargetDistance* fitness, const SearchOptions& o,
+                        net::ThreadPool* pool, const SearchProgress& progress, const std::atomic<bool>* cancel) {
     if (std::string err = validate_search(o); !err.empty()) throw evo::BreedError("search: " + err);
     std::optional<net::ThreadPool> own;
     if (!pool) pool = &own.emplace(1);
     SearchResult out;
-    out.floor = std::max(evo::noise_floor(target.effect), 1e-3);
-    Evaluator eval(target, o, *pool, cancel);
+    const double behaviour_floor = std::max(evo::noise_floor(target.effect), 1e-3);
+    out.floor = fitness ? std::max(fitness->floor, 1e-3) : behaviour_floor;
+    Evaluator eval(target, fitness, o, *pool, cancel);
     Rng rng(o.seed);
     neat_phase(target, o, out.floor, 1.0 - o.refine_share, eval, rng, out, progress);
-    refine_phase(o, out.floor, eval, rng, progress);
-    for (const Scored* s : spread(eval.archive(), kResults, out.floor)) out.candidates.push_back({s->asset, s->distance});
+    refine_phase(o, behaviour_floor, eval, rng, progress);
+    for (const Scored* s : spread(eval.archive(), kResults, behaviour_floor)) out.candidates.push_back({s->asset, s->distance});
     out.best = eval.best();
     if (!std::isfinite(out.start)) out.start = out.best;
     out.evaluations = eval.done();
     out.seconds = eval.seconds();
     out.cancelled = eval.cancelled();
     return out;
+}
+
+}  // namespace
+
+SearchResult search_toward(const evo::EffectAsset& target, const SearchOptions& o, net::ThreadPool* pool,
+                           const SearchProgress& progress, const std::atomic<bool>* cancel) {
+    return run_search(target, nullptr, o, pool, progress, cancel);
+}
+
+SearchResult search_toward(const evo::EffectAsset& like, const TargetDistance& fitness, const SearchOptions& o,
+                           net::ThreadPool* pool, const SearchProgress& progress, const std::atomic<bool>* cancel) {
+    return run_search(like, &fitness, o, pool, progress, cancel);
 }
 
 }  // namespace neatfx::search

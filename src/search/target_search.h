@@ -1,7 +1,8 @@
 // The search toward a known target effect: population-based NEAT over whole effects (genome and
 // settings genes, speciated, fitness from the behaviour distance to the target), then a
 // (1+lambda)-ES with step-size adaptation on the best few, all evaluations on the thread pool.
-// Deterministic for a seed and an evaluation budget (docs/architecture.md, "The search").
+// The target is an effect, or any distance (a reference clip). Deterministic for a seed and an
+// evaluation budget (docs/architecture.md, "The search").
 #pragma once
 
 #include <atomic>
@@ -69,5 +70,19 @@ using SearchProgress = std::function<void(size_t evaluations, double best)>;
 SearchResult search_toward(const evo::EffectAsset& target, const SearchOptions& options,
                            net::ThreadPool* pool = nullptr, const SearchProgress& progress = {},
                            const std::atomic<bool>* cancel = nullptr);
+
+/// A target judged by something other than an effect's behaviour (a reference clip's look).
+struct TargetDistance {
+    /// A candidate's distance to the target; called on the pool's threads at once.
+    std::function<double(const fx::CheckedEffect&)> distance;
+    double floor = 0.0;  ///< the distance that counts as there (fitness is 1/2 at it), > 0
+};
+
+/// The same search with `fitness`'s distance: candidates of `like`'s class and designer-fixed
+/// settings; the nine are spread by behaviour (evo::descriptor_distance) beyond `like`'s noise
+/// floor. The result's distances and floor are `fitness`'s.
+SearchResult search_toward(const evo::EffectAsset& like, const TargetDistance& fitness,
+                           const SearchOptions& options, net::ThreadPool* pool = nullptr,
+                           const SearchProgress& progress = {}, const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace neatfx::search

@@ -1,25 +1,37 @@
 #!/bin/sh
-# neatfx evolve-to: a short run writes the nine and ends with its JSON line; every bad target or
-# budget gets its error and writes nothing. Usage: test_evolve_to.sh NEATFX TARGET SCRATCH_DIR
+# neatfx evolve-to: a short run writes the nine and ends with its JSON line, toward an effect and
+# toward a GIF rendered from it; every bad target (effect or clip) or budget gets its error and
+# writes nothing. Usage: test_evolve_to.sh NEATFX TARGET SCRATCH_DIR
 set -u
 neatfx=$1
 target=$2
 dir=$3
 . "$(dirname "$0")/../expect.sh"   # fail, expect CODE CMD..., contains TEXT
 
+# run TARGET N OUT: a --json run of N evaluations, seed 3, into OUT: nine valid files, and the
+# JSON line last in $last.
+run() {
+    expect 0 "$neatfx" evolve-to "$1" --evaluations "$2" --seed 3 --json -o "$3"
+    last=$(tail -n 1 "$dir/out")
+    for k in 1 2 3 4 5 6 7 8 9; do
+        [ -s "$3/candidate_$k.neatfx" ] || fail "evolve-to $1: candidate_$k.neatfx was not written"
+    done
+    expect 0 "$neatfx" validate "$3"/candidate_*.neatfx
+}
+
 # A short run: nine files, candidate_1 the closest, the JSON line last.
-expect 0 "$neatfx" evolve-to "$target" --evaluations 120 --seed 3 --json -o "$dir/run"
-last=$(tail -n 1 "$dir/out")
-for k in 1 2 3 4 5 6 7 8 9; do
-    [ -s "$dir/run/candidate_$k.neatfx" ] || fail "candidate_$k.neatfx was not written"
-done
-expect 0 "$neatfx" validate "$dir"/run/candidate_*.neatfx
+run "$target" 120 "$dir/run"
 for key in '"target":' '"floor":' '"start":' '"best":' '"closed":' '"evaluations":120' '"seconds":'; do
     case $last in *"$key"*) ;; *) fail "the last line lacks $key: $last" ;; esac
 done
 # The same seed and evaluations give the same files.
 expect 0 "$neatfx" evolve-to "$target" --evaluations 120 --seed 3 --threads 1 -o "$dir/again"
 cmp -s "$dir/run/candidate_1.neatfx" "$dir/again/candidate_1.neatfx" || fail "--seed 3 --evaluations 120 is not deterministic"
+
+# Toward a clip: the target rendered to a GIF by `neatfx render`.
+expect 0 "$neatfx" render "$target" -o "$dir/target.gif" --frames 20 --fps 15 --size 96x96
+run "$dir/target.gif" 30 "$dir/run_clip"
+case $last in *'"evaluations":30'*'"seconds":'*) ;; *) fail "toward a clip: the last line is $last" ;; esac
 
 # Bad targets and budgets: exit 1 with the reason, nothing written.
 printf 'not json' >"$dir/broken.neatfx"
@@ -36,9 +48,12 @@ bad() {  # bad TEXT ARGS...: exit 1, TEXT in the output, no output folder
 bad "$dir/missing.neatfx: cannot open" "$dir/missing.neatfx" --evaluations 20
 bad "$dir/broken.neatfx: file: not valid JSON" "$dir/broken.neatfx" --evaluations 20
 bad "$dir/invalid.neatfx: " "$dir/invalid.neatfx" --evaluations 20
-bad "clips (.gif) are not supported yet" "$dir/clip.gif" --evaluations 20
-bad "clips (.png) are not supported yet" "$dir/sheet.png" --evaluations 20
-bad "a folder of frames is a reference clip; clips are not supported yet" "$dir/frames" --evaluations 20
+bad "$dir/clip.gif: cannot read the GIF" "$dir/clip.gif" --evaluations 20
+bad "$dir/sheet.png: a flipbook sheet needs its sidecar $dir/sheet.json" "$dir/sheet.png" --evaluations 20
+printf '{"grid": {"columns": 2, "rows": 2}, "cell": {"width": 8, "height": 8}, "frames": 9}' >"$dir/sheet.json"
+bad "$dir/sheet.json: frames: 9 do not fit a 2x2 grid" "$dir/sheet.png" --evaluations 20
+bad "$dir/frames: no .png frames in the folder" "$dir/frames" --evaluations 20
+expect 2 "$neatfx" evolve-to "$dir/target.gif" --class nope --evaluations 20 -o "$dir/none"
 bad "evaluations: must be 9..10000000, got 5" "$target" --evaluations 5
 bad "evaluations: must be 9..10000000, got 99999999" "$target" --evaluations 99999999
 bad "seconds: must be in [0.1, 3600], got 100000" "$target" --seconds 100000

@@ -82,7 +82,7 @@ TEST_F(ClipTest, GifFramesComeBackPixelForPixel) {
     ASSERT_EQ(clip.frames.size(), 5u);
     EXPECT_EQ(clip.width(), 24);
     EXPECT_EQ(clip.height(), 12);
-    EXPECT_NEAR(clip.fps, 25.0, 0.5);
+    EXPECT_NEAR(clip.fps, 25.0, 0.01);  // from all the delays
     for (int k = 0; k < 5; ++k)  // pure colours: the palette holds them exactly
         EXPECT_EQ(clip.frames[size_t(k)].rgba, frames[size_t(k)].rgba) << "frame " << k;
 }
@@ -107,6 +107,8 @@ TEST_F(ClipTest, FlipbookCellsInOrderAndOnlyTheSidecarsFrames) {
 
 TEST_F(ClipTest, UnreadableFilesAreNamed) {
     EXPECT_NE(error_of(dir_ / "missing.gif").find("missing.gif: cannot read the GIF"), std::string::npos);
+    write_bytes(dir_ / "short.gif", "GIF89a");  // giflib has no message for this one
+    EXPECT_EQ(error_of(dir_ / "short.gif"), (dir_ / "short.gif").string() + ": cannot read the GIF (not a GIF, or cut short)");
     write_bytes(dir_ / "junk.gif", "GIF89a not really");
     EXPECT_NE(error_of(dir_ / "junk.gif").find("junk.gif: "), std::string::npos);
     EXPECT_NE(error_of(dir_ / "effect.neatfx").find("not a clip"), std::string::npos);

@@ -1,6 +1,6 @@
-// clip/descriptor.h against the GL render: each of the eight benchmark targets rendered headless
-// (EGL) into a GIF and read back as a clip is closer, by the clip descriptor, to its own effect's
-// CPU splat than to any other target's (it prints the distances: the splat's calibration); a
+// clip/descriptor.h and clip/target.h against the GL render: each of the eight benchmark targets
+// rendered headless (EGL) into a GIF and read back is closer, by clip_distance (the search's), to
+// its own effect than to any other target (it prints the distances: the splat's calibration); a
 // static backdrop drops out with the median.
 #include <gtest/gtest.h>
 
@@ -13,6 +13,7 @@
 
 #include "clip/clip.h"
 #include "clip/descriptor.h"
+#include "clip/target.h"
 #include "io/effect_file.h"
 #include "render/gif.h"
 #include "render/gl_context.h"
@@ -83,21 +84,20 @@ TEST(ClipDescriptor, ARenderedClipIsClosestToItsOwnEffect) {
     std::sort(names.begin(), names.end());
     ASSERT_GE(names.size(), 8u);
     for (const auto& n : names) effects.push_back(io::load_effect(n).effect);
-    SplatOptions so;
-    so.frames = kFrames, so.fps = kFps, so.warmup = kWarmup;
-    std::vector<std::vector<double>> splats;
-    for (const auto& e : effects) splats.push_back(describe(splat(e, so)));
     const fs::path gif = fs::temp_directory_path() / "neatfx_clip_descriptor.gif";
     for (size_t i = 0; i < effects.size(); ++i) {
         auto clip = rendered_clip(effects[i], *renderer, gif, &error);
         ASSERT_TRUE(clip) << error;
-        const std::vector<double> target = describe(downsample(*clip));
-        const double own = descriptor_distance(target, splats[i]);
+        const ClipTarget target = clip_target(*clip);  // the search's distance (clip/target.h)
+        EXPECT_EQ(target.splat.frames, kFrames);
+        EXPECT_NEAR(target.splat.fps, kFps, 0.01);
+        const double own = clip_distance(target, effects[i]);
         double nearest_other = 1e300;
         size_t nearest = i;
-        for (size_t j = 0; j < effects.size(); ++j)
-            if (j != i && descriptor_distance(target, splats[j]) < nearest_other)
-                nearest_other = descriptor_distance(target, splats[j]), nearest = j;
+        for (size_t j = 0; j < effects.size(); ++j) {
+            const double d = clip_distance(target, effects[j]);
+            if (j != i && d < nearest_other) nearest_other = d, nearest = j;
+        }
         std::printf("%-40s clip to its splat %.3f, to the nearest other (%s) %.3f\n",
                     fs::path(names[i]).filename().c_str(), own, fs::path(names[nearest]).filename().c_str(), nearest_other);
         EXPECT_LT(own, nearest_other) << names[i] << " is closer to " << names[nearest];

@@ -181,3 +181,22 @@ TEST(TargetSearch, ClosedShareIsTheWayFromStartToFloor) {
     EXPECT_DOUBLE_EQ(search::closed_share(1.0, 0.1, 0.1), 1.0);
     EXPECT_DOUBLE_EQ(search::closed_share(0.1, 0.1, 0.1), 0.0);
 }
+
+TEST(TargetSearch, AnyDistanceCanBeTheFitness) {
+    // A target judged by a distance of its own (as a clip is): how far the particle size is
+    // from 0.3. The result's distances and floor are that distance's, and it gets close.
+    search::TargetDistance fitness;
+    fitness.distance = [](const fx::CheckedEffect& e) { return std::abs(double(e->settings.particle_size) - 0.3); };
+    fitness.floor = 0.01;
+    const evo::EffectAsset like = easy_target(fx::EffectClass::Generic);
+    net::ThreadPool pool(2);
+    const search::SearchResult r = search::search_toward(like, fitness, budget(400), &pool);
+    EXPECT_EQ(r.floor, 0.01);
+    EXPECT_EQ(r.evaluations, 400u);
+    ASSERT_FALSE(r.candidates.empty());
+    for (const auto& c : r.candidates) EXPECT_EQ(c.distance, fitness.distance(c.asset.effect));
+    EXPECT_EQ(r.best, r.candidates.front().distance);
+    EXPECT_LT(r.best, r.start);
+    EXPECT_EQ(r.candidates.front().asset.effect->cls, fx::EffectClass::Generic);
+    expect_same(r, search::search_toward(like, fitness, budget(400), &pool));
+}
