@@ -210,5 +210,19 @@ TEST(RenderLook, StoredVersionOneFilesLookAsTheyDidBeforeTheMigration) {
     EXPECT_GE(files, 5);
 }
 
+// A file of format 2 whose network reads T (tests/io/data/v2/generic_time.neatfx) loads with the
+// time "since start" and runs as it did: the goldens v2_generic_time_*.png were rendered by the
+// build before time looped (issue 19), at a fixed camera so the framing is not compared, at 2 s
+// and at 20 s, where the seconds since the start have moved its colour.
+TEST(RenderLook, AStoredVersionTwoFileThatReadsTimeRunsAsItDidBeforeTimeLooped) {
+    NEATFX_REQUIRE_GL();
+    const std::filesystem::path file = std::filesystem::path(NEATFX_SOURCE_DIR) / "tests/io/data/v2/generic_time.neatfx";
+    const evo::EffectAsset asset = io::load_effect(file);
+    FrameOptions o = small_frame();
+    o.camera = CameraPose{30.0f, 20.0f, 6.0f};
+    for (const double t : {2.0, 20.0})
+        expect_matches_golden(render_at(asset.effect, o, t), "v2_generic_time_" + std::to_string(int(t)), 8, 0.05);
+}
+
 }  // namespace
 }  // namespace neatfx::render::test
