@@ -2,6 +2,8 @@
 #include "fx/layout.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include "neat/markings.h"
 
@@ -18,7 +20,9 @@ constexpr std::array<PortInfo, kInputCount> kInputs = {{
     {"Dt", "Distance to target", "units", "How far the beam point is from the beam's target."},
     {"Age", "Age", "0..1", "How far through its life the particle is: 0 at birth, 1 at death."},
     {"Rnd", "Random", "-1..1", "A number fixed at birth, different for every particle."},
-    {"T", "Time", "s", "Seconds since the effect started."},
+    {"T", "Time", "-1..1",
+     "Where the effect is in its loop, going smoothly round once every loop period (or the "
+     "seconds since the effect started)."},
 }};
 
 constexpr std::array<PortInfo, kOutputCount> kOutputs = {{
@@ -94,6 +98,14 @@ NetworkLayout network_layout(EffectClass cls, const EffectSettings& s) {
     if (s.output_size) l.outputs.push_back(Output::Size);
     if (s.output_alpha) l.outputs.push_back(Output::A);
     return l;
+}
+
+float time_input(const EffectSettings& s, double seconds) {
+    if (s.time_mode == TimeMode::SinceStart) return static_cast<float>(seconds);
+    const double period = s.loop_period;
+    if (!(period > 0.0)) return 0.0f;  // never in a checked effect (0.5 s at least)
+    const double phase = seconds - period * std::floor(seconds / period);  // [0, period)
+    return static_cast<float>(std::sin(2.0 * std::numbers::pi * phase / period));
 }
 
 std::string check_layout(const neat::Genome& genome, const NetworkLayout& layout) {

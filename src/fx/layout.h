@@ -62,6 +62,13 @@ struct NetworkLayout {
 /// The cylinder frame has Vr Va Vt for Vx Vy Vz (plane: Vr Vt), the sphere frame Vs Va Vt.
 NetworkLayout network_layout(EffectClass cls, const EffectSettings& s);
 
+/// The network's input T at `seconds` since the system started: with TimeMode::Loop
+/// sin(2*pi * (seconds mod P) / P) for P = loop_period, a phase in [-1, 1] that repeats every P
+/// seconds and is smooth across the seam; with TimeMode::SinceStart the seconds themselves. The
+/// one definition: the System feeds it, and the shader generator (shader/effect_code.cpp) writes
+/// the same formula for the GPU and the engines (docs/architecture.md, "Time").
+float time_input(const EffectSettings& s, double seconds);
+
 /// Empty if `genome` fits `layout` (its input, bias and output nodes are the layout's, in
 /// order), else what does not ("genome: 5 inputs, the beam layout needs 4 (Px Py Pz Dt)").
 std::string check_layout(const neat::Genome& genome, const NetworkLayout& layout);

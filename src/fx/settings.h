@@ -32,11 +32,17 @@ enum class BeamCurve : uint8_t { Bezier, Spline, Polyline };
 /// along and around an axis (vertical; a beam's runs to its target); or out from the centre.
 enum class VelocityFrame : uint8_t { Cartesian, Cylinder, Sphere };
 
+/// What the network's time input T is (fx/layout.h, time_input): a loop phase that repeats every
+/// loop_period seconds, so the effect never drifts and a game can loop it (new effects), or the
+/// seconds since the system started, unbounded (files of format 2 and older).
+enum class TimeMode : uint8_t { Loop, SinceStart };
+
 inline constexpr int kEffectClassCount = 4;
 inline constexpr int kShapeCount = 8;
 inline constexpr int kBlendModeCount = 2;
 inline constexpr int kBeamCurveCount = 3;
 inline constexpr int kVelocityFrameCount = 3;
+inline constexpr int kTimeModeCount = 2;
 
 /// Plain data; the ranges and defaults live in the schema (fx/settings_schema.h). Value-initialised
 /// it is NOT a valid effect: start from default_settings(cls).
@@ -87,7 +93,9 @@ struct EffectSettings {
     // --- extra network inputs / outputs beyond the paper (fx/layout.h) ---
     bool input_age = false;     ///< input "Age": age / time to live, 0..1
     bool input_random = false;  ///< input "Rnd": a per-particle constant uniform in [-1, 1]
-    bool input_time = false;    ///< input "T": seconds since the system started
+    bool input_time = false;    ///< input "T": the time (time_input in fx/layout.h)
+    TimeMode time_mode = TimeMode::Loop;  ///< what T is: a loop phase, or seconds since the start
+    float loop_period = 0;      ///< seconds after which T repeats (TimeMode::Loop)
     bool output_size = false;   ///< output "Size": size = particle_size * (1 + f(o)), 0..2x
     bool output_alpha = false;  ///< output "A": alpha = (1 + f(o)) / 2 (else alpha is 1)
     bool output_rise = false;   ///< plane output "Vy": each corner's own rise on top of rise_speed

@@ -20,6 +20,7 @@ constexpr std::array<std::string_view, kShapeCount> kShapeNames = {
 constexpr std::array<std::string_view, kBlendModeCount> kBlendNames = {"additive", "alpha"};
 constexpr std::array<std::string_view, kBeamCurveCount> kBeamCurveNames = {"bezier", "spline", "polyline"};
 constexpr std::array<std::string_view, kVelocityFrameCount> kFrameNames = {"cartesian", "cylinder", "sphere"};
+constexpr std::array<std::string_view, kTimeModeCount> kTimeModeNames = {"loop", "since_start"};
 
 constexpr uint8_t kEmitters = class_bit(EffectClass::Generic) | class_bit(EffectClass::Plane) |
                               class_bit(EffectClass::Trail);
@@ -34,6 +35,8 @@ int get_blend(const S& s) { return static_cast<int>(s.blend); }
 void set_blend(S& s, int v) { s.blend = static_cast<BlendMode>(v); }
 int get_frame(const S& s) { return static_cast<int>(s.velocity_frame); }
 void set_frame(S& s, int v) { s.velocity_frame = static_cast<VelocityFrame>(v); }
+int get_time_mode(const S& s) { return static_cast<int>(s.time_mode); }
+void set_time_mode(S& s, int v) { s.time_mode = static_cast<TimeMode>(v); }
 int get_beam_curve(const S& s) { return static_cast<int>(s.beam_curve); }
 void set_beam_curve(S& s, int v) { s.beam_curve = static_cast<BeamCurve>(v); }
 
@@ -237,7 +240,17 @@ const std::vector<SettingField>& schema_table() {
         flag("input_random", &S::input_random, G::Network, kAllClasses, "Input: random",
              "The network also sees a random number fixed per particle.", random_gene),
         flag("input_time", &S::input_time, G::Network, kAllClasses, "Input: time",
-             "The network also sees the seconds since the effect started.", time_gene),
+             "The network also sees the time: a phase that repeats every loop period (or the "
+             "seconds since the effect started, when the time runs since the start).", time_gene),
+        choice("time_mode", get_time_mode, set_time_mode, kTimeModeNames, 0, G::Network, "Time",
+               "loop: the time the network sees repeats every loop period, so the effect never "
+               "drifts and a game can loop it; since start: it counts the seconds since the effect "
+               "started, so the effect keeps changing (files made before time looped)."),
+        number("loop_period", &S::loop_period, "s", 0.5, 60, all(4), G::Network, kAllClasses, 0.02,
+               "%.2f s", "Loop period",
+               "Seconds after which the time the network sees comes round again: the length of "
+               "the effect's loop (with the time input on and the time looping).",
+               gene(1, 8, 0.2, 0.08, true)),
         flag("output_size", &S::output_size, G::Network, kAllClasses, "Output: size",
              "The network also sets each particle's size."),
         flag("output_alpha", &S::output_alpha, G::Network, kAllClasses, "Output: opacity",

@@ -71,7 +71,7 @@ void System::update_chunk(size_t chunk, size_t thread) {
             case Input::Rnd: in[ni++] = col(Rnd) + e0; break;
             case Input::T: {
                 float* t = sc.cols[2].data();
-                std::fill(t, t + n, static_cast<float>(time_));
+                std::fill(t, t + n, time_input(effect_.settings, time_));
                 in[ni++] = t;
                 break;
             }

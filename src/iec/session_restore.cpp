@@ -86,6 +86,10 @@ std::string Session::restore(SessionState st) {
                 return w + ": the same candidate as " + at("favourites", e);
     }
     state_ = std::move(st);
+    // The next reset's designer-fixed settings are those of the generation on screen, as after
+    // every move; a session from before a setting existed (the time mode of format-2 effects)
+    // gets the value its candidates migrated to.
+    sync_fixed_settings();
     changed();
     mark_saved();
     return "";

@@ -281,11 +281,19 @@ void migrate_1_to_2(json& j, std::optional<uint64_t> salt) {
     *genome_it = genome_to_json(g);
 }
 
+/// Version 2 -> 3: the network's time input T became a loop phase (fx::time_input); an older
+/// effect keeps the seconds since its start, so it runs as it did.
+void migrate_2_to_3(json& j, std::optional<uint64_t>) {
+    j["format"]["version"] = 3;
+    if (const auto settings = j.find("settings"); settings != j.end() && settings->is_object())
+        (*settings)["time_mode"] = "since_start";
+}
+
 /// Migrations, the one place older files are brought up to date: kMigrations[v - 1] turns a
 /// version-v object into a version v + 1 object (and sets format.version). When the format
 /// changes: bump kEffectFormatVersion, append a migration, store a file under tests/io/data/v<N>/.
 using Migration = void (*)(json&, std::optional<uint64_t> salt);
-const std::array<Migration, kEffectFormatVersion - 1> kMigrations = {migrate_1_to_2};
+const std::array<Migration, kEffectFormatVersion - 1> kMigrations = {migrate_1_to_2, migrate_2_to_3};
 
 /// The format version the object declares; refuses a wrong name and a newer version.
 int format_version(const json& j) {

@@ -24,7 +24,7 @@ struct EffectFileError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-inline constexpr int kEffectFormatVersion = 2;            ///< bump with a migration when the format changes
+inline constexpr int kEffectFormatVersion = 3;            ///< bump with a migration when the format changes
 inline constexpr size_t kMaxEffectFileBytes = 16u << 20;  ///< bytes; larger files are refused before reading
 
 /// The JSON object for `asset` (format version kEffectFormatVersion).

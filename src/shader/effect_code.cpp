@@ -125,6 +125,24 @@ void write_spawn(Writer& w, Settings& s, const fx::Effect& effect, const std::st
     }
 }
 
+namespace {
+
+/// Writes the network's input T from `time` (seconds since the effect started) as fx::time_input
+/// defines it, and returns the expression to feed: a new float `time_in`, the loop phase, or
+/// `time` itself when the effect's time runs since the start.
+std::string write_time_input(Writer& w, Settings& s, const fx::Effect& effect) {
+    if (effect.settings.time_mode == fx::TimeMode::SinceStart) return "time";
+    // fx::time_input: sin(2 pi (time mod P) / P), the mod written with floor (GLSL and Godot's
+    // mod and HLSL's fmod differ for negative numbers; time is never negative).
+    const std::string period = s.get("loop_period");
+    w.line("// input T: the loop phase, sin(2 pi (time mod P) / P) for the loop period P (fx::time_input)");
+    w.line("float loop_time = time - " + period + " * floor(time / " + period + ");");
+    w.line("float time_in = sin(" + literal(6.2831853f, "2 pi") + " * loop_time / " + period + ");");
+    return "time_in";
+}
+
+}  // namespace
+
 void write_update(Writer& w, Settings& s, const fx::Effect& effect, const net::Program& program) {
     const fx::NetworkLayout layout = fx::effect_layout(effect);
     const std::string v3 = w.vec(3), v4 = w.vec(4);
@@ -143,7 +161,7 @@ void write_update(Writer& w, Settings& s, const fx::Effect& effect, const net::P
                 break;
             case Input::Age: inputs.push_back("age / ttl"); break;
             case Input::Rnd: inputs.push_back("rnd"); break;
-            case Input::T: inputs.push_back("time"); break;
+            case Input::T: inputs.push_back(write_time_input(w, s, effect)); break;
         }
     }
     w.line("// the network: " + std::to_string(program.nodes.size()) + " computed nodes, " +

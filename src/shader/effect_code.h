@@ -49,7 +49,8 @@ void write_hash(Writer& w, const std::string& state);
 void write_spawn(Writer& w, Settings& s, const fx::Effect& effect, const std::string& state);
 
 /// Writes one particle's step. Reads `vec3 p` (system space, units; updated in place), `float
-/// age`, `ttl` (seconds), `rnd`, `time` (seconds since the effect started) and `dt` (seconds);
+/// age`, `ttl` (seconds), `rnd`, `time` (seconds since the effect started; the network's T is
+/// write_time_input of it) and `dt` (seconds);
 /// declares `vec3 v` (velocity, units/s before S), `vec4 colour` (rgb 0..1, alpha) and `float
 /// size` (units). Ages are the caller's: they advance after this step.
 void write_update(Writer& w, Settings& s, const fx::Effect& effect, const net::Program& program);

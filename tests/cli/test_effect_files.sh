@@ -40,7 +40,7 @@ printf '{"format": {"name": "neatfx.effect", "version": 99}}' >"$dir/newer.neatf
 head -c 100 "$dir/generic.neatfx" >"$dir/truncated.neatfx"
 expect 1 "$neatfx" validate "$dir/generic.neatfx" "$dir/newer.neatfx" "$dir/truncated.neatfx" "$dir/none.neatfx"
 contains "$dir/generic.neatfx: ok"
-contains "$dir/newer.neatfx: format.version: file is format version 99; this build reads up to 2"
+contains "$dir/newer.neatfx: format.version: file is format version 99; this build reads up to 3"
 contains "$dir/truncated.neatfx: file: not valid JSON"
 contains "$dir/none.neatfx: cannot open"
 

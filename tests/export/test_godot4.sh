@@ -47,6 +47,15 @@ for a in tanh sine step gaussian; do
   export4 "$WORK/g_$a.neatfx" "g_$a"
   export4 "$WORK/m2_$a.neatfx" "m2_$a"
 done
+# The time input T: a loop phase (format 3) and the seconds since the start (a format-2 file).
+for f in "$SHADERS"/../io/data/v3/generic_time_loop.neatfx "$SHADERS"/../io/data/v2/generic_time.neatfx; do
+  name=$(basename "$f" .neatfx)
+  export4 "$f" "$name"
+  [ -s "$WORK/$name/effect.gd" ] || fail "$name reads T, but its export has no effect.gd"
+done
+grep -q 'sin(6.2831855 \* loop_time / nfx_loop_period)' "$WORK/generic_time_loop/nfx_particles.gdshader" ||
+  fail "the looping effect's shader does not make T the loop phase"
+if grep -q loop_time "$WORK/generic_time/nfx_particles.gdshader"; then fail "the since-start effect's T loops"; fi
 # Offspring of a strong step: new inputs (T among them: effect.gd), hidden nodes, other settings.
 "$NEATFX" random --class generic --seed 3 --activation gaussian -o "$WORK/r.neatfx" >/dev/null || fail "neatfx random"
 "$NEATFX" offspring "$WORK/r.neatfx" --count 9 --seed 5 --strength 4 -o "$WORK/off" >/dev/null || fail "neatfx offspring"

@@ -7,6 +7,7 @@ add_executable(test_fx
   test_plane.cpp
   test_trail.cpp
   test_step.cpp
+  test_time.cpp
 )
 target_compile_options(test_fx PRIVATE ${NEATFX_WARNINGS})
 target_include_directories(test_fx PRIVATE ${PROJECT_SOURCE_DIR})

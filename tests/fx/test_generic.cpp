@@ -108,7 +108,8 @@ TEST(Generic, OptionInputsAreAgeFractionRandomConstantAndTime) {
     System sys(e, 3);
     for (int i = 0; i < 30; ++i) sys.step_fixed();
     const Snapshot before(sys);
-    const float t = static_cast<float>(sys.time());
+    const float t = time_input(s, sys.time());  // the loop phase (tests/fx/test_time.cpp)
+    ASSERT_GT(std::abs(t - static_cast<float>(sys.time())), 0.1f);  // not the seconds
     sys.step_fixed();
     const ElementView v = sys.elements();
     for (size_t i = 0; i < sys.count(); ++i) {

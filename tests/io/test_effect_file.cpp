@@ -248,7 +248,7 @@ TEST(EffectFile, RejectsANewerVersionNamingBothVersions) {
     json j = effect_to_json(sample_effect(fx::EffectClass::Generic, 11));
     j["format"]["version"] = kEffectFormatVersion + 1;
     j["shiny_new_field"] = 1;  // the version is refused before fields are looked at
-    EXPECT_ERROR_HAS(json_error(j), "format.version: file is format version 3; this build reads up to 2");
+    EXPECT_ERROR_HAS(json_error(j), "format.version: file is format version 4; this build reads up to 3");
 }
 
 TEST(EffectFile, RejectsAGigabyteFileBySizeWithoutReadingIt) {
@@ -319,6 +319,44 @@ TEST(EffectFile, LoadsEveryOlderVersion) {
         }
         EXPECT_GE(files, 1) << "no stored file of version " << v;
     }
+}
+
+// Format 3 made the network's time T a loop phase (fx::time_input). Files of format 2 and older
+// migrate to "since start", so an effect that reads T keeps running as it did
+// (tests/render checks tests/io/data/v2/generic_time.neatfx against frames of the build before);
+// new effects loop, and both modes and the period are kept by a save.
+TEST(EffectFile, FilesBeforeTimeLoopedKeepTheSecondsSinceTheStart) {
+    const fs::path data = fs::path(NEATFX_SOURCE_DIR) / "tests/io/data";
+    int old_files = 0;
+    for (const char* v : {"v1", "v2"}) {
+        for (const auto& entry : fs::directory_iterator(data / v)) {
+            if (entry.path().extension() != ".neatfx") continue;
+            ++old_files;
+            EXPECT_EQ(load_effect(entry.path()).effect->settings.time_mode, fx::TimeMode::SinceStart) << entry.path();
+        }
+    }
+    EXPECT_GE(old_files, 10);
+    const evo::EffectAsset timed = load_effect(data / "v2/generic_time.neatfx");
+    EXPECT_TRUE(timed.effect->settings.input_time);
+    EXPECT_EQ(effect_to_json(timed)["settings"]["time_mode"], "since_start");
+    EXPECT_EQ(effect_from_json(effect_to_json(timed)).effect->settings.time_mode, fx::TimeMode::SinceStart);
+
+    const evo::EffectAsset looping = load_effect(data / "v3/generic_time_loop.neatfx");
+    EXPECT_EQ(looping.effect->settings.time_mode, fx::TimeMode::Loop);
+    EXPECT_EQ(looping.effect->settings.loop_period, 3.0f);
+    const json j = effect_to_json(looping);
+    EXPECT_EQ(j["format"]["version"], 3);
+    EXPECT_EQ(j["settings"]["time_mode"], "loop");
+    EXPECT_EQ(j["settings"]["loop_period"], 3.0);
+
+    const evo::EffectAsset fresh = sample_effect(fx::EffectClass::Generic, 19);
+    EXPECT_EQ(fresh.effect->settings.time_mode, fx::TimeMode::Loop);
+    json bad = effect_to_json(fresh);
+    bad["settings"]["time_mode"] = "forever";
+    EXPECT_ERROR_HAS(json_error(bad), "settings.time_mode: unknown time_mode \"forever\" (loop, since_start)");
+    bad["settings"]["time_mode"] = "loop";
+    bad["settings"]["loop_period"] = 0.0;
+    EXPECT_ERROR_HAS(json_error(bad), "settings.loop_period: 0 is out of range");
 }
 
 TEST(EffectFile, AtomicSaveLeavesTheOldFileIntactWhenTheWriteFails) {
