@@ -84,7 +84,9 @@ TEST(Session, NewGenerationGivesNineValidOffspringOfTheSelectedParent) {
         EXPECT_EQ(fx::check_effect(c.effect.get()), "") << k;
         EXPECT_FALSE(neat::has_cycle(c.effect->genome));
         EXPECT_EQ(c.effect->cls, parent.effect->cls);
-        EXPECT_EQ(c.lineage.parents, std::vector<std::string>{parent.lineage.id});
+        // A mutant's one parent, or a reset immigrant's two (the parent and a fresh candidate).
+        EXPECT_LE(c.lineage.parents.size(), 2u);
+        EXPECT_EQ(std::count(c.lineage.parents.begin(), c.lineage.parents.end(), parent.lineage.id), 1);
         EXPECT_EQ(c.lineage.generation, 1u);
         EXPECT_NE(c.effect, parent.effect) << k;
     }
