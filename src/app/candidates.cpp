@@ -11,26 +11,10 @@
 #include "app/words.h"
 #include "evo/descriptor.h"
 #include "io/effect_file.h"
+#include "render/framing.h"
 #include "render/offscreen.h"
 
 namespace neatfx::app {
-
-render::OrbitCamera shared_framing(std::span<const render::OrbitCamera> cameras) {
-    render::OrbitCamera out;
-    if (cameras.empty()) return out;
-    out = cameras[0];
-    glm::vec3 centre(0.0f);
-    for (const auto& c : cameras) centre += c.target;
-    centre /= static_cast<float>(cameras.size());
-    // An effect whose centre is off the shared one by r needs about r / tan(fov / 2) more room.
-    const float spread = 1.0f / std::tan(glm::radians(out.fov_deg) * 0.5f);
-    float distance = 0.0f;
-    for (const auto& c : cameras) distance = std::max(distance, c.distance + glm::length(c.target - centre) * spread);
-    out.target = centre;
-    out.distance = distance;
-    out.far_plane = std::max(out.far_plane, distance * 4.0f);
-    return out;
-}
 
 float fitted_grid_spacing(float distance) {
     const float want = std::max(distance, 1e-3f) / 6.0f;
@@ -59,8 +43,8 @@ int Candidates::sync(const iec::Session& session) {
             v.system.emplace(effect, kCandidateSeed);
             const uint64_t warm = render::steps_for_time(kWarmupSeconds);
             while (v.system->steps() < warm) v.system->step_fixed();
-            v.own = render::auto_frame(effect, kCandidateSeed, kFov, kCellAspect);
-            v.camera = v.own;
+            v.own = render::effect_bounds(effect, kCandidateSeed);
+            v.framed = v.own;
             v.look = look_words(evo::describe(effect), effect->cls);
         } catch (const std::exception& e) {
             v.system.reset();
@@ -72,10 +56,10 @@ int Candidates::sync(const iec::Session& session) {
 }
 
 void Candidates::apply_framing(bool shared) {
-    std::vector<render::OrbitCamera> own;
+    std::vector<render::Bounds> own;
     for (const auto& v : views_) own.push_back(v.own);
-    const render::OrbitCamera one = shared_framing(own);
-    for (auto& v : views_) v.camera = shared ? one : v.own;
+    const render::Bounds nine = render::bounds_union(own);
+    for (auto& v : views_) v.framed = shared ? nine : v.own;
 }
 
 void Candidates::step(double dt) {
@@ -108,6 +92,7 @@ unsigned Candidates::render(int slot, int width, int height, const glm::vec4& ba
     target.bind();
     renderer.clear(background);
     if (v.system) {
+        if (camera == nullptr) v.camera = render::frame_bounds(v.framed, kFov, float(target.width()) / float(std::max(target.height(), 1)));
         const render::OrbitCamera& cam = camera != nullptr ? *camera : v.camera;
         render::RenderStyle st = style;
         if (st.grid_spacing <= 0.0f) st.grid_spacing = fitted_grid_spacing(cam.distance);

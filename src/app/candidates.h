@@ -1,13 +1,13 @@
 // The nine live candidates on screen: for each slot of the session's current generation a
-// running fx::System, its framing and the texture it is rendered into. The framing is a pure
-// function of the effect (render::auto_frame of it and kCandidateSeed), or with one camera for
-// all nine of the generation's nine, so a generation looks the same after undo, redo and a
-// visit from the history. Rebuilt only for the slots whose effect changed, all nine stepped
-// together every frame through fx::step_systems on one ThreadPool.
+// running fx::System, the box it fills over its life (render::effect_bounds with kCandidateSeed)
+// and the texture it is rendered into. A cell's camera frames its box (or, with one camera for
+// all nine, the box of the nine) for the cell's own shape, so a generation looks the same after
+// undo, redo and a visit from the history, and the zoom view shows the same framing larger.
+// Rebuilt only for the slots whose effect changed, all nine stepped together every frame
+// through fx::step_systems on one ThreadPool.
 #pragma once
 
 #include <array>
-#include <span>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,16 +20,13 @@
 #include "iec/session.h"
 #include "net/thread_pool.h"
 #include "render/camera.h"
+#include "render/framing.h"
 #include "render/renderer.h"
 
 namespace neatfx::app {
 
 /// Field of view of every candidate camera, degrees.
 inline constexpr float kFov = 45.0f;
-
-/// One camera that shows every one of `cameras` (all with the same fov, yaw and pitch): their
-/// centres' mean, far enough back for the farthest.
-render::OrbitCamera shared_framing(std::span<const render::OrbitCamera> cameras);
 
 /// Units between floor-grid lines for a camera at `distance`: 1, 2 or 5 times a power of ten,
 /// about a sixth of the distance.
@@ -39,16 +36,15 @@ float fitted_grid_spacing(float distance);
 inline constexpr uint64_t kCandidateSeed = 1;
 /// Simulated seconds a rebuilt candidate is run ahead, so it appears already flowing.
 inline constexpr double kWarmupSeconds = 1.0;
-/// Width / height the auto-framing plans for (a grid cell is about this shape).
-inline constexpr float kCellAspect = 1.5f;
 
 struct CandidateView {
     std::optional<fx::System> system;  ///< empty when the effect cannot run (error says why)
     std::string error;
     std::string key;                   ///< the effect's JSON text: rebuilt when it changes
     std::string look;                  ///< its look in words (words.h, look_words): the caption
-    render::OrbitCamera own;           ///< the effect's own auto-framed pose
-    render::OrbitCamera camera;        ///< what the cell is drawn with (own, or the shared one)
+    render::Bounds own;                ///< the box the effect fills over its life
+    render::Bounds framed;             ///< the box the cell frames (own, or the nine's)
+    render::OrbitCamera camera;        ///< what the cell was last drawn with: `framed` for its shape
     GlTarget target;                   ///< its cell's texture
 };
 
@@ -59,7 +55,7 @@ public:
     /// Rebuilds the slots whose effect differs from `session`'s current candidates (the nine in
     /// parallel on the pool: construct, warm up, auto-frame). Returns how many were rebuilt.
     int sync(const iec::Session& session);
-    /// Every cell's camera: its own framing, or one camera that frames all nine alike.
+    /// What every cell frames: its own box, or the box of all nine, so they are framed alike.
     void apply_framing(bool shared);
     /// Steps every live system by `dt` seconds of frame time (one step_systems call).
     void step(double dt);
@@ -68,7 +64,7 @@ public:
     /// Every system back to time 0 (same seed).
     void restart();
     /// Renders slot `slot` into its texture at `width` x `height` pixels over `background`;
-    /// returns the texture name (0 if none). The camera passed overrides the slot's own.
+    /// returns the texture name (0 if none). The camera passed overrides the slot's framing.
     unsigned render(int slot, int width, int height, const glm::vec4& background,
                     const render::RenderStyle& style, render::Renderer& renderer, GlTarget* into = nullptr,
                     const render::OrbitCamera* camera = nullptr);

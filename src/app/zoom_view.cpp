@@ -14,7 +14,7 @@
 #include "app/style.h"
 #include "app/words.h"
 #include "neat/activation.h"
-#include "render/offscreen.h"
+#include "render/framing.h"
 
 namespace neatfx::app {
 
@@ -174,12 +174,12 @@ void DrawNetwork(const fx::CheckedEffect& effect, const GraphLayout& g, float w,
     }
 }
 
-render::OrbitCamera ZoomView::home(const iec::Session& session, const Candidates& candidates, int slot, float aspect) {
+render::OrbitCamera ZoomView::home(const Candidates& candidates, int slot, float aspect) {
     const std::string& key = candidates[slot].key;
     if (home_.key != key || std::abs(home_.aspect - aspect) > 1e-3f) {
         home_.key = key;
         home_.aspect = aspect;
-        home_.camera = render::auto_frame(session.candidate(slot).effect, kCandidateSeed, kFov, std::clamp(aspect, 0.2f, 5.0f));
+        home_.camera = render::frame_bounds(candidates[slot].own, kFov, std::clamp(aspect, 0.2f, 5.0f));
     }
     return home_.camera;
 }
@@ -221,7 +221,7 @@ void ZoomView::Draw(const iec::Session& session, const View& view, Stage& stage,
     probe.rect("effect_view", {e0.x, e0.y, effect_w, avail.y});
     const float aspect = effect_w / std::max(avail.y, 1.0f);
     if (reframe_ || reset_view) {
-        camera_ = home(session, stage.candidates, slot, aspect);
+        camera_ = home(stage.candidates, slot, aspect);
         reframe_ = false;
     }
     ImGui::InvisibleButton("##effect", ImVec2(std::max(effect_w, 1.0f), std::max(avail.y, 1.0f)));
@@ -234,7 +234,8 @@ void ZoomView::Draw(const iec::Session& session, const View& view, Stage& stage,
     if (ImGui::IsItemHovered() && ImGui::GetIO().MouseWheel != 0.0f) {
         cam.distance = std::clamp(cam.distance * std::pow(0.88f, ImGui::GetIO().MouseWheel), 0.2f, 500.0f);
     }
-    if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) cam = home(session, stage.candidates, slot, aspect);
+    if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) cam = home(stage.candidates, slot, aspect);
+    probe.value("zoom_camera", {cam.yaw_deg, cam.pitch_deg, cam.distance, cam.target.x, cam.target.y, cam.target.z});
     const unsigned tex = stage.candidates.render(slot, static_cast<int>(effect_w), static_cast<int>(avail.y), view.prefs->background,
                                                  view.style, stage.renderer, &target_, &cam);
     ImDrawList* dl = ImGui::GetWindowDrawList();

@@ -27,9 +27,10 @@ public:
     void release() { target_ = GlTarget(); }
 
 private:
-    /// The "reset view" pose of `slot`: its own framing for a view of `aspect` (width / height),
-    /// so the effect fills the view (cached by the candidate's key and the aspect).
-    render::OrbitCamera home(const iec::Session& session, const Candidates& candidates, int slot, float aspect);
+    /// The "reset view" pose of `slot`: the box the effect fills over its life (its cell's own
+    /// framing) for a view of `aspect` (width / height), so the whole effect fills the view as
+    /// it fills its cell (cached by the candidate's key and the aspect).
+    render::OrbitCamera home(const Candidates& candidates, int slot, float aspect);
 
     render::OrbitCamera camera_;  ///< orbited and zoomed by the mouse
     bool reframe_ = true;

@@ -28,47 +28,6 @@ struct Mover {  // one element with its motion and life
     float visibility;  ///< alpha x size / particle size, clamped to 0..1
 };
 
-/// The effect thinned so its run holds at most `cap` live elements (rates and caps scaled alike);
-/// `scale` gets the full effect's elements per element of the thinned run.
-fx::CheckedEffect thinned(const fx::CheckedEffect& effect, uint32_t cap, double* scale) {
-    *scale = 1.0;
-    fx::Effect e = effect.edit();
-    fx::EffectSettings& s = e.settings;
-    switch (e.cls) {
-        case fx::EffectClass::Beam: {
-            const uint32_t beams = std::max<uint32_t>(1, cap / std::max<uint32_t>(1, s.control_points));
-            *scale = static_cast<double>(s.beams_per_system) / std::min(s.beams_per_system, beams);
-            s.beams_per_system = std::min(s.beams_per_system, beams);
-            break;
-        }
-        case fx::EffectClass::Generic:
-        case fx::EffectClass::Plane:
-        case fx::EffectClass::Trail: {
-            const uint32_t per_owner = e.cls == fx::EffectClass::Plane ? 4 : 1;
-            const double owners_cap = std::max(1.0, static_cast<double>(cap) / per_owner);
-            const double mean_ttl = 0.5 * (static_cast<double>(s.ttl_min) + s.ttl_max);
-            const double steady = std::min<double>(s.max_particles,
-                                                   s.emission_rate * mean_ttl + s.burst_count);
-            if (steady <= owners_cap) break;
-            const double f = owners_cap / steady;
-            *scale = 1.0 / f;
-            s.emission_rate = static_cast<float>(s.emission_rate * f);
-            s.burst_count = static_cast<uint32_t>(std::ceil(s.burst_count * f));
-            s.max_particles = std::max<uint32_t>(1, static_cast<uint32_t>(std::ceil(s.max_particles * f)));
-            break;
-        }
-    }
-    // The System allocates for max_particles: no more than the run can have alive at once (the
-    // stream over the longest life, and every burst that can overlap), so the cap never binds
-    // sooner than it did and a large budget costs no allocation.
-    if (e.cls != fx::EffectClass::Beam) {
-        const double bursts = s.burst_interval > 0.0f ? std::ceil(s.ttl_max / s.burst_interval) + 1.0 : 1.0;
-        const double most = s.emission_rate * s.ttl_max + s.burst_count * bursts;
-        s.max_particles = static_cast<uint32_t>(std::clamp(std::ceil(most * 1.1) + 8.0, 1.0, static_cast<double>(s.max_particles)));
-    }
-    return fx::CheckedEffect::check_or_throw(std::move(e));
-}
-
 /// Eigenvalues (ascending) and the eigenvector of the smallest of a symmetric 3x3 matrix (cyclic
 /// Jacobi; a few sweeps suffice at float precision).
 void eigen3(double m[3][3], double values[3], double smallest[3]) {
@@ -249,6 +208,45 @@ double rgb_distance(const std::array<float, 3>& a, const std::array<float, 3>& b
 
 }  // namespace
 
+fx::CheckedEffect thinned_effect(const fx::CheckedEffect& effect, uint32_t cap, double* scale) {
+    *scale = 1.0;
+    fx::Effect e = effect.edit();
+    fx::EffectSettings& s = e.settings;
+    switch (e.cls) {
+        case fx::EffectClass::Beam: {
+            const uint32_t beams = std::max<uint32_t>(1, cap / std::max<uint32_t>(1, s.control_points));
+            *scale = static_cast<double>(s.beams_per_system) / std::min(s.beams_per_system, beams);
+            s.beams_per_system = std::min(s.beams_per_system, beams);
+            break;
+        }
+        case fx::EffectClass::Generic:
+        case fx::EffectClass::Plane:
+        case fx::EffectClass::Trail: {
+            const uint32_t per_owner = e.cls == fx::EffectClass::Plane ? 4 : 1;
+            const double owners_cap = std::max(1.0, static_cast<double>(cap) / per_owner);
+            const double mean_ttl = 0.5 * (static_cast<double>(s.ttl_min) + s.ttl_max);
+            const double steady = std::min<double>(s.max_particles,
+                                                   s.emission_rate * mean_ttl + s.burst_count);
+            if (steady <= owners_cap) break;
+            const double f = owners_cap / steady;
+            *scale = 1.0 / f;
+            s.emission_rate = static_cast<float>(s.emission_rate * f);
+            s.burst_count = static_cast<uint32_t>(std::ceil(s.burst_count * f));
+            s.max_particles = std::max<uint32_t>(1, static_cast<uint32_t>(std::ceil(s.max_particles * f)));
+            break;
+        }
+    }
+    // The System allocates for max_particles: no more than the run can have alive at once (the
+    // stream over the longest life, and every burst that can overlap), so the cap never binds
+    // sooner than it did and a large budget costs no allocation.
+    if (e.cls != fx::EffectClass::Beam) {
+        const double bursts = s.burst_interval > 0.0f ? std::ceil(s.ttl_max / s.burst_interval) + 1.0 : 1.0;
+        const double most = s.emission_rate * s.ttl_max + s.burst_count * bursts;
+        s.max_particles = static_cast<uint32_t>(std::clamp(std::ceil(most * 1.1) + 8.0, 1.0, static_cast<double>(s.max_particles)));
+    }
+    return fx::CheckedEffect::check_or_throw(std::move(e));
+}
+
 std::string_view motion_kind_name(MotionKind kind) {
     switch (kind) {
         case MotionKind::Blob: return "blob";
@@ -265,7 +263,7 @@ std::string_view motion_kind_name(MotionKind kind) {
 Descriptor describe(const fx::CheckedEffect& effect, const DescriptorOptions& o) {
     Descriptor d;
     double scale = 1.0;
-    fx::System sys(thinned(effect, o.max_elements, &scale), o.seed);
+    fx::System sys(thinned_effect(effect, o.max_elements, &scale), o.seed);
     std::vector<Point> points;
     std::vector<Mover> movers;
     std::array<double, 3> n_age{};

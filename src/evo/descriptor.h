@@ -60,6 +60,11 @@ struct Descriptor {
     bool finite = true;          ///< every value of the run was finite
 };
 
+/// `effect` thinned so a run of it holds at most `cap` live elements (rates, bursts and the budget
+/// scaled alike; beams: fewer beams); `scale` gets the full effect's elements per element of the
+/// thinned run. The descriptor and the framing run (render/framing.h) use it.
+fx::CheckedEffect thinned_effect(const fx::CheckedEffect& effect, uint32_t cap, double* scale);
+
 /// Runs `effect` headless (thinned to options.max_elements) and describes it at options.times.
 /// About 0.3 ms on one core for a default effect.
 Descriptor describe(const fx::CheckedEffect& effect, const DescriptorOptions& options = {});

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "export/godot_scene.h"
+#include "render/framing.h"
 #include "render/image.h"
 #include "render/renderer.h"
 #include "shader/generate.h"

@@ -10,6 +10,7 @@ find_package(glm REQUIRED)
 
 add_library(neatfx_render STATIC
   camera.cpp
+  framing.cpp
   exports.cpp
   geometry.cpp
   gpu_system.cpp

@@ -1,6 +1,6 @@
 // One effect rendered offscreen frame by frame: a System, a RenderTarget and the camera, on a
 // shared Renderer. Frame time t means round(t * 60) steps; without a camera the view is
-// auto-framed once from a probe run, so every export of one time shows one picture
+// auto-framed once over the effect's life (render/framing.h), so every export shows one framing
 // (docs/architecture.md, "Rendering").
 #pragma once
 
@@ -19,9 +19,6 @@
 
 namespace neatfx::render {
 
-/// Simulation seconds the auto-framing probe runs.
-inline constexpr double kFramingTime = 3.0;
-
 /// An explicit orbit pose (the CLI's --camera yaw,pitch,dist).
 struct CameraPose {
     float yaw_deg = 30.0f;    ///< degrees
@@ -34,7 +31,7 @@ struct FrameOptions {
     int height = 512;  ///< pixels
     int samples = 4;   ///< MSAA samples (0 = none)
     uint64_t seed = 1;  ///< the System's seed
-    std::optional<CameraPose> camera;  ///< nullopt: auto-framed (yaw 30, pitch 20)
+    std::optional<CameraPose> camera;  ///< nullopt: auto-framed (render/framing.h: auto_frame)
     float fov_deg = 45.0f;             ///< vertical field of view, degrees
     glm::vec4 background{0.02f, 0.02f, 0.035f, 1.0f};  ///< rgb 0..1, alpha (0 = transparent)
     RenderStyle style;
@@ -59,6 +56,8 @@ public:
 
     const fx::System& system() const { return *system_; }
     const OrbitCamera& camera() const { return camera_; }
+    /// Draws from now on with `camera` (a whole pose, target included).
+    void set_camera(const OrbitCamera& camera) { camera_ = camera; }
     const FrameOptions& options() const { return options_; }
 
 private:
@@ -72,9 +71,5 @@ private:
     std::optional<fx::System> system_;
     OrbitCamera camera_;
 };
-
-/// The auto-framed camera for `effect` with `seed` for a view of aspect width / height (see
-/// the header comment).
-OrbitCamera auto_frame(const fx::CheckedEffect& effect, uint64_t seed, float fov_deg, float aspect = 1.0f);
 
 }  // namespace neatfx::render

@@ -87,6 +87,10 @@ note "double-click candidate 5 at $X,$Y"
 xdotool mousemove --window "$WID" "$X" "$Y" click --repeat 2 --delay 90 1
 wait_for "zoom mode on candidate 5" state_is '.mode == "zoom" and .zoom_slot == 4'
 sleep 0.5   # let the zoom view render a few frames at its size
+# The zoom view frames the candidate as its cell does (its bounds over its life): the same point
+# from the same side (yaw, pitch, target), only the distance follows the view's shape.
+state_is '(.zoom_camera | del(.[2])) == (.cameras[4] | del(.[2]))' >/dev/null \
+  || fail "zoom and grid frame candidate 5 differently: zoom $(jq -c .zoom_camera "$CAP/state.json"), cell $(jq -c '.cameras[4]' "$CAP/state.json")"
 ZOOM=$(capture zoom)
 ZOOM_OUT=$("$REGIONS" "$ZOOM.png" $(rect_args "$ZOOM.json" '[.graph, .effect_view]'))
 echo "$ZOOM_OUT" | sed 's/^/   zoom: /'
@@ -202,6 +206,8 @@ read -r X Y < <(cell_xy 2)
 note "click candidate 3, then click its longest lifetime and type 13.5, Enter"
 xdotool mousemove --window "$WID" "$X" "$Y" click 1
 wait_for "candidate 3 selected" state_is '.selection == [2] and .tab == "Effect" and .fields.ttl_max != null'
+state_is '.fields.loop_period != null and .fields.time_mode != null' >/dev/null \
+  || fail "the Effect tab does not show the loop period and the time mode: $(jq -c '.fields | keys' "$CAP/state.json")"
 CAMS=$(jq -c .cameras "$CAP/state.json")
 TTL_BEFORE=$(jq -c '[.generations[2].candidates[].settings.ttl_max]' "$SESSION")
 click_at .fields.ttl_max

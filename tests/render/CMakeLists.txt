@@ -8,8 +8,10 @@ add_executable(test_render
   test_render_golden.cpp
   test_render_exports.cpp
   test_geometry.cpp
+  test_framing.cpp
 )
 target_compile_options(test_render PRIVATE ${NEATFX_WARNINGS})
+target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_render PRIVATE NEATFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                            NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(test_render PRIVATE neatfx_render neatfx_core GIF::GIF PkgConfig::EPOXY GTest::gtest_main)

@@ -190,28 +190,50 @@ TEST(RenderTarget, ReadsBackTopRowFirst) {
 // Files of the first format (tests/io/data/v1/) migrate as they load and must still run as they
 // did: the goldens v1_*.png were rendered by the build before the migration existed (`neatfx
 // render FILE --size 128x128 --warmup 2`), and the settings below are that command's, with the
-// renderer's later tone mapping off (it changes how every effect looks, not the effect).
+// renderer's later tone mapping off (it changes how every effect looks, not the effect). The
+// cameras are those that build's auto-framing chose (its one 3 s snapshot, recorded before the
+// framing came to span the effect's life, issue 19), so the effect is compared, not the framing.
 TEST(RenderLook, StoredVersionOneFilesLookAsTheyDidBeforeTheMigration) {
     NEATFX_REQUIRE_GL();
+    struct Pinned {
+        const char* stem;
+        float distance;
+        glm::vec3 target;
+    };
+    constexpr Pinned kCameras[] = {
+        {"trail", 8.97304344f, {-0.305108488f, -2.01372671f, 0.80630219f}},
+        {"evolved_generic", 3.72250557f, {-0.744649768f, 0.567406178f, 0.214756638f}},
+        {"handwritten_defaults", 8.24926376f, {0.606183767f, -1.75350738f, -0.382205188f}},
+        {"plane", 9.70388603f, {-0.886173964f, 0.548334181f, 0.0978000164f}},
+        {"beam", 5.74537945f, {1.46508515f, -2.09326863f, 0.724816859f}},
+        {"generic", 8.93340588f, {-0.207840115f, -2.05324173f, 0.641289294f}},
+    };
     const std::filesystem::path data = std::filesystem::path(NEATFX_SOURCE_DIR) / "tests/io/data/v1";
     int files = 0;
-    for (const auto& entry : std::filesystem::directory_iterator(data)) {
-        if (entry.path().extension() != ".neatfx") continue;
+    for (const Pinned& p : kCameras) {
         ++files;
-        const evo::EffectAsset asset = io::load_effect(entry.path());
+        const evo::EffectAsset asset = io::load_effect(data / (std::string(p.stem) + ".neatfx"));
         FrameOptions o;
         o.width = o.height = 128;
         o.background = glm::vec4(5.0f / 255.0f, 5.0f / 255.0f, 10.0f / 255.0f, 1.0f);
         o.style.texture_dir = data;
         o.style.tone_map = false;
-        const Image now = render_at(asset.effect, o, 2.0);
-        expect_matches_golden(now, "v1_" + entry.path().stem().string(), 8, 0.05);
+        std::string error;
+        auto view = OffscreenEffect::create(asset.effect, o, *gl().renderer, &error);
+        ASSERT_TRUE(view.has_value()) << error;
+        OrbitCamera cam;  // yaw 30, pitch 20, fov 45, as the auto-framing posed it
+        cam.distance = p.distance;
+        cam.target = p.target;
+        view->set_camera(cam);
+        expect_matches_golden(view->frame_at(2.0), std::string("v1_") + p.stem, 8, 0.05);
     }
-    EXPECT_GE(files, 5);
+    size_t stored = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(data)) stored += entry.path().extension() == ".neatfx";
+    EXPECT_EQ(static_cast<size_t>(files), stored) << "a stored v1 file without a pinned camera";
 }
 
 // A file of format 2 whose network reads T (tests/io/data/v2/generic_time.neatfx) loads with the
-// time "since start" and runs as it did: the goldens v2_generic_time_*.png were rendered by the
+// time "since start" (tests/io checks the mode) and runs as it did: the goldens v2_generic_time_*.png were rendered by the
 // build before time looped (issue 19), at a fixed camera so the framing is not compared, at 2 s
 // and at 20 s, where the seconds since the start have moved its colour.
 TEST(RenderLook, AStoredVersionTwoFileThatReadsTimeRunsAsItDidBeforeTimeLooped) {
