@@ -110,12 +110,14 @@ echo "godot vs neatfx: $same; godot vs the control effect: $other (the same effe
 awk -v d="$same" -v t="$LIMIT" 'BEGIN { exit !(d < t) }' || fail "Godot's picture is $same from neatfx's (want < $LIMIT)"
 awk -v d="$other" -v t="$LIMIT" 'BEGIN { exit !(d >= t) }' || fail "the control effect passes as the same ($other < $LIMIT)"
 # More networks and settings through Godot's shader compiler: activations, hidden nodes, input T
-# (effect.gd), bursts, alpha blending. Each must load and run without an error.
+# (effect.gd, looping and since the start), bursts, alpha blending. Each must load and run without an error.
 "$NEATFX" random --class generic --seed 3 --activation gaussian -o "$WORK/r.neatfx" >/dev/null || fail "neatfx random"
 "$NEATFX" offspring "$WORK/r.neatfx" --count 9 --seed 5 --strength 4 -o "$WORK/off" >/dev/null || fail "neatfx offspring"
 "$NEATFX" random --class generic --seed 4 --activation step -o "$WORK/step.neatfx" >/dev/null || fail "neatfx random"
 jq '.settings.blend = "alpha"' "$EFFECT" >"$WORK/alpha.neatfx" || fail "jq"
-extra="$WORK/step.neatfx $WORK/alpha.neatfx $(dirname "$CONTROL")/burst.neatfx"
+# The time input T as a loop phase (format 3) and as the seconds since the start (a format-2 file).
+data="$(dirname "$EFFECT")/../../io/data"
+extra="$WORK/step.neatfx $WORK/alpha.neatfx $(dirname "$CONTROL")/burst.neatfx $data/v3/generic_time_loop.neatfx $data/v2/generic_time.neatfx"
 for f in "$WORK"/off/*.neatfx; do
   "$NEATFX" export godot "$f" -o "$WORK/probe" >/dev/null 2>&1 && extra="$extra $f"   # Godot refuses some emissions
 done
