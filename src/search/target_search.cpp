@@ -182,12 +182,13 @@ void neat_phase(const evo::EffectAsset& target, const SearchOptions& o, double f
 
 /// One ES child of `parent`: its weights moved by a gaussian of `sigma`, or (every other child)
 /// its settings genes mutated at strength sigma / kSigma0.
-evo::EffectAsset es_child(const evo::EffectAsset& parent, double sigma, bool genes, Rng& rng) {
+evo::EffectAsset es_child(const evo::EffectAsset& parent, double sigma, bool genes, const evo::Pins& pins, Rng& rng) {
     if (genes) {
         fx::EffectSettings s = parent.effect->settings;
         bool changed = false;
         for (int attempt = 0; attempt < 8 && !changed; ++attempt)
             changed = evo::mutate_genes(s, parent.effect->cls, sigma / kSigma0, false, rng);
+        evo::apply_pins(s, pins);  // a pinned row stays the designer's
         std::string err;
         if (changed)
             if (auto e = evo::with_settings(parent.effect, s, evo::SettingsPart::Genes, rng, &err)) {
@@ -197,7 +198,7 @@ evo::EffectAsset es_child(const evo::EffectAsset& parent, double sigma, bool gen
             }
     }
     evo::BreedSettings b;
-    b.pins = o.pins;
+    b.pins = pins;
     b.refine = true;
     b.refine_power = sigma;
     return evo::mutate(parent, b, rng.next());
@@ -216,7 +217,7 @@ void refine_phase(const SearchOptions& o, double floor, Evaluator& eval, Rng& rn
     while (!lines.empty() && !eval.over()) {
         std::vector<evo::EffectAsset> batch;
         for (const Line& l : lines)
-            for (size_t j = 0; j < lambda; ++j) batch.push_back(es_child(l.parent.asset, l.sigma, j % 2 == 1, rng));
+            for (size_t j = 0; j < lambda; ++j) batch.push_back(es_child(l.parent.asset, l.sigma, j % 2 == 1, o.pins, rng));
         const std::vector<double> distance = eval.run(batch);
         for (size_t k = 0; k < lines.size(); ++k) {
             Line& l = lines[k];
