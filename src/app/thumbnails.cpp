@@ -7,6 +7,7 @@
 
 #include "app/candidates.h"
 #include "io/effect_file.h"
+#include "render/framing.h"
 #include "render/offscreen.h"
 
 namespace neatfx::app {

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "fx/system.h"
+#include "render/framing.h"
 #include "render/offscreen.h"
 #include "render/renderer.h"
 

@@ -298,11 +298,15 @@ click_at '.tabs.History'
 wait_for "a tree of $BRED nodes ($EDITS edits folded in)" state_is ".tab == \"History\" and .history.nodes == $BRED"
 wait_for "every thumbnail drawn" state_is '.thumbnails_waiting == 0'
 TREE=$(capture history)
+# Each thumbnail but the current one (its frame is lit): an effect drawn is some lit pixels (an
+# empty square has none). Effects framed over a long life are small, so a few pixels count.
+CURRENT_ROW=$(jq '[.history.targets[]] | index('"$(jq .current "$SESSION")"') // -1' "$TREE.json")
 # shellcheck disable=SC2046
-PICTURES=$("$REGIONS" "$TREE.png" $(jq -r '.history.rows | map("\(.[0]|floor),\(.[1]|floor),40,40") | join(" ")' "$TREE.json"))
-LIT=$(echo "$PICTURES" | awk '$2 > 0.01' | wc -l)
-note "thumbnails lit: $LIT of $BRED"
-[ "$LIT" -ge $(((BRED + 1) / 2)) ] || fail "only $LIT of $BRED thumbnails show an effect: $PICTURES"
+PICTURES=$("$REGIONS" "$TREE.png" $(jq -r --argjson c "$CURRENT_ROW" '.history.rows | to_entries | map(select(.key != $c) | .value | "\(.[0]|floor),\(.[1]|floor),40,40") | join(" ")' "$TREE.json"))
+SHOWN=$(echo "$PICTURES" | wc -l)
+LIT=$(echo "$PICTURES" | awk '$2 > 0.003' | wc -l)
+note "thumbnails lit: $LIT of $SHOWN (the current node's aside)"
+[ "$LIT" -ge $(((SHOWN + 1) / 2)) ] || fail "only $LIT of $SHOWN thumbnails show an effect: $PICTURES"
 TARGET=$(jq '.history.targets[0]' "$TREE.json")
 click_at '.history.rows[0]'
 wait_for "back at the first node (generation $TARGET)" session_is ".current == $TARGET"

@@ -11,6 +11,7 @@
 #include "evo/variation.h"
 #include "iec/session.h"
 #include "iec/session_file.h"
+#include "io/effect_file.h"
 #include "session_test_util.h"
 
 namespace neatfx::iec {
@@ -134,7 +135,9 @@ TEST(SessionListen, RejectionsAreSavedAndAFormatThreeSessionLoadsWithNone) {
     for (size_t g = 0; g < old["generations"].size(); ++g) {
         EXPECT_TRUE(v3.generation(static_cast<int>(g)).rejected.empty());
         EXPECT_EQ(now["generations"][g]["rejected"], nlohmann::json::array());
-        EXPECT_EQ(now["generations"][g]["candidates"], old["generations"][g]["candidates"]) << g;
+        for (size_t c = 0; c < old["generations"][g]["candidates"].size(); ++c)  // as the effect format migrates them
+            EXPECT_EQ(now["generations"][g]["candidates"][c],
+                      io::effect_to_json(io::effect_from_json(old["generations"][g]["candidates"][c]))) << g << " " << c;
     }
     nlohmann::json early = old;  // format 3 had no rejections: the key is unknown there
     early["generations"][1]["rejected"] = nlohmann::json::array();

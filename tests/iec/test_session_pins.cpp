@@ -15,6 +15,7 @@
 #include "fx/settings_schema.h"
 #include "iec/session.h"
 #include "iec/session_file.h"
+#include "io/effect_file.h"
 #include "session_test_util.h"
 
 namespace neatfx::iec {
@@ -116,8 +117,8 @@ TEST(SessionPins, UnpinAndClearAreUndoStepsAndTheSessionFileKeepsThePins) {
     EXPECT_EQ(s.current(), bred);
     ASSERT_EQ(s.unpin("velocity_frame"), "");
     EXPECT_TRUE(s.pins().empty());
-    EXPECT_EQ(s.label(s.current()), "Gen " + std::to_string(s.current()) + " (edited from " + std::to_string(bred) +
-                                        ": unpinned Motion frame)");
+    EXPECT_EQ(s.label(s.current()), "Gen " + std::to_string(s.history_list()[static_cast<size_t>(bred)].number) +
+                                        ", edit 1: unpinned Motion frame");
     for (int k = 0; k < kCandidates; ++k) EXPECT_EQ(s.candidate(k), s.generation(bred).candidates[static_cast<size_t>(k)]);
     ASSERT_EQ(s.undo(), "");
     EXPECT_EQ(s.current(), bred);
@@ -202,13 +203,17 @@ TEST(SessionPins, OlderSessionsLoadWithNoPinsAndTheDefaultOutputActivationRate) 
             EXPECT_EQ(now["evolution"]["output_activation_prob"], evo::kOutputActivationRate);
             for (size_t g = 0; g < old["generations"].size(); ++g) {  // the tree and its effects as they were
                 const json &a = old["generations"][g], &b = now["generations"][g];
-                for (const char* k : {"parent", "origin", "selection", "bred_from", "source", "candidates"})
+                for (const char* k : {"parent", "origin", "selection", "bred_from", "source"})
                     EXPECT_EQ(b[k], a[k]) << g << k;
+                for (size_t c = 0; c < a["candidates"].size(); ++c)  // as the effect format migrates them
+                    EXPECT_EQ(b["candidates"][c], io::effect_to_json(io::effect_from_json(a["candidates"][c]))) << g << " " << c;
                 if (version >= 4) EXPECT_EQ(b["rejected"], a["rejected"]) << g;
                 EXPECT_EQ(b["pins"], json::array());
             }
-            for (const char* k : {"current", "undo", "redo", "rng", "class", "settings", "favourites"})
+            for (const char* k : {"current", "undo", "redo", "rng", "class", "favourites"})
                 EXPECT_EQ(now[k], old[k]) << k;
+            for (auto it = old["settings"].begin(); it != old["settings"].end(); ++it)  // newer settings added
+                EXPECT_EQ(now["settings"][it.key()], it.value()) << it.key();
             json with_pins = old;
             with_pins["generations"][0]["pins"] = json::array();
             EXPECT_THROW((void)session_from_json(with_pins), SessionFileError) << "older formats had no pins";
