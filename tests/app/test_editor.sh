@@ -329,8 +329,7 @@ note "Ctrl+O: the browser lists the effects folder; a double click on campfire.n
 xdotool key ctrl+o
 wait_for "the browser in $EFFECTS" state_is ".browser.folder == \"$EFFECTS\" and .browser.file_count >= 1"
 BROWSER=$(capture browser)
-read -r X Y < <(jq -r '.browser.files[0] | "\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)"' "$CAP/state.json")
-xdotool mousemove --window "$WID" "$X" "$Y" click --repeat 2 --delay 80 1
+click_at '.browser.files[0]' 2
 wait_for "campfire.neatfx opened" session_is "(.generations | length) == $((N0 + 3)) and .generations[-1].source == \"campfire.neatfx\""
 wait_for "the dialog closed" state_is '.keyboard_taken == false'
 note "history $TREE.png, library $LIBRARY.png, browser $BROWSER.png"
