@@ -145,6 +145,7 @@ void Dialogs::Draw(const iec::Session& session, const View& view, Actions& act, 
         if (!pick.path.empty()) std::snprintf(open_path, sizeof open_path, "%s", pick.path.string().c_str());
         go |= pick.confirm;
         go |= ImGui::Button("Open");
+        probe.rect("open_dialog/open", last_item_rect());
         ImGui::SameLine();
         if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
         if (go) {

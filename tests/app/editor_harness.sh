@@ -117,13 +117,12 @@ rect_args() {  # rect_args JSON JQ_PATH_TO_LIST_OF_RECTS
 # there first, as a person's does (a pointer that jumps from one tab straight onto another and
 # clicks at once, a tooltip open, lost the click in ImGui's tab bar); the rectangle is read again
 # after the rest, since a popup places itself in its first frames.
-# click_at JQ_PATH 2: a double click there.
 click_at() {
   local x y
   read -r x y < <(jq -r "$1 | \"\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)\"" "$CAP/state.json")
   xdotool mousemove --window "$WID" "$x" "$y" sleep 0.25
   read -r x y < <(jq -r "$1 | \"\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)\"" "$CAP/state.json")
-  xdotool mousemove --window "$WID" "$x" "$y" click --repeat "${2:-1}" --delay 80 1
+  xdotool mousemove --window "$WID" "$x" "$y" click 1
 }
 
 # check_nine_cells NAME: every candidate shows an effect. A cell counts once it is lit (over 0.2%

@@ -325,11 +325,12 @@ wait_for "a generation seeded by the star" session_is "(.generations | length) =
 click_at '.library.presets[0]'
 wait_for "a generation seeded by the preset" session_is "(.generations | length) == $((N0 + 2)) and .generations[-1].source == \"fire preset.neatfx\""
 
-note "Ctrl+O: the browser lists the effects folder; a double click on campfire.neatfx opens it"
+note "Ctrl+O: the browser lists the effects folder; a click on campfire.neatfx picks it, Open opens it"
 xdotool key ctrl+o
 wait_for "the browser in $EFFECTS" state_is ".browser.folder == \"$EFFECTS\" and .browser.file_count >= 1"
 BROWSER=$(capture browser)
-click_at '.browser.files[0]' 2
+click_at '.browser.files[0]'
+click_at '.open_dialog.open'
 wait_for "campfire.neatfx opened" session_is "(.generations | length) == $((N0 + 3)) and .generations[-1].source == \"campfire.neatfx\""
 wait_for "the dialog closed" state_is '.keyboard_taken == false'
 note "history $TREE.png, library $LIBRARY.png, browser $BROWSER.png"
