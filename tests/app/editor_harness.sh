@@ -113,16 +113,19 @@ capture() {
 rect_args() {  # rect_args JSON JQ_PATH_TO_LIST_OF_RECTS
   jq -r "$2 | map(\"\(.[0]|floor),\(.[1]|floor),\(.[2]|floor),\(.[3]|floor)\") | join(\" \")" "$1"
 }
-# click_at JQ_PATH: a click at the centre of the rectangle the state names. The pointer rests
-# there first, as a person's does (a pointer that jumps from one tab straight onto another and
-# clicks at once, a tooltip open, lost the click in ImGui's tab bar); the rectangle is read again
-# after the rest, since a popup places itself in its first frames.
+# click_at JQ_PATH: a click at the centre of the rectangle the state names.
 click_at() {
   local x y
   read -r x y < <(jq -r "$1 | \"\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)\"" "$CAP/state.json")
-  xdotool mousemove --window "$WID" "$x" "$y" sleep 0.25
-  read -r x y < <(jq -r "$1 | \"\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)\"" "$CAP/state.json")
   xdotool mousemove --window "$WID" "$x" "$y" click 1
+}
+# click_tab_at JQ_PATH: the same for a side-panel tab, with the pointer resting on it first, as a
+# person's does: a pointer that jumps from one tab straight onto another and clicks at once (a
+# tooltip open) lost the click in ImGui's tab bar.
+click_tab_at() {
+  local x y
+  read -r x y < <(jq -r "$1 | \"\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)\"" "$CAP/state.json")
+  xdotool mousemove --window "$WID" "$x" "$y" sleep 0.25 click 1
 }
 
 # check_nine_cells NAME: every candidate shows an effect. A cell counts once it is lit (over 0.2%

@@ -294,7 +294,7 @@ note "History tab: a node per bred generation with its edits folded in, each wit
 BRED=$(jq '[.generations[] | select(.origin != "edit")] | length' "$SESSION")
 EDITS=$(jq '[.generations[] | select(.origin == "edit")] | length' "$SESSION")
 [ "$EDITS" -ge 1 ] || fail "the session holds no edit to fold"
-click_at '.tabs.History'
+click_tab_at '.tabs.History'
 wait_for "a tree of $BRED nodes ($EDITS edits folded in)" state_is ".tab == \"History\" and .history.nodes == $BRED"
 wait_for "every thumbnail drawn" state_is '.thumbnails_waiting == 0'
 TREE=$(capture history)
@@ -315,7 +315,7 @@ session_is "$TARGET == 0 or .generations[$TARGET].origin == \"edit\"" >/dev/null
 
 note "Library tab: a preset, the star campfire and campfire.neatfx among the recent files"
 cp "$SAVED" "$NEATFX_PRESETS_DIR/fire preset.neatfx"
-click_at '.tabs.Library'
+click_tab_at '.tabs.Library'
 wait_for "the library's three lists" state_is '.tab == "Library" and .library.preset_count == 1 and .library.star_count == 1 and .library.recent_count >= 1'
 wait_for "every thumbnail drawn" state_is '.thumbnails_waiting == 0'
 LIBRARY=$(capture library)
