@@ -304,15 +304,19 @@ std::string dump(const json& j) { return j.dump(-1, ' ', false, json::error_hand
 /// Version 3 -> 4: a generation also holds the designer's rejections ("Not this", slots in
 /// order); an older one had none, so it gains an empty list (a "rejected" key in it is an
 /// unknown field of its version). Leaves what is not an object for the reader to refuse by name.
-void migrate_3_to_4(json& j) {
+/// A key that came in with a newer format: an older generation gains `key` as an empty list
+/// (having it already is an unknown field of its version, `why`). Skips what is not an object.
+void add_generation_list(json& j, const char* key, const char* why) {
     if (!j["generations"].is_array()) return;
     for (size_t i = 0; i < j["generations"].size(); ++i) {
         json& g = j["generations"][i];
         if (!g.is_object()) continue;
-        if (g.contains("rejected")) fail(dot(at("generations", i), "rejected"), "unknown field (format 3 had no rejections)");
-        g["rejected"] = json::array();
+        if (g.contains(key)) fail(dot(at("generations", i), key), std::string("unknown field (") + why + ")");
+        g[key] = json::array();
     }
 }
+
+void migrate_3_to_4(json& j) { add_generation_list(j, "rejected", "format 3 had no rejections"); }
 
 /// Version 4 -> 5: pins came in, each generation's (an older session has none), and the
 /// evolution settings' output_activation_prob, which older versions did not save: such a session
@@ -324,13 +328,7 @@ void migrate_4_to_5(json& j) {
             fail("evolution.output_activation_prob", "unknown field (format 4 did not save it)");
         j["evolution"]["output_activation_prob"] = evo::kOutputActivationRate;
     }
-    if (!j["generations"].is_array()) return;
-    for (size_t i = 0; i < j["generations"].size(); ++i) {
-        json& g = j["generations"][i];
-        if (!g.is_object()) continue;
-        if (g.contains("pins")) fail(dot(at("generations", i), "pins"), "unknown field (format 4 had no pins)");
-        g["pins"] = json::array();
-    }
+    add_generation_list(j, "pins", "format 4 had no pins");
 }
 
 /// Appends `object` as dump() writes it (compact, keys in the object's sorted order), with the
