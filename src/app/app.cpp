@@ -373,8 +373,10 @@ void App::frame_ui() {
         ImGui::TextDisabled("%s  |  %zu particles  |  %.0f fps  |  F1 help", session_.label(session_.current()).c_str(),
                             candidates_.particle_count(), fps_);
     }
-    dialogs_.Draw(session_, view(), *this, thumbnails_, probe_);
+    // The help before the dialogs: ImGui 1.86 asserts on a window that appears after a modal
+    // opened in the same frame (? then Ctrl+O in one batch of keys).
     help_overlay_.Draw(view(), *this, probe_);
+    dialogs_.Draw(session_, view(), *this, thumbnails_, probe_);
     ImGui::End();
     handle_keys();
     input_.clicks().clear();

@@ -95,7 +95,7 @@ void App::write_test_state() {
     std::filesystem::create_directories(options_.test_capture, ec);
     nlohmann::json j = test_state();
     const std::string text = j.dump();
-    if (text == last_state_ && frame_ % 30 != 0) return;  // rewritten on change (and now and then)
+    if (text == last_state_ && frame_ % 10 != 0) return;  // rewritten on change, and every 10th frame
     last_state_ = text;
     j["frame"] = frame_;
     write_or_say(options_.test_capture / "state.json", j.dump() + "\n");

@@ -113,19 +113,33 @@ capture() {
 rect_args() {  # rect_args JSON JQ_PATH_TO_LIST_OF_RECTS
   jq -r "$2 | map(\"\(.[0]|floor),\(.[1]|floor),\(.[2]|floor),\(.[3]|floor)\") | join(\" \")" "$1"
 }
+# settled_centre JQ_PATH: sets X and Y to the centre of the rectangle the state names, once the
+# states of two frames agree on it. One state can pair a rectangle drawn before an action with the
+# session after it (a new generation clears the selection and moves the panel's fields down), so
+# one read can be a frame out of date in the sanitizer build's slow frames.
+settled_centre() {
+  local query="[.frame, ($1 | \"\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)\")] | @tsv"
+  local end=$((SECONDS + TIMEOUT)) frame at last_frame last_at
+  IFS=$'\t' read -r last_frame last_at < <(jq -r "$query" "$CAP/state.json")
+  while :; do
+    sleep 0.05
+    IFS=$'\t' read -r frame at < <(jq -r "$query" "$CAP/state.json") || continue
+    if [ "$frame" != "$last_frame" ] && [ "$at" = "$last_at" ]; then read -r X Y <<<"$at"; return; fi
+    [ "$frame" = "$last_frame" ] || { last_frame=$frame; last_at=$at; }
+    [ "$SECONDS" -lt "$end" ] || fail "timed out waiting for $1 to stay in place"
+  done
+}
 # click_at JQ_PATH: a click at the centre of the rectangle the state names.
 click_at() {
-  local x y
-  read -r x y < <(jq -r "$1 | \"\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)\"" "$CAP/state.json")
-  xdotool mousemove --window "$WID" "$x" "$y" click 1
+  settled_centre "$1"
+  xdotool mousemove --window "$WID" "$X" "$Y" click 1
 }
 # click_tab_at JQ_PATH: the same for a side-panel tab, with the pointer resting on it first, as a
 # person's does: a pointer that jumps from one tab straight onto another and clicks at once (a
 # tooltip open) lost the click in ImGui's tab bar.
 click_tab_at() {
-  local x y
-  read -r x y < <(jq -r "$1 | \"\(.[0] + .[2] / 2 | floor) \(.[1] + .[3] / 2 | floor)\"" "$CAP/state.json")
-  xdotool mousemove --window "$WID" "$x" "$y" sleep 0.25 click 1
+  settled_centre "$1"
+  xdotool mousemove --window "$WID" "$X" "$Y" sleep 0.25 click 1
 }
 
 # check_nine_cells NAME: every candidate shows an effect. A cell counts once it is lit (over 0.2%

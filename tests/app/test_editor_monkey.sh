@@ -6,7 +6,8 @@
 # pass, any report fails), and after kill -9 the session must reopen as it was autosaved.
 # Before the beam run: the crash of issue 19, Surprise me with a strength of 30 kept in the
 # session file, must give a new generation and a message. Before the trail run: a PNG opened as
-# an effect must give a message, with its bytes written as \xNN.
+# an effect must give a message, with its bytes written as \xNN. Before the generic run: the help
+# and the Open dialog shown in the same frame.
 #
 #   test_editor_monkey.sh NEATFX WORKDIR     (NEATFX_MONKEY_SECONDS per class, 20 by default)
 set -euo pipefail
@@ -95,6 +96,29 @@ for i in 0 1 2 3; do
   start_editor "$WORK/cap-$cls-1"
   wait_for "a $cls session saved" session_is ".generations | length == 1"
   jq -e --arg c "$cls" '.class == $c' "$SESSION" >/dev/null || fail "the new session's class: $(jq -c .class "$SESSION")"
+
+  if [ "$cls" = generic ]; then
+    # Found by this test under ASan: the help shown in the frame a dialog opens (? and Ctrl+O in
+    # one batch of keys) tripped ImGui 1.86's assertion on a window appearing behind a new modal.
+    note "generic: ? and Ctrl+O at once"
+    xdotool key --delay 0 question ctrl+o
+    wait_for "the Open dialog over the help" state_is '.help and .open_dialog != null'
+    alive "? and Ctrl+O at once"
+    xdotool key Escape
+    wait_for "the dialog closed" state_is '.open_dialog == null'
+    xdotool key Escape
+    wait_for "the help closed" state_is '.help == false'
+    note "generic: F1 with the Open dialog up"
+    xdotool key ctrl+o
+    wait_for "the Open dialog" state_is '.open_dialog != null'
+    xdotool key F1
+    wait_for "the help behind the dialog" state_is '.help and .open_dialog != null'
+    alive "F1 with the Open dialog up"
+    xdotool key Escape
+    wait_for "the dialog closed" state_is '.open_dialog == null'
+    xdotool key F1
+    wait_for "the help closed" state_is '.help == false'
+  fi
 
   if [ "$cls" = beam ]; then
     note "beam: strength 30 in the session file, reopen, pick, Shift+N (Surprise me)"
