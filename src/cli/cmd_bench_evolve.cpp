@@ -90,37 +90,6 @@ nlohmann::ordered_json per_strategy(const std::array<std::vector<double>, resear
     return out;
 }
 
-/// Per strategy and judge: the standard deviation over runs (seeds) of a run's share closed after
-/// 20 generations, averaged over the targets.
-std::array<std::vector<double>, research::kStrategyCount> seed_spread(const research::EvolveFigures& f) {
-    std::array<std::vector<double>, research::kStrategyCount> out;
-    for (size_t s = 0; s < research::kStrategyCount; ++s)
-        for (size_t j = 0; j < f.judges.size(); ++j) {
-            if (!f.ran[s]) {
-                out[s].push_back(0.0);
-                continue;
-            }
-            const size_t runs = f.targets.empty() ? 0 : f.targets[0].closed20_runs[s][j].size();
-            std::vector<double> by_run(runs, 0.0);
-            for (const auto& t : f.targets)
-                for (size_t r = 0; r < runs; ++r) by_run[r] += t.closed20_runs[s][j][r] / f.targets.size();
-            double mean = 0, var = 0;
-            for (double x : by_run) mean += x / runs;
-            for (double x : by_run) var += (x - mean) * (x - mean) / std::max<size_t>(1, runs - 1);
-            out[s].push_back(std::sqrt(var));
-        }
-    return out;
-}
-
-/// a[s][j] / b[j] per strategy and judge (0 where b is not positive).
-std::array<std::vector<double>, research::kStrategyCount> over(
-    const std::array<std::vector<double>, research::kStrategyCount>& a, const std::vector<double>& b) {
-    std::array<std::vector<double>, research::kStrategyCount> out;
-    for (size_t s = 0; s < research::kStrategyCount; ++s)
-        for (size_t j = 0; j < b.size(); ++j) out[s].push_back(b[j] > 0 ? a[s][j] / b[j] : 0.0);
-    return out;
-}
-
 int run_bench_evolve(const EvolveCliOptions& o) {
     if (!o.write_targets.empty()) {
         std::filesystem::create_directories(o.write_targets);
@@ -178,28 +147,14 @@ int run_bench_evolve(const EvolveCliOptions& o) {
     out["generations"] = o.generations;
     out["seeds"] = o.seeds;
     out["judges"] = f.judges;
-    std::array<std::vector<double>, research::kStrategyCount> mean10, mean20, gap;
-    for (auto* m : {&mean10, &mean20, &gap})
-        for (auto& v : *m) v.assign(f.judges.size(), 0.0);
     nlohmann::ordered_json per_target = nlohmann::ordered_json::array();
-    for (const auto& t : f.targets) {
+    for (const auto& t : f.targets)
         per_target.push_back({{"name", t.name}, {"class", std::string(fx::class_name(t.cls))}, {"floor", t.floor},
                               {"closed_after_10", per_strategy(t.closed10, f.judges, f.ran)},
                               {"closed_after_20", per_strategy(t.closed20, f.judges, f.ran)},
                               {"gap_after_20", per_strategy(t.gap20, f.judges, f.ran)}});
-        for (size_t s = 0; s < research::kStrategyCount; ++s)
-            for (size_t j = 0; j < f.judges.size(); ++j) {
-                mean10[s][j] += t.closed10[s][j] / f.targets.size();
-                mean20[s][j] += t.closed20[s][j] / f.targets.size();
-                gap[s][j] += t.gap20[s][j] / f.targets.size();
-            }
-    }
     out["targets"] = per_target;
-    const auto gap_vs_random = over(gap, gap[size_t(research::Strategy::Random)]);
-    const auto share_of_oracle = over(mean20, mean20[size_t(research::Strategy::Oracle)]);
-    const auto spread = seed_spread(f);
-    nlohmann::ordered_json ratio = nlohmann::ordered_json::object();
-    for (size_t j = 0; j < f.judges.size(); ++j) ratio[f.judges[j]] = gap_vs_random[size_t(research::Strategy::Offspring)][j];
+    const research::EvolveSummary sum = research::summarise(f);
     nlohmann::ordered_json rates = nlohmann::ordered_json::object();
     for (int s = 0; s < research::kStrategyCount; ++s)
         if (f.ran[static_cast<size_t>(s)]) rates[std::string(research::strategy_name(static_cast<research::Strategy>(s)))] = {
@@ -214,13 +169,12 @@ int run_bench_evolve(const EvolveCliOptions& o) {
             {"model_trusted_after_30", f.listening_trusted[i]}};
     }
     latency["threads"] = std::thread::hardware_concurrency();
-    out["overall"] = {{"closed_after_10", per_strategy(mean10, f.judges, f.ran)},
-                      {"closed_after_20", per_strategy(mean20, f.judges, f.ran)},
-                      {"closed_after_20_spread_over_seeds", per_strategy(spread, f.judges, f.ran)},
-                      {"closed_after_20_share_of_oracle", per_strategy(share_of_oracle, f.judges, f.ran)},
-                      {"gap_after_20", per_strategy(gap, f.judges, f.ran)},
-                      {"gap_over_random", per_strategy(gap_vs_random, f.judges, f.ran)},
-                      {"gap_offspring_over_random", ratio},
+    out["overall"] = {{"closed_after_10", per_strategy(sum.closed10, f.judges, f.ran)},
+                      {"closed_after_20", per_strategy(sum.closed20, f.judges, f.ran)},
+                      {"closed_after_20_spread_over_seeds", per_strategy(sum.spread20, f.judges, f.ran)},
+                      {"closed_after_20_share_of_oracle", per_strategy(sum.share_of_oracle, f.judges, f.ran)},
+                      {"gap_after_20", per_strategy(sum.gap20, f.judges, f.ran)},
+                      {"gap_over_random", per_strategy(sum.gap_over_random, f.judges, f.ran)},
                       {"candidates", rates},
                       {"latency_ms", latency}};
     if (o.json) {
@@ -244,8 +198,8 @@ int run_bench_evolve(const EvolveCliOptions& o) {
                     f.judges[j].c_str());
         for (size_t s = 0; s < research::kStrategyCount; ++s)
             if (f.ran[s]) std::printf("  %-10s %.2f / %.2f (%.2f), %.2f, %.2f\n",
-                        std::string(research::strategy_name(static_cast<research::Strategy>(s))).c_str(), mean10[s][j],
-                        mean20[s][j], spread[s][j], share_of_oracle[s][j], gap_vs_random[s][j]);
+                        std::string(research::strategy_name(static_cast<research::Strategy>(s))).c_str(), sum.closed10[s][j],
+                        sum.closed20[s][j], sum.spread20[s][j], sum.share_of_oracle[s][j], sum.gap_over_random[s][j]);
     }
     std::printf("duds, near-duplicates:");
     for (size_t s = 0; s < research::kStrategyCount; ++s)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <memory>
 
@@ -298,6 +299,42 @@ EvolveFigures measure_evolvability(const std::vector<Target>& targets, const std
         f.listening_trusted[static_cast<size_t>(c)] = evo::estimate_designer(history).trusted();
     }
     return f;
+}
+
+EvolveSummary summarise(const EvolveFigures& f) {
+    EvolveSummary out;
+    const size_t judges = f.judges.size(), targets = f.targets.size();
+    for (size_t s = 0; s < kStrategyCount; ++s) {
+        if (!f.ran[s]) continue;
+        for (auto* m : {&out.closed10, &out.closed20, &out.gap20, &out.spread20}) (*m)[s].assign(judges, 0.0);
+        for (const TargetFigures& t : f.targets)
+            for (size_t j = 0; j < judges; ++j) {
+                out.closed10[s][j] += t.closed10[s][j] / static_cast<double>(targets);
+                out.closed20[s][j] += t.closed20[s][j] / static_cast<double>(targets);
+                out.gap20[s][j] += t.gap20[s][j] / static_cast<double>(targets);
+            }
+        // The spread over seeds of a run's share closed, averaged over the targets first.
+        for (size_t j = 0; j < judges && targets > 0; ++j) {
+            const size_t runs = f.targets[0].closed20_runs[s][j].size();
+            std::vector<double> by_run(runs, 0.0);
+            for (const TargetFigures& t : f.targets)
+                for (size_t r = 0; r < runs; ++r) by_run[r] += t.closed20_runs[s][j][r] / static_cast<double>(targets);
+            double mean = 0, var = 0;
+            for (double x : by_run) mean += x / static_cast<double>(runs);
+            for (double x : by_run) var += (x - mean) * (x - mean) / static_cast<double>(std::max<size_t>(1, runs - 1));
+            out.spread20[s][j] = std::sqrt(var);
+        }
+    }
+    auto ratio = [&](const std::array<std::vector<double>, kStrategyCount>& a, Strategy reference,
+                     std::array<std::vector<double>, kStrategyCount>& to) {
+        const std::vector<double>& b = a[static_cast<size_t>(reference)];
+        for (size_t s = 0; s < kStrategyCount; ++s)
+            for (size_t j = 0; j < a[s].size(); ++j)
+                to[s].push_back(b.empty() ? std::numeric_limits<double>::quiet_NaN() : b[j] > 0 ? a[s][j] / b[j] : 0.0);
+    };
+    ratio(out.closed20, Strategy::Oracle, out.share_of_oracle);
+    ratio(out.gap20, Strategy::Random, out.gap_over_random);
+    return out;
 }
 
 }  // namespace neatfx::research

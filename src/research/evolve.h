@@ -81,6 +81,16 @@ struct EvolveFigures {
 EvolveFigures measure_evolvability(const std::vector<Target>& targets, const std::vector<Judge>& judges,
                                    const EvolveOptions& options);
 
+/// The figures over all targets, [strategy][judge]; a strategy not run has empty rows, and a ratio
+/// whose reference strategy (the oracle, random) was not run is NaN.
+struct EvolveSummary {
+    std::array<std::vector<double>, kStrategyCount> closed10, closed20, gap20;
+    std::array<std::vector<double>, kStrategyCount> spread20;         ///< std. dev. over seeds of closed20
+    std::array<std::vector<double>, kStrategyCount> share_of_oracle;  ///< closed20 / the oracle's
+    std::array<std::vector<double>, kStrategyCount> gap_over_random;  ///< gap20 / random's
+};
+EvolveSummary summarise(const EvolveFigures& figures);
+
 /// A dud: nothing visible, everything gone at the later time, frozen, or not finite.
 bool is_dud(const evo::Descriptor& d);
 
