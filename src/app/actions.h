@@ -57,6 +57,9 @@ public:
     /// mouse, else the target slot).
     virtual void toggle_reject(int slot) = 0;
     virtual void new_generation(iec::Steer steer) = 0;
+    /// The slider gallery: nine steps from the first selected candidate to the second, or from
+    /// candidate 1 (the parent) to the one selected.
+    virtual void slider() = 0;
     /// The strength control's step (words.h: small, medium, large), for later generations.
     virtual void set_change(double strength) = 0;
     virtual void set_refine(bool on) = 0;

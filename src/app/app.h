@@ -87,6 +87,7 @@ public:
     // --- Actions (actions.h): each reports through the status bar ----------------------------
     void select(int slot, bool additive) override;
     void new_generation(iec::Steer steer) override;
+    void slider() override;
     void set_change(double strength) override;
     void set_refine(bool on) override;
     void set_evolution(const iec::EvolutionSettings& evolution) override;

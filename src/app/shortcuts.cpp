@@ -43,6 +43,7 @@ void App::handle_keys() {
         switch (key) {
             case GLFW_KEY_N: new_generation(shift ? iec::Steer::SurpriseMe : iec::Steer::AsSet); break;
             case GLFW_KEY_M: new_generation(iec::Steer::MoreLikeThis); break;
+            case GLFW_KEY_L: slider(); break;
             case GLFW_KEY_1: set_change(kSmallChange); break;
             case GLFW_KEY_2: set_change(kMediumChange); break;
             case GLFW_KEY_3: set_change(kLargeChange); break;

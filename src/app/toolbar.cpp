@@ -35,6 +35,13 @@ void Toolbar::Draw(const iec::Session& session, const View& view, Actions& act, 
                !session.selection().empty())) {
         act.new_generation(iec::Steer::AsSet);
     }
+    const auto sel = session.selection();
+    if (button("Slider (L)", "Nine steps in between: from candidate 1 to the one you clicked, or from the first of two "
+                             "you clicked to the second. Pick the step you like best",
+               sel.size() > 1 || (sel.size() == 1 && sel[0] != 0))) {
+        act.slider();
+    }
+    probe.rect("toolbar/slider", last_item_rect());
     if (button("Reset (R)", "Nine brand-new random candidates of the class on screen (the arrow beside it, or the "
                             "Effect tab, resets in another class)")) {
         act.reset();

@@ -168,6 +168,26 @@ EffectAsset cross(const EffectAsset& a, const EffectAsset& b, uint64_t seed) {
     return make_child(a, std::move(e), parents, seed);
 }
 
+EffectAsset blend(const EffectAsset& a, const EffectAsset& b, double t, uint64_t seed) {
+    require_same_class(a, b);
+    if (!(t >= 0.0 && t <= 1.0)) throw BreedError("blend: the share of the way must be in [0, 1]");
+    const EffectAsset& near = t < 0.5 ? a : b;
+    fx::Effect e = near.effect.edit();
+    e.settings = blend_genes(a.effect->settings, b.effect->settings, e.cls, t);
+    const neat::Genome& ga = a.effect->genome;
+    const neat::Genome& gb = b.effect->genome;
+    for (neat::ConnectionGene& c : e.genome.connections) {
+        const int ia = ga.connection_index(c.innovation), ib = gb.connection_index(c.innovation);
+        if (ia >= 0 && ib >= 0) {
+            const double wa = ga.connections[static_cast<size_t>(ia)].weight, wb = gb.connections[static_cast<size_t>(ib)].weight;
+            c.weight = wa + (wb - wa) * t;
+        }
+    }
+    if (t == 0.0 || t == 1.0) e = near.effect.get();  // the ends exactly, whatever rounding did
+    const EffectAsset* parents[] = {&a, &b};
+    return make_child(near, std::move(e), parents, seed);
+}
+
 EffectAsset offspring(std::span<const EffectAsset> parents, const BreedSettings& settings,
                       uint64_t seed) {
     if (parents.empty()) throw BreedError("offspring: no parent");

@@ -78,6 +78,13 @@ EffectAsset mutate(const EffectAsset& parent, const BreedSettings& settings, uin
 /// inputs they share). Throws BreedError if the classes differ.
 EffectAsset cross(const EffectAsset& a, const EffectAsset& b, uint64_t seed);
 
+/// The effect a share `t` of the way from `a` to `b` in genome space, for the slider gallery: the
+/// topology, activations and layout of whichever is nearer (b from t = 0.5 on), the weights of
+/// connections both have (aligned by marking) interpolated, the others kept, and the settings as
+/// blend_genes. t = 0 gives a's effect and t = 1 b's, exactly. Lineage: parents {a, b}. Throws
+/// BreedError if the classes differ or t is not in [0, 1].
+EffectAsset blend(const EffectAsset& a, const EffectAsset& b, double t, uint64_t seed);
+
 /// One offspring as the editor makes it: one parent is mutated; of several, a random pair of
 /// distinct parents is crossed and the child mutated (with the pins, as mutate). `parents` must
 /// not be empty.

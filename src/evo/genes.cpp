@@ -101,6 +101,21 @@ void draw_genes(fx::EffectSettings& s, fx::EffectClass cls, bool paper_layouts, 
     keep_consistent(s);
 }
 
+fx::EffectSettings blend_genes(const fx::EffectSettings& a, const fx::EffectSettings& b, fx::EffectClass cls, double t) {
+    fx::EffectSettings s = t < 0.5 ? a : b;
+    const bool same_pattern = bursts(a) == bursts(b);
+    for (const fx::SettingField& f : fx::settings_schema()) {
+        if (!touches(f, cls, false) || (f.type != fx::FieldType::Number && f.type != fx::FieldType::Count)) continue;
+        if (in_emission_pattern(f) && (!same_pattern || idle_in_pattern(f, s))) continue;
+        const double va = fx::field_value(a, f), vb = fx::field_value(b, f);
+        double v = va + (vb - va) * t;
+        if (f.gene.log_scale && va > 0.0 && vb > 0.0) v = std::exp(std::log(va) + (std::log(vb) - std::log(va)) * t);
+        fx::set_field_value(s, f, std::clamp(f.type == fx::FieldType::Count ? std::round(v) : v, f.lo, f.hi));
+    }
+    keep_consistent(s);
+    return s;
+}
+
 bool mutate_genes(fx::EffectSettings& s, fx::EffectClass cls, double strength, bool paper_layouts, Rng& rng) {
     const fx::EffectSettings before_all = s;
     for (const fx::SettingField& f : fx::settings_schema()) {

@@ -5,6 +5,7 @@ add_library(neatfx_iec STATIC
   session.cpp
   session_restore.cpp
   session_evolve.cpp
+  session_slider.cpp
   session_listen.cpp
   session_file.cpp
   autosave.cpp

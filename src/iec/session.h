@@ -160,6 +160,12 @@ public:
     /// galleries from the root to here (galleries()). `steer` scales that step: MoreLikeThis explores
     /// near the pick, SurpriseMe jumps far. "select a candidate first" when nothing is selected.
     std::string new_generation(Steer steer = Steer::AsSet);
+    /// The slider gallery (Koyama's Sequential Gallery, on one line): nine points from candidate
+    /// `from` to candidate `to` of the generation on screen, evenly spaced in genome space
+    /// (evo::blend), `from` itself in slot 0 and `to` in slot 8, as a new child of the current
+    /// generation bred from both ("slider from 1 to 5" in the history); one undo goes back. Both
+    /// must be distinct slots 0..8; a rejected one is refused, as it is never bred.
+    std::string slider(int from, int to);
     /// The options evolve_toward searches with for a budget of `evaluations` or `seconds`
     /// (search::SearchOptions' defaults otherwise): the seed is the session generator's next draw,
     /// which enter_search takes, so a cancelled search leaves the generator as it was; the pins

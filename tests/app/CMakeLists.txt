@@ -23,11 +23,12 @@ add_test(NAME app_evolve_toward_xvfb
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_evolve_toward.sh $<TARGET_FILE:neatfx>
                  $<TARGET_FILE:image_regions> ${CMAKE_CURRENT_BINARY_DIR}/toward)
 set_tests_properties(app_evolve_toward_xvfb PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-# "Not this" with real input: rejected candidates are gone from the next nine (test_editor_reject.sh).
-add_test(NAME app_editor_reject_xvfb
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_editor_reject.sh $<TARGET_FILE:neatfx>
-                 ${CMAKE_CURRENT_BINARY_DIR}/editor_reject)
-set_tests_properties(app_editor_reject_xvfb PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+# "Not this", a ranking and the slider with real input: rejected candidates are gone from the next
+# nine, the slider runs between the two picked (test_editor_choices.sh).
+add_test(NAME app_editor_choices_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_editor_choices.sh $<TARGET_FILE:neatfx>
+                 ${CMAKE_CURRENT_BINARY_DIR}/editor_choices)
+set_tests_properties(app_editor_choices_xvfb PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 # Pins: a motion frame set by a click is kept by every offspring (tests/app/test_editor_pins.sh).
 add_test(NAME app_editor_pins
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_editor_pins.sh $<TARGET_FILE:neatfx>

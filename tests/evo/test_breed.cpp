@@ -1,4 +1,4 @@
-// The breeding operators (evo/breed.h): mutate, cross and offspring, as the editor, the CLI and
+// The breeding operators (evo/breed.h): mutate, cross, blend and offspring, as the editor, the CLI and
 // the C API all use them.
 #include <gtest/gtest.h>
 
@@ -7,6 +7,7 @@
 #include <string>
 
 #include "evo/breed.h"
+#include "evo/genes.h"
 #include "evo/reset.h"
 #include "fx/settings_schema.h"
 #include "neat/genome.h"
@@ -219,6 +220,72 @@ TEST(Breed, RefineKeepsTheOutputActivationAndTheSettings) {
         EXPECT_EQ(child.effect->genome.output_activation, parent.effect->genome.output_activation);
         EXPECT_EQ(child.effect->settings, parent.effect->settings);
     }
+}
+
+/// Two effects of one lineage that differ in weights, structure and settings: a and a child of it
+/// mutated hard a few times.
+std::pair<EffectAsset, EffectAsset> related_pair(fx::EffectClass cls, uint64_t seed) {
+    const EffectAsset a = sample_effect(cls, seed);
+    EffectAsset b = a;
+    for (uint64_t k = 1; k <= 4; ++k) b = mutate(b, at_strength(3.0), seed * 100 + k);
+    return {a, b};
+}
+
+TEST(Breed, BlendEndsAreItsTwoEffectsExactly) {
+    for (int c = 0; c < fx::kEffectClassCount; ++c) {
+        const auto [a, b] = related_pair(static_cast<fx::EffectClass>(c), 11 + static_cast<uint64_t>(c));
+        ASSERT_NE(a.effect.get(), b.effect.get());
+        EXPECT_EQ(blend(a, b, 0.0, 1).effect.get(), a.effect.get());
+        EXPECT_EQ(blend(a, b, 1.0, 1).effect.get(), b.effect.get());
+        const EffectAsset mid = blend(a, b, 0.5, 1);
+        EXPECT_EQ(mid.lineage.parents, (std::vector<std::string>{a.lineage.id, b.lineage.id}));
+        EXPECT_NE(mid.lineage.id, a.lineage.id);
+        EXPECT_NE(mid.effect.get(), a.effect.get());
+        EXPECT_NE(mid.effect.get(), b.effect.get());
+    }
+}
+
+TEST(Breed, BlendInterpolatesSharedWeightsAndNumbersOnTheNearerTopology) {
+    const auto [a, b] = related_pair(fx::EffectClass::Generic, 5);
+    const neat::Genome& ga = a.effect->genome;
+    const neat::Genome& gb = b.effect->genome;
+    const EffectAsset q = blend(a, b, 0.25, 7);
+    const neat::Genome& gq = q.effect->genome;
+    ASSERT_EQ(gq.connections.size(), ga.connections.size());  // a's topology, a quarter of the way
+    EXPECT_EQ(gq.nodes, ga.nodes);
+    int shared = 0;
+    for (size_t i = 0; i < gq.connections.size(); ++i) {
+        const neat::ConnectionGene& c = gq.connections[i];
+        ASSERT_EQ(c.innovation, ga.connections[i].innovation);
+        const int ib = gb.connection_index(c.innovation);
+        const double wa = ga.connections[i].weight;
+        if (ib < 0) {
+            EXPECT_EQ(c.weight, wa);
+            continue;
+        }
+        ++shared;
+        EXPECT_NEAR(c.weight, 0.75 * wa + 0.25 * gb.connections[static_cast<size_t>(ib)].weight, 1e-12);
+    }
+    EXPECT_GT(shared, 0);
+    int between = 0;
+    for (const fx::SettingField& f : fx::settings_schema()) {
+        if (!f.gene.gene || f.type != fx::FieldType::Number || !f.applies_to(fx::EffectClass::Generic)) continue;
+        const double va = fx::field_value(a.effect->settings, f), vb = fx::field_value(b.effect->settings, f);
+        const double vq = fx::field_value(q.effect->settings, f);
+        if (evo::in_emission_pattern(f) && (a.effect->settings.burst_count == 0) != (b.effect->settings.burst_count == 0))
+            continue;
+        EXPECT_GE(vq, std::min(va, vb) - 1e-6) << f.key;
+        EXPECT_LE(vq, std::max(va, vb) + 1e-6) << f.key;
+        between += va != vb;
+    }
+    EXPECT_GT(between, 0) << "the pair should differ in some number";
+    EXPECT_EQ(blend(a, b, 0.75, 7).effect->genome.connections.size(), gb.connections.size());  // b's from 0.5 on
+}
+
+TEST(Breed, BlendRefusesAnotherClassAndASharePastTheEnds) {
+    const EffectAsset beam = sample_effect(fx::EffectClass::Beam, 1), plane = sample_effect(fx::EffectClass::Plane, 2);
+    EXPECT_THROW((void)blend(beam, plane, 0.5, 1), BreedError);
+    for (double t : {-0.1, 1.5, std::nan("")}) EXPECT_THROW((void)blend(beam, beam, t, 1), BreedError) << t;
 }
 
 }  // namespace

@@ -89,6 +89,44 @@ TEST(SessionBreeding, TheSessionsOffspringAreTheModelsForTheSameParentAndSeed) {
         EXPECT_EQ(kids[static_cast<size_t>(slot - 1)], s.candidate(slot)) << "slot " << slot;
 }
 
+TEST(SessionBreeding, TheSliderGalleryRunsFromOneCandidateToTheOtherAsOneUndoStep) {
+    Session s(9, fx::EffectClass::Generic);
+    s.select(2);
+    ASSERT_EQ(s.new_generation(), "");  // a parent and its offspring: relatives, as a designer's are
+    const int before = s.current();
+    const evo::EffectAsset from = s.candidate(0), to = s.candidate(5);
+    Rng rng = s.state().rng;  // the generator the slider draws its seed from
+    const uint64_t seed = rng.next();
+    ASSERT_EQ(s.slider(0, 5), "");
+    EXPECT_EQ(s.generation(s.current()).parent, before);
+    EXPECT_EQ(s.generation(s.current()).bred_from, (std::vector<int>{0, 5}));
+    EXPECT_EQ(s.candidate(0), from);  // the ends are the two candidates exactly
+    EXPECT_EQ(s.candidate(kCandidates - 1), to);
+    std::set<std::string> ids;
+    for (int k = 0; k < kCandidates; ++k) {
+        ids.insert(s.candidate(k).lineage.id);
+        EXPECT_EQ(fx::check_effect(s.candidate(k).effect.get()), "") << k;
+        if (k > 0 && k + 1 < kCandidates)  // the points between: the model's blend for the session's seed
+            EXPECT_EQ(s.candidate(k), evo::blend(from, to, k / 8.0, seed + static_cast<uint64_t>(k))) << k;
+    }
+    EXPECT_EQ(ids.size(), static_cast<size_t>(kCandidates));
+    EXPECT_NE(s.label(s.current()).find("slider from 1 to 6"), std::string::npos) << s.label(s.current());
+    ASSERT_EQ(s.undo(), "");
+    EXPECT_EQ(s.current(), before);
+}
+
+TEST(SessionBreeding, TheSliderRefusesBadSlotsAndRejectedCandidatesAndChangesNothing) {
+    Session s(10, fx::EffectClass::Beam);
+    ASSERT_EQ(s.toggle_reject(4), "");
+    const SessionState was = s.state();
+    EXPECT_EQ(s.slider(3, 3), "a slider needs two different candidates");
+    EXPECT_EQ(s.slider(-1, 2), "no candidate 0 (the nine are 1..9)");
+    EXPECT_EQ(s.slider(0, 9), "no candidate 10 (the nine are 1..9)");
+    EXPECT_EQ(s.slider(0, 4), "candidate 5 is rejected: take it back first");
+    EXPECT_EQ(s.state().generations.size(), was.generations.size());
+    for (int w = 0; w < 4; ++w) EXPECT_EQ(s.state().rng.s[w], was.rng.s[w]) << "the generator moved";
+}
+
 TEST(SessionBreeding, TheCliOffspringAreTheSessionsAtTheDefaultSettings) {
     // `neatfx offspring --seed N` and the session's new generation give the same files for the
     // same parent, seed and (default) evolution settings.

@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
-# "Not this" in the editor under Xvfb, with real X input (xdotool), checked by the state the
-# editor reports (--test-capture) and the session file it autosaves (which keeps the rejections).
+# The designer's richer choices in the editor under Xvfb ("Not this", a ranking, the slider), with
+# real X input (xdotool), checked by the state the editor reports (--test-capture) and the session
+# file it autosaves (which keeps the rejections).
 #
-#   test_editor_reject.sh NEATFX WORKDIR
+#   test_editor_choices.sh NEATFX WORKDIR
 #
 # Steps: X over candidate 3 rejects it; a click on candidate 7's Not this button rejects it; a
 # click on candidate 5 and a ctrl-click on candidate 1 select them in that order (5 the
 # favourite); N. Check: the new nine hold neither rejected effect, slot 1 is candidate 5 kept, and
 # generation 1 was bred from [4, 0] in that order; Ctrl+Z shows generation 0 again with its two
 # rejections and its selection. A second X over a rejected candidate takes the rejection back.
+# The toolbar's Slider with 5 and 1 selected: nine steps from 5 to 1, the ends those two exactly;
+# then L with candidate 4 selected: from candidate 1 to 4.
 set -euo pipefail
 
 NEATFX=$1
@@ -70,4 +73,23 @@ xdotool mousemove --window "$WID" "$X" "$Y"
 wait_for "the pointer over candidate 3" state_is '.hovered == 2'
 xdotool key x
 wait_for "candidate 3 no longer rejected" state_is '.rejected == [6]'
-note "ok: screenshot of the rejected cells in $WORK/rejected.png"
+
+# ends_are FROM_ID TO_ID: the nine on screen run from the one to the other, all of them live.
+ends_are() {
+  state_is ".candidate_ids[0] == \"$1\" and .candidate_ids[8] == \"$2\" and ([.particles[] | select(. > 0)] | length == 9)"
+}
+note "Slider with 5 and 1 selected (the toolbar button)"
+click_at .toolbar.slider
+wait_for "the slider's nine from 5 to 1, all live" ends_are "$(echo "$IDS" | jq -r '.[4]')" "$(echo "$IDS" | jq -r '.[0]')"
+wait_for "the slider saved as a child of generation 0, bred from [4, 0]" \
+  session_is '(.generations | length) == 3 and .current == 2 and .generations[2].parent == 0 and .generations[2].bred_from == [4, 0]'
+capture slider >/dev/null
+SLID=$(jq -c .candidate_ids "$CAP/state.json")
+
+note "click candidate 4, L: a slider from candidate 1 to 4"
+read -r X Y < <(cell_xy 3)
+xdotool mousemove --window "$WID" "$X" "$Y" click 1
+wait_for "candidate 4 selected" state_is '.selection == [3]'
+xdotool key l
+wait_for "the nine from 1 to 4" ends_are "$(echo "$SLID" | jq -r '.[0]')" "$(echo "$SLID" | jq -r '.[3]')"
+note "ok: screenshots in $WORK (rejected.png, slider.png)"
