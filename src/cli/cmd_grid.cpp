@@ -1,6 +1,8 @@
 // `neatfx grid --class C [--seed N] -o OUT.png`: the nine random candidates an editor session of
 // that class and seed starts with, as a captioned 3x3 contact sheet (the editor's main screen
-// without a display); `neatfx gallery --class C --resets N -o DIR`: one such sheet per reset.
+// without a display); `neatfx gallery --class C --resets N -o DIR`: one such sheet per reset;
+// `neatfx sheet FILE... -o OUT.png`: effect files side by side, each captioned with its name.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -138,6 +140,70 @@ void register_gallery(CLI::App& app) {
     cmd->add_option("--cell", o->cell, "Cell side, pixels")->capture_default_str()->check(CLI::Range(32, 1024));
     cmd->add_option("--warmup", o->warmup, "Seconds simulated before the pictures")->capture_default_str();
     cmd->callback([o] { throw CLI::RuntimeError(run_gallery(*o)); });
+}
+
+struct SheetOptions {
+    std::vector<std::string> files;
+    std::string out;
+    int columns = 6;
+    int cell = 160;
+    double warmup = 3.0;
+};
+
+constexpr int kMaxSheetFiles = 256;
+
+/// Each file's picture at `warmup` seconds, captioned with its name (the file's stem), its class
+/// and shape, and the motion kind the descriptor sees.
+int run_sheet(const SheetOptions& o) {
+    const auto started = std::chrono::steady_clock::now();
+    if (o.files.size() > size_t(kMaxSheetFiles)) return fail_with("sheet", "at most " + std::to_string(kMaxSheetFiles) + " files");
+    const std::filesystem::path out(o.out);
+    if (out.extension() != ".png") return fail_with("sheet", o.out + ": the output must be a .png");
+    if (const std::string bad = check_output_path(out); !bad.empty()) return fail_with("sheet", bad);
+    std::vector<evo::EffectAsset> assets;
+    for (const std::string& f : o.files) {
+        auto asset = load_for_render("sheet", f);
+        if (!asset) return 1;
+        assets.push_back(std::move(*asset));
+    }
+    auto gl = start_gl("sheet");
+    if (!gl) return 1;
+    render::FrameOptions fo;
+    fo.width = fo.height = o.cell;
+    std::vector<render::SheetCell> cells;
+    ProgressBar bar("effects");
+    for (size_t i = 0; i < assets.size(); ++i) {
+        const fx::Effect& e = assets[i].effect.get();
+        fo.style.texture_dir = std::filesystem::path(o.files[i]).parent_path();
+        std::string error;
+        auto view = render::OffscreenEffect::create(assets[i].effect, fo, gl->renderer, &error);
+        if (!view) return fail_with("sheet", o.files[i] + ": " + error);
+        const evo::MotionKind kind = evo::classify(evo::describe(assets[i].effect));
+        cells.push_back({view->frame_at(o.warmup),
+                         {std::filesystem::path(o.files[i]).stem().string(),
+                          std::string(fx::class_name(e.cls)) + " | " + std::string(fx::shape_name(e.settings.shape)),
+                          std::string(evo::motion_kind_name(kind))}});
+        bar.update(int(i) + 1, int(assets.size()));
+    }
+    const render::Image sheet = render::contact_sheet(cells, std::min(o.columns, int(cells.size())), 3, 6, {16, 16, 22, 255});
+    print_warnings("sheet", gl->renderer);
+    if (const std::string e = render::write_png(out, sheet); !e.empty()) return fail_with("sheet", e);
+    std::printf("wrote %s (%zu effects, %dx%d, %.2f s)\n", o.out.c_str(), cells.size(), sheet.width, sheet.height,
+                seconds_since(started));
+    return 0;
+}
+
+void register_sheet(CLI::App& app) {
+    auto o = std::make_shared<SheetOptions>();
+    auto* cmd = app.add_subcommand("sheet", "Render effect files side by side as a captioned contact sheet");
+    cmd->add_option("files", o->files, "Effect files (.neatfx), in sheet order")->required();
+    cmd->add_option("-o,--output", o->out, "Output image (.png)")->required();
+    cmd->add_option("--columns", o->columns, "Cells per row")->capture_default_str()->check(CLI::Range(1, 32));
+    cmd->add_option("--cell", o->cell, "Cell side, pixels")->capture_default_str()->check(CLI::Range(32, 1024));
+    cmd->add_option("--warmup", o->warmup, "Seconds simulated before the pictures")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 3600.0));
+    cmd->callback([o] { throw CLI::RuntimeError(run_sheet(*o)); });
 }
 
 int run_default_grid() {

@@ -42,6 +42,8 @@ void register_flipbook(CLI::App& app);
 void register_grid(CLI::App& app);
 /// `neatfx gallery`: the nine of N resets of a class (src/cli/cmd_grid.cpp).
 void register_gallery(CLI::App& app);
+/// `neatfx sheet`: effect files as one captioned contact sheet (src/cli/cmd_grid.cpp).
+void register_sheet(CLI::App& app);
 
 /// `neatfx export glsl|godot|vfxgraph|niagara`: generated shader code for the GPU and game engines
 /// (src/cli/cmd_export.cpp).

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
     neatfx::cli::register_flipbook(app);
     neatfx::cli::register_grid(app);
     neatfx::cli::register_gallery(app);
+    neatfx::cli::register_sheet(app);
     neatfx::cli::register_export(app);
     try {
         app.parse(argc, argv);
