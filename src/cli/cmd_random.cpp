@@ -1,11 +1,16 @@
-// `neatfx random`: a fresh random effect of a class (minimal genome, random weights, defaults).
+// `neatfx random`: a fresh random effect of a class (minimal genome, random weights, defaults),
+// optionally in another motion frame or with the extra inputs, its network fitted to those ports.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "cli/effect_cli_util.h"
+#include "evo/genes.h"
+#include "fx/settings_schema.h"
 #include "neat/activation.h"
 
 namespace neatfx::cli {
@@ -16,8 +21,28 @@ struct RandomOptions {
     std::string cls;
     std::optional<uint64_t> seed;
     std::string activation;
+    std::string frame;
+    std::vector<std::string> inputs;
     std::string out;
 };
+
+/// `effect` in motion frame `frame` ("" keeps it) with the extra `inputs` (age, random, time)
+/// on, its genome fitted to the new ports (new connections drawn from `rng`).
+fx::CheckedEffect with_ports(const fx::CheckedEffect& effect, const std::string& frame,
+                             const std::vector<std::string>& inputs, Rng& rng) {
+    fx::Effect e = effect.edit();
+    const auto names = fx::velocity_frame_names();
+    if (!frame.empty())
+        e.settings.velocity_frame =
+            static_cast<fx::VelocityFrame>(std::find(names.begin(), names.end(), frame) - names.begin());
+    for (const std::string& in : inputs) {
+        if (in == "age") e.settings.input_age = true;
+        if (in == "random") e.settings.input_random = true;
+        if (in == "time") e.settings.input_time = true;
+    }
+    e.genome = evo::fit_to_layout(e.genome, fx::effect_layout(e), fx::kRandomEffectWeightRange, rng);
+    return fx::CheckedEffect::check_or_throw(std::move(e));
+}
 
 int run_random(const RandomOptions& o) {
     const auto cls = fx::class_from_name(o.cls);
@@ -33,6 +58,7 @@ int run_random(const RandomOptions& o) {
     Rng rng(seed);
     evo::EffectAsset f;
     f.effect = fx::random_effect(*cls, rng, act);
+    if (!o.frame.empty() || !o.inputs.empty()) f.effect = with_ports(f.effect, o.frame, o.inputs, rng);
     Rng id_rng(rng.next() ^ (0x9E3779B97F4A7C15ull * (static_cast<uint64_t>(*cls) + 1)));
     f.lineage.id = evo::new_effect_id(id_rng);  // differs between classes of one seed
     return save_and_report(o.out, f, seed);
@@ -49,6 +75,11 @@ void register_random(CLI::App& app) {
     cmd->add_option("--seed", o->seed, "Seed (default: a fresh one, printed)");
     cmd->add_option("--activation", o->activation,
                     "Hidden activation (default: drawn from the paper's set), e.g. tanh, sine");
+    const auto frames = fx::velocity_frame_names();
+    cmd->add_option("--frame", o->frame, "Motion frame of the velocity outputs (default cartesian)")
+        ->check(CLI::IsMember(std::vector<std::string>(frames.begin(), frames.end())));
+    cmd->add_option("--input", o->inputs, "An extra network input, repeatable")
+        ->check(CLI::IsMember({"age", "random", "time"}));
     cmd->add_option("-o,--output", o->out, "Output file (.neatfx)")->required();
     cmd->callback([o] { throw CLI::RuntimeError(run_random(*o)); });
 }
