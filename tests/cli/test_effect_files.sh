@@ -1,5 +1,5 @@
 #!/bin/sh
-# neatfx random -> validate -> info -> mutate -> cross -> validate, and validate's exit codes
+# neatfx random (also in another motion frame, with an extra input) -> validate -> info -> mutate -> cross -> validate, and validate's exit codes
 # (0 all valid, 1 any invalid, 2 usage error). Usage: test_effect_files.sh NEATFX SCRATCH_DIR
 set -u
 neatfx=$1
@@ -18,6 +18,17 @@ done
 expect 0 "$neatfx" random --class beam --seed 7 --activation sine -o "$dir/sine.neatfx"
 expect 0 "$neatfx" info "$dir/sine.neatfx"
 contains "activation:  hidden sine"
+
+# Another motion frame and an extra input: the network has their ports.
+expect 0 "$neatfx" random --class generic --seed 7 --frame cylinder --input age -o "$dir/cyl.neatfx"
+expect 0 "$neatfx" info "$dir/cyl.neatfx"
+contains "network:     Px Py Pz Dc Age -> Vr Va Vt R G B"
+contains "Motion frame:              cylinder"
+expect 0 "$neatfx" random --class plane --seed 7 --frame sphere -o "$dir/psph.neatfx"
+expect 0 "$neatfx" info "$dir/psph.neatfx"
+contains "Motion frame:              sphere"
+expect 2 "$neatfx" random --class generic --frame polar -o "$dir/x.neatfx"
+expect 2 "$neatfx" random --class generic --input colour -o "$dir/x.neatfx"
 
 # Same seed, same file.
 expect 0 "$neatfx" random --class beam --seed 7 -o "$dir/beam2.neatfx"

@@ -1,5 +1,5 @@
 #!/bin/sh
-# neatfx render / flipbook / grid as a user runs them (headless EGL, no display): outputs exist
+# neatfx render / flipbook / grid / sheet as a user runs them (headless EGL, no display): outputs exist
 # and have the promised shape and the usual mode (0666 less the umask), same file + seed give the
 # same bytes, and every failure is a message with exit code 1 (2 for usage errors), never a crash,
 # that leaves an old output as it was. Usage: test_render_cli.sh NEATFX DIR
@@ -7,10 +7,12 @@ set -u
 neatfx=$1
 dir=$2
 . "$(dirname "$0")/../expect.sh"   # fail, expect CODE CMD..., contains TEXT
-# is_png FILE W H: FILE is a PNG of W x H pixels (bytes 16..23 of the IHDR).
+# size_of FILE: a PNG's WxH (bytes 16..23 of the IHDR).
+size_of() { od -An -tu1 -j16 -N8 "$1" | awk '{print $3*256+$4 "x" $7*256+$8}'; }
+# is_png FILE W H: FILE is a PNG of W x H pixels.
 is_png() {
     head -c 8 "$1" | od -An -tx1 | tr -d ' \n' | grep -q '^89504e470d0a1a0a$' || { fail "$1 is not a PNG"; return; }
-    size=$(od -An -tu1 -j16 -N8 "$1" | awk '{print $3*256+$4 "x" $7*256+$8}')
+    size=$(size_of "$1")
     [ "$size" = "$2x$3" ] || fail "$1 is $size, expected $2x$3"
 }
 
@@ -58,6 +60,19 @@ leftovers=$(find "$dir" -name '*.tmp-*')
 expect 0 "$neatfx" grid --class plane --seed 4 -o "$dir/grid.png" --cell 64
 contains "9 plane candidates, seed 4"
 [ -s "$dir/grid.png" ] || fail "grid wrote nothing"
+
+expect 0 "$neatfx" random --class trail --seed 5 -o "$dir/trail.neatfx"
+expect 0 "$neatfx" sheet "$dir/fx.neatfx" "$dir/trail.neatfx" -o "$dir/two.png" --cell 64 --columns 2
+contains "2 effects"
+# Two 64-pixel cells and three 6-pixel gaps across in a row, one cell and two gaps in a column.
+case $(size_of "$dir/two.png") in 146x*) ;; *) fail "sheet two.png is $(size_of "$dir/two.png"), not 146 wide" ;; esac
+expect 0 "$neatfx" sheet "$dir/fx.neatfx" "$dir/trail.neatfx" -o "$dir/col.png" --cell 64 --columns 1
+case $(size_of "$dir/col.png") in 76x*) ;; *) fail "sheet col.png is $(size_of "$dir/col.png"), not 76 wide" ;; esac
+expect 1 "$neatfx" sheet "$dir/fx.neatfx" "$dir/missing.neatfx" -o "$dir/bad_sheet.png"
+contains "missing.neatfx"
+[ -e "$dir/bad_sheet.png" ] && fail "a failed sheet left bad_sheet.png behind"
+expect 1 "$neatfx" sheet "$dir/fx.neatfx" -o "$dir/sheet.bmp"
+expect 2 "$neatfx" sheet -o "$dir/empty.png"
 
 # Failures: clear messages, non-zero exits, no crash.
 expect 1 "$neatfx" render "$dir/missing.neatfx" -o "$dir/x.png"
