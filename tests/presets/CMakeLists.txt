@@ -1,0 +1,6 @@
+add_executable(test_presets test_presets.cpp)
+target_compile_options(test_presets PRIVATE ${NEATFX_WARNINGS})
+target_include_directories(test_presets PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_presets PRIVATE NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(test_presets PRIVATE neatfx_core GTest::gtest_main)
+gtest_discover_tests(test_presets DISCOVERY_TIMEOUT 60)
