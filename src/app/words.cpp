@@ -157,11 +157,4 @@ std::string look_words(const evo::Descriptor& d, fx::EffectClass cls) {
     return rise + colour + " " + kNoun[static_cast<int>(kind)];
 }
 
-std::string_view change_words(double strength) {
-    if (!(strength > 0.0)) return "no change";
-    if (strength < 0.75) return "small change";
-    if (strength < 1.5) return "medium change";
-    return "large change";
-}
-
 }  // namespace neatfx::app

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "evo/descriptor.h"
+#include "evo/step.h"
 #include "fx/effect.h"
 #include "fx/layout.h"
 #include "neat/activation.h"
@@ -35,10 +36,11 @@ const fx::PortInfo* port_by_name(std::string_view name);
 /// "Distance from centre" for "Dc"; "bias" and unknown names as they are.
 std::string port_words(std::string_view name);
 
-/// The strength control's three steps, as a designer picks them (evo::BreedSettings::strength).
-inline constexpr double kSmallChange = 0.5, kMediumChange = 1.0, kLargeChange = 2.0;
-/// "small change" (below 0.75), "medium change" (below 1.5) or "large change"; "no change" at 0.
-std::string_view change_words(double strength);
+/// The strength control's three steps and their words (evo/step.h).
+using evo::change_words;
+using evo::kLargeChange;
+using evo::kMediumChange;
+using evo::kSmallChange;
 
 /// One line for a designer on what an effect class is ("Beam: a line of particles between two
 /// points, like lightning or a laser").

@@ -1,4 +1,5 @@
-// `neatfx offspring`: the editor's offspring of one or more effect files (evo::editor_offspring).
+// `neatfx offspring`: the editor's offspring of one or more effect files (evo::editor_offspring),
+// steered as the editor's buttons steer them (evo/step.h).
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -8,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "cli/effect_cli_util.h"
+#include "evo/step.h"
 #include "evo/variation.h"
 
 namespace neatfx::cli {
@@ -20,7 +22,14 @@ struct OffspringOptions {
     std::optional<uint64_t> seed;
     int count = 8;
     double strength = 1.0;
+    std::string steer = "as-set";
 };
+
+std::vector<std::string> steer_names() {
+    std::vector<std::string> out;
+    for (int i = 0; i < evo::kSteerCount; ++i) out.emplace_back(evo::steer_name(static_cast<evo::Steer>(i)));
+    return out;
+}
 
 int run_offspring(const OffspringOptions& o) {
     const uint64_t seed = seed_or_fresh(o.seed);
@@ -29,6 +38,7 @@ int run_offspring(const OffspringOptions& o) {
         for (const auto& p : o.parents) parents.push_back(io::load_effect(p));
         evo::BreedSettings settings;  // the editor's defaults
         settings.strength = o.strength;
+        settings = evo::with_step(settings, evo::step_of(settings).steered(*evo::steer_from_name(o.steer)));
         net::ThreadPool pool;
         const std::vector<evo::EffectAsset> kids =
             evo::editor_offspring(parents, static_cast<size_t>(o.count), settings, seed, &pool);
@@ -60,6 +70,10 @@ void register_offspring(CLI::App& app) {
     cmd->add_option("--strength", o->strength,
                     "Size of the change: 1 = the editor's default step, 0.5 small, 2 large, 0 clones")
         ->check(CLI::Range(0.0, 100.0));
+    cmd->add_option("--steer", o->steer,
+                    "How the step is varied, as the editor's buttons: as-set, fine-tune (weights only, half the "
+                    "step), more-like-this (a third), surprise-me (four times)")
+        ->check(CLI::IsMember(steer_names()));
     cmd->add_option("-o,--output", o->dir, "Output folder (offspring_1.neatfx ...)")->required();
     cmd->callback([o] { throw CLI::RuntimeError(run_offspring(*o)); });
 }

@@ -6,5 +6,6 @@ target_sources(neatfx_core PRIVATE
   genes.cpp
   pins.cpp
   reset.cpp
+  step.cpp
   variation.cpp
 )

@@ -13,9 +13,6 @@ namespace neatfx::evo {
 
 namespace {
 
-/// The picks' target steps run from 1/kStepLadder to kStepLadder times the strength's step.
-constexpr double kStepLadder = 3.0;
-
 /// Describes every candidate, on the pool's threads when there is one.
 std::vector<Descriptor> describe_all(std::span<const EffectAsset> cands, net::ThreadPool* pool) {
     std::vector<Descriptor> out(cands.size());
@@ -30,7 +27,7 @@ std::vector<Descriptor> describe_all(std::span<const EffectAsset> cands, net::Th
 /// Greedy farthest-point picks: each next pick is the candidate whose nearest already-chosen
 /// neighbour (the `anchors` count as chosen) is farthest, weighted by how close its step from
 /// its parent (`rel_step`, in units of the target step; empty for resets) is to the pick's rung of
-/// a ladder from 1/kStepLadder to kStepLadder times the target (some subtle, some bold), and by its
+/// a ladder from 1/`ladder` to `ladder` times the target (StepSettings::ladder), and by its
 /// motion kind: a kind already shown weighs half per time shown, a blob a quarter and a straight
 /// line (over 85% of the spread along one axis) a half (far-apart picks alone favour outliers,
 /// which are mostly straight jets and blobs). Every group in `group` (e.g. the mutants of one
@@ -38,7 +35,7 @@ std::vector<Descriptor> describe_all(std::span<const EffectAsset> cands, net::Th
 /// within `min_gap` of a pick (or an anchor) is a near-copy and never picked.
 std::vector<size_t> spread_picks(const std::vector<Descriptor>& d, const std::vector<bool>& ok,
                                  const std::vector<double>& rel_step, const std::vector<const Descriptor*>& anchors,
-                                 const std::vector<size_t>& group, double min_gap, size_t count) {
+                                 const std::vector<size_t>& group, double min_gap, size_t count, double ladder) {
     const size_t groups = group.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
     std::vector<bool> covered(groups, false);
     size_t uncovered = 0;  // groups with a good candidate and no pick yet
@@ -69,7 +66,7 @@ std::vector<size_t> spread_picks(const std::vector<Descriptor>& d, const std::ve
             double step_score = 1.0;  // 1 on the pick's rung of the ladder
             if (!rel_step.empty()) {
                 const double j = count > 1 ? 2.0 * static_cast<double>(picks.size()) / static_cast<double>(count - 1) - 1.0 : 0.0;
-                const double rung = std::exp(std::log(kStepLadder) * j);
+                const double rung = std::exp(std::log(ladder) * j);
                 step_score = std::exp(-std::pow(std::log(rel_step[i] / rung), 2) / 0.5);
             }
             const double score = spread * step_score * kind_weight;
@@ -84,9 +81,6 @@ std::vector<size_t> spread_picks(const std::vector<Descriptor>& d, const std::ve
     }
     return picks;
 }
-
-/// Refine (weights only) steps this share of the strength's step: small, still above the floor.
-constexpr double kRefineStep = 0.5;
 
 /// The Thompson-style draws of the model's target lie about this share of a gallery's spread
 /// from the estimate (per feature), so the model's picks differ.
@@ -252,7 +246,7 @@ std::vector<EffectAsset> diverse_offspring(std::span<const EffectAsset> parents,
             for (size_t p : picks) anchors.push_back(&d[p]);
         }
     }
-    std::vector<size_t> spread = spread_picks(d, ok, rel, anchors, group, gap, count - picks.size());
+    std::vector<size_t> spread = spread_picks(d, ok, rel, anchors, group, gap, count - picks.size(), o.ladder);
     picks.insert(picks.end(), spread.begin(), spread.end());
     // Not enough good ones (a parent whose every mutant is a dud): fill with the rest, the ones
     // that are no dud first, each kind by its step from the parent, largest first.
@@ -291,7 +285,7 @@ std::vector<EffectAsset> diverse_reset(fx::EffectClass cls, const fx::EffectSett
             good += ok.back();
         }
     }
-    std::vector<size_t> picks = spread_picks(d, ok, std::vector<double>(d.size(), 1.0), {}, {}, kResetGap, count);
+    std::vector<size_t> picks = spread_picks(d, ok, std::vector<double>(d.size(), 1.0), {}, {}, kResetGap, count, o.ladder);
     for (size_t i = 0; picks.size() < count && i < cands.size(); ++i)
         if (std::find(picks.begin(), picks.end(), i) == picks.end()) picks.push_back(i);
     std::vector<EffectAsset> out;
@@ -311,10 +305,24 @@ std::vector<EffectAsset> editor_offspring(std::span<const EffectAsset> parents, 
     }
     BreedSettings b = breed;
     b.strength = 1.0;  // the step is the variation's; the pool spreads the mutation strength
+    const StepSettings step = step_of(breed);
     VariationOptions o;
-    o.step = breed.strength * (breed.refine ? kRefineStep : 1.0);
+    o.step = step.behaviour_step();
+    o.ladder = step.ladder;
     o.listening = listening;
     return diverse_offspring(parents, count, b, o, seed, pool);
+}
+
+std::vector<EffectAsset> editor_generation(std::span<const EffectAsset> parents, size_t count, bool keep_first,
+                                           const BreedSettings& breed, Steer steer, uint64_t seed,
+                                           net::ThreadPool* pool, const Listening* listening) {
+    if (parents.empty()) throw BreedError("offspring: no parent");
+    std::vector<EffectAsset> out;
+    if (keep_first && count > 0) out.push_back(parents[0]);
+    const BreedSettings b = with_step(breed, step_of(breed).steered(steer));
+    for (EffectAsset& k : editor_offspring(parents, count - out.size(), b, seed, pool, listening))
+        out.push_back(std::move(k));
+    return out;
 }
 
 std::vector<EffectAsset> editor_reset(fx::EffectClass cls, const fx::EffectSettings& settings,

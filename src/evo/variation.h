@@ -11,6 +11,7 @@
 #include "evo/breed.h"
 #include "evo/descriptor.h"
 #include "evo/designer_model.h"
+#include "evo/step.h"
 #include "net/thread_pool.h"
 
 namespace neatfx::evo {
@@ -37,9 +38,10 @@ inline constexpr double kStepFloors = 3.0;
 
 struct VariationOptions {
     size_t pool = 40;  ///< candidates simulated per call (more: better picks, slower)
-    /// Behaviour step in units of kStepFloors x the parent's noise floor: 0.5 small, 1 medium,
-    /// 2 large; "surprise me" 4. Must be finite and > 0.
+    /// Behaviour step in units of kStepFloors x the parent's noise floor (StepSettings::
+    /// behaviour_step). Must be finite and > 0.
     double step = 1.0;
+    double ladder = StepSettings{}.ladder;  ///< the picks' steps span step / ladder .. step x ladder
     /// The designer model (optional): no pick lies within its parent's noise floor of a rejected
     /// candidate, and while the model is trusted kModelPicks of the picks are the pool's closest
     /// to Thompson-style draws of its target, one is a structural mutant, and the rest spread.
@@ -85,12 +87,19 @@ std::vector<EffectAsset> diverse_reset(fx::EffectClass cls, const fx::EffectSett
                                        uint64_t seed, net::ThreadPool* pool = nullptr);
 
 /// The editor's offspring, which the CLI and the C API share: `count` children of `parents` at
-/// the designer's strength `breed.strength` (0: clones; 1: the default step; 0.5 small, 2 large
-/// change; refine: weights only, at half that step), picked by diverse_offspring from a pool of
-/// the default size; `listening` (optional) is what the designer did so far (VariationOptions).
+/// the step of `breed` (step_of: 0 clones; 1 the default step; refine: weights only, at
+/// StepSettings::fine_tune_share of it), picked by diverse_offspring from a pool of the default
+/// size; `listening` (optional) is what the designer did so far (VariationOptions).
 std::vector<EffectAsset> editor_offspring(std::span<const EffectAsset> parents, size_t count,
                                           const BreedSettings& breed, uint64_t seed, net::ThreadPool* pool = nullptr,
                                           const Listening* listening = nullptr);
+
+/// The editor's new generation, which iec::Session::new_generation and nfx_breeder_choose share:
+/// `count` candidates, the first parent unchanged first when `keep_first`, then editor_offspring
+/// of `parents` at the step of `breed` steered by `steer`, listening to `listening` (optional).
+std::vector<EffectAsset> editor_generation(std::span<const EffectAsset> parents, size_t count, bool keep_first,
+                                           const BreedSettings& breed, Steer steer, uint64_t seed,
+                                           net::ThreadPool* pool = nullptr, const Listening* listening = nullptr);
 
 /// The editor's reset: `count` random candidates of class `cls` by diverse_reset, with the
 /// allowed activations, layouts and pins of `breed`.

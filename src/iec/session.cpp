@@ -101,16 +101,12 @@ std::array<evo::EffectAsset, kCandidates> Session::breed(std::span<const evo::Ef
                                                          const evo::Listening* listening) {
     // A candidate is a whole effect: offspring inherit their parents' settings (and mutate their
     // genes, the pinned ones held), and a kept parent is exactly the candidate that was picked.
-    std::array<evo::EffectAsset, kCandidates> out;
-    size_t slot = 0;
-    if (keep_first) out[slot++] = parents[0];
     evo::BreedSettings b = state_.evolution;
     b.pins = pins;
-    if (steer == Steer::MoreLikeThis) b.strength /= 3.0;
-    if (steer == Steer::SurpriseMe) b.strength = std::min(b.strength * 4.0, evo::kMaxStrength);
-    std::vector<evo::EffectAsset> kids =
-        evo::editor_offspring(parents, out.size() - slot, b, state_.rng.next(), pool_, listening);
-    for (auto& k : kids) out[slot++] = std::move(k);
+    std::vector<evo::EffectAsset> nine =
+        evo::editor_generation(parents, kCandidates, keep_first, b, steer, state_.rng.next(), pool_, listening);
+    std::array<evo::EffectAsset, kCandidates> out;
+    std::move(nine.begin(), nine.end(), out.begin());
     return out;
 }
 

@@ -122,12 +122,8 @@ struct HistoryEntry {
 /// become '?', and a cut never splits a character. Keeps labels safe to write as JSON.
 std::string clean_text(const std::string& in, size_t max_bytes);
 
-/// How far a new generation moves from its parents, on top of the strength control.
-enum class Steer : uint8_t {
-    AsSet,        ///< the strength control's step
-    MoreLikeThis, ///< a third of it: variations close to the pick
-    SurpriseMe,   ///< four times it: far jumps
-};
+/// How far a new generation moves from its parents, on top of the strength control (evo/step.h).
+using evo::Steer;
 
 class Session {
 public:
@@ -157,8 +153,8 @@ public:
     /// parent, exactly as picked, in slot 0, and evo::editor_offspring gives the rest (mutants
     /// of each parent and, with several, crossovers; picked to differ, at the strength's step;
     /// docs/architecture.md, "Guided variation"), listening to the designer model fitted to the
-    /// galleries from the root to here (galleries()). `steer` scales that step: MoreLikeThis explores
-    /// near the pick, SurpriseMe jumps far. "select a candidate first" when nothing is selected.
+    /// galleries from the root to here (galleries()). `steer` varies that step (evo::StepSettings):
+    /// MoreLikeThis explores near the pick, SurpriseMe jumps far, FineTune moves weights only. "select a candidate first" when nothing is selected.
     std::string new_generation(Steer steer = Steer::AsSet);
     /// The options evolve_toward searches with for a budget of `evaluations` or `seconds`
     /// (search::SearchOptions' defaults otherwise): the seed is the session generator's next draw,

@@ -81,7 +81,13 @@ struct EvolveFigures {
 EvolveFigures measure_evolvability(const std::vector<Target>& targets, const std::vector<Judge>& judges,
                                    const EvolveOptions& options);
 
-/// A dud: nothing visible, everything gone at the later time, frozen, or not finite.
+/// A dud as the benchmark counts it: not finite, nothing alive at the later snapshot, frozen
+/// (speed < 0.02 and extent < 0.05), or under 2% left of the earlier snapshot. It differs from
+/// evo::dud_reason, by which the nine are picked, on purpose: it is the benchmark's check of those
+/// picks, so it is a rule of its own (older than dud_reason) applied to the bench judge's
+/// descriptors (descriptor_judge: other snapshot times, more elements), not the picking rule again
+/// on the picking's descriptors, which would count no dud by construction. It has no darkness or
+/// faintness test (those depend on the editor's view).
 bool is_dud(const evo::Descriptor& d);
 
 }  // namespace neatfx::research

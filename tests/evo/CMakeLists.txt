@@ -1,4 +1,4 @@
-add_executable(test_evo test_breed.cpp test_descriptor.cpp test_designer_model.cpp test_genes.cpp test_pins.cpp test_variation.cpp)
+add_executable(test_evo test_breed.cpp test_descriptor.cpp test_designer_model.cpp test_genes.cpp test_pins.cpp test_step.cpp test_variation.cpp)
 target_compile_options(test_evo PRIVATE ${NEATFX_WARNINGS})
 target_include_directories(test_evo PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_evo PRIVATE NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
