@@ -127,8 +127,9 @@ NFX_API nfx_result nfx_effect_save_file(const nfx_effect* effect, const char* pa
 NFX_API nfx_result nfx_effect_save_memory(const nfx_effect* effect, char* buf, size_t capacity,
                                           size_t* length, char* err, size_t err_size);
 
-/* A new random effect of class `cls` (an nfx_class): default settings and a minimal genome with
- * weights drawn from `seed`; the same seed gives the same effect. Unknown class: NFX_ERROR_ARGUMENT. */
+/* A new random effect of class `cls` (an nfx_class): the editor's reset of one (as
+ * nfx_effect_reset_candidates with count 1: its own genes, a minimal network, no dud), drawn
+ * from `seed`; the same seed gives the same effect. Unknown class: NFX_ERROR_ARGUMENT. */
 NFX_API nfx_result nfx_effect_random(int cls, uint64_t seed, nfx_effect** out, char* err,
                                      size_t err_size);
 
@@ -167,6 +168,20 @@ NFX_API nfx_result nfx_effect_offspring(const nfx_effect* const* parents, size_t
                                         size_t count, uint64_t seed, float strength,
                                         nfx_effect** out, char* err, size_t err_size);
 
+/* How far offspring move from their parents on top of `strength`, as the editor's buttons ask. */
+typedef enum nfx_steer {
+    NFX_STEER_AS_SET = 0,          /* the strength's step (what nfx_effect_offspring does) */
+    NFX_STEER_FINE_TUNE = 1,       /* weights only, at half the step: polish an almost-right effect */
+    NFX_STEER_MORE_LIKE_THIS = 2,  /* a third of the step: close variations */
+    NFX_STEER_SURPRISE_ME = 3      /* four times the step (at most 100): far jumps */
+} nfx_steer;
+
+/* nfx_effect_offspring steered by `steer` (an nfx_steer; another value: NFX_ERROR_ARGUMENT), the
+ * same as `neatfx offspring --steer`. */
+NFX_API nfx_result nfx_effect_offspring_steered(const nfx_effect* const* parents, size_t parent_count,
+                                                size_t count, uint64_t seed, float strength, int steer,
+                                                nfx_effect** out, char* err, size_t err_size);
+
 /* A deep copy of `effect` (identical file content). */
 NFX_API nfx_result nfx_effect_clone(const nfx_effect* effect, nfx_effect** out, char* err,
                                     size_t err_size);
@@ -179,6 +194,44 @@ NFX_API int nfx_effect_class(const nfx_effect* effect);
 
 /* The effect's lineage generation: 0 for a random effect, parents' max + 1 for a child; 0 for NULL. */
 NFX_API uint64_t nfx_effect_generation(const nfx_effect* effect);
+
+/* ---------------------------------------------------------------------------------------------
+ * Breeder: the editor's breeding, for in-game use and for measurement
+ *
+ * An nfx_breeder is what the editor's session does with a designer's answers: it shows nine
+ * candidates, takes which were picked (best first) and which rejected, and shows nine new ones
+ * bred by the editor's operator and chosen by its designer model (the galleries answered so far,
+ * the last 12 of them). For the same class, seed and answers it shows what the editor would. One
+ * thread at a time per breeder; different breeders are independent. A bad argument changes
+ * nothing and says why in err.
+ * ------------------------------------------------------------------------------------------- */
+
+typedef struct nfx_breeder nfx_breeder;
+
+/* A breeding session like the editor's: it starts with a reset of nine candidates of class cls
+ * (an nfx_class; another value: NFX_ERROR_ARGUMENT), deterministic in `seed`. *out is NULL on
+ * failure; free it with nfx_breeder_destroy. */
+NFX_API nfx_result nfx_breeder_create(int cls, uint64_t seed, nfx_breeder** out, char* err,
+                                      size_t err_size);
+
+/* Frees a breeder and the candidates it shows; NULL is ignored. */
+NFX_API void nfx_breeder_destroy(nfx_breeder* b);
+
+/* The candidates shown now (nine), borrowed until the next choose or destroy (copy one with
+ * nfx_effect_clone to keep it). count: 0 for NULL; candidate: NULL for NULL or index >= count. */
+NFX_API size_t nfx_breeder_count(const nfx_breeder* b);
+NFX_API const nfx_effect* nfx_breeder_candidate(const nfx_breeder* b, size_t index);
+
+/* The answer to what is shown: picked (indices, best first, at least one) and rejected
+ * (indices, maybe none; rejected may be NULL when rejected_count is 0). The next nine hold the
+ * first pick, unchanged, in slot 0 and eight new candidates, as the editor does by default:
+ * offspring of the picks (with several, crossovers too), none close to a rejected one. strength
+ * as in nfx_effect_offspring. NFX_ERROR_ARGUMENT, with nothing changed, for a NULL breeder or
+ * list, no pick, an index out of range, an index given twice, a pick that is also rejected, or a
+ * NaN, negative or too large strength. */
+NFX_API nfx_result nfx_breeder_choose(nfx_breeder* b, const size_t* picked, size_t picked_count,
+                                      const size_t* rejected, size_t rejected_count, float strength,
+                                      char* err, size_t err_size);
 
 /* ---------------------------------------------------------------------------------------------
  * Systems: play an effect

@@ -16,7 +16,7 @@ set(neatfx_c_public_include
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 # --- static: the C API plus every object of the core in one archive ---
-add_library(neatfx_c STATIC neatfx_c.cpp $<TARGET_OBJECTS:neatfx_core>)
+add_library(neatfx_c STATIC neatfx_c.cpp breeder.cpp $<TARGET_OBJECTS:neatfx_core>)
 target_include_directories(neatfx_c PUBLIC ${neatfx_c_public_include}
                                     PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(neatfx_c PRIVATE ${NEATFX_WARNINGS})
@@ -27,7 +27,7 @@ set_target_properties(neatfx_c PROPERTIES OUTPUT_NAME neatfx EXPORT_NAME neatfx_
 
 # --- shared: C++ symbols hidden (-fvisibility=hidden for this file, a version script for the
 # core's objects), only the NFX_API functions exported ---
-add_library(neatfx_c_shared SHARED neatfx_c.cpp)
+add_library(neatfx_c_shared SHARED neatfx_c.cpp breeder.cpp)
 target_include_directories(neatfx_c_shared PUBLIC ${neatfx_c_public_include}
                                            PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(neatfx_c_shared PRIVATE ${NEATFX_WARNINGS})

@@ -21,73 +21,24 @@
 
 #include <nlohmann/json.hpp>
 
+#include "capi/handles.h"
 #include "fx/effect.h"
 #include "fx/system.h"
 #include "evo/breed.h"
+#include "evo/step.h"
 #include "evo/variation.h"
 #include "io/effect_file.h"
-#include "neat/random.h"
 
 using namespace neatfx;
 
-struct nfx_effect {
-    evo::EffectAsset file;
-};
-
-struct nfx_system {
-    fx::System system;
-};
-
 namespace {
 
-/// Copies `msg` into the caller's buffer (truncated, always NUL-terminated); nothing if none.
-void write_err(char* err, size_t err_size, std::string_view msg) noexcept {
-    if (err == nullptr || err_size == 0) return;
-    const size_t n = std::min(msg.size(), err_size - 1);
-    std::memcpy(err, msg.data(), n);
-    err[n] = '\0';
-}
-
-/// A failure with its code, thrown inside the library and turned into a result by guard().
-struct Failure {
-    nfx_result code;
-    std::string message;
-};
-
-[[noreturn]] void fail(nfx_result code, std::string message) { throw Failure{code, std::move(message)}; }
-
-/// Runs `body` (which returns nothing and reports failures by throwing), mapping every exception
-/// to a result code and message. io::EffectFileError maps to `file_error` (parse or I/O).
-template <class F>
-nfx_result guard(char* err, size_t err_size, nfx_result file_error, F&& body) noexcept {
-    try {
-        body();
-        write_err(err, err_size, "");
-        return NFX_OK;
-    } catch (const Failure& f) {
-        write_err(err, err_size, f.message);
-        return f.code;
-    } catch (const io::EffectFileError& e) {
-        write_err(err, err_size, e.what());
-        return file_error;
-    } catch (const std::bad_alloc&) {
-        write_err(err, err_size, "out of memory");
-        return NFX_ERROR_OUT_OF_MEMORY;
-    } catch (const std::invalid_argument& e) {
-        write_err(err, err_size, e.what());
-        return NFX_ERROR_INVALID;
-    } catch (const std::exception& e) {
-        write_err(err, err_size, std::string("internal error: ") + e.what());
-        return NFX_ERROR_INTERNAL;
-    } catch (...) {
-        write_err(err, err_size, "internal error: unknown exception");
-        return NFX_ERROR_INTERNAL;
-    }
-}
-
-void require(bool ok, const char* what) {
-    if (!ok) fail(NFX_ERROR_ARGUMENT, what);
-}
+using capi::class_or_fail;
+using capi::fail;
+using capi::guard;
+using capi::new_effect;
+using capi::require;
+using capi::strength_or_fail;
 
 /// True if `text` is JSON whose format.version is an integer newer than this build reads.
 bool is_newer_version(std::string_view text) noexcept {
@@ -130,8 +81,6 @@ std::string read_file(const std::filesystem::path& path) {
         fail(NFX_ERROR_IO, name + ": read failed");
     return text;
 }
-
-nfx_effect* new_effect(evo::EffectAsset file) { return new nfx_effect{std::move(file)}; }
 
 nfx_particle make_point(fx::Vec3 world, float r, float g, float b, float size, float alpha) {
     return {world.x, world.y, world.z, r, g, b, size, alpha};
@@ -213,13 +162,8 @@ nfx_result nfx_effect_random(int cls, uint64_t seed, nfx_effect** out, char* err
     if (out) *out = nullptr;
     return guard(err, err_size, NFX_ERROR_INTERNAL, [&] {
         require(out != nullptr, "out is NULL");
-        if (cls < 0 || cls >= fx::kEffectClassCount)
-            fail(NFX_ERROR_ARGUMENT, "unknown class " + std::to_string(cls) + " (0..3: generic, beam, plane, trail)");
-        Rng rng(seed);
-        evo::EffectAsset file;
-        file.effect = fx::random_effect(static_cast<fx::EffectClass>(cls), rng);
-        file.lineage.id = evo::new_effect_id(rng);
-        *out = new_effect(std::move(file));
+        const fx::EffectClass c = class_or_fail(cls);
+        *out = new_effect(evo::editor_reset(c, fx::default_settings(c), evo::BreedSettings{}, 1, seed)[0]);
     });
 }
 
@@ -229,10 +173,8 @@ nfx_result nfx_effect_mutate(const nfx_effect* parent, uint64_t seed, float stre
     return guard(err, err_size, NFX_ERROR_INVALID, [&] {
         require(parent != nullptr, "parent is NULL");
         require(out != nullptr, "out is NULL");
-        if (!std::isfinite(strength) || strength < 0.0f || strength > 100.0f)
-            fail(NFX_ERROR_ARGUMENT, "strength: must be finite and in [0, 100], got " + std::to_string(strength));
         evo::BreedSettings settings;  // the editor's defaults
-        settings.strength = strength;
+        settings.strength = strength_or_fail(strength);
         *out = new_effect(evo::mutate(parent->file, settings, seed));
     });
 }
@@ -263,11 +205,9 @@ nfx_result nfx_effect_reset_candidates(int cls, uint64_t seed, size_t count, nfx
                                        size_t err_size) {
     return guard(err, err_size, NFX_ERROR_INTERNAL, [&] {
         require(out != nullptr, "out is NULL");
-        if (cls < 0 || cls >= fx::kEffectClassCount)
-            fail(NFX_ERROR_ARGUMENT, "unknown class " + std::to_string(cls) + " (0..3: generic, beam, plane, trail)");
+        const fx::EffectClass c = class_or_fail(cls);
         if (count < 1 || count > kMaxCandidates)
             fail(NFX_ERROR_ARGUMENT, "count: must be 1.." + std::to_string(kMaxCandidates) + ", got " + std::to_string(count));
-        const auto c = static_cast<fx::EffectClass>(cls);
         std::vector<evo::EffectAsset> made = evo::editor_reset(c, fx::default_settings(c), evo::BreedSettings{}, count, seed);
         hand_out(made, out);
     });
@@ -275,6 +215,13 @@ nfx_result nfx_effect_reset_candidates(int cls, uint64_t seed, size_t count, nfx
 
 nfx_result nfx_effect_offspring(const nfx_effect* const* parents, size_t parent_count, size_t count, uint64_t seed,
                                 float strength, nfx_effect** out, char* err, size_t err_size) {
+    return nfx_effect_offspring_steered(parents, parent_count, count, seed, strength, NFX_STEER_AS_SET, out, err,
+                                        err_size);
+}
+
+nfx_result nfx_effect_offspring_steered(const nfx_effect* const* parents, size_t parent_count, size_t count,
+                                        uint64_t seed, float strength, int steer, nfx_effect** out, char* err,
+                                        size_t err_size) {
     return guard(err, err_size, NFX_ERROR_INVALID, [&] {
         require(parents != nullptr, "parents is NULL");
         require(out != nullptr, "out is NULL");
@@ -283,15 +230,17 @@ nfx_result nfx_effect_offspring(const nfx_effect* const* parents, size_t parent_
                                          std::to_string(parent_count));
         if (count < 1 || count > kMaxCandidates)
             fail(NFX_ERROR_ARGUMENT, "count: must be 1.." + std::to_string(kMaxCandidates) + ", got " + std::to_string(count));
-        if (!std::isfinite(strength) || strength < 0.0f || strength > 100.0f)
-            fail(NFX_ERROR_ARGUMENT, "strength: must be finite and in [0, 100], got " + std::to_string(strength));
+        evo::BreedSettings settings;  // the editor's defaults
+        settings.strength = strength_or_fail(strength);
+        if (steer < 0 || steer >= evo::kSteerCount)
+            fail(NFX_ERROR_ARGUMENT, "unknown steer " + std::to_string(steer) +
+                                         " (0..3: as set, fine-tune, more like this, surprise me)");
         std::vector<evo::EffectAsset> ps;
         for (size_t i = 0; i < parent_count; ++i) {
             if (parents[i] == nullptr) fail(NFX_ERROR_ARGUMENT, "parents[" + std::to_string(i) + "] is NULL");
             ps.push_back(parents[i]->file);
         }
-        evo::BreedSettings settings;  // the editor's defaults
-        settings.strength = strength;
+        settings = evo::with_step(settings, evo::step_of(settings).steered(static_cast<evo::Steer>(steer)));
         std::vector<evo::EffectAsset> made = evo::editor_offspring(ps, count, settings, seed);
         hand_out(made, out);
     });

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "evo/variation.h"
 #include "cli/effect_cli_util.h"
 #include "cli/search_cli_util.h"
 #include "clip/clip.h"
@@ -54,10 +55,10 @@ int run_evolve_to(const EvolveToOptions& o) {
     try {
         if (clip::is_clip_path(o.target)) {
             clip_target = clip::clip_target(clip::read_clip(o.target));
-            // The candidates' class and default settings: a random effect of the class is the
-            // template the search breeds from (only its class and settings are used).
-            Rng rng(so.seed);
-            target.effect = fx::random_effect(*fx::class_from_name(o.cls), rng);
+            // The candidates' class and default settings: the editor's reset of one of the class
+            // is the template the search breeds from (its class and designer-fixed settings).
+            const fx::EffectClass cls = *fx::class_from_name(o.cls);
+            target = evo::editor_reset(cls, fx::default_settings(cls), evo::BreedSettings{}, 1, so.seed)[0];
             by_clip.distance = [&](const fx::CheckedEffect& e) { return clip::clip_distance(*clip_target, e); };
             by_clip.floor = clip::kNoiseFloor;
         } else {

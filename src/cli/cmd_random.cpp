@@ -1,4 +1,5 @@
-// `neatfx random`: a fresh random effect of a class (minimal genome, random weights, defaults).
+// `neatfx random`: a fresh random effect of a class: the editor's reset of one (evo::editor_reset),
+// as nfx_effect_random.
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -6,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/effect_cli_util.h"
+#include "evo/variation.h"
 #include "neat/activation.h"
 
 namespace neatfx::cli {
@@ -30,11 +32,9 @@ int run_random(const RandomOptions& o) {
         }
     }
     const uint64_t seed = seed_or_fresh(o.seed);
-    Rng rng(seed);
-    evo::EffectAsset f;
-    f.effect = fx::random_effect(*cls, rng, act);
-    Rng id_rng(rng.next() ^ (0x9E3779B97F4A7C15ull * (static_cast<uint64_t>(*cls) + 1)));
-    f.lineage.id = evo::new_effect_id(id_rng);  // differs between classes of one seed
+    evo::BreedSettings breed;  // the editor's defaults; --activation: the only one drawn
+    if (act) breed.mutation.allowed_activations = {*act};
+    const evo::EffectAsset f = evo::editor_reset(*cls, fx::default_settings(*cls), breed, 1, seed)[0];
     return save_and_report(o.out, f, seed);
 }
 
@@ -48,7 +48,7 @@ void register_random(CLI::App& app) {
         ->check(CLI::IsMember({"generic", "beam", "plane", "trail"}));
     cmd->add_option("--seed", o->seed, "Seed (default: a fresh one, printed)");
     cmd->add_option("--activation", o->activation,
-                    "Hidden activation (default: drawn from the paper's set), e.g. tanh, sine");
+                    "Activation (default: drawn from the paper's set), e.g. tanh, sine");
     cmd->add_option("-o,--output", o->out, "Output file (.neatfx)")->required();
     cmd->callback([o] { throw CLI::RuntimeError(run_random(*o)); });
 }

@@ -7,6 +7,13 @@ target_compile_definitions(test_capi PRIVATE NEATFX_BINARY="$<TARGET_FILE:neatfx
 add_dependencies(test_capi neatfx)  # compared with the CLI's children
 gtest_discover_tests(test_capi DISCOVERY_TIMEOUT 60)
 
+# The breeder compared with the editor's session: the shared library (only nfx_* exported, so its
+# copy of the core stays inside it) and iec::Session from the tree.
+add_executable(test_capi_breeder test_breeder.cpp)
+target_compile_options(test_capi_breeder PRIVATE ${NEATFX_WARNINGS})
+target_link_libraries(test_capi_breeder PRIVATE neatfx::neatfx neatfx_iec GTest::gtest_main Threads::Threads)
+gtest_discover_tests(test_capi_breeder DISCOVERY_TIMEOUT 60)
+
 # The plain-C example: 120 frames of a random generic effect; a count > 0 at every report.
 add_test(NAME capi.headless_c COMMAND headless_c)
 set_tests_properties(capi.headless_c PROPERTIES

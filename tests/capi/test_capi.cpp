@@ -549,6 +549,67 @@ TEST(CApi, AGamesOffspringAreTheClisAndSoTheEditors) {
     fs::remove_all(dir);
 }
 
+TEST(CApi, SteeredOffspringAreTheClisSteeredOffspring) {
+    Effect a = random_effect(NFX_CLASS_TRAIL, 9);
+    const fs::path dir = temp_dir();
+    char err[512];
+    const std::string pa = (dir / "a.neatfx").string();
+    ASSERT_EQ(nfx_effect_save_file(a.get(), pa.c_str(), err, sizeof err), NFX_OK) << err;
+    const nfx_effect* parents[] = {a.get()};
+    std::set<std::string> all;
+    const struct {
+        int steer;
+        const char* name;
+    } steers[] = {{NFX_STEER_AS_SET, "as-set"}, {NFX_STEER_FINE_TUNE, "fine-tune"},
+                  {NFX_STEER_MORE_LIKE_THIS, "more-like-this"}, {NFX_STEER_SURPRISE_ME, "surprise-me"}};
+    for (const auto& st : steers) {
+        const fs::path kids = dir / st.name;
+        const std::string cmd = std::string(NEATFX_BINARY) + " offspring " + pa + " --count 2 --seed 5 --steer " +
+                                st.name + " -o " + kids.string() + " > /dev/null";
+        ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+        nfx_effect* out[2] = {};
+        ASSERT_EQ(nfx_effect_offspring_steered(parents, 1, 2, 5, 1.0f, st.steer, out, err, sizeof err), NFX_OK) << err;
+        for (int k = 0; k < 2; ++k) {
+            Effect kid(out[k]);
+            EXPECT_EQ(to_text(kid.get()), file_text(kids / ("offspring_" + std::to_string(k + 1) + ".neatfx"))) << st.name;
+            all.insert(to_text(kid.get()));
+        }
+        if (st.steer == NFX_STEER_AS_SET) {
+            nfx_effect* plain[2] = {};
+            ASSERT_EQ(nfx_effect_offspring(parents, 1, 2, 5, 1.0f, plain, err, sizeof err), NFX_OK) << err;
+            for (int k = 0; k < 2; ++k) {
+                Effect p(plain[k]);
+                EXPECT_EQ(all.count(to_text(p.get())), 1u) << "as set is nfx_effect_offspring";
+            }
+        }
+    }
+    EXPECT_EQ(all.size(), 8u) << "each steer breeds other offspring";
+    nfx_effect* out[2] = {};
+    EXPECT_EQ(nfx_effect_offspring_steered(parents, 1, 2, 5, 1.0f, 4, out, err, sizeof err), NFX_ERROR_ARGUMENT);
+    EXPECT_NE(std::string(err).find("unknown steer 4"), std::string::npos) << err;
+    EXPECT_EQ(out[0], nullptr);
+    fs::remove_all(dir);
+}
+
+TEST(CApi, ARandomEffectIsTheEditorsResetOfOneAndTheClis) {
+    const fs::path dir = temp_dir();
+    char err[512];
+    for (int cls = NFX_CLASS_GENERIC; cls <= NFX_CLASS_TRAIL; ++cls) {
+        Effect e = random_effect(cls, 31);
+        nfx_effect* reset[1] = {};
+        ASSERT_EQ(nfx_effect_reset_candidates(cls, 31, 1, reset, err, sizeof err), NFX_OK) << err;
+        Effect r(reset[0]);
+        EXPECT_EQ(to_text(e.get()), to_text(r.get())) << cls;
+        static const char* const kNames[] = {"generic", "beam", "plane", "trail"};
+        const std::string path = (dir / (std::string(kNames[cls]) + ".neatfx")).string();
+        const std::string cmd =
+            std::string(NEATFX_BINARY) + " random --class " + kNames[cls] + " --seed 31 -o " + path + " > /dev/null";
+        ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+        EXPECT_EQ(to_text(e.get()), file_text(path)) << cls;
+    }
+    fs::remove_all(dir);
+}
+
 TEST(CApi, ResetCandidatesAreOfTheClassDeterministicAndDistinct) {
     char err[512];
     nfx_effect* first[9] = {};
