@@ -1,4 +1,4 @@
-// Random effects, effect checks and CheckedEffect (fx/effect.h).
+// Effect checks and CheckedEffect (fx/effect.h).
 #include "fx/effect.h"
 
 #include <stdexcept>
@@ -6,17 +6,6 @@
 #include "neat/activation.h"
 
 namespace neatfx::fx {
-
-CheckedEffect random_effect(EffectClass cls, Rng& rng, std::optional<neat::Activation> hidden) {
-    Effect e;
-    e.cls = cls;
-    e.settings = default_settings(cls);
-    const neat::Activation act =
-        hidden ? *hidden : neat::kPaperActivations[rng.below(neat::kPaperActivations.size())];
-    e.genome = neat::minimal_genome(effect_layout(e).minimal(), act, neat::Activation::Identity,
-                                    kRandomEffectWeightRange, rng);
-    return CheckedEffect::check_or_throw(std::move(e));
-}
 
 NetworkLayout effect_layout(const Effect& effect) {
     return network_layout(effect.cls, effect.settings);

@@ -21,9 +21,6 @@ struct Effect {
     friend bool operator==(const Effect&, const Effect&) = default;
 };
 
-/// Minimal genome weights of random effects are uniform in +-this (NEAT's usual start).
-inline constexpr double kRandomEffectWeightRange = 1.0;
-
 /// The layout the effect's genome must have: network_layout(cls, settings).
 NetworkLayout effect_layout(const Effect& effect);
 
@@ -52,11 +49,5 @@ private:
     explicit CheckedEffect(Effect effect) : effect_(std::move(effect)) {}
     Effect effect_;
 };
-
-/// A new effect of class `cls`: default_settings(cls) and a minimal genome of the class layout
-/// (weights uniform in +-1, output activation Identity) whose hidden-node activation is `hidden`,
-/// or, when nullopt, drawn from the paper's Table I set (neat::kPaperActivations).
-CheckedEffect random_effect(EffectClass cls, Rng& rng,
-                            std::optional<neat::Activation> hidden = std::nullopt);
 
 }  // namespace neatfx::fx

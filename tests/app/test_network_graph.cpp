@@ -11,6 +11,7 @@
 #include "fx/effect.h"
 #include "fx/layout.h"
 #include "neat/mutation.h"
+#include "tests/fx/minimal_effect.h"
 
 namespace neatfx::app {
 namespace {
@@ -24,7 +25,7 @@ const GraphNode* find(const GraphLayout& g, const std::string& label) {
 
 TEST(NetworkGraph, MinimalGenericGenomeHasTwoRowsWithThePaperLabels) {
     Rng rng(3);
-    const fx::Effect e = fx::random_effect(fx::EffectClass::Generic, rng).get();
+    const fx::Effect e = neatfx::fixtures::minimal_effect(fx::EffectClass::Generic, rng).get();
     const GraphLayout g = layout_network(e.genome, fx::effect_layout(e));
     EXPECT_EQ(g.rows, 2);
     for (const char* in : {"Px", "Py", "Pz", "Dc", "bias"}) {
@@ -50,7 +51,7 @@ TEST(NetworkGraph, MinimalGenericGenomeHasTwoRowsWithThePaperLabels) {
 
 TEST(NetworkGraph, HiddenNodesSitBetweenByDepth) {
     Rng rng(5);
-    fx::Effect e = fx::random_effect(fx::EffectClass::Beam, rng).edit();
+    fx::Effect e = neatfx::fixtures::minimal_effect(fx::EffectClass::Beam, rng).edit();
     const auto layout = fx::effect_layout(e);
     // Split one connection, then split the new node's outgoing connection: a chain of two.
     ASSERT_TRUE(neat::mutate_add_node(e.genome, rng));
@@ -80,7 +81,7 @@ TEST(NetworkGraph, HiddenNodesSitBetweenByDepth) {
 
 TEST(NetworkGraph, EdgeNearFindsTheSegmentUnderThePointer) {
     Rng rng(9);
-    const fx::Effect e = fx::random_effect(fx::EffectClass::Plane, rng).get();
+    const fx::Effect e = neatfx::fixtures::minimal_effect(fx::EffectClass::Plane, rng).get();
     const GraphLayout g = layout_network(e.genome, fx::effect_layout(e));
     ASSERT_FALSE(g.edges.empty());
     const GraphEdge& target = g.edges.front();
@@ -134,7 +135,7 @@ TEST(NetworkGraph, OrderedHiddenRowsCrossLessThanNodeIdOrder) {
     int crossings_ordered = 0, crossings_by_id = 0;
     for (uint64_t seed = 1; seed <= 12; ++seed) {
         Rng rng(seed);
-        fx::Effect e = fx::random_effect(static_cast<fx::EffectClass>(seed % 4), rng).edit();
+        fx::Effect e = neatfx::fixtures::minimal_effect(static_cast<fx::EffectClass>(seed % 4), rng).edit();
         neat::MutationSettings m;
         m.feed_forward = true;
         for (int k = 0; k < 40; ++k) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "capi_test_util.h"
 #include "iec/session.h"
 #include "io/effect_file.h"
 
@@ -32,18 +33,9 @@ Breeder make_breeder(int cls, uint64_t seed) {
     return Breeder(b);
 }
 
-std::string text_of(const nfx_effect* e) {
-    size_t len = 0;
-    EXPECT_EQ(nfx_effect_save_memory(e, nullptr, 0, &len, nullptr, 0), NFX_OK);
-    std::string text(len + 1, '\0');
-    EXPECT_EQ(nfx_effect_save_memory(e, text.data(), text.size(), &len, nullptr, 0), NFX_OK);
-    text.resize(len);
-    return text;
-}
-
 std::vector<std::string> shown(const nfx_breeder* b) {
     std::vector<std::string> out;
-    for (size_t i = 0; i < nfx_breeder_count(b); ++i) out.push_back(text_of(nfx_breeder_candidate(b, i)));
+    for (size_t i = 0; i < nfx_breeder_count(b); ++i) out.push_back(to_text(nfx_breeder_candidate(b, i)));
     return out;
 }
 

@@ -14,6 +14,8 @@
 #include <thread>
 #include <vector>
 
+#include "capi_test_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -39,15 +41,6 @@ System make_system(const nfx_effect* e, uint64_t seed, float x = 0, float y = 0,
     char err[256];
     EXPECT_EQ(nfx_system_create(e, x, y, z, seed, &s, err, sizeof err), NFX_OK) << err;
     return System(s);
-}
-
-std::string to_text(const nfx_effect* e) {
-    size_t len = 0;
-    EXPECT_EQ(nfx_effect_save_memory(e, nullptr, 0, &len, nullptr, 0), NFX_OK);
-    std::string text(len + 1, '\0');
-    EXPECT_EQ(nfx_effect_save_memory(e, text.data(), text.size(), &len, nullptr, 0), NFX_OK);
-    text.resize(len);
-    return text;
 }
 
 struct LoadResult {

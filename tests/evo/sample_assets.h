@@ -5,6 +5,7 @@
 
 #include "evo/asset.h"
 #include "neat/mutation.h"
+#include "tests/fx/minimal_effect.h"
 
 namespace neatfx::evo::testing {
 
@@ -14,7 +15,7 @@ namespace neatfx::evo::testing {
 inline EffectAsset sample_effect(fx::EffectClass cls, uint64_t seed, int rounds = 6,
                                  bool options = false) {
     Rng rng(seed);
-    fx::Effect e = fx::random_effect(cls, rng).edit();
+    fx::Effect e = neatfx::fixtures::minimal_effect(cls, rng).edit();
     if (options) {
         e.settings.input_age = e.settings.input_time = true;
         e.settings.output_alpha = true;

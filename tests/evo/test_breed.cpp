@@ -11,6 +11,7 @@
 #include "fx/settings_schema.h"
 #include "neat/genome.h"
 #include "tests/evo/sample_assets.h"
+#include "tests/fx/minimal_effect.h"
 
 namespace neatfx::evo {
 namespace {
@@ -36,7 +37,7 @@ std::string error_of_cross(const EffectAsset& a, const EffectAsset& b) {
 EffectAsset fresh(fx::EffectClass cls, uint64_t seed) {
     Rng rng(seed);
     EffectAsset f;
-    f.effect = fx::random_effect(cls, rng);
+    f.effect = neatfx::fixtures::minimal_effect(cls, rng);
     f.lineage.id = new_effect_id(rng);
     return f;
 }

@@ -9,6 +9,7 @@ add_executable(test_export
   test_export.cpp
   test_background.cpp
 )
+target_include_directories(test_export PRIVATE ${PROJECT_SOURCE_DIR})  # tests/fx/minimal_effect.h
 target_compile_options(test_export PRIVATE ${NEATFX_WARNINGS})
 target_link_libraries(test_export PRIVATE neatfx_export GIF::GIF GTest::gtest_main)
 gtest_discover_tests(test_export DISCOVERY_TIMEOUT 60)

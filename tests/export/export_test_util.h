@@ -17,6 +17,7 @@
 #include "export/export.h"
 #include "fx/effect.h"
 #include "neat/random.h"
+#include "tests/fx/minimal_effect.h"
 
 namespace neatfx::exports::test {
 
@@ -34,7 +35,7 @@ inline std::filesystem::path scratch_dir() {
 /// A generic effect that shows something at small sizes.
 inline fx::CheckedEffect test_effect(uint64_t seed = 5) {
     Rng rng(seed);
-    fx::Effect e = fx::random_effect(fx::EffectClass::Generic, rng).edit();
+    fx::Effect e = neatfx::fixtures::minimal_effect(fx::EffectClass::Generic, rng).edit();
     e.settings.particle_size = 0.4f;
     return fx::CheckedEffect::check_or_throw(std::move(e));
 }

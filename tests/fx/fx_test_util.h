@@ -15,6 +15,7 @@
 #include "neat/genome.h"
 #include "neat/markings.h"
 #include "neat/mutation.h"
+#include "tests/fx/minimal_effect.h"
 
 namespace neatfx::fx::testing {
 
@@ -59,7 +60,7 @@ inline CheckedEffect wired_effect(EffectClass cls, const EffectSettings& s,
 /// recurrent ones too), with hidden activation `act`.
 inline CheckedEffect evolved_effect(EffectClass cls, neat::Activation act, uint64_t seed, int generations = 30) {
     Rng rng(seed);
-    Effect e = random_effect(cls, rng, act).edit();
+    Effect e = neatfx::fixtures::minimal_effect(cls, rng, act).edit();
     neat::MutationSettings ms;
     ms.add_node_prob = 0.5;
     ms.add_connection_prob = 0.6;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fx_test_util.h"
+#include "tests/fx/minimal_effect.h"
 
 namespace neatfx::fx {
 namespace {
@@ -103,7 +104,7 @@ TEST(Beam, BezierCurveStartsAndEndsAtItsEndControlPoints) {
     EffectSettings s = beam_settings();
     s.shape = Shape::Box;
     Rng rng(4);
-    CheckedEffect e = random_effect(EffectClass::Beam, rng);
+    CheckedEffect e = neatfx::fixtures::minimal_effect(EffectClass::Beam, rng);
     e = testing::with_settings(e, s);
     System sys(e, 4);
     for (int i = 0; i < 20; ++i) sys.step_fixed();
@@ -121,7 +122,7 @@ TEST(Beam, BeamsRespawnByTheirTimeToLive) {
     s.ttl_min = 0.2f;
     s.ttl_max = 0.5f;
     Rng rng(5);
-    CheckedEffect e = random_effect(EffectClass::Beam, rng, neat::Activation::Sine);
+    CheckedEffect e = neatfx::fixtures::minimal_effect(EffectClass::Beam, rng, neat::Activation::Sine);
     e = testing::with_settings(e, s);
     System sys(e, 5);
     std::vector<int> reborn(s.beams_per_system, 0);
@@ -149,7 +150,7 @@ TEST(Beam, PinnedEndsStayAtSystemAndTarget) {
     s.beam_pin_ends = true;
     s.shape = Shape::Sphere;
     Rng rng(6);
-    CheckedEffect e = random_effect(EffectClass::Beam, rng);
+    CheckedEffect e = neatfx::fixtures::minimal_effect(EffectClass::Beam, rng);
     e = testing::with_settings(e, s);
     System sys(e, 6);
     for (int i = 0; i < 100; ++i) sys.step_fixed();

@@ -12,6 +12,7 @@
 #include "fx/settings_schema.h"
 #include "neat/markings.h"
 #include "net/program.h"
+#include "tests/fx/minimal_effect.h"
 
 namespace neatfx::fx {
 namespace {
@@ -191,11 +192,11 @@ TEST(Layout, OptionsAppendExtrasInFixedOrder) {
     EXPECT_FALSE(l2.has(Input::Age));
 }
 
-TEST(Effect, RandomEffectFitsItsLayoutAndCompilesWithTheNames) {
+TEST(Effect, AMinimalEffectFitsItsLayoutAndCompilesWithTheNames) {
     Rng rng(7);
     for (int c = 0; c < kEffectClassCount; ++c) {
         const auto cls = static_cast<EffectClass>(c);
-        const Effect e = random_effect(cls, rng).get();
+        const Effect e = neatfx::fixtures::minimal_effect(cls, rng).get();
         EXPECT_EQ(check_effect(e), "");
         EXPECT_EQ(e.genome.output_activation, neat::Activation::Identity);
         EXPECT_EQ(e.genome.num_hidden(), 0);
@@ -207,24 +208,15 @@ TEST(Effect, RandomEffectFitsItsLayoutAndCompilesWithTheNames) {
     }
 }
 
-TEST(Effect, RandomHiddenActivationComesFromThePapersSet) {
-    Rng rng(11);
-    std::set<neat::Activation> seen;
-    for (int i = 0; i < 300; ++i) seen.insert(random_effect(EffectClass::Generic, rng)->genome.hidden_activation);
-    EXPECT_EQ(seen, std::set<neat::Activation>(neat::kPaperActivations.begin(), neat::kPaperActivations.end()));
-    EXPECT_EQ(random_effect(EffectClass::Beam, rng, neat::Activation::Sine)->genome.hidden_activation,
-              neat::Activation::Sine);
-}
-
 TEST(Effect, CheckRejectsAGenomeOfAnotherLayout) {
     Rng rng(3);
-    Effect e = random_effect(EffectClass::Generic, rng).edit();
+    Effect e = neatfx::fixtures::minimal_effect(EffectClass::Generic, rng).edit();
     e.cls = EffectClass::Plane;
     EXPECT_EQ(check_effect(e).rfind("genome:", 0), 0u) << check_effect(e);
-    e = random_effect(EffectClass::Generic, rng).edit();
+    e = neatfx::fixtures::minimal_effect(EffectClass::Generic, rng).edit();
     e.settings.output_alpha = true;
     EXPECT_NE(check_effect(e).find("outputs"), std::string::npos) << check_effect(e);
-    e = random_effect(EffectClass::Generic, rng).edit();
+    e = neatfx::fixtures::minimal_effect(EffectClass::Generic, rng).edit();
     e.settings.max_speed = -1.0f;
     EXPECT_EQ(check_effect(e).rfind("settings.max_speed:", 0), 0u) << check_effect(e);
 }

@@ -9,6 +9,7 @@
 
 #include "fx/shapes.h"
 #include "fx_test_util.h"
+#include "tests/fx/minimal_effect.h"
 
 namespace neatfx::fx {
 namespace {
@@ -165,7 +166,7 @@ TEST(Generic, ABadEffectNeverBecomesACheckedEffectSoNoSystemRunsIt) {
 
 TEST(Generic, ColumnsDoNotMoveWhileStepping) {
     Rng rng(1);
-    CheckedEffect e = random_effect(EffectClass::Generic, rng);
+    CheckedEffect e = neatfx::fixtures::minimal_effect(EffectClass::Generic, rng);
     System sys(e, 6);
     sys.step_fixed();
     const float* px = sys.elements().px.data();

@@ -6,6 +6,7 @@
 
 #include "fx/system.h"
 #include "fx_test_util.h"
+#include "tests/fx/minimal_effect.h"
 
 namespace neatfx::fx {
 namespace {
@@ -45,7 +46,7 @@ TEST(Life, OpacityFadesInAndOutAndSizeGoesFromStartToEnd) {
 TEST(Life, NothingPopsAtTheEndOfItsLifeWithTheDefaults) {
     for (EffectClass cls : testing::kAllClasses) {
         Rng rng(3);
-        System sys(random_effect(cls, rng), 3);
+        System sys(neatfx::fixtures::minimal_effect(cls, rng), 3);
         int near_death = 0;
         for (int step = 0; step < 360; ++step) {
             sys.step_fixed();

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fx_test_util.h"
+#include "tests/fx/minimal_effect.h"
 
 namespace neatfx::fx {
 namespace {
@@ -33,7 +34,7 @@ EffectSettings busy_settings(EffectClass cls) {
 Effect busy_effect(EffectClass cls, neat::Activation act, uint64_t seed) {
     EffectSettings s = busy_settings(cls);
     Rng rng(seed);
-    Effect e = random_effect(cls, rng, act).edit();
+    Effect e = neatfx::fixtures::minimal_effect(cls, rng, act).edit();
     e.settings = s;
     e.genome = neat::minimal_genome(effect_layout(e).minimal(), act, neat::Activation::Identity, 1.0, rng);
     neat::MutationSettings ms;

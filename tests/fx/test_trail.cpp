@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fx_test_util.h"
+#include "tests/fx/minimal_effect.h"
 
 namespace neatfx::fx {
 namespace {
@@ -28,7 +29,7 @@ EffectSettings trail_settings() {
 
 TEST(Trail, UsesTheGenericNetworkLayout) {
     Rng rng(1);
-    CheckedEffect e = random_effect(EffectClass::Trail, rng);
+    CheckedEffect e = neatfx::fixtures::minimal_effect(EffectClass::Trail, rng);
     e = testing::with_settings(e, trail_settings());
     const System sys(e, 1);
     EXPECT_EQ(sys.program().input_names, (std::vector<std::string>{"Px", "Py", "Pz", "Dc"}));
@@ -76,7 +77,7 @@ TEST(Trail, PointsKeepTheColourAndPositionTheyWereDroppedWith) {
 
 TEST(Trail, PointsShrinkAndFadeOverTheirLife) {
     Rng rng(3);
-    CheckedEffect e = random_effect(EffectClass::Trail, rng);
+    CheckedEffect e = neatfx::fixtures::minimal_effect(EffectClass::Trail, rng);
     e = testing::with_settings(e, trail_settings());
     System sys(e, 3);
     for (int i = 0; i < 200; ++i) sys.step_fixed();

@@ -9,6 +9,7 @@ add_executable(test_iec
   test_session_listen.cpp
   test_session_pins.cpp
 )
+target_include_directories(test_iec PRIVATE ${PROJECT_SOURCE_DIR})  # tests/fx/minimal_effect.h
 target_compile_options(test_iec PRIVATE ${NEATFX_WARNINGS})
 target_compile_definitions(test_iec PRIVATE NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            NEATFX_BINARY="$<TARGET_FILE:neatfx>")

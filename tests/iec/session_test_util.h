@@ -11,6 +11,7 @@
 #include "fx/effect.h"
 #include "iec/session.h"
 #include "neat/genome.h"
+#include "tests/fx/minimal_effect.h"
 
 namespace neatfx::iec::testing {
 
@@ -51,7 +52,7 @@ inline std::set<neat::Innovation> innovations(const neat::Genome& g) {
 inline evo::EffectAsset one_connection_effect(fx::EffectClass cls, uint64_t seed) {
     Rng rng(seed);
     evo::EffectAsset f;
-    fx::Effect e = fx::random_effect(cls, rng, neat::Activation::Sine).edit();
+    fx::Effect e = neatfx::fixtures::minimal_effect(cls, rng, neat::Activation::Sine).edit();
     for (size_t i = 1; i < e.genome.connections.size(); ++i) e.genome.connections[i].enabled = false;
     f.effect = fx::CheckedEffect::check_or_throw(std::move(e));
     f.lineage.id = "seed0001";

@@ -16,6 +16,7 @@
 #include "io/effect_file.h"
 #include "neat/markings.h"
 #include "session_test_util.h"
+#include "tests/fx/minimal_effect.h"
 
 namespace neatfx::iec {
 namespace {
@@ -317,7 +318,7 @@ TEST(SessionFile, RestoreRefusesAnInconsistentStateAndKeepsTheOldOne) {
     EXPECT_EQ(s.restore(st), "generations[1].bred_from: empty");
     st = scripted_session(36).state();
     Rng rng(1);
-    st.generations[2].candidates[4].effect = fx::random_effect(fx::EffectClass::Plane, rng);
+    st.generations[2].candidates[4].effect = neatfx::fixtures::minimal_effect(fx::EffectClass::Plane, rng);
     EXPECT_EQ(s.restore(st), "generations[2].candidates[4]: class differs from candidates[0]");
     EXPECT_EQ(s.generation_count(), 1);
     EXPECT_EQ(s.restore(scripted_session(36).state()), "");

@@ -33,6 +33,7 @@ set_tests_properties(cli_render PROPERTIES TIMEOUT 180 ENVIRONMENT "ASAN_OPTIONS
 if(NOT NEATFX_SANITIZE)
   add_executable(test_gpu_network test_gpu_network.cpp test_gpu_system.cpp)
   target_compile_options(test_gpu_network PRIVATE ${NEATFX_WARNINGS})
+  target_include_directories(test_gpu_network PRIVATE ${PROJECT_SOURCE_DIR})  # tests/fx/minimal_effect.h
   target_compile_definitions(test_gpu_network PRIVATE NEATFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                              NEATFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(test_gpu_network PRIVATE neatfx_render neatfx_shader neatfx_core PkgConfig::EPOXY GTest::gtest_main)

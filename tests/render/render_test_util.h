@@ -21,6 +21,7 @@
 #include "render/image.h"
 #include "render/offscreen.h"
 #include "render/renderer.h"
+#include "tests/fx/minimal_effect.h"
 
 namespace neatfx::render::test {
 
@@ -52,7 +53,7 @@ inline Gl& gl() {
 /// trivial at 128x128: bigger particles, a beam ribbon and planes that read at that size.
 inline fx::CheckedEffect test_effect(fx::EffectClass cls, uint64_t seed) {
     Rng rng(seed);
-    fx::Effect e = fx::random_effect(cls, rng).edit();
+    fx::Effect e = neatfx::fixtures::minimal_effect(cls, rng).edit();
     e.settings.particle_size = 0.4f;
     e.settings.quad_size = 0.6f;
     return fx::CheckedEffect::check_or_throw(std::move(e));

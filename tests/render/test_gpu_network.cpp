@@ -16,6 +16,7 @@
 #include "render/gpu_system.h"
 #include "render_test_util.h"
 #include "shader/generate.h"
+#include "tests/fx/minimal_effect.h"
 
 namespace neatfx::render::test {
 namespace {
@@ -54,7 +55,7 @@ std::vector<float> run_on_gpu(const net::Program& program, const std::vector<flo
 /// has hidden nodes.
 net::Program program_for(neat::Activation a, uint64_t seed) {
     Rng rng(seed);
-    fx::Effect e = fx::random_effect(fx::EffectClass::Generic, rng, a).edit();
+    fx::Effect e = neatfx::fixtures::minimal_effect(fx::EffectClass::Generic, rng, a).edit();
     e.genome.output_activation = a;
     evo::EffectAsset asset;
     asset.effect = fx::CheckedEffect::check_or_throw(std::move(e));

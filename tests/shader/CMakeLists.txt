@@ -3,6 +3,7 @@
 # compile tests of what `neatfx export` writes: GLSL with glslangValidator, HLSL with its HLSL
 # front end (Debian glslang-tools).
 add_executable(test_shader test_shader.cpp)
+target_include_directories(test_shader PRIVATE ${PROJECT_SOURCE_DIR})  # tests/fx/minimal_effect.h
 target_compile_options(test_shader PRIVATE ${NEATFX_WARNINGS})
 target_compile_definitions(test_shader PRIVATE NEATFX_SHADER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(test_shader PRIVATE neatfx_shader neatfx_core GTest::gtest_main)

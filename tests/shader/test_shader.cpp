@@ -21,6 +21,7 @@
 #include "neat/random.h"
 #include "shader/generate.h"
 #include "shader/literal.h"
+#include "tests/fx/minimal_effect.h"
 
 namespace neatfx::shader {
 namespace {
@@ -161,9 +162,9 @@ TEST(ShaderGenerate, TheNetworkIsWrittenFromTheProgram) {
 
 TEST(ShaderGenerate, ClassesABackendCannotExpressAreRefusedByName) {
     Rng rng(3);
-    const fx::CheckedEffect beam = fx::random_effect(fx::EffectClass::Beam, rng);
-    const fx::CheckedEffect plane = fx::random_effect(fx::EffectClass::Plane, rng);
-    const fx::CheckedEffect trail = fx::random_effect(fx::EffectClass::Trail, rng);
+    const fx::CheckedEffect beam = neatfx::fixtures::minimal_effect(fx::EffectClass::Beam, rng);
+    const fx::CheckedEffect plane = neatfx::fixtures::minimal_effect(fx::EffectClass::Plane, rng);
+    const fx::CheckedEffect trail = neatfx::fixtures::minimal_effect(fx::EffectClass::Trail, rng);
     for (int b = 0; b < kBackendCount; ++b) {
         EXPECT_NE(unsupported(beam, Backend(b)).find("the beam class"), std::string::npos);
         EXPECT_NE(unsupported(plane, Backend(b)).find("the plane class"), std::string::npos);
