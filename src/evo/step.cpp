@@ -37,7 +37,7 @@ StepSettings StepSettings::fine_tuned() const {
 
 StepSettings StepSettings::more_like_this() const {
     StepSettings s = *this;
-    s.strength *= more_like_this_share;
+    s.strength /= 1.0 / more_like_this_share;  // a division, as the editor's "a third" always was
     return s;
 }
 
