@@ -1,5 +1,6 @@
-// `neatfx random`: a fresh random effect of a class (minimal genome, random weights, defaults),
-// optionally in another motion frame or with the extra inputs, its network fitted to those ports.
+// `neatfx random`: a fresh random effect of a class: the editor's reset of one (evo::editor_reset,
+// as nfx_effect_random), optionally in another motion frame or with extra inputs, its network
+// fitted to those ports.
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/effect_cli_util.h"
 #include "evo/genes.h"
+#include "evo/variation.h"
 #include "fx/settings_schema.h"
 #include "neat/activation.h"
 
@@ -55,12 +57,11 @@ int run_random(const RandomOptions& o) {
         }
     }
     const uint64_t seed = seed_or_fresh(o.seed);
-    Rng rng(seed);
-    evo::EffectAsset f;
-    f.effect = fx::random_effect(*cls, rng, act);
+    evo::BreedSettings breed;  // the editor's defaults; --activation: the only one drawn
+    if (act) breed.mutation.allowed_activations = {*act};
+    evo::EffectAsset f = evo::editor_reset(*cls, fx::default_settings(*cls), breed, 1, seed)[0];
+    Rng rng(seed ^ 0x5bd1e995u);  // the new ports' connections
     if (!o.frame.empty() || !o.inputs.empty()) f.effect = with_ports(f.effect, o.frame, o.inputs, rng);
-    Rng id_rng(rng.next() ^ (0x9E3779B97F4A7C15ull * (static_cast<uint64_t>(*cls) + 1)));
-    f.lineage.id = evo::new_effect_id(id_rng);  // differs between classes of one seed
     return save_and_report(o.out, f, seed);
 }
 
@@ -74,7 +75,7 @@ void register_random(CLI::App& app) {
         ->check(CLI::IsMember({"generic", "beam", "plane", "trail"}));
     cmd->add_option("--seed", o->seed, "Seed (default: a fresh one, printed)");
     cmd->add_option("--activation", o->activation,
-                    "Hidden activation (default: drawn from the paper's set), e.g. tanh, sine");
+                    "Activation (default: drawn from the paper's set), e.g. tanh, sine");
     const auto frames = fx::velocity_frame_names();
     cmd->add_option("--frame", o->frame, "Motion frame of the velocity outputs (default cartesian)")
         ->check(CLI::IsMember(std::vector<std::string>(frames.begin(), frames.end())));
