@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/effect_cli_util.h"
 #include "evo/genes.h"
+#include "evo/reset.h"
 #include "evo/variation.h"
 #include "fx/settings_schema.h"
 #include "neat/activation.h"
@@ -42,7 +43,7 @@ fx::CheckedEffect with_ports(const fx::CheckedEffect& effect, const std::string&
         if (in == "random") e.settings.input_random = true;
         if (in == "time") e.settings.input_time = true;
     }
-    e.genome = evo::fit_to_layout(e.genome, fx::effect_layout(e), fx::kRandomEffectWeightRange, rng);
+    e.genome = evo::fit_to_layout(e.genome, fx::effect_layout(e), evo::kResetWeightRange, rng);
     return fx::CheckedEffect::check_or_throw(std::move(e));
 }
 
