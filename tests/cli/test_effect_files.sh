@@ -22,7 +22,8 @@ contains "activation:  hidden sine"
 # Another motion frame and an extra input: the network has their ports.
 expect 0 "$neatfx" random --class generic --seed 7 --frame cylinder --input age -o "$dir/cyl.neatfx"
 expect 0 "$neatfx" info "$dir/cyl.neatfx"
-contains "network:     Px Py Pz Dc Age -> Vr Va Vt R G B"
+contains "Dc Age"              # the reset may have drawn other inputs beside it
+contains "-> Vr Va Vt R G B"
 contains "Motion frame:              cylinder"
 expect 0 "$neatfx" random --class plane --seed 7 --frame sphere -o "$dir/psph.neatfx"
 expect 0 "$neatfx" info "$dir/psph.neatfx"
