@@ -15,7 +15,7 @@
 #include "cli/render_cli_util.h"
 #include "evo/descriptor.h"
 #include "iec/session.h"
-#include "render/exports.h"
+#include "render/sheets.h"
 
 namespace neatfx::cli {
 

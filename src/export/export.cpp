@@ -7,12 +7,12 @@
 #include <utility>
 
 #include "io/atomic_write.h"
-#include "render/exports.h"
 #include "render/gif.h"
 #include "render/gl_context.h"
 #include "render/image.h"
 #include "render/render_target.h"
 #include "render/renderer.h"
+#include "render/sheets.h"
 
 namespace neatfx::exports {
 

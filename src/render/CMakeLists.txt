@@ -11,7 +11,6 @@ find_package(glm REQUIRED)
 add_library(neatfx_render STATIC
   camera.cpp
   framing.cpp
-  exports.cpp
   geometry.cpp
   gpu_system.cpp
   gif.cpp
@@ -21,6 +20,7 @@ add_library(neatfx_render STATIC
   render_target.cpp
   renderer.cpp
   shaders.cpp
+  sheets.cpp
   text.cpp
   texture.cpp
 )

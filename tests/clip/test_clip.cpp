@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "clip/clip.h"
-#include "render/exports.h"
 #include "render/gif.h"
 #include "render/image.h"
+#include "render/sheets.h"
 
 namespace neatfx::clip {
 namespace {

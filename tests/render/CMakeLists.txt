@@ -6,7 +6,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 add_executable(test_render
   test_render_golden.cpp
-  test_render_exports.cpp
+  test_render_sheets.cpp
   test_geometry.cpp
   test_framing.cpp
 )

@@ -1,4 +1,4 @@
-// Exports: flipbook frames are the render of the same time, GIFs decode to their frames, the
+// Sheets and image files: flipbook frames are the render of the same time, GIFs decode to their frames, the
 // image helpers (straight alpha, bleeding, palette) and the CPU geometry behave.
 #include <cmath>
 #include <cstdio>
@@ -8,9 +8,9 @@
 #include <gif_lib.h>
 #include <gtest/gtest.h>
 
-#include "render/exports.h"
 #include "render/geometry.h"
 #include "render/gif.h"
+#include "render/sheets.h"
 #include "render/text.h"
 #include "render/texture.h"
 #include "render_test_util.h"

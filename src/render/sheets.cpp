@@ -1,4 +1,6 @@
-#include "render/exports.h"
+// The flipbook (frames rendered at their times, cross-faded when looping, bled, placed on one
+// sheet; its JSON sidecar) and the captioned contact sheet of render/sheets.h.
+#include "render/sheets.h"
 
 #include <algorithm>
 #include <cmath>
