@@ -71,10 +71,10 @@ exports::Request export_request(const Dialogs& t, const View& view) {
     r.output = t.export_path;
     r.frame.width = r.frame.height = std::clamp(t.export_size, 16, 4096);
     r.frame.background = view.prefs->background;
-    r.cell = std::clamp(t.export_size, 16, 512);
+    r.flipbook.cell = std::clamp(t.export_size, 16, 512);
     r.frames = std::clamp(t.export_frames, 1, 1000);
-    if (r.kind == exports::Kind::Gif) r.fps = std::clamp(double(t.export_fps), 1.0, render::kMaxGifFps);
-    r.warmup = kExportWarmup;
+    if (r.kind == exports::Kind::Gif) r.flipbook.fps = std::clamp(double(t.export_fps), 1.0, render::kMaxGifFps);
+    r.flipbook.warmup = kExportWarmup;
     return r;
 }
 

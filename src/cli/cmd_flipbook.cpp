@@ -40,12 +40,12 @@ int run_flipbook(const FlipbookCliOptions& o) {
     exports::Request request;
     request.kind = exports::Kind::Flipbook;
     request.output = out;
-    request.columns = columns;
-    request.rows = rows;
-    request.cell = o.cell;
-    request.fps = o.fps;
-    request.warmup = o.warmup;
-    request.loop = o.loop;
+    request.flipbook.columns = columns;
+    request.flipbook.rows = rows;
+    request.flipbook.cell = o.cell;
+    request.flipbook.fps = o.fps;
+    request.flipbook.warmup = o.warmup;
+    request.flipbook.loop = o.loop;
     request.effect_name = o.input;
     if (const std::string bad = apply_view_options(o.view, o.input, request.frame); !bad.empty()) return fail(bad);
     if (const std::string bad = check_output_path(out); !bad.empty()) return fail(bad);

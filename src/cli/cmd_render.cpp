@@ -61,8 +61,8 @@ int run_render(const RenderOptions& o) {
     request.output = out;
     request.frame = fo;
     request.frames = frames;
-    request.fps = o.fps;
-    request.warmup = o.warmup;
+    request.flipbook.fps = o.fps;  // a GIF's timing lives in the flipbook record (export.h)
+    request.flipbook.warmup = o.warmup;
     request.effect_name = o.input;
     if (const std::string bad = exports::check_request(request); !bad.empty()) return fail(bad);
 

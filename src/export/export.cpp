@@ -34,17 +34,6 @@ struct Reporter {
     }
 };
 
-render::FlipbookOptions flipbook_options(const Request& r) {
-    render::FlipbookOptions fb;
-    fb.columns = r.columns;
-    fb.rows = r.rows;
-    fb.cell = r.cell;
-    fb.fps = r.fps;
-    fb.warmup = r.warmup;
-    fb.loop = r.loop;
-    return fb;
-}
-
 std::string effect_message(const Request& r, const std::string& message) {
     return r.effect_name.empty() ? message : r.effect_name + ": " + message;
 }
@@ -57,7 +46,7 @@ std::string export_png(const Request& r, const fx::CheckedEffect& effect, render
     if (!view) return effect_message(r, error);
     report(Phase::Rendering, 0, 1);
     if (cancel.stop_requested()) return {};
-    const render::Image image = view->frame_at(r.warmup);
+    const render::Image image = view->frame_at(r.flipbook.warmup);
     report(Phase::Rendering, 1, 1);
     report(Phase::Encoding, 0, 1);
     auto bytes = render::encode_png(image);
@@ -78,11 +67,11 @@ std::string export_gif(const Request& r, const fx::CheckedEffect& effect, render
     report(Phase::Rendering, 0, r.frames);
     for (int k = 0; k < r.frames; ++k) {
         if (cancel.stop_requested()) return {};
-        images.push_back(view->frame_at(r.warmup + k / r.fps));
+        images.push_back(view->frame_at(r.flipbook.warmup + k / r.flipbook.fps));
         report(Phase::Rendering, k + 1, r.frames);
     }
     report(Phase::Encoding, 0, r.frames);
-    auto bytes = render::encode_gif(images, r.fps, &error,
+    auto bytes = render::encode_gif(images, r.flipbook.fps, &error,
                                     [&](int d, int t) { report(Phase::Encoding, d, t); }, cancel);
     if (!bytes) return cancel.stop_requested() ? std::string() : r.output.string() + ": " + error;
     out.files.emplace_back(r.output, std::move(*bytes));
@@ -95,7 +84,7 @@ std::string export_flipbook(const Request& r, const fx::CheckedEffect& effect, r
     const int n = frame_count(r);
     report(Phase::Rendering, 0, n);
     std::string error;
-    auto book = render::render_flipbook(effect, r.frame, flipbook_options(r), renderer,
+    auto book = render::render_flipbook(effect, r.frame, r.flipbook, renderer,
                                         [&](int d, int t) { report(Phase::Rendering, d, t); },
                                         &error, cancel);
     if (!book) return cancel.stop_requested() ? std::string() : effect_message(r, error);
@@ -139,7 +128,7 @@ int frame_count(const Request& r) {
     switch (r.kind) {
         case Kind::Png: return 1;
         case Kind::Gif: return r.frames;
-        case Kind::Flipbook: return r.columns * r.rows;
+        case Kind::Flipbook: return r.flipbook.columns * r.flipbook.rows;
     }
     return 0;
 }
@@ -148,16 +137,16 @@ std::string check_request(const Request& r) {
     if (r.output.empty() || !r.output.has_filename()) return "no output file named";
     if (r.kind == Kind::Flipbook) {
         if (sidecar_path(r.output) == r.output) return r.output.string() + ": the sheet must not end in .json";
-        return render::check_flipbook_options(flipbook_options(r));
+        return render::check_flipbook_options(r.flipbook);
     }
     const int w = r.frame.width, h = r.frame.height;
     if (w < 1 || h < 1 || w > render::kMaxTargetSide || h > render::kMaxTargetSide) {
         return "image size must be 1..8192 by 1..8192 pixels";
     }
-    if (!(r.warmup >= 0.0) || r.warmup > 3600.0) return "warm-up must be 0..3600 s";
+    if (!(r.flipbook.warmup >= 0.0) || r.flipbook.warmup > 3600.0) return "warm-up must be 0..3600 s";
     if (r.kind == Kind::Gif) {
         if (r.frames < 1 || r.frames > 10000) return "a GIF has 1..10000 frames";
-        if (!(r.fps > 0.0) || r.fps > render::kMaxGifFps) return "GIF fps must be in (0, 50]";
+        if (!(r.flipbook.fps > 0.0) || r.flipbook.fps > render::kMaxGifFps) return "GIF fps must be in (0, 50]";
         if (double(w) * h * 4.0 * r.frames > kMaxGifFrameBytes) {
             return "the GIF's frames would need more than 2 GiB; use fewer frames or a smaller size";
         }

@@ -12,6 +12,7 @@
 
 #include "fx/effect.h"
 #include "render/offscreen.h"
+#include "render/sheets.h"
 
 namespace neatfx::exports {
 
@@ -37,13 +38,11 @@ struct Request {
     /// Seed, camera, background, style, MSAA; width x height (pixels) is the PNG's or GIF's
     /// size. A flipbook renders cell x cell on a transparent background instead.
     render::FrameOptions frame;
-    int frames = 60;      ///< GIF frames, 1..10000 (a PNG is 1; a flipbook columns * rows)
-    double fps = 30.0;    ///< frames per second: GIF (0, 50], flipbook (0, 240]
-    double warmup = 3.0;  ///< seconds simulated before the (first) frame, 0..3600
-    int columns = 8;      ///< flipbook frames per row, 1..256
-    int rows = 8;         ///< flipbook rows, 1..256
-    int cell = 128;       ///< flipbook cell side, pixels, 1..4096 (sheet side <= 16384)
-    bool loop = false;    ///< flipbook: cross-fade the last frames into the first
+    int frames = 60;  ///< GIF frames, 1..10000 (a PNG is 1; a flipbook columns * rows)
+    /// The flipbook's grid, cell, fps, warm-up and loop (render/sheets.h). Its fps and warmup
+    /// are also the GIF's (fps in (0, 50] there) and its warmup the PNG's (seconds simulated
+    /// before the first frame, 0..3600); a PNG or GIF ignores the grid, cell and loop.
+    render::FlipbookOptions flipbook;
     /// Names the effect in messages about it ("fire.neatfx: effect cannot run: ..."); "" none.
     std::string effect_name;
 };

@@ -47,12 +47,12 @@ inline Request small_request(Kind kind, const std::filesystem::path& dir, const 
     r.output = dir / name;
     r.frame.width = r.frame.height = 48;
     r.frame.samples = 0;
-    r.warmup = 1.0;
+    r.flipbook.warmup = 1.0;
     r.frames = 5;
-    r.fps = 20.0;
-    r.columns = 3;
-    r.rows = 2;
-    r.cell = 24;
+    r.flipbook.fps = 20.0;
+    r.flipbook.columns = 3;
+    r.flipbook.rows = 2;
+    r.flipbook.cell = 24;
     return r;
 }
 

@@ -90,7 +90,7 @@ TEST(Export, PngIsTheRenderAtTheWarmupTime) {
     ASSERT_TRUE(renderer) << error;
     auto view = render::OffscreenEffect::create(test_effect(), r.frame, *renderer, &error);
     ASSERT_TRUE(view) << error;
-    const render::Image here = view->frame_at(r.warmup);
+    const render::Image here = view->frame_at(r.flipbook.warmup);
     EXPECT_LE(render::compare_images(*written, here).max, 1);
     EXPECT_GT(render::mean_brightness(here), 0.5);  // not an empty picture
 }
@@ -105,7 +105,7 @@ TEST(Export, GifAndFlipbookWriteWhatTheyPromise) {
     EXPECT_EQ(h, 48);
 
     Request fb = small_request(Kind::Flipbook, dir, "sheet.png");
-    fb.loop = true;
+    fb.flipbook.loop = true;
     result = run_export(fb, test_effect());
     ASSERT_TRUE(result.ok()) << result.error;
     EXPECT_EQ(entries(dir), (std::set<std::string>{"anim.gif", "sheet.png", "sheet.json"}));
@@ -209,7 +209,7 @@ TEST(Export, RunsOnAWorkerWhileThisThreadHoldsItsOwnContext) {
     Request r = small_request(Kind::Png, dir, "still.png");
     auto view = render::OffscreenEffect::create(test_effect(), r.frame, *renderer, &error);
     ASSERT_TRUE(view) << error;
-    const render::Image before = view->frame_at(r.warmup);
+    const render::Image before = view->frame_at(r.flipbook.warmup);
 
     // Two exports on two workers at once, each in its own context, while this one stays current.
     Request gif = small_request(Kind::Gif, dir, "anim.gif");
@@ -226,8 +226,8 @@ TEST(Export, RunsOnAWorkerWhileThisThreadHoldsItsOwnContext) {
     EXPECT_LE(render::compare_images(*written, before).max, 1);
 
     // This thread's context still draws: the same frame again, from a rebuilt system.
-    const render::Image after = view->frame_at(r.warmup + 0.5);
-    const render::Image again = view->frame_at(r.warmup);
+    const render::Image after = view->frame_at(r.flipbook.warmup + 0.5);
+    const render::Image again = view->frame_at(r.flipbook.warmup);
     EXPECT_EQ(render::compare_images(again, before).max, 0);
     EXPECT_GT(render::compare_images(after, before).max, 0);  // it really drew anew
 }
@@ -238,15 +238,15 @@ TEST(Export, RefusesBadRequestsBeforeRendering) {
     r.frames = 0;
     EXPECT_NE(check_request(r).find("frames"), std::string::npos);
     r.frames = 5;
-    r.fps = 60.0;
+    r.flipbook.fps = 60.0;
     EXPECT_NE(check_request(r).find("fps"), std::string::npos);
-    r.fps = 20.0;
+    r.flipbook.fps = 20.0;
     r.frame.width = 8000, r.frame.height = 8000, r.frames = 10;
     EXPECT_NE(check_request(r).find("2 GiB"), std::string::npos);
     Request fb = small_request(Kind::Flipbook, dir, "sheet.png");
-    fb.columns = 0;
+    fb.flipbook.columns = 0;
     EXPECT_NE(check_request(fb).find("grid"), std::string::npos);
-    fb.columns = 3;
+    fb.flipbook.columns = 3;
     fb.output = dir / "sheet.json";
     EXPECT_NE(check_request(fb), "");
     Request none = small_request(Kind::Png, dir, "");
