@@ -10,7 +10,6 @@
 
 #include "app/style.h"
 #include "export/export.h"
-#include "render/gif.h"
 
 namespace neatfx::app {
 
@@ -60,20 +59,21 @@ bool may_write(bool go, const std::filesystem::path& full, std::string& asked) {
 /// Simulated seconds before the first exported frame (as the CLI's --warmup default).
 constexpr double kExportWarmup = 3.0;
 
-/// The dialog's choices as an export request. The extension wins: a path ending in .gif is a
+/// The dialog's choices as an export request to `full` (the typed path made whole), values as
+/// typed: exports::check_request judges them. The extension wins: a path ending in .gif is a
 /// GIF, anything else a PNG (the flipbook's sheet is a PNG too).
-exports::Request export_request(const Dialogs& t, const View& view) {
+exports::Request export_request(const Dialogs& t, const View& view, const std::filesystem::path& full) {
     exports::Request r;
-    const std::string ext = std::filesystem::path(t.export_path).extension().string();
+    const std::string ext = full.extension().string();
     r.kind = ext == ".gif" || ext == ".GIF" ? exports::Kind::Gif
              : t.export_kind == 2           ? exports::Kind::Flipbook
                                             : exports::Kind::Png;
-    r.output = t.export_path;
-    r.frame.width = r.frame.height = std::clamp(t.export_size, 16, 4096);
+    r.output = full;
+    r.frame.width = r.frame.height = t.export_size;
     r.frame.background = view.prefs->background;
-    r.flipbook.cell = std::clamp(t.export_size, 16, 512);
-    r.frames = std::clamp(t.export_frames, 1, 1000);
-    if (r.kind == exports::Kind::Gif) r.flipbook.fps = std::clamp(double(t.export_fps), 1.0, render::kMaxGifFps);
+    r.flipbook.cell = t.export_size;
+    r.frames = t.export_frames;
+    if (r.kind == exports::Kind::Gif) r.flipbook.fps = double(t.export_fps);
     r.flipbook.warmup = kExportWarmup;
     return r;
 }
@@ -170,24 +170,32 @@ void Dialogs::Draw(const iec::Session& session, const View& view, Actions& act, 
         }
         bool go = path_field("Path", export_path, sizeof export_path, text_pending);
         ImGui::SetNextItemWidth(160.0f);
-        ImGui::SliderInt(export_kind == 2 ? "Cell size" : "Size", &export_size, 64, export_kind == 2 ? 256 : 1024, "%d", ImGuiSliderFlags_AlwaysClamp);
+        // Ctrl+click types any value: what the check refuses is shown below and blocks Export.
+        ImGui::SliderInt(export_kind == 2 ? "Cell size" : "Size", &export_size, 64, export_kind == 2 ? 256 : 1024, "%d");
+        probe.rect("export_dialog/size", last_item_rect());
         if (export_kind == 1) {
             ImGui::SetNextItemWidth(160.0f);
-            ImGui::SliderInt("Frames", &export_frames, 2, 240, "%d", ImGuiSliderFlags_AlwaysClamp);
+            ImGui::SliderInt("Frames", &export_frames, 2, 240, "%d");
             ImGui::SetNextItemWidth(160.0f);
-            ImGui::SliderFloat("Fps", &export_fps, 5.0f, 50.0f, "%.0f", ImGuiSliderFlags_AlwaysClamp);
+            ImGui::SliderFloat("Fps", &export_fps, 5.0f, 50.0f, "%.0f");
         }
         const std::filesystem::path full = full_path(export_path, view.effects_folder);
         ImGui::TextDisabled("%s", full.string().c_str());
+        const exports::Request request = export_request(*this, view, full);
+        const std::string invalid = exports::check_request(request);
+        ImGui::BeginDisabled(!invalid.empty());
         go |= ImGui::Button(replace_asked == full.string() ? "Replace" : "Export");
+        ImGui::EndDisabled();
         probe.rect("export_dialog/export", last_item_rect());
         ImGui::SameLine();
         if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
-        go = may_write(go, full, replace_asked);
+        if (!invalid.empty()) ImGui::TextColored(kColourError, "%s", invalid.c_str());
+        go = may_write(go && invalid.empty(), full, replace_asked);
         probe.value("export_dialog/replace", replace_asked == full.string());
         probe.value("export_dialog/path", export_path);
+        probe.value("export_dialog/invalid", invalid);
         if (go && slot >= 0) {
-            act.start_export(slot, export_request(*this, view));
+            act.start_export(slot, request);
             ImGui::CloseCurrentPopup();
         }
         ImGui::EndPopup();
