@@ -97,7 +97,7 @@ unsigned Candidates::render(int slot, int width, int height, const glm::vec4& ba
     target.bind();
     renderer.clear(background);
     if (v.system) {
-        if (camera == nullptr) v.camera = render::frame_bounds(v.framed, kFov, float(target.width()) / float(std::max(target.height(), 1)));
+        if (camera == nullptr) v.camera = render::frame_bounds(v.framed, render::kDefaultFovDeg, float(target.width()) / float(std::max(target.height(), 1)));
         const render::OrbitCamera& cam = camera != nullptr ? *camera : v.camera;
         render::RenderStyle st = style;
         if (st.grid_spacing <= 0.0f) st.grid_spacing = fitted_grid_spacing(cam.distance);

@@ -25,9 +25,6 @@
 
 namespace neatfx::app {
 
-/// Field of view of every candidate camera, degrees.
-inline constexpr float kFov = 45.0f;
-
 /// Units between floor-grid lines for a camera at `distance`: 1, 2 or 5 times a power of ten,
 /// about a sixth of the distance.
 float fitted_grid_spacing(float distance);

@@ -61,7 +61,7 @@ int Thumbnails::draw_queued(render::Renderer& renderer, const glm::vec4& backgro
             const fx::System system = warmed_system(e.effect.effect);
             render::RenderStyle st = style;
             st.ground_grid = false;  // too small to read; the effect alone
-            renderer.draw(system, render::auto_frame(e.effect.effect, kCandidateSeed, kFov, 1.0f), st, kPixels, kPixels);
+            renderer.draw(system, render::auto_frame(e.effect.effect, kCandidateSeed, render::kDefaultFovDeg, 1.0f), st, kPixels, kPixels);
         } catch (const std::exception&) {
             // An effect that cannot run keeps the plain background, as its grid cell shows an error.
         }

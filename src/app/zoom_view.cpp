@@ -179,7 +179,7 @@ render::OrbitCamera ZoomView::home(const Candidates& candidates, int slot, float
     if (home_.key != key || std::abs(home_.aspect - aspect) > 1e-3f) {
         home_.key = key;
         home_.aspect = aspect;
-        home_.camera = render::frame_bounds(candidates[slot].own, kFov, std::clamp(aspect, 0.2f, 5.0f));
+        home_.camera = render::frame_bounds(candidates[slot].own, render::kDefaultFovDeg, std::clamp(aspect, 0.2f, 5.0f));
     }
     return home_.camera;
 }

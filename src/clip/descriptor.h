@@ -10,6 +10,7 @@
 
 #include "clip/clip.h"
 #include "fx/effect.h"
+#include "render/camera.h"
 
 namespace neatfx::clip {
 
@@ -33,7 +34,7 @@ struct SplatOptions {
     double warmup = 3.0;   ///< seconds simulated before frame 0
     uint64_t seed = 1;     ///< the System's seed (and the auto-framing probe's)
     float aspect = 1.0f;   ///< width / height of the clip it is compared with
-    float fov_deg = 45.0f;
+    float fov_deg = render::kDefaultFovDeg;
 };
 
 /// The effect's frames: each element (particles and their trails, beam curves, plane quads)

@@ -154,7 +154,7 @@ render::OrbitCamera godot_camera(const fx::CheckedEffect& effect, const GodotReq
         cam.pitch_deg = q.camera->pitch_deg;
         cam.distance = q.camera->distance;
     } else {
-        cam = render::auto_frame(effect, q.seed, 45.0f, float(q.width) / float(std::max(q.height, 1)));
+        cam = render::auto_frame(effect, q.seed, render::kDefaultFovDeg, float(q.width) / float(std::max(q.height, 1)));
     }
     cam.far_plane = std::max(1000.0f, cam.distance * 4.0f);
     return cam;

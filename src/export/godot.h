@@ -26,7 +26,7 @@ struct GodotRequest : GodotSceneRequest {
 };
 
 /// The preview camera of `neatfx render` for the effect: the pose, or auto-framed for the
-/// seed (render/framing.h, auto_frame), at a 45 degree vertical field of view.
+/// seed (render/framing.h, auto_frame), at render::kDefaultFovDeg (45 degrees) vertical.
 render::OrbitCamera godot_camera(const fx::CheckedEffect& effect, const GodotRequest& request);
 
 /// Writes the scene's files (atomically, each). Nothing is written when the effect needs what

@@ -6,11 +6,15 @@
 
 namespace neatfx::render {
 
+/// The vertical field of view, degrees, of every view that does not set its own: the CLI's
+/// renders, the exports, the editor's cells, zoom view and thumbnails, the clip splat.
+inline constexpr float kDefaultFovDeg = 45.0f;
+
 struct OrbitCamera {
     float yaw_deg = 30.0f;    ///< degrees around +y, 0 = looking from +z towards -z
     float pitch_deg = 20.0f;  ///< degrees above the xz plane, clamped to +-89
     float distance = 10.0f;   ///< units from the target, > 0
-    float fov_deg = 45.0f;    ///< vertical field of view, degrees, 1..170
+    float fov_deg = kDefaultFovDeg;  ///< vertical field of view, degrees, 1..170
     glm::vec3 target{0.0f};   ///< the point looked at, world units
     float near_plane = 0.05f;  ///< units
     float far_plane = 1000.0f;  ///< units

@@ -32,7 +32,7 @@ struct FrameOptions {
     int samples = 4;   ///< MSAA samples (0 = none)
     uint64_t seed = 1;  ///< the System's seed
     std::optional<CameraPose> camera;  ///< nullopt: auto-framed (render/framing.h: auto_frame)
-    float fov_deg = 45.0f;             ///< vertical field of view, degrees
+    float fov_deg = kDefaultFovDeg;    ///< vertical field of view, degrees
     glm::vec4 background{0.02f, 0.02f, 0.035f, 1.0f};  ///< rgb 0..1, alpha (0 = transparent)
     RenderStyle style;
 };

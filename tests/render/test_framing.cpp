@@ -37,7 +37,7 @@ TEST(Framing, ATallEffectFitsWholeInEveryViewAtEveryMoment) {
     const Bounds box = effect_bounds(effect, 1);
     const std::vector<float> aspects = {1.5f, 0.6f, 2.5f};  // a grid cell, a tall zoom view, a wide one
     std::vector<OrbitCamera> cams;
-    for (const float aspect : aspects) cams.push_back(frame_bounds(box, 45.0f, aspect));
+    for (const float aspect : aspects) cams.push_back(frame_bounds(box, kDefaultFovDeg, aspect));
     // Every view looks at the same point from the same side: only the distance follows the shape.
     for (const OrbitCamera& c : cams) {
         EXPECT_EQ(c.target, cams[0].target);

@@ -221,7 +221,7 @@ TEST(RenderLook, StoredVersionOneFilesLookAsTheyDidBeforeTheMigration) {
         std::string error;
         auto view = OffscreenEffect::create(asset.effect, o, *gl().renderer, &error);
         ASSERT_TRUE(view.has_value()) << error;
-        OrbitCamera cam;  // yaw 30, pitch 20, fov 45, as the auto-framing posed it
+        OrbitCamera cam;  // yaw 30, pitch 20, kDefaultFovDeg, as the auto-framing posed it
         cam.distance = p.distance;
         cam.target = p.target;
         view->set_camera(cam);
