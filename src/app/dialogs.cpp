@@ -59,8 +59,8 @@ bool may_write(bool go, const std::filesystem::path& full, std::string& asked) {
 /// Simulated seconds before the first exported frame (as the CLI's --warmup default).
 constexpr double kExportWarmup = 3.0;
 
-/// The dialog's choices as an export request to `full` (the typed path made whole), values as
-/// typed: exports::check_request judges them. The extension wins: a path ending in .gif is a
+/// The dialog's choices as an export request to `full` (the typed path made whole); the sliders
+/// clamp what is typed into them, and exports::check_request judges the whole request. The extension wins: a path ending in .gif is a
 /// GIF, anything else a PNG (the flipbook's sheet is a PNG too).
 exports::Request export_request(const Dialogs& t, const View& view, const std::filesystem::path& full) {
     exports::Request r;
@@ -170,14 +170,13 @@ void Dialogs::Draw(const iec::Session& session, const View& view, Actions& act, 
         }
         bool go = path_field("Path", export_path, sizeof export_path, text_pending);
         ImGui::SetNextItemWidth(160.0f);
-        // Ctrl+click types any value: what the check refuses is shown below and blocks Export.
-        ImGui::SliderInt(export_kind == 2 ? "Cell size" : "Size", &export_size, 64, export_kind == 2 ? 256 : 1024, "%d");
+        ImGui::SliderInt(export_kind == 2 ? "Cell size" : "Size", &export_size, 64, export_kind == 2 ? 256 : 1024, "%d", ImGuiSliderFlags_AlwaysClamp);
         probe.rect("export_dialog/size", last_item_rect());
         if (export_kind == 1) {
             ImGui::SetNextItemWidth(160.0f);
-            ImGui::SliderInt("Frames", &export_frames, 2, 240, "%d");
+            ImGui::SliderInt("Frames", &export_frames, 2, 240, "%d", ImGuiSliderFlags_AlwaysClamp);
             ImGui::SetNextItemWidth(160.0f);
-            ImGui::SliderFloat("Fps", &export_fps, 5.0f, 50.0f, "%.0f");
+            ImGui::SliderFloat("Fps", &export_fps, 5.0f, 50.0f, "%.0f", ImGuiSliderFlags_AlwaysClamp);
         }
         const std::filesystem::path full = full_path(export_path, view.effects_folder);
         ImGui::TextDisabled("%s", full.string().c_str());

@@ -117,27 +117,19 @@ export_gif() {
     click_at .export_dialog.export
   fi
 }
-# The dialog checks its request as it is typed (exports::check_request): a size of 0 typed with
-# Ctrl+click shows the reason under a disabled Export, and nothing starts; 512 again clears it.
-# type_export_size N: Ctrl+click the size slider, type N, Enter.
-type_export_size() {
-  settled_centre .export_dialog.size
-  xdotool mousemove --window "$WID" "$X" "$Y" keydown ctrl click 1 keyup ctrl
-  wait_for "the size in text mode" state_is '.keyboard_taken == true'
-  xdotool type --delay 60 "$1"
-  xdotool key Return
-}
-note "Ctrl+E, Ctrl+click the size, type 0: Export refused with the reason, nothing starts"
+# The dialog checks its request as it is typed (exports::check_request): with the path erased the
+# reason shows under a disabled Export and a click on it starts nothing; Escape, and the next
+# Ctrl+E proposes the default path again.
+note "Ctrl+E, the path erased: Export refused with the reason, nothing starts"
 xdotool key ctrl+e
 wait_for "the export dialog" state_is '.export_dialog != null'
-type_export_size 0
-wait_for "the reason under Export" state_is '.export_dialog.invalid | test("image size must be")'
+wait_for "the path field typing" state_is '.keyboard_taken == true'
+xdotool key BackSpace   # the proposed path is selected: one key erases it
+wait_for "the reason under Export" state_is '.export_dialog.path == "" and (.export_dialog.invalid | test("no output file"))'
 click_at .export_dialog.export
 sleep 0.5
 state_is '.export == null and .last_export.count == 0 and .export_dialog != null' >/dev/null \
-  || fail "Export with a size of 0: $(jq -c '{export, last_export, export_dialog}' "$CAP/state.json")"
-type_export_size 512
-wait_for "the reason gone at 512" state_is '.export_dialog.invalid == ""'
+  || fail "Export with no path: $(jq -c '{export, last_export, export_dialog}' "$CAP/state.json")"
 xdotool key Escape
 wait_for "the dialog closed" state_is '.export_dialog == null'
 note "Ctrl+E, GIF, Export: candidate 2 as a GIF (48 frames, 512 px)"
