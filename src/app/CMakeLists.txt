@@ -52,7 +52,6 @@ add_library(neatfx_app STATIC
   favourites_panel.cpp
   file_browser.cpp
   files.cpp
-  gl_target.cpp
   help_overlay.cpp
   history_panel.cpp
   thumbnails.cpp

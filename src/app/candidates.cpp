@@ -89,11 +89,11 @@ void Candidates::restart() {
 }
 
 unsigned Candidates::render(int slot, int width, int height, const glm::vec4& background,
-                            const render::RenderStyle& style, render::Renderer& renderer, GlTarget* into,
+                            const render::RenderStyle& style, render::Renderer& renderer, render::RenderTarget* into,
                             const render::OrbitCamera* camera) {
     CandidateView& v = views_[static_cast<size_t>(slot)];
-    GlTarget& target = into != nullptr ? *into : v.target;
-    if (!target.ensure(width, height)) return 0;
+    render::RenderTarget& target = into != nullptr ? *into : v.target;
+    if (!target.resize(std::clamp(width, 1, 4096), std::clamp(height, 1, 4096))) return 0;
     target.bind();
     renderer.clear(background);
     if (v.system) {
@@ -103,7 +103,7 @@ unsigned Candidates::render(int slot, int width, int height, const glm::vec4& ba
         if (st.grid_spacing <= 0.0f) st.grid_spacing = fitted_grid_spacing(cam.distance);
         renderer.draw(*v.system, cam, st, target.width(), target.height());
     }
-    GlTarget::unbind();
+    render::RenderTarget::unbind();
     return target.texture();
 }
 

@@ -14,13 +14,13 @@
 
 #include <glm/glm.hpp>
 
-#include "app/gl_target.h"
 #include "app/input.h"
 #include "fx/system.h"
 #include "iec/session.h"
 #include "net/thread_pool.h"
 #include "render/camera.h"
 #include "render/framing.h"
+#include "render/render_target.h"
 #include "render/renderer.h"
 
 namespace neatfx::app {
@@ -45,7 +45,7 @@ struct CandidateView {
     render::Bounds own;                ///< the box the effect fills over its life
     render::Bounds framed;             ///< the box the cell frames (own, or the nine's)
     render::OrbitCamera camera;        ///< what the cell was last drawn with: `framed` for its shape
-    GlTarget target;                   ///< its cell's texture
+    render::RenderTarget target;       ///< its cell's texture
 };
 
 class Candidates {
@@ -66,7 +66,7 @@ public:
     /// Renders slot `slot` into its texture at `width` x `height` pixels over `background`;
     /// returns the texture name (0 if none). The camera passed overrides the slot's framing.
     unsigned render(int slot, int width, int height, const glm::vec4& background,
-                    const render::RenderStyle& style, render::Renderer& renderer, GlTarget* into = nullptr,
+                    const render::RenderStyle& style, render::Renderer& renderer, render::RenderTarget* into = nullptr,
                     const render::OrbitCamera* camera = nullptr);
 
     CandidateView& operator[](int slot) { return views_[static_cast<size_t>(slot)]; }

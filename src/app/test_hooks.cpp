@@ -9,6 +9,7 @@
 #include "app/app.h"
 #include "io/atomic_write.h"
 #include "render/image.h"
+#include "render/render_target.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -106,7 +107,7 @@ void App::capture(const std::string& name) {
     std::filesystem::create_directories(options_.test_capture, ec);
     int w = 0, h = 0;
     glfwGetFramebufferSize(window_, &w, &h);
-    const render::Image img = read_window_pixels(w, h);
+    const render::Image img = render::read_window_pixels(w, h);
     nlohmann::json j = test_state();
     j["frame"] = frame_;
     j["width"] = w;

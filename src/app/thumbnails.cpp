@@ -54,7 +54,7 @@ int Thumbnails::draw_queued(render::Renderer& renderer, const glm::vec4& backgro
         auto it = entries_.find(key);
         if (it == entries_.end()) continue;  // dropped while it waited
         Entry& e = it->second;
-        if (!e.target.ensure(kPixels, kPixels)) continue;
+        if (!e.target.resize(kPixels, kPixels)) continue;
         e.target.bind();
         renderer.clear(background);
         try {
@@ -65,7 +65,7 @@ int Thumbnails::draw_queued(render::Renderer& renderer, const glm::vec4& backgro
         } catch (const std::exception&) {
             // An effect that cannot run keeps the plain background, as its grid cell shows an error.
         }
-        GlTarget::unbind();
+        render::RenderTarget::unbind();
         e.drawn = true;
         ++drawn;
     }

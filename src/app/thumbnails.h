@@ -15,8 +15,8 @@
 
 #include <glm/glm.hpp>
 
-#include "app/gl_target.h"
 #include "evo/asset.h"
+#include "render/render_target.h"
 #include "render/renderer.h"
 
 namespace neatfx::app {
@@ -39,7 +39,7 @@ public:
 private:
     struct Entry {
         evo::EffectAsset effect;
-        GlTarget target;
+        render::RenderTarget target;
         bool drawn = false;
         uint64_t used = 0;  ///< the clock when last asked for
     };

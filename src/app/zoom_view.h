@@ -9,7 +9,6 @@
 
 #include "app/actions.h"
 #include "app/candidates.h"
-#include "app/gl_target.h"
 #include "app/network_graph.h"
 #include "app/probe.h"
 
@@ -24,7 +23,7 @@ public:
     /// in the slot, or zooming in).
     void reframe() { reframe_ = true; }
     /// The zoom view's texture and its GL objects go (while the context is current).
-    void release() { target_ = GlTarget(); }
+    void release() { target_ = render::RenderTarget(); }
 
 private:
     /// The "reset view" pose of `slot`: the box the effect fills over its life (its cell's own
@@ -34,7 +33,7 @@ private:
 
     render::OrbitCamera camera_;  ///< orbited and zoomed by the mouse
     bool reframe_ = true;
-    GlTarget target_;
+    render::RenderTarget target_;
     struct {
         std::string key;
         float aspect = 0.0f;

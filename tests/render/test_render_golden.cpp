@@ -1,8 +1,10 @@
 // Golden-image and look tests: every class renders headless to the image it rendered when the
 // golden was made (within a tolerance), and the look responds to what it should.
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>
@@ -185,6 +187,45 @@ TEST(RenderTarget, ReadsBackTopRowFirst) {
     EXPECT_EQ(img.pixel(7, 2)[0], 255);
     EXPECT_EQ(img.pixel(0, 3)[0], 0);
     EXPECT_EQ(img.pixel(7, 5)[0], 0);
+}
+
+// The editor's use: an empty target resized to its panel, its picture shown as a texture (the
+// resolved copy when multisampled), a size it cannot take refused with a message.
+TEST(RenderTarget, ResizesAndHoldsItsPictureInATexture) {
+    NEATFX_REQUIRE_GL();
+    auto texture_red = [](const RenderTarget& t) {
+        std::vector<uint8_t> px(size_t(t.width()) * size_t(t.height()) * 4);
+        glBindTexture(GL_TEXTURE_2D, t.texture());
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+        glBindTexture(GL_TEXTURE_2D, 0);
+        return px[0] == 255 && px[1] == 0 && px[px.size() - 4] == 255;
+    };
+    RenderTarget cell;
+    EXPECT_EQ(cell.texture(), 0u);
+    EXPECT_EQ(cell.width(), 0);
+    ASSERT_TRUE(cell.resize(8, 6));
+    ASSERT_TRUE(cell.resize(16, 4));
+    EXPECT_EQ(cell.width(), 16);
+    EXPECT_EQ(cell.height(), 4);
+    ASSERT_NE(cell.texture(), 0u);
+    cell.bind();
+    glClearColor(1, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    RenderTarget::unbind();
+    EXPECT_TRUE(texture_red(cell));
+    EXPECT_EQ(cell.read().rgba.size(), size_t(16) * 4 * 4);
+    std::string error;
+    EXPECT_FALSE(cell.resize(0, 4, &error));
+    EXPECT_NE(error.find("0x4"), std::string::npos) << error;
+    EXPECT_EQ(cell.texture(), 0u);
+
+    auto msaa = RenderTarget::create(8, 6, 4);
+    ASSERT_TRUE(msaa);
+    msaa->bind();
+    glClear(GL_COLOR_BUFFER_BIT);  // still red
+    msaa->resolve();
+    EXPECT_TRUE(texture_red(*msaa));
 }
 
 // Files of the first format (tests/io/data/v1/) migrate as they load and must still run as they
