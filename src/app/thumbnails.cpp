@@ -54,18 +54,18 @@ int Thumbnails::draw_queued(render::Renderer& renderer, const glm::vec4& backgro
         auto it = entries_.find(key);
         if (it == entries_.end()) continue;  // dropped while it waited
         Entry& e = it->second;
-        if (!e.target.ensure(kPixels, kPixels)) continue;
+        if (!e.target.resize(kPixels, kPixels)) continue;
         e.target.bind();
         renderer.clear(background);
         try {
             const fx::System system = warmed_system(e.effect.effect);
             render::RenderStyle st = style;
             st.ground_grid = false;  // too small to read; the effect alone
-            renderer.draw(system, render::auto_frame(e.effect.effect, kCandidateSeed, kFov, 1.0f), st, kPixels, kPixels);
+            renderer.draw(system, render::auto_frame(e.effect.effect, kCandidateSeed, render::kDefaultFovDeg, 1.0f), st, kPixels, kPixels);
         } catch (const std::exception&) {
             // An effect that cannot run keeps the plain background, as its grid cell shows an error.
         }
-        GlTarget::unbind();
+        render::RenderTarget::unbind();
         e.drawn = true;
         ++drawn;
     }
