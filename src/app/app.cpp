@@ -198,12 +198,12 @@ void App::new_generation(iec::Steer steer) {
 }
 
 void App::slider() {
-    const auto sel = session_.selection();
-    if (sel.empty() || (sel.size() == 1 && sel[0] == 0)) {
+    const auto ends = session_.slider_ends();
+    if (!ends) {
         error("Slider: select the candidate to slide toward (from candidate 1), or two candidates");
         return;
     }
-    const int from = sel.size() > 1 ? sel[0] : 0, to = sel.size() > 1 ? sel[1] : sel[0];
+    const auto [from, to] = *ends;
     report(session_.slider(from, to), "Slider from candidate " + std::to_string(from + 1) + " to " +
                                           std::to_string(to + 1) + ": pick the step you like best");
 }

@@ -35,10 +35,9 @@ void Toolbar::Draw(const iec::Session& session, const View& view, Actions& act, 
                !session.selection().empty())) {
         act.new_generation(iec::Steer::AsSet);
     }
-    const auto sel = session.selection();
     if (button("Slider (L)", "Nine steps in between: from candidate 1 to the one you clicked, or from the first of two "
                              "you clicked to the second. Pick the step you like best",
-               sel.size() > 1 || (sel.size() == 1 && sel[0] != 0))) {
+               session.slider_ends().has_value())) {
         act.slider();
     }
     probe.rect("toolbar/slider", last_item_rect());

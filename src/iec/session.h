@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <utility>
 #include <span>
 #include <string>
 #include <string_view>
@@ -162,6 +163,9 @@ public:
     /// generation bred from both ("slider from 1 to 5" in the history); one undo goes back. Both
     /// must be distinct slots 0..8; a rejected one is refused, as it is never bred.
     std::string slider(int from, int to);
+    /// The slider's ends for the selection on screen: from the first selected to the second, or
+    /// from slot 0 (the kept parent) to the one selected; nullopt when neither applies.
+    std::optional<std::pair<int, int>> slider_ends() const;
     /// The options evolve_toward searches with for a budget of `evaluations` or `seconds`
     /// (search::SearchOptions' defaults otherwise): the seed is the session generator's next draw,
     /// which enter_search takes, so a cancelled search leaves the generator as it was; the pins

@@ -1,12 +1,22 @@
 // Session::slider (iec/session.h): the slider gallery, nine points on the line in genome space
 // between two candidates of the generation on screen (evo::blend), entered as one new generation.
 #include <algorithm>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "evo/breed.h"
 #include "iec/session.h"
 
 namespace neatfx::iec {
+
+std::optional<std::pair<int, int>> Session::slider_ends() const {
+    const std::vector<int>& sel = cur().selection;
+    if (sel.size() > 1) return std::pair{sel[0], sel[1]};
+    if (sel.size() == 1 && sel[0] != 0) return std::pair{0, sel[0]};
+    return std::nullopt;
+}
 
 std::string Session::slider(int from, int to) {
     for (int s : {from, to})

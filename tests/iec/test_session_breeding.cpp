@@ -115,6 +115,17 @@ TEST(SessionBreeding, TheSliderGalleryRunsFromOneCandidateToTheOtherAsOneUndoSte
     EXPECT_EQ(s.current(), before);
 }
 
+TEST(SessionBreeding, TheSlidersEndsFollowTheSelection) {
+    Session s(11, fx::EffectClass::Plane);
+    EXPECT_EQ(s.slider_ends(), std::nullopt);
+    s.select(0);
+    EXPECT_EQ(s.slider_ends(), std::nullopt) << "candidate 1 alone: no line to slide along";
+    s.select(6);
+    EXPECT_EQ(s.slider_ends(), (std::pair{0, 6}));
+    s.toggle_select(2);
+    EXPECT_EQ(s.slider_ends(), (std::pair{6, 2}));
+}
+
 TEST(SessionBreeding, TheSliderRefusesBadSlotsAndRejectedCandidatesAndChangesNothing) {
     Session s(10, fx::EffectClass::Beam);
     ASSERT_EQ(s.toggle_reject(4), "");
