@@ -34,14 +34,20 @@ render    neat net fx evo io shader
 export    neat net fx evo io shader render
 # reference clips read into frames, their image descriptor: over the images of render
 clip      neat net fx evo io shader render
+# the gallery store: repository interface, SQLite and PostgreSQL, users and tokens
+gallery   neat net fx evo io
+# the gallery web pages and their WebGL 2 live previews: HTML, scripts, the generated GLSL ES
+web       neat net fx evo io shader
+# neatfx serve and its client (publish, browse): HTTP over the store, the pages and the exports
+server    neat net fx evo io shader render export gallery web
 # the evolution session, no GUI: the core and the search
 iec       neat net fx evo io search
 # the editor: all but cli
-app       neat net fx evo io search research capi render shader export iec
+app       neat net fx evo io search research capi render shader export iec gallery web server
 # the neatfx command: all
-cli       neat net fx evo io search research capi render shader export clip iec app
+cli       neat net fx evo io search research capi render shader export clip iec gallery web server app
 # benchmarks: all but app, cli
-bench     neat net fx evo io search research capi render shader export clip iec
+bench     neat net fx evo io search research capi render shader export clip iec gallery web server
 # examples/: what a game does, through the public C header only
 examples  public
 '
