@@ -37,7 +37,7 @@ clip      neat net fx evo io shader render
 # the gallery store: repository interface, SQLite and PostgreSQL, users and tokens
 gallery   neat net fx evo io
 # the gallery web pages and their WebGL 2 live previews: HTML, scripts, the generated GLSL ES
-web       neat net fx evo io shader
+web       neat net fx evo io shader render gallery
 # neatfx serve and its client (publish, browse): HTTP over the store, the pages and the exports
 server    neat net fx evo io shader render export gallery web
 # the evolution session, no GUI: the core and the search
