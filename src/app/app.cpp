@@ -148,6 +148,7 @@ void App::sync_candidates() {
         if (candidates_[zoom_slot_].key != before) zoom_view_.reframe();
     }
     candidates_.apply_framing(prefs_.shared_camera);
+    candidates_.use_gpu(session_, prefs_.gpu_simulation);
 }
 
 View App::view() const {
@@ -381,8 +382,10 @@ void App::frame_ui() {
     if (show_status) {
         ImGui::TextColored(status_.error ? kColourError : kColourInfo, "%s", status_.text.c_str());
     } else if (!busy) {
-        ImGui::TextDisabled("%s  |  %zu particles  |  %.0f fps  |  F1 help", session_.label(session_.current()).c_str(),
-                            candidates_.particle_count(), fps_);
+        const int on_gpu = candidates_.gpu_count();
+        const std::string where = on_gpu == 0 ? "" : " on the processor  |  " + std::to_string(on_gpu) + " of 9 on the graphics card";
+        ImGui::TextDisabled("%s  |  %zu particles%s  |  %.0f fps  |  F1 help", session_.label(session_.current()).c_str(),
+                            candidates_.particle_count(), where.c_str(), fps_);
     }
     // The help before the dialogs: ImGui 1.86 asserts on a window that appears after a modal
     // opened in the same frame (? then Ctrl+O in one batch of keys).

@@ -67,24 +67,73 @@ void Candidates::apply_framing(bool shared) {
     for (auto& v : views_) v.framed = shared ? nine : v.own;
 }
 
+namespace {
+
+/// Steps `gpu` until it reaches `seconds`, at most a quarter second of steps per call (as a
+/// slow frame of the CPU path does not catch up without bound).
+void advance_gpu(render::GpuSystem& gpu, double seconds) {
+    const uint64_t until = render::steps_for_time(seconds);
+    for (int n = 0; gpu.steps() < until && n < 15; ++n) gpu.step_fixed();
+}
+
+}  // namespace
+
+void Candidates::use_gpu(const iec::Session& session, bool on) {
+    for (int slot = 0; slot < iec::kCandidates; ++slot) {
+        CandidateView& v = views_[static_cast<size_t>(slot)];
+        const bool wanted = on && v.system && v.system->effect_class() == fx::EffectClass::Generic;
+        if (!wanted) {
+            v.gpu.reset();
+            v.gpu_key.clear();
+            v.gpu_error.clear();
+            continue;
+        }
+        if (v.gpu_key == v.key) continue;  // made (or refused) for this effect already
+        v.gpu.reset();
+        v.gpu_key = v.key;
+        v.gpu_error.clear();
+        v.gpu = render::GpuSystem::create(session.candidate(slot).effect, static_cast<uint32_t>(kCandidateSeed), &v.gpu_error);
+        v.gpu_clock = kWarmupSeconds;
+        if (v.gpu) {
+            while (v.gpu->steps() < render::steps_for_time(kWarmupSeconds)) v.gpu->step_fixed();
+        }
+    }
+}
+
 void Candidates::step(double dt) {
     std::array<fx::System*, iec::kCandidates> live{};
     size_t n = 0;
     for (auto& v : views_) {
-        if (v.system) live[n++] = &*v.system;
+        if (v.gpu) {
+            v.gpu_clock = std::max(v.gpu_clock, v.gpu->time()) + std::max(dt, 0.0);
+            advance_gpu(*v.gpu, v.gpu_clock);
+        } else if (v.system) {
+            live[n++] = &*v.system;
+        }
     }
     fx::step_systems(std::span<fx::System* const>(live.data(), n), dt, pool_);
 }
 
 void Candidates::step_fixed() {
     for (auto& v : views_) {
-        if (v.system) v.system->step_fixed(pool_);
+        if (v.gpu) {
+            v.gpu->step_fixed();
+            v.gpu_clock = v.gpu->time();
+        } else if (v.system) {
+            v.system->step_fixed(pool_);
+        }
     }
 }
 
 void Candidates::restart() {
     for (auto& v : views_) {
         if (v.system) v.system->restart(kCandidateSeed);
+        if (v.gpu) {  // a new one at time 0: a GpuSystem cannot rewind
+            const fx::CheckedEffect effect = v.gpu->effect();
+            v.gpu.reset();
+            v.gpu = render::GpuSystem::create(effect, static_cast<uint32_t>(kCandidateSeed), &v.gpu_error);
+            v.gpu_clock = 0.0;
+        }
     }
 }
 
@@ -101,16 +150,24 @@ unsigned Candidates::render(int slot, int width, int height, const glm::vec4& ba
         const render::OrbitCamera& cam = camera != nullptr ? *camera : v.camera;
         render::RenderStyle st = style;
         if (st.grid_spacing <= 0.0f) st.grid_spacing = fitted_grid_spacing(cam.distance);
-        renderer.draw(*v.system, cam, st, target.width(), target.height());
+        if (v.gpu) {
+            renderer.draw(*v.gpu, cam, st, target.width(), target.height());
+        } else {
+            renderer.draw(*v.system, cam, st, target.width(), target.height());
+        }
     }
     render::RenderTarget::unbind();
     return target.texture();
 }
 
+int Candidates::gpu_count() const {
+    return static_cast<int>(std::count_if(views_.begin(), views_.end(), [](const CandidateView& v) { return v.gpu.has_value(); }));
+}
+
 size_t Candidates::particle_count() const {
     size_t n = 0;
     for (const auto& v : views_) {
-        if (v.system) n += v.system->count();
+        if (v.system && !v.gpu) n += v.system->count();
     }
     return n;
 }

@@ -4,7 +4,7 @@
 // all nine, the box of the nine) for the cell's own shape, so a generation looks the same after
 // undo, redo and a visit from the history, and the zoom view shows the same framing larger.
 // Rebuilt only for the slots whose effect changed, all nine stepped together every frame
-// through fx::step_systems on one ThreadPool.
+// through fx::step_systems on one ThreadPool (or, with GPU simulation on, generic ones on the GPU).
 #pragma once
 
 #include <array>
@@ -20,6 +20,7 @@
 #include "net/thread_pool.h"
 #include "render/camera.h"
 #include "render/framing.h"
+#include "render/gpu_system.h"
 #include "render/render_target.h"
 #include "render/renderer.h"
 
@@ -39,6 +40,10 @@ fx::System warmed_system(const fx::CheckedEffect& effect);
 
 struct CandidateView {
     std::optional<fx::System> system;  ///< empty when the effect cannot run (error says why)
+    std::optional<render::GpuSystem> gpu;  ///< with GPU simulation on, a generic effect's: stepped and drawn instead
+    std::string gpu_key;               ///< the key `gpu` was made for
+    std::string gpu_error;             ///< why the GPU cannot run it ("" when it does or was not asked)
+    double gpu_clock = 0.0;            ///< seconds of frame time the GPU simulation should have reached
     std::string error;
     std::string key;                   ///< the effect's JSON text: rebuilt when it changes
     std::string look;                  ///< its look in words (words.h, look_words): the caption
@@ -57,6 +62,10 @@ public:
     int sync(const iec::Session& session);
     /// What every cell frames: its own box, or the box of all nine, so they are framed alike.
     void apply_framing(bool shared);
+    /// With `on`, each generic candidate of `session` (which sync saw last) also gets a render::GpuSystem (made here, on the GL
+    /// thread, warmed up like the System), which is stepped and drawn instead of its System;
+    /// off, they are dropped. A slot the GPU cannot run keeps its System and says why in gpu_error.
+    void use_gpu(const iec::Session& session, bool on);
     /// Steps every live system by `dt` seconds of frame time (one step_systems call).
     void step(double dt);
     /// One internal step of each system (the Step button).
@@ -71,8 +80,10 @@ public:
 
     CandidateView& operator[](int slot) { return views_[static_cast<size_t>(slot)]; }
     const CandidateView& operator[](int slot) const { return views_[static_cast<size_t>(slot)]; }
-    /// Total live particles (owners) over the nine.
+    /// Total live particles (owners) over the nine simulated on the processor.
     size_t particle_count() const;
+    /// How many of the nine are simulated on the GPU (their particles are not counted: no read-back).
+    int gpu_count() const;
 
 private:
     net::ThreadPool* pool_;

@@ -99,6 +99,10 @@ void MainScreen::Draw(const iec::Session& session, const View& view, Stage& stag
         }
         if (!stage.candidates[slot].error.empty()) {
             dl->AddText(ImVec2(p0.x + 10, p0.y + 10), col(kColourError), "cannot run this candidate");
+        } else if (!stage.candidates[slot].gpu_error.empty()) {
+            dl->AddText(ImVec2(p0.x + 10, p0.y + 10), col(kColourError), "on the processor: the graphics card cannot run it");
+            if (hovered_window && mouse.x >= p0.x && mouse.x < p1.x && mouse.y >= p0.y && mouse.y < img1.y)
+                ImGui::SetTooltip("%s", stage.candidates[slot].gpu_error.c_str());
         }
 
         // Caption in words: the look ("rising orange swirl"), then the function and spawn shape

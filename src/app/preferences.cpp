@@ -72,6 +72,7 @@ Preferences load_preferences(const std::filesystem::path& path, std::string* war
         read(j, "trail_ribbon", p.trail_ribbon, any, &bad);
         read(j, "hint_done", p.hint_done, any, &bad);
         read(j, "adaptive_quality", p.adaptive_quality, any, &bad);
+        read(j, "gpu_simulation", p.gpu_simulation, any, &bad);
         read(j, "last_folder", p.last_folder, [](const std::string& s) { return s.size() < 4096; }, &bad);
         std::vector<float> bg;
         read(j, "background", bg, [](const std::vector<float>& v) { return v.size() == 3 && std::all_of(v.begin(), v.end(), finite01); }, &bad);
@@ -97,6 +98,7 @@ std::string save_preferences(const std::filesystem::path& path, const Preference
                     {"trail_ribbon", p.trail_ribbon},
                     {"hint_done", p.hint_done},
                     {"adaptive_quality", p.adaptive_quality},
+                    {"gpu_simulation", p.gpu_simulation},
                     {"last_folder", p.last_folder},
                     {"recent_folders", p.recent_folders},
                     {"recent_files", p.recent_files}};

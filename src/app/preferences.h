@@ -1,5 +1,5 @@
 // The editor's view preferences (ground grid, background, glow, grid cell size, one camera for
-// all nine, trail ribbons), whether the first-run hint was used, and the folders of the file browser: a small
+// all nine, trail ribbons, GPU simulation), whether the first-run hint was used, and the folders of the file browser: a small
 // JSON file in the XDG config folder, read at start and written when something changes.
 #pragma once
 
@@ -23,6 +23,7 @@ struct Preferences {
     bool trail_ribbon = true;                           ///< trails as ribbons (false: the paper's dots)
     bool hint_done = false;                             ///< the designer made a first generation
     bool adaptive_quality = true;                       ///< cheaper drawing when frames get slow
+    bool gpu_simulation = false;                        ///< generic candidates simulated on the graphics card
     std::string last_folder;                            ///< Save, Open, Export and the library
     std::vector<std::string> recent_folders;            ///< newest first, at most kMaxRecentFolders
     std::vector<std::string> recent_files;              ///< effects opened or saved, newest first, at most kMaxRecentFiles

@@ -43,6 +43,9 @@ nlohmann::json App::test_state() const {
     nlohmann::json live = nlohmann::json::array();
     for (int s = 0; s < iec::kCandidates; ++s) live.push_back(candidates_[s].system ? candidates_[s].system->count() : 0);
     j["particles"] = live;
+    nlohmann::json gpu = nlohmann::json::array();  // which cells run on the GPU
+    for (int s = 0; s < iec::kCandidates; ++s) gpu.push_back(candidates_[s].gpu.has_value());
+    j["gpu"] = gpu;
     // Each cell's camera (yaw, pitch, distance, target x, y, z): the framing a test compares.
     nlohmann::json cams = nlohmann::json::array();
     for (int s = 0; s < iec::kCandidates; ++s) {

@@ -14,7 +14,14 @@ namespace neatfx::app {
 
 namespace {
 
+/// Starts a new row when an item `width` pixels wide would pass the window's right edge, so a
+/// narrow window (1280 pixels and less) still shows every button.
+void wrap_for(float width) {
+    if (ImGui::GetCursorPosX() + width > ImGui::GetWindowContentRegionMax().x) ImGui::NewLine();
+}
+
 bool button(const char* label, const char* tip, bool enabled = true) {
+    wrap_for(ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * ImGui::GetStyle().FramePadding.x);
     ImGui::BeginDisabled(!enabled);
     const bool pressed = ImGui::Button(label);
     ImGui::EndDisabled();
@@ -84,8 +91,9 @@ void Toolbar::Draw(const iec::Session& session, const View& view, Actions& act, 
         if (zoomed) act.unzoom();
         else act.zoom(view.target_slot < 0 ? 0 : view.target_slot);
     }
-    if (button("View", "Floor grid, background, glow, one camera for all nine")) ImGui::OpenPopup("##view");
-    DrawViewMenu(view, act);
+    if (button("View", "Floor grid, background, glow, one camera for all nine, the graphics card")) ImGui::OpenPopup("##view");
+    probe.rect("toolbar/view", last_item_rect());
+    DrawViewMenu(view, act, probe);
     if (button("?", "Every key (F1)")) act.set_help(!view.show_help);
     ImGui::NewLine();
     DrawSteering(session, act);
@@ -130,7 +138,7 @@ void Toolbar::DrawSteering(const iec::Session& session, Actions& act) {
         act.new_generation(iec::Steer::SurpriseMe);
 }
 
-void Toolbar::DrawViewMenu(const View& view, Actions& act) {
+void Toolbar::DrawViewMenu(const View& view, Actions& act, Probe& probe) {
     if (!ImGui::BeginPopup("##view")) return;
     Preferences p = *view.prefs;
     ImGui::TextDisabled("How the candidates are shown (not saved in effects)");
@@ -148,6 +156,10 @@ void Toolbar::DrawViewMenu(const View& view, Actions& act) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Trail effects drawn as connected ribbons; off: as the paper's stream of dots");
     ImGui::Checkbox("One camera for all nine", &p.shared_camera);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Frame all nine from the same viewpoint and distance, so their sizes compare; off: each is framed to fill its cell");
+    ImGui::Checkbox("Simulate on the graphics card", &p.gpu_simulation);
+    probe.rect("view/gpu_simulation", last_item_rect());
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Generic effects run on the graphics card and are drawn from it, for a million particles and more; other classes stay on the processor");
     bool adaptive = view.adaptive_quality;
     if (ImGui::Checkbox("Keep the animation smooth", &adaptive)) act.set_adaptive_quality(adaptive);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("When frames get slow (a computer without a graphics card), draw the glow more simply to keep 30 frames a second");

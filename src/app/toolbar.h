@@ -17,7 +17,7 @@ struct Toolbar {
 private:
     void DrawSteering(const iec::Session& session, Actions& act);
     /// The View button's menu: floor grid, background, glow, shared camera, smoothness.
-    void DrawViewMenu(const View& view, Actions& act);
+    void DrawViewMenu(const View& view, Actions& act, Probe& probe);
 };
 
 }  // namespace neatfx::app

@@ -24,6 +24,7 @@ struct RenderOptions {
     double warmup = 3.0;
     std::string background = "#05050a";
     bool ground_grid = false;
+    bool gpu = false;
     ViewCliOptions view;
 };
 
@@ -54,6 +55,7 @@ int run_render(const RenderOptions& o) {
     if (!bg) return fail("--background \"" + o.background + "\": expected #RRGGBB");
     fo.background = *bg;
     fo.style.ground_grid = o.ground_grid;
+    fo.gpu = o.gpu;
     if (const std::string bad = check_output_path(out); !bad.empty()) return fail(bad);
 
     exports::Request request;
@@ -97,6 +99,8 @@ void register_render(CLI::App& app) {
     add_view_options(*cmd, o->view);
     cmd->add_option("--background", o->background, "Background colour #RRGGBB")->capture_default_str();
     cmd->add_flag("--ground-grid", o->ground_grid, "Draw a ground grid under the system");
+    cmd->add_flag("--gpu", o->gpu,
+                  "Simulate on the GPU (generic effects, OpenGL 4.3 compute) and draw straight from its buffer");
     cmd->callback([o] { throw CLI::RuntimeError(run_render(*o)); });
 }
 

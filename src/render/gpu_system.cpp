@@ -74,10 +74,29 @@ GpuSystem::GpuSystem(GpuSystem&& o) noexcept
       particles_(std::exchange(o.particles_, 0)), free_(std::exchange(o.free_, 0)), capacity_(o.capacity_),
       serial_(o.serial_), time_(o.time_), steps_(o.steps_) {}
 
-GpuSystem::~GpuSystem() {
+GpuSystem& GpuSystem::operator=(GpuSystem&& o) noexcept {
+    if (this != &o) {
+        release();
+        effect_ = o.effect_;
+        emission_ = o.emission_;
+        program_ = std::exchange(o.program_, 0);
+        particles_ = std::exchange(o.particles_, 0);
+        free_ = std::exchange(o.free_, 0);
+        capacity_ = o.capacity_;
+        serial_ = o.serial_;
+        time_ = o.time_;
+        steps_ = o.steps_;
+    }
+    return *this;
+}
+
+GpuSystem::~GpuSystem() { release(); }
+
+void GpuSystem::release() noexcept {
     if (program_ != 0) glDeleteProgram(program_);
     const GLuint b[2] = {particles_, free_};
     if (particles_ != 0) glDeleteBuffers(2, b);
+    program_ = particles_ = free_ = 0;
 }
 
 void GpuSystem::step_fixed() {

@@ -1,7 +1,8 @@
 // The GPU simulation of a generic effect: the generated GLSL 4.3 compute shader (shader/,
 // Backend::Glsl) steps particle records held in a buffer, with neatfx's fixed 1/60 s step and
-// emission clock. Needs a current OpenGL 4.3 context. `neatfx bench gpu` measures it; drawing from
-// the buffer and `render --gpu` are not built yet (docs/architecture.md, "Generated shaders").
+// emission clock. Needs a current OpenGL 4.3 context. render::Renderer draws it from the buffer
+// (no read-back); `neatfx render --gpu` and `neatfx bench gpu` use it (docs/architecture.md,
+// "Generated shaders").
 #pragma once
 
 #include <cstdint>
@@ -32,7 +33,7 @@ public:
     /// (a class the GPU path cannot express, no OpenGL 4.3, a compile error) in *error.
     static std::optional<GpuSystem> create(const fx::CheckedEffect& effect, uint32_t seed, std::string* error);
     GpuSystem(GpuSystem&& other) noexcept;
-    GpuSystem& operator=(GpuSystem&&) = delete;
+    GpuSystem& operator=(GpuSystem&& other) noexcept;
     GpuSystem(const GpuSystem&) = delete;
     ~GpuSystem();
 
@@ -44,9 +45,13 @@ public:
     /// The live particles (reads the buffer back: for tests and measurements, not for drawing).
     std::vector<GpuParticle> read_live() const;
     unsigned buffer() const { return particles_; }  ///< the GL buffer of particle records
+    uint32_t capacity() const { return capacity_; }  ///< records in buffer(): max_particles
+    uint64_t steps() const { return steps_; }        ///< internal steps run
+    const fx::CheckedEffect& effect() const { return effect_; }
 
 private:
     GpuSystem() = default;
+    void release() noexcept;  ///< deletes the program and the buffers
     fx::CheckedEffect effect_;
     fx::EmissionClock emission_;
     unsigned program_ = 0, particles_ = 0, free_ = 0;

@@ -18,13 +18,24 @@ std::optional<OffscreenEffect> OffscreenEffect::create(const fx::CheckedEffect& 
                                                        Renderer& renderer, std::string* error) {
     auto target = RenderTarget::create(options.width, options.height, options.samples, error);
     if (!target) return std::nullopt;
-    return OffscreenEffect(effect, options, renderer, std::move(*target));
+    OffscreenEffect view(effect, options, renderer, std::move(*target));
+    if (!view.restart(error)) return std::nullopt;
+    return view;
+}
+
+bool OffscreenEffect::restart(std::string* error) {
+    if (!options_.gpu) {
+        system_.emplace(effect_, options_.seed);
+        return true;
+    }
+    gpu_.reset();  // its buffers go before the new ones are made
+    gpu_ = GpuSystem::create(effect_, static_cast<uint32_t>(options_.seed), error);
+    return gpu_.has_value();
 }
 
 OffscreenEffect::OffscreenEffect(const fx::CheckedEffect& effect, const FrameOptions& options,
                                  Renderer& renderer, RenderTarget target)
     : effect_(effect), options_(options), renderer_(&renderer), target_(std::move(target)) {
-    system_.emplace(effect_, options_.seed);
     if (options_.camera) {
         camera_.yaw_deg = options_.camera->yaw_deg;
         camera_.pitch_deg = options_.camera->pitch_deg;
@@ -43,6 +54,11 @@ OffscreenEffect::OffscreenEffect(const fx::CheckedEffect& effect, const FrameOpt
 
 void OffscreenEffect::advance_to(double seconds) {
     const uint64_t steps = steps_for_time(seconds);
+    if (gpu_) {
+        if (gpu_->steps() > steps && !restart(nullptr)) return;  // frame_at then draws none
+        while (gpu_->steps() < steps) gpu_->step_fixed();
+        return;
+    }
     if (system_->steps() > steps) system_.emplace(effect_, options_.seed);
     while (system_->steps() < steps) system_->step_fixed();
 }
@@ -51,7 +67,11 @@ Image OffscreenEffect::frame_at(double seconds) {
     advance_to(seconds);
     target_.bind();
     renderer_->clear(options_.background);
-    renderer_->draw(*system_, camera_, options_.style, target_.width(), target_.height());
+    if (gpu_) {
+        renderer_->draw(*gpu_, camera_, options_.style, target_.width(), target_.height());
+    } else if (system_) {
+        renderer_->draw(*system_, camera_, options_.style, target_.width(), target_.height());
+    }
     return target_.read();
 }
 

@@ -10,6 +10,8 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/geometry.h"
+#include "render/gpu_system.h"
+#include "shader/generate.h"
 
 namespace neatfx::render {
 
@@ -17,6 +19,7 @@ struct Renderer::Gl {
     ShaderProgram billboard, mesh, tonemap;
     GLuint billboard_vao = 0, quad_vbo = 0, instance_vbo = 0;
     GLuint mesh_vao = 0, mesh_vbo = 0, empty_vao = 0;
+    GLuint gpu_vao = 0;  // a GpuSystem's records as billboard instances (made on first use)
     std::vector<BillboardInstance> billboards;  // reused every frame
     std::vector<MeshVertex> vertices;
     // The HDR buffer additive effects are drawn into (multisampled like the target when it is),
@@ -72,8 +75,8 @@ struct Renderer::Gl {
         release_hdr();
         const GLuint buffers[] = {quad_vbo, instance_vbo, mesh_vbo};
         glDeleteBuffers(3, buffers);
-        const GLuint arrays[] = {billboard_vao, mesh_vao, empty_vao};
-        glDeleteVertexArrays(3, arrays);
+        const GLuint arrays[] = {billboard_vao, mesh_vao, empty_vao, gpu_vao};
+        glDeleteVertexArrays(4, arrays);
     }
 };
 
@@ -176,9 +179,7 @@ void Renderer::clear(const glm::vec4& background) const {
     glClear(GL_COLOR_BUFFER_BIT);
 }
 
-const Renderer::TextureEntry& Renderer::texture_for(const fx::System& system,
-                                                    const RenderStyle& style) {
-    const std::string& name = system.settings().texture;
+const Renderer::TextureEntry& Renderer::texture_for(const std::string& name, const RenderStyle& style) {
     std::string key;
     if (!name.empty()) {
         std::filesystem::path p(name);
@@ -195,99 +196,95 @@ const Renderer::TextureEntry& Renderer::texture_for(const fx::System& system,
     return textures_.emplace(key, std::move(entry)).first->second;
 }
 
-void Renderer::draw(const fx::System& system, const OrbitCamera& camera, const RenderStyle& style,
-                    int width, int height) {
+/// What one draw shares between its geometry calls: the matrices, the blend, and where additive
+/// light goes (the HDR buffer, tone-mapped onto the caller's target by end_pass).
+struct Renderer::Pass {
+    glm::mat4 view, proj;
+    glm::vec3 eye, origin;
+    fx::BlendMode blend;
+    float intensity;
+    bool hdr;
+    GLint target_fbo;
+    GLint viewport[4];
+};
+
+Renderer::Pass Renderer::begin_pass(const glm::vec3& origin, fx::BlendMode settings_blend, const std::string& texture,
+                                    const OrbitCamera& camera, const RenderStyle& style, int width, int height) {
     draw_calls_ = 0;
     Gl& g = *gl_;
-    const glm::mat4 view = camera.view();
-    const glm::mat4 proj = camera.projection(height > 0 ? float(width) / float(height) : 1.0f);
-    const glm::vec3 eye = camera.eye();
-    const fx::Vec3 sp = system.position();
-    const glm::vec3 origin(sp.x, sp.y, sp.z);
-    const fx::BlendMode blend = style.blend.value_or(system.settings().blend);
-    const bool sort = blend == fx::BlendMode::Alpha;
-    const float intensity = std::clamp(style.intensity, 0.0f, 16.0f);
+    Pass pass{camera.view(),
+              camera.projection(height > 0 ? float(width) / float(height) : 1.0f),
+              camera.eye(),
+              origin,
+              style.blend.value_or(settings_blend),
+              std::clamp(style.intensity, 0.0f, 16.0f),
+              false,
+              0,
+              {0, 0, width, height}};
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
     glDisable(GL_CULL_FACE);  // planes show both faces
 
-    auto draw_mesh = [&](GLenum mode, bool textured) {
-        if (g.vertices.empty()) return;
-        set_common_uniforms(g.mesh, view, proj, intensity, textured);
-        glBindVertexArray(g.mesh_vao);
-        glBindBuffer(GL_ARRAY_BUFFER, g.mesh_vbo);
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(g.vertices.size() * sizeof(MeshVertex)),
-                     g.vertices.data(), GL_STREAM_DRAW);
-        glDrawArrays(mode, 0, GLsizei(g.vertices.size()));
-        ++draw_calls_;
-    };
-
     if (style.ground_grid) {
         g.vertices.clear();
-        build_grid(origin, style.grid_spacing, style.grid_half_lines, style.grid_colour,
-                   g.vertices);
+        build_grid(origin, style.grid_spacing, style.grid_half_lines, style.grid_colour, g.vertices);
         set_blend(fx::BlendMode::Alpha);
-        draw_mesh(GL_LINES, false);
+        draw_mesh(pass, GL_LINES, false);
     }
 
     // Additive light goes into the HDR buffer and is tone-mapped onto the target at the end.
-    GLint target_fbo = 0, viewport[4] = {0, 0, width, height}, samples = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_fbo);
-    glGetIntegerv(GL_VIEWPORT, viewport);
+    GLint samples = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &pass.target_fbo);
+    glGetIntegerv(GL_VIEWPORT, pass.viewport);
     glGetIntegerv(GL_SAMPLES, &samples);
-    const bool hdr = style.tone_map && blend == fx::BlendMode::Additive &&
-                     g.ensure_hdr(viewport[2], viewport[3], samples > 1 ? samples : 0);
-    if (hdr) {
+    pass.hdr = style.tone_map && pass.blend == fx::BlendMode::Additive &&
+               g.ensure_hdr(pass.viewport[2], pass.viewport[3], samples > 1 ? samples : 0);
+    if (pass.hdr) {
         glBindFramebuffer(GL_FRAMEBUFFER, g.hdr_fbo ? g.hdr_fbo : g.hdr_resolve_fbo);
-        glViewport(0, 0, viewport[2], viewport[3]);
+        glViewport(0, 0, pass.viewport[2], pass.viewport[3]);
         glClearColor(0, 0, 0, 0);
         glClear(GL_COLOR_BUFFER_BIT);
     }
-
-    const TextureEntry& tex = texture_for(system, style);
+    const TextureEntry& tex = texture_for(texture, style);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, tex.texture.id());
-    set_blend(blend);
+    texture_builtin_ = tex.builtin;
+    set_blend(pass.blend);
+    return pass;
+}
 
-    g.vertices.clear();
-    switch (system.effect_class()) {
-        case fx::EffectClass::Beam: {
-            const float w =
-                style.beam_width > 0.0f ? style.beam_width : system.settings().particle_size * 2.0f;
-            build_beams(system, eye, style.beam_segments, w, tex.builtin, g.vertices);
-            break;
-        }
-        case fx::EffectClass::Plane: build_planes(system, eye, sort, g.vertices); break;
-        case fx::EffectClass::Trail:
-            if (style.trail_ribbon) build_trail_ribbons(system, eye, g.vertices);
-            break;
-        case fx::EffectClass::Generic: break;
-    }
-    draw_mesh(GL_TRIANGLES, true);
+void Renderer::draw_mesh(const Pass& pass, GLenum mode, bool textured) {
+    Gl& g = *gl_;
+    if (g.vertices.empty()) return;
+    set_common_uniforms(g.mesh, pass.view, pass.proj, pass.intensity, textured);
+    glBindVertexArray(g.mesh_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, g.mesh_vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(g.vertices.size() * sizeof(MeshVertex)), g.vertices.data(),
+                 GL_STREAM_DRAW);
+    glDrawArrays(mode, 0, GLsizei(g.vertices.size()));
+    ++draw_calls_;
+}
 
-    const bool trail_points = !style.trail_ribbon;
-    build_billboards(system, trail_points, g.billboards);
-    if (sort) sort_back_to_front(g.billboards, origin, eye);
-    if (!g.billboards.empty()) {
-        set_common_uniforms(g.billboard, view, proj, intensity, true);
-        glUniform3f(g.billboard.uniform("u_origin"), origin.x, origin.y, origin.z);
-        glBindVertexArray(g.billboard_vao);
-        glBindBuffer(GL_ARRAY_BUFFER, g.instance_vbo);
-        glBufferData(GL_ARRAY_BUFFER,
-                     GLsizeiptr(g.billboards.size() * sizeof(BillboardInstance)),
-                     g.billboards.data(), GL_STREAM_DRAW);
-        glDrawArraysInstanced(GL_TRIANGLES, 0, 6, GLsizei(g.billboards.size()));
-        ++draw_calls_;
-    }
-    if (hdr) {
+void Renderer::draw_billboards(const Pass& pass, GLuint vao, size_t count) {
+    Gl& g = *gl_;
+    set_common_uniforms(g.billboard, pass.view, pass.proj, pass.intensity, true);
+    glUniform3f(g.billboard.uniform("u_origin"), pass.origin.x, pass.origin.y, pass.origin.z);
+    glBindVertexArray(vao);
+    glDrawArraysInstanced(GL_TRIANGLES, 0, 6, GLsizei(count));
+    ++draw_calls_;
+}
+
+void Renderer::end_pass(const Pass& pass) {
+    Gl& g = *gl_;
+    if (pass.hdr) {
+        const GLint* vp = pass.viewport;
         if (g.hdr_fbo) {  // resolve the samples
             glBindFramebuffer(GL_READ_FRAMEBUFFER, g.hdr_fbo);
             glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.hdr_resolve_fbo);
-            glBlitFramebuffer(0, 0, viewport[2], viewport[3], 0, 0, viewport[2], viewport[3],
-                              GL_COLOR_BUFFER_BIT, GL_NEAREST);
+            glBlitFramebuffer(0, 0, vp[2], vp[3], 0, 0, vp[2], vp[3], GL_COLOR_BUFFER_BIT, GL_NEAREST);
         }
-        glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target_fbo));
-        glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+        glBindFramebuffer(GL_FRAMEBUFFER, GLuint(pass.target_fbo));
+        glViewport(vp[0], vp[1], vp[2], vp[3]);
         glUseProgram(g.tonemap.id());
         glUniform1i(g.tonemap.uniform("u_hdr"), 0);
         glUniform1f(g.tonemap.uniform("u_knee"), kToneKnee);
@@ -301,6 +298,61 @@ void Renderer::draw(const fx::System& system, const OrbitCamera& camera, const R
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glUseProgram(0);
+}
+
+void Renderer::draw(const fx::System& system, const OrbitCamera& camera, const RenderStyle& style,
+                    int width, int height) {
+    Gl& g = *gl_;
+    const fx::Vec3 sp = system.position();
+    const Pass pass = begin_pass(glm::vec3(sp.x, sp.y, sp.z), system.settings().blend, system.settings().texture,
+                                 camera, style, width, height);
+    g.vertices.clear();
+    switch (system.effect_class()) {
+        case fx::EffectClass::Beam: {
+            const float w =
+                style.beam_width > 0.0f ? style.beam_width : system.settings().particle_size * 2.0f;
+            build_beams(system, pass.eye, style.beam_segments, w, texture_builtin_, g.vertices);
+            break;
+        }
+        case fx::EffectClass::Plane:
+            build_planes(system, pass.eye, pass.blend == fx::BlendMode::Alpha, g.vertices);
+            break;
+        case fx::EffectClass::Trail:
+            if (style.trail_ribbon) build_trail_ribbons(system, pass.eye, g.vertices);
+            break;
+        case fx::EffectClass::Generic: break;
+    }
+    draw_mesh(pass, GL_TRIANGLES, true);
+
+    build_billboards(system, !style.trail_ribbon, g.billboards);
+    if (pass.blend == fx::BlendMode::Alpha) sort_back_to_front(g.billboards, pass.origin, pass.eye);
+    if (!g.billboards.empty()) {
+        glBindBuffer(GL_ARRAY_BUFFER, g.instance_vbo);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(g.billboards.size() * sizeof(BillboardInstance)),
+                     g.billboards.data(), GL_STREAM_DRAW);
+        draw_billboards(pass, g.billboard_vao, g.billboards.size());
+    }
+    end_pass(pass);
+}
+
+void Renderer::draw(const GpuSystem& system, const OrbitCamera& camera, const RenderStyle& style, int width,
+                    int height) {
+    Gl& g = *gl_;
+    const fx::EffectSettings& settings = system.effect()->settings;
+    const Pass pass = begin_pass(glm::vec3(0.0f), settings.blend, settings.texture, camera, style, width, height);
+    // The particle records are the billboards' instances: position + size, then colour + alpha
+    // (shader::glsl's layout). A dead record has size 0 and draws nothing, so no count is read back.
+    if (g.gpu_vao == 0) glGenVertexArrays(1, &g.gpu_vao);
+    glBindVertexArray(g.gpu_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, g.quad_vbo);
+    float_attrib(0, 2, 2 * sizeof(float), 0, false);
+    glBindBuffer(GL_ARRAY_BUFFER, system.buffer());
+    constexpr size_t kRecord = shader::glsl::kRecordFloats * sizeof(float);
+    float_attrib(1, 3, kRecord, 0, true);
+    float_attrib(2, 4, kRecord, 4 * sizeof(float), true);
+    float_attrib(3, 1, kRecord, 3 * sizeof(float), true);
+    draw_billboards(pass, g.gpu_vao, system.capacity());
+    end_pass(pass);
 }
 
 std::vector<std::string> Renderer::take_warnings() { return std::exchange(warnings_, {}); }

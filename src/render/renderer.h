@@ -14,6 +14,7 @@
 
 #include "fx/system.h"
 #include "render/camera.h"
+#include "render/gpu_system.h"
 #include "render/shaders.h"
 #include "render/texture.h"
 
@@ -65,6 +66,10 @@ public:
     /// through warnings(), never thrown.
     void draw(const fx::System& system, const OrbitCamera& camera, const RenderStyle& style,
               int width, int height);
+    /// Draws a GPU simulation straight from its particle buffer, with no read-back: billboards
+    /// as for a generic System, unsorted (alpha blending draws in slot order), then tone-mapped.
+    void draw(const GpuSystem& system, const OrbitCamera& camera, const RenderStyle& style, int width,
+              int height);
 
     /// Warnings since the last call (e.g. a missing texture that fell back to the glow), each
     /// texture's once; the list is emptied.
@@ -77,16 +82,25 @@ public:
 private:
     Renderer() = default;
     struct Gl;
+    struct Pass;
     struct TextureEntry {
         Texture texture;
         bool builtin = false;  ///< the procedural glow (fallback included)
     };
-    const TextureEntry& texture_for(const fx::System& system, const RenderStyle& style);
+    /// The texture of an effect's `texture` setting (relative to style.texture_dir); "" = the glow.
+    const TextureEntry& texture_for(const std::string& name, const RenderStyle& style);
+    /// The grid, the blend and the HDR buffer (for additive light) of one draw, its texture bound.
+    Pass begin_pass(const glm::vec3& origin, fx::BlendMode settings_blend, const std::string& texture,
+                    const OrbitCamera& camera, const RenderStyle& style, int width, int height);
+    void draw_mesh(const Pass& pass, unsigned mode, bool textured);  ///< Gl::vertices as `mode`
+    void draw_billboards(const Pass& pass, unsigned vao, size_t count);  ///< `count` instances of `vao`
+    void end_pass(const Pass& pass);  ///< tone-maps the HDR light onto the caller's target
 
     std::unique_ptr<Gl> gl_;
     std::map<std::string, TextureEntry> textures_;  ///< by resolved path; "" = the glow
     std::vector<std::string> warnings_;
     int draw_calls_ = 0;
+    bool texture_builtin_ = false;  ///< the bound texture is the glow (beams draw a cross-section then)
 };
 
 }  // namespace neatfx::render

@@ -44,3 +44,10 @@ add_test(NAME app_editor_monkey
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_editor_monkey.sh $<TARGET_FILE:neatfx>
                  ${CMAKE_CURRENT_BINARY_DIR}/monkey)
 set_tests_properties(app_editor_monkey PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
+# GPU simulation in the editor: View > "Simulate on the graphics card" with real input; the nine
+# stay lit on the GPU and back on the processor (tests/app/test_editor_gpu.sh).
+add_test(NAME app_editor_gpu
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_editor_gpu.sh $<TARGET_FILE:neatfx>
+                 $<TARGET_FILE:image_regions> ${CMAKE_CURRENT_BINARY_DIR}/editor_gpu)
+set_tests_properties(app_editor_gpu PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")

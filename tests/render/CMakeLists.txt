@@ -31,7 +31,7 @@ set_tests_properties(cli_render PROPERTIES TIMEOUT 180 ENVIRONMENT "ASAN_OPTIONS
 # The generated network as a GLSL 4.3 compute shader on the headless context (llvmpipe here)
 # against the CPU reference. Release pass only, like the Godot test.
 if(NOT NEATFX_SANITIZE)
-  add_executable(test_gpu_network test_gpu_network.cpp test_gpu_system.cpp)
+  add_executable(test_gpu_network test_gpu_network.cpp test_gpu_system.cpp test_gpu_draw.cpp)
   target_compile_options(test_gpu_network PRIVATE ${NEATFX_WARNINGS})
   target_include_directories(test_gpu_network PRIVATE ${PROJECT_SOURCE_DIR})  # tests/fx/minimal_effect.h
   target_compile_definitions(test_gpu_network PRIVATE NEATFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
