@@ -135,4 +135,6 @@ std::optional<HeadlessContext> create_headless_context(std::string* error) {
     return ctx;
 }
 
+void finish_gl() { glFinish(); }
+
 }  // namespace neatfx::render

@@ -34,6 +34,9 @@ private:
     std::string description_;
 };
 
+/// Waits until the current context has run every command issued (glFinish): for timing.
+void finish_gl();
+
 /// A headless GL 3.3 core context, current on this thread; nullopt when none can be had (no EGL
 /// library, no display, no GL 3.3 config), with the reason in *error when error is not null.
 std::optional<HeadlessContext> create_headless_context(std::string* error = nullptr);

@@ -127,8 +127,6 @@ void GpuSystem::step_fixed() {
     time_ = double(steps_) * fx::kFixedStep;
 }
 
-void GpuSystem::finish() const { glFinish(); }
-
 std::vector<GpuParticle> GpuSystem::read_live() const {
     std::vector<float> rec(size_t(capacity_) * shader::glsl::kRecordFloats);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, particles_);

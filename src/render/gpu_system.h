@@ -39,8 +39,6 @@ public:
 
     /// Runs one internal step (1/60 s): emission, then every live particle's update.
     void step_fixed();
-    /// Waits until the GPU has run every step issued (glFinish): for timing.
-    void finish() const;
     double time() const { return time_; }  ///< seconds simulated
     /// The live particles (reads the buffer back: for tests and measurements, not for drawing).
     std::vector<GpuParticle> read_live() const;

@@ -41,10 +41,10 @@ if(NOT NEATFX_SANITIZE)
 endif()
 
 # `neatfx bench gpu --json` runs and reports both paths (a smoke test: it checks the report's
-# shape and that both rates are positive, never a speed).
+# shape and that both rates and both frame rates are positive, never a speed).
 if(NOT NEATFX_SANITIZE)
   add_test(NAME cli_bench_gpu
-           COMMAND sh -c "out=$(\"$1\" bench gpu --json --particles 1000,3000 --seconds 0.01) && echo \"$out\" | jq -e '.benchmark == \"gpu\" and (.results | length == 2) and all(.results[]; .gpu_updates_per_s > 0 and .cpu_updates_per_s > 0 and .gpu_steps >= 1)'"
+           COMMAND sh -c "out=$(\"$1\" bench gpu --json --particles 1000,3000 --seconds 0.01) && echo \"$out\" | jq -e '.benchmark == \"gpu\" and (.results | length == 2) and all(.results[]; .gpu_updates_per_s > 0 and .cpu_updates_per_s > 0 and .gpu_steps >= 1 and .gpu_frames_per_s > 0 and .cpu_frames_per_s > 0)'"
                    sh $<TARGET_FILE:neatfx>)
   set_tests_properties(cli_bench_gpu PROPERTIES TIMEOUT 120)
 endif()
