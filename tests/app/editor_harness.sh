@@ -1,8 +1,12 @@
 # Shared by the editor's Xvfb tests (sourced): a private X server, the editor started and killed,
 # waits on conditions, and clicks and captures at the rectangles the editor reports (state.json).
-# The caller sets NEATFX, WORK (made empty) and SESSION (and REGIONS, image_regions, for
-# check_nine_cells); EDITOR_SEED and EDITOR_CLASS pick a new session's seed (11) and class (generic).
+# The caller sets NEATFX and WORK (emptied and made here; the session is SESSION, WORK/session.json)
+# and, for check_nine_cells, REGIONS (image_regions); EDITOR_SEED and EDITOR_CLASS pick a new
+# session's seed (11) and class (generic).
 TIMEOUT=${NEATFX_TEST_TIMEOUT:-90}
+rm -rf "$WORK"
+mkdir -p "$WORK"
+SESSION=$WORK/session.json
 umask 022                        # the exported file's mode is checked against it
 export XDG_DATA_HOME=$WORK/data  # the dialogs' default folders: never the user's own
 export XDG_CONFIG_HOME=$WORK/config  # the preferences file: never the user's own

@@ -26,14 +26,11 @@ set -euo pipefail
 NEATFX=$1
 REGIONS=$2
 WORK=$3
-rm -rf "$WORK"
-mkdir -p "$WORK"
-SESSION=$WORK/session.json
 CAP=$WORK/cap
-export NEATFX_PRESETS_DIR=$WORK/presets   # the Library's presets: one is copied in below
-mkdir -p "$NEATFX_PRESETS_DIR"
 # shellcheck source=tests/app/editor_harness.sh
 source "$(dirname "$0")/editor_harness.sh"
+export NEATFX_PRESETS_DIR=$WORK/presets   # the Library's presets: one is copied in below
+mkdir -p "$NEATFX_PRESETS_DIR"
 
 # --- 1. a fresh session: click, N, double-click (zoom), Esc, Ctrl+Z -----------------------------
 note "editor on :$DISP, session $SESSION"

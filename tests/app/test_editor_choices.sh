@@ -16,9 +16,6 @@ set -euo pipefail
 
 NEATFX=$1
 WORK=$2
-rm -rf "$WORK"
-mkdir -p "$WORK"
-SESSION=$WORK/session.json
 CAP=$WORK/cap
 # shellcheck source=tests/app/editor_harness.sh
 source "$(dirname "$0")/editor_harness.sh"

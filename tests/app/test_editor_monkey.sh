@@ -15,14 +15,11 @@ set -euo pipefail
 NEATFX=$1
 WORK=$2
 SECONDS_PER_CLASS=${NEATFX_MONKEY_SECONDS:-20}
-rm -rf "$WORK"
-mkdir -p "$WORK"
-export HOME=$WORK/home   # typed paths never reach the user's files
-mkdir -p "$HOME"
-SESSION=$WORK/session.json
 CAP=$WORK/cap
 # shellcheck source=tests/app/editor_harness.sh
 source "$(dirname "$0")/editor_harness.sh"
+export HOME=$WORK/home   # typed paths never reach the user's files
+mkdir -p "$HOME"
 
 KEYS=(n shift+n m 1 2 3 t r f z Return Escape space period question F1 F12 ctrl+z ctrl+y ctrl+shift+z
       Tab BackSpace Delete Up Down Left Right Home End)
