@@ -19,7 +19,7 @@ struct Point {  // one drawn point: an element or a trail point
     float r, g, b;
     float alpha;
     float size;  ///< drawn size, units
-    float weight = 1.0f;  ///< drawn points it stands for (trail points are subsampled)
+    float weight = 1.0f;  ///< drawn points it stands for (trail points are subsampled; beams: ribbon area / size^2)
 };
 
 struct Mover {  // one element with its motion and life
@@ -181,6 +181,22 @@ void gather(const fx::System& sys, std::vector<Point>& points, std::vector<Mover
         const float life = std::clamp(sys.ages()[owner] / std::max(sys.ttls()[owner], 1e-6f), 0.0f, 1.0f);
         const float visibility = std::clamp(e.alpha[i] * std::min(1.0f, e.size[i] / size0), 0.0f, 1.0f);
         movers.push_back({p, v, life, visibility});
+    }
+    if (sys.effect_class() == fx::EffectClass::Beam && per > 1 && points.size() == e.px.size()) {
+        // A beam is drawn as a ribbon 2 x particle_size wide through its control points: each
+        // point stands for half of the curve on either side of it, so a long thin beam counts by
+        // its area, not as a few dots.
+        const float width = 2.0f * sys.settings().particle_size;
+        const auto gap = [&](size_t a, size_t b) {
+            const Vec3 d = points[b].p - points[a].p;
+            return std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+        };
+        for (size_t i = 0; i < points.size(); ++i) {
+            const size_t k = i % per;
+            const float share = 0.5f * ((k > 0 ? gap(i - 1, i) : 0.0f) + (k + 1 < per ? gap(i, i + 1) : 0.0f));
+            const float size = std::max(points[i].size, 1e-3f);
+            points[i].weight = std::min(share * width / (size * size), 1e4f);
+        }
     }
     if (sys.effect_class() == fx::EffectClass::Trail) {
         // Every stride-th trail point, so the snapshot reads at most about kMaxTrailPoints.
