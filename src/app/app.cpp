@@ -18,29 +18,20 @@
 #include "app/style.h"
 #include "app/words.h"
 #include "fx/settings_schema.h"
+#include "io/data_home.h"
 #include "io/readable_text.h"
 #include "render/offscreen.h"
 
 namespace neatfx::app {
 
-namespace {
-
-std::filesystem::path data_home() {
-    if (const char* x = std::getenv("XDG_DATA_HOME"); x != nullptr && *x == '/') return x;
-    if (const char* h = std::getenv("HOME"); h != nullptr && *h != '\0') return std::filesystem::path(h) / ".local/share";
-    return {};
-}
-
-}  // namespace
-
 std::filesystem::path default_session_path() {
-    const auto home = data_home();
+    const auto home = io::data_home();
     if (home.empty()) return "neatfx-session.json";
     return home / "neatfx" / "session.json";
 }
 
 std::filesystem::path default_effects_dir() {
-    const auto home = data_home();
+    const auto home = io::data_home();
     if (home.empty()) return "effects";
     return home / "neatfx" / "effects";
 }

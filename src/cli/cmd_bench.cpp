@@ -214,6 +214,7 @@ void register_bench(CLI::App& app) {
     register_bench_evolve(*bench);
     register_bench_evolve_to(*bench);
     register_bench_gpu(*bench);
+    register_bench_serve(*bench);
 }
 
 }  // namespace neatfx::cli

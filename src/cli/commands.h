@@ -49,6 +49,13 @@ void register_sheet(CLI::App& app);
 /// (src/cli/cmd_export.cpp).
 void register_export(CLI::App& app);
 
+/// `neatfx serve` and `neatfx publish`: the gallery server and its command-line client
+/// (src/cli/cmd_serve.cpp).
+void register_serve(CLI::App& app);
+void register_publish(CLI::App& app);
+/// `neatfx bench serve`: readers and publishers against a gallery server (src/cli/cmd_bench_serve.cpp).
+void register_bench_serve(CLI::App& bench);
+
 /// What `neatfx` with no subcommand does when the editor cannot open (no display): renders
 /// the nine random generic candidates of a fresh seed to candidates.png beside the executable
 /// (build/candidates.png) and says where. Returns the exit code.

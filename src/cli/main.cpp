@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
     neatfx::cli::register_gallery(app);
     neatfx::cli::register_sheet(app);
     neatfx::cli::register_export(app);
+    neatfx::cli::register_serve(app);
+    neatfx::cli::register_publish(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::RuntimeError& e) {

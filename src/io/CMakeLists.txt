@@ -1,6 +1,7 @@
 target_sources(neatfx_core PRIVATE
   atomic_write.cpp
   bounded_read.cpp
+  data_home.cpp
   genome_json.cpp
   effect_file.cpp
   readable_text.cpp

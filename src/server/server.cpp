@@ -1,0 +1,236 @@
+// The gallery server's HTTP side (server.h): the routes of the API, token checks and rate
+// limits, and the JSON answers. Every id from a URL or a query is checked with
+// gallery::valid_gallery_id before it reaches the store or names a file.
+#include "server/server.h"
+
+#include <httplib.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "gallery/repository.h"
+#include "gallery/upload.h"
+#include "io/readable_text.h"
+#include "server/json.h"
+#include "server/rate_limit.h"
+
+namespace neatfx::server {
+
+namespace {
+
+using httplib::Request;
+using httplib::Response;
+using nlohmann::json;
+
+void answer(Response& res, int status, const json& j) {
+    res.status = status;
+    res.set_content(answer_text(j), "application/json");
+}
+
+void refuse(Response& res, int status, const std::string& message) {
+    answer(res, status, {{"error", io::readable_text(message)}});
+}
+
+int status_for(gallery::ErrorKind kind) {
+    switch (kind) {
+        case gallery::ErrorKind::BadInput: return 400;
+        case gallery::ErrorKind::NotFound: return 404;
+        case gallery::ErrorKind::Storage: return 500;
+    }
+    return 500;
+}
+
+json records_json(const std::vector<gallery::EffectRecord>& records) {
+    json out = json::array();
+    for (const auto& r : records) out.push_back(record_to_json(r));
+    return out;
+}
+
+/// A query parameter as a whole number 0..999999999, `fallback` when absent, nullopt if not.
+std::optional<int64_t> number_param(const Request& req, const char* name, int64_t fallback) {
+    if (!req.has_param(name)) return fallback;
+    const std::string text = req.get_param_value(name);
+    if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+    return std::stoll(text);
+}
+
+}  // namespace
+
+struct GalleryServer::Impl {
+    Impl(gallery::Repository& s, ServerOptions o)
+        : store(s),
+          options(std::move(o)),
+          limiter(options.writes_per_second, options.write_burst, options.clock),
+          previews(options.data / "previews", options.preview) {
+        if (!options.now) {
+            options.now = [] {
+                return std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+            };
+        }
+        const size_t threads = static_cast<size_t>(std::max(1, options.threads));
+        http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+        http.set_payload_max_length(gallery::kMaxUploadBytes);
+        http.set_keep_alive_max_count(100);
+        http.set_read_timeout(5);
+        http.set_write_timeout(5);
+        http.set_default_headers({{"X-Content-Type-Options", "nosniff"}, {"Cache-Control", "no-store"}});
+        routes();
+    }
+
+    /// The user of the request's Bearer token, after its rate limit; else answers 401 or 429.
+    std::optional<std::string> writer(const Request& req, Response& res) {
+        const std::string header = req.get_header_value("Authorization");
+        const std::string token = header.starts_with("Bearer ") ? header.substr(7) : "";
+        const auto user = token.empty() ? std::nullopt : store.user_for_token(token);
+        if (!user) {
+            res.set_header("WWW-Authenticate", "Bearer");
+            refuse(res, 401, header.empty() ? "a publishing token is needed: Authorization: Bearer TOKEN"
+                                            : "the publishing token is not valid");
+            return std::nullopt;
+        }
+        if (const double wait = limiter.take(token); wait > 0) {
+            const auto seconds = static_cast<int64_t>(std::ceil(wait));
+            res.set_header("Retry-After", std::to_string(seconds));
+            refuse(res, 429, "too many requests for this token; try again in " + std::to_string(seconds) + " s");
+            return std::nullopt;
+        }
+        return user;
+    }
+
+    void publish(const Request& req, Response& res) {
+        const auto user = writer(req, res);
+        if (!user) return;
+        if (req.get_param_value_count("title") != 1) return refuse(res, 400, "give the title once: ?title=T");
+        gallery::Upload upload;
+        upload.body = req.body;
+        const std::string title = req.get_param_value("title");
+        upload.title = title;
+        for (size_t i = 0; i < req.get_param_value_count("parent"); ++i) upload.parents.push_back(req.get_param_value("parent", i));
+        upload.author = *user;
+        upload.created = options.now();
+        const gallery::UploadResult result = gallery::upload_effect(store, upload);
+        if (result.too_large) return refuse(res, 413, result.error);
+        if (!result.record) return refuse(res, status_for(result.kind), result.error);
+        res.set_header("Location", effect_url(result.record->id));
+        answer(res, 201, {{"id", result.record->id}, {"url", effect_url(result.record->id)}});
+    }
+
+    void list(const Request& req, Response& res) {
+        gallery::ListQuery query;
+        const std::string sort = req.has_param("sort") ? req.get_param_value("sort") : "new";
+        if (sort == "top") {
+            query.sort = gallery::Sort::Top;
+        } else if (sort != "new") {
+            return refuse(res, 400, "sort must be new or top");
+        }
+        const auto limit = number_param(req, "limit", 20);
+        const auto offset = number_param(req, "offset", 0);
+        if (!limit || !offset) return refuse(res, 400, "limit and offset are whole numbers");
+        query.limit = static_cast<size_t>(*limit);
+        query.offset = *offset;
+        try {
+            answer(res, 200, records_json(store.list(query)));
+        } catch (const gallery::StoreError& e) {
+            refuse(res, status_for(e.kind), e.what());
+        }
+    }
+
+    void file(const Request& req, Response& res) {
+        const std::string id = req.matches[1];
+        const auto bytes = store.file(id);
+        if (!bytes) return refuse(res, 404, "no such effect");
+        res.set_header("Content-Disposition", "attachment; filename=\"" + id + ".neatfx\"");
+        res.set_content(*bytes, "application/json");
+    }
+
+    void lineage(const Request& req, Response& res, bool ancestors) {
+        const std::string id = req.matches[1];
+        const auto rows = ancestors ? store.lineage(id) : store.children(id);
+        if (!rows) return refuse(res, 404, "no such effect");
+        answer(res, 200, records_json(*rows));
+    }
+
+    void preview(const Request& req, Response& res) {
+        const std::string id = req.matches[1];
+        const auto bytes = store.file(id);  // a malformed id reads as unknown
+        if (!bytes) return refuse(res, 404, "no such effect");
+        Preview p = previews.get(id, *bytes);
+        if (p.status == Preview::Status::Busy) {
+            res.set_header("Retry-After", "2");
+            return refuse(res, 503, p.error);
+        }
+        if (p.status == Preview::Status::Failed) return refuse(res, 500, p.error);
+        res.set_header("X-Preview", p.cached ? "cache" : "rendered");
+        res.set_content(std::move(p.gif), "image/gif");
+    }
+
+    void rate(const Request& req, Response& res) {
+        const auto user = writer(req, res);
+        if (!user) return;
+        const json body = json::parse(req.body, nullptr, false);
+        if (!body.is_object() || !body.contains("stars") || !body["stars"].is_number_integer()) {
+            return refuse(res, 400, "the body is {\"stars\": 1..5}");
+        }
+        try {
+            const auto stars = body["stars"].get<int64_t>();
+            const int clamped = stars < 0 || stars > 5 ? 0 : static_cast<int>(stars);
+            answer(res, 200, record_to_json(store.rate(req.matches[1], *user, clamped)));
+        } catch (const gallery::StoreError& e) {
+            refuse(res, status_for(e.kind), e.what());
+        }
+    }
+
+    void routes() {
+        static const std::string kId = "([^/]+)";
+        http.Post("/api/effects", [this](const Request& q, Response& r) { publish(q, r); });
+        http.Get("/api/effects", [this](const Request& q, Response& r) { list(q, r); });
+        http.Get("/api/effects/" + kId, [this](const Request& q, Response& r) { file(q, r); });
+        http.Get("/api/effects/" + kId + "/lineage", [this](const Request& q, Response& r) { lineage(q, r, true); });
+        http.Get("/api/effects/" + kId + "/children", [this](const Request& q, Response& r) { lineage(q, r, false); });
+        http.Get("/api/effects/" + kId + "/preview\\.gif", [this](const Request& q, Response& r) { preview(q, r); });
+        http.Post("/api/effects/" + kId + "/rating", [this](const Request& q, Response& r) { rate(q, r); });
+        // Answers httplib makes itself (404 for no route, 413 over the body cap) get a message too.
+        http.set_error_handler(httplib::Server::HandlerWithResponse([](const Request&, Response& res) {
+            if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+            const std::string message = res.status == 404   ? "no such resource"
+                                        : res.status == 413 ? "the body is over " + std::to_string(gallery::kMaxUploadBytes) + " bytes"
+                                                            : "the request was refused";
+            refuse(res, res.status, message);
+            return httplib::Server::HandlerResponse::Handled;
+        }));
+        http.set_exception_handler([](const Request&, Response& res, std::exception_ptr ep) {
+            std::string message = "internal error";
+            try {
+                std::rethrow_exception(ep);
+            } catch (const std::exception& e) {
+                message += std::string(": ") + e.what();
+            } catch (...) {
+            }
+            refuse(res, 500, message);
+        });
+    }
+
+    gallery::Repository& store;
+    ServerOptions options;
+    RateLimiter limiter;
+    Previews previews;
+    httplib::Server http;
+};
+
+GalleryServer::GalleryServer(gallery::Repository& store, ServerOptions options)
+    : impl_(std::make_unique<Impl>(store, std::move(options))) {}
+
+GalleryServer::~GalleryServer() { stop(); }
+
+int GalleryServer::bind(const std::string& host, int port) {
+    if (port == 0) return impl_->http.bind_to_any_port(host);
+    return impl_->http.bind_to_port(host, port) ? port : -1;
+}
+
+bool GalleryServer::run() { return impl_->http.listen_after_bind(); }
+
+void GalleryServer::stop() { impl_->http.stop(); }
+
+httplib::Server& GalleryServer::http() { return impl_->http; }
+
+}  // namespace neatfx::server

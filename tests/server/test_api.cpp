@@ -1,0 +1,124 @@
+// The HTTP API over loopback (httplib's client): publish and byte-identical read back, the
+// list's sorts and pages, lineage and children, ratings, the cached preview GIF.
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/server/server_fixture.h"
+
+namespace neatfx::server::testing {
+namespace {
+
+using nlohmann::json;
+
+json body_json(const httplib::Result& r) { return r ? json::parse(r->body, nullptr, false) : json(); }
+
+std::vector<std::string> ids(const json& rows) {
+    std::vector<std::string> out;
+    if (rows.is_array()) {
+        for (const auto& r : rows) out.push_back(r.value("id", ""));
+    }
+    return out;
+}
+
+httplib::Result rate(httplib::Client& c, const std::string& id, const std::string& token, const std::string& body) {
+    return c.Post("/api/effects/" + id + "/rating", {{"Authorization", "Bearer " + token}}, body, "application/json");
+}
+
+TEST_F(ServerTest, PublishesAndReadsBackTheExactBytes) {
+    const std::string file = effect_file(1) + "\n\n";  // trailing bytes the loader allows are kept too
+    const auto r = post(file, "?title=Campfire", ada_);
+    ASSERT_TRUE(r);
+    ASSERT_EQ(r->status, 201) << r->body;
+    const json j = body_json(r);
+    const std::string id = j.value("id", "");
+    EXPECT_TRUE(gallery::valid_gallery_id(id));
+    EXPECT_EQ(j.value("url", ""), "/effects/" + id);
+    EXPECT_EQ(r->get_header_value("Location"), "/effects/" + id);
+    const auto back = client_->Get("/api/effects/" + id);
+    ASSERT_TRUE(back);
+    EXPECT_EQ(back->status, 200);
+    EXPECT_EQ(back->body, file);
+    const json rows = body_json(client_->Get("/api/effects"));
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows[0]["title"], "Campfire");
+    EXPECT_EQ(rows[0]["author"], "ada");
+    EXPECT_EQ(rows[0]["class"], "generic");
+    EXPECT_EQ(rows[0]["created"], 1700000000);
+    EXPECT_EQ(rows[0]["parents"], json::array());
+}
+
+TEST_F(ServerTest, ListsNewestOrTopInPages) {
+    const std::string a = publish(effect_file(1), "a");
+    const std::string b = publish(effect_file(2), "b");
+    const std::string c = publish(effect_file(3), "c");
+    EXPECT_EQ(ids(body_json(client_->Get("/api/effects?sort=new&limit=2"))), (std::vector<std::string>{c, b}));
+    EXPECT_EQ(ids(body_json(client_->Get("/api/effects?sort=new&limit=2&offset=2"))), (std::vector<std::string>{a}));
+    ASSERT_EQ(rate(*client_, a, ada_, R"({"stars": 5})")->status, 200);
+    ASSERT_EQ(rate(*client_, b, ada_, R"({"stars": 3})")->status, 200);
+    EXPECT_EQ(ids(body_json(client_->Get("/api/effects?sort=top&limit=3"))), (std::vector<std::string>{a, b, c}));
+    for (const char* bad : {"?sort=old", "?limit=0", "?limit=101", "?limit=abc", "?offset=-1", "?limit=99999999999"}) {
+        const auto r = client_->Get(std::string("/api/effects") + bad);
+        ASSERT_TRUE(r);
+        EXPECT_EQ(r->status, 400) << bad;
+        EXPECT_TRUE(body_json(r).contains("error")) << bad;
+    }
+}
+
+TEST_F(ServerTest, LineageOfACrossoverAndChildren) {
+    const std::string a = publish(effect_file(1), "a");
+    const std::string b = publish(effect_file(2), "b", "&parent=" + a);
+    const std::string c = publish(effect_file(3), "c", "&parent=" + a);
+    const std::string d = publish(effect_file(4), "d", "&parent=" + c + "&parent=" + b);
+    const json line = body_json(client_->Get("/api/effects/" + d + "/lineage"));
+    EXPECT_EQ(ids(line), (std::vector<std::string>{a, b, c}));
+    const json rows = body_json(client_->Get("/api/effects?limit=1"));
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows[0]["parents"], (json{c, b}));
+    EXPECT_EQ(ids(body_json(client_->Get("/api/effects/" + a + "/children"))), (std::vector<std::string>{b, c}));
+    EXPECT_EQ(body_json(client_->Get("/api/effects/" + a + "/lineage")), json::array());
+    EXPECT_EQ(client_->Get("/api/effects/00000000deadbeef/lineage")->status, 404);
+    EXPECT_EQ(client_->Get("/api/effects/00000000deadbeef/children")->status, 404);
+}
+
+TEST_F(ServerTest, RatingsOnePerUserReplaced) {
+    const std::string id = publish(effect_file(1));
+    auto r = rate(*client_, id, ada_, R"({"stars": 5})");
+    ASSERT_EQ(r->status, 200) << r->body;
+    r = rate(*client_, id, bob_, R"({"stars": 2})");
+    EXPECT_DOUBLE_EQ(body_json(r).value("rating", 0.0), 3.5);
+    r = rate(*client_, id, ada_, R"({"stars": 1})");
+    EXPECT_DOUBLE_EQ(body_json(r).value("rating", 0.0), 1.5);
+    EXPECT_EQ(body_json(r).value("ratings", 0), 2);
+    for (const char* bad : {R"({"stars": 0})", R"({"stars": 6})", R"({"stars": 2.5})", "{}", "stars=3", R"({"stars": 1e300})"}) {
+        EXPECT_EQ(rate(*client_, id, ada_, bad)->status, 400) << bad;
+    }
+    EXPECT_EQ(rate(*client_, "00000000deadbeef", ada_, R"({"stars": 3})")->status, 404);
+    EXPECT_EQ(rate(*client_, "..%2f..%2fx", ada_, R"({"stars": 3})")->status, 404);
+    EXPECT_EQ(client_->Post("/api/effects/" + id + "/rating", R"({"stars": 3})", "application/json")->status, 401);
+    EXPECT_EQ(store_->record(id)->ratings, 2);
+}
+
+TEST_F(ServerTest, PreviewIsAGifRenderedOnceThenCached) {
+    const std::string id = publish(effect_file(5));
+    const auto first = client_->Get("/api/effects/" + id + "/preview.gif");
+    ASSERT_TRUE(first);
+    ASSERT_EQ(first->status, 200) << first->body;
+    EXPECT_EQ(first->get_header_value("Content-Type"), "image/gif");
+    EXPECT_EQ(first->body.substr(0, 6), "GIF89a");
+    EXPECT_EQ(first->body.back(), '\x3b');  // the GIF trailer
+    EXPECT_EQ(first->get_header_value("X-Preview"), "rendered");
+    const auto cached = dir_ / "data" / "previews" / (id + ".gif");
+    ASSERT_TRUE(std::filesystem::exists(cached));
+    const auto written = std::filesystem::last_write_time(cached);
+    const auto second = client_->Get("/api/effects/" + id + "/preview.gif");
+    ASSERT_TRUE(second);
+    EXPECT_EQ(second->status, 200);
+    EXPECT_EQ(second->get_header_value("X-Preview"), "cache");
+    EXPECT_EQ(second->body, first->body);
+    EXPECT_EQ(std::filesystem::last_write_time(cached), written);
+    EXPECT_EQ(client_->Get("/api/effects/00000000deadbeef/preview.gif")->status, 404);
+}
+
+}  // namespace
+}  // namespace neatfx::server::testing
