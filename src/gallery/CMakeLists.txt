@@ -2,7 +2,7 @@
 # embedded default) and PostgreSQL (libpqxx), users with hashed tokens (OpenSSL). Over the core
 # (io/ for the strict loader); no HTTP, no GL.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET GLOBAL sqlite3)  # GLOBAL: the crash test checks the file
 pkg_check_modules(PQXX REQUIRED IMPORTED_TARGET GLOBAL libpqxx)  # GLOBAL: the tests connect too
 find_package(OpenSSL REQUIRED)
 

@@ -18,6 +18,7 @@ httplib::Client connect(const std::string& server) {
     c.set_connection_timeout(kTimeoutSeconds);
     c.set_read_timeout(kTimeoutSeconds);
     c.set_write_timeout(kTimeoutSeconds);
+    c.set_tcp_nodelay(true);
     return c;
 }
 

@@ -114,6 +114,7 @@ LoadReport run_load(const LoadOptions& options) {
         threads.emplace_back([&, r] {
             httplib::Client c(url);
             c.set_keep_alive(true);
+            c.set_tcp_nodelay(true);
             Rng rng(options.seed * 7919 + static_cast<uint64_t>(r));
             std::vector<double> list_ms, file_ms;
             for (int64_t i = 0; Clock::now() < deadline; ++i) {
@@ -150,6 +151,7 @@ LoadReport run_load(const LoadOptions& options) {
         threads.emplace_back([&, p] {
             httplib::Client c(url);
             c.set_keep_alive(true);
+            c.set_tcp_nodelay(true);
             const httplib::Headers auth{{"Authorization", "Bearer " + tokens[static_cast<size_t>(p)]}};
             std::vector<double> ms;
             while (Clock::now() < deadline) {
@@ -175,6 +177,7 @@ LoadReport run_load(const LoadOptions& options) {
     // Every acknowledged publish, read back through the server and compared.
     httplib::Client c(url);
     c.set_keep_alive(true);
+    c.set_tcp_nodelay(true);
     for (const auto& [id, bytes] : shared.published) {
         const auto res = c.Get("/api/effects/" + id);
         if (res && res->status == 200 && res->body == bytes) ++report.identical;

@@ -71,6 +71,7 @@ struct GalleryServer::Impl {
         http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
         http.set_payload_max_length(gallery::kMaxUploadBytes);
         http.set_keep_alive_max_count(100);
+        http.set_tcp_nodelay(true);  // headers and body go out as separate writes: no 40 ms Nagle wait
         http.set_read_timeout(5);
         http.set_write_timeout(5);
         http.set_default_headers({{"X-Content-Type-Options", "nosniff"}, {"Cache-Control", "no-store"}});
