@@ -12,3 +12,7 @@ target_include_directories(test_server_crash PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_server_crash PRIVATE neatfx_server PkgConfig::HTTPLIB PkgConfig::SQLITE3 GTest::gtest_main)
 add_test(NAME server_kill9 COMMAND test_server_crash)
 set_tests_properties(server_kill9 PROPERTIES TIMEOUT 180 ENVIRONMENT NEATFX_BIN=$<TARGET_FILE:neatfx>)
+
+add_test(NAME server_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_serve_cli.sh $<TARGET_FILE:neatfx>
+                                 ${CMAKE_CURRENT_BINARY_DIR}/serve_cli)
+set_tests_properties(server_cli PROPERTIES TIMEOUT 60)
