@@ -20,6 +20,11 @@ namespace {
 constexpr size_t kConnections = 16;       ///< the pool's bound
 constexpr int64_t kMigrationLock = 0x6e66782d67616cLL;  ///< pg_advisory_xact_lock key ("nfx-gal")
 
+/// The parents of many effects at once, in order (PostgreSQL's arrays; SQLite reads them per row,
+/// in process, which costs nothing).
+constexpr const char* kParentsOfRows =
+    "SELECT child_id, parent_id FROM parents WHERE child_id = ANY (?::text[]) ORDER BY child_id, position";
+
 struct Connection {
     explicit Connection(const std::string& uri) : c(uri) {}
     /// The name `sql` is prepared under on this connection (prepared on first use).
@@ -183,9 +188,12 @@ private:
         });
     }
 
-    /// The rows of a record query (schema.h's column order), each with its parents.
+    /// The rows of a record query (schema.h's column order), each with its parents, which come
+    /// in one more query for all the rows (a round trip per row would cost more than the list).
     static std::vector<EffectRecord> read_records(Connection& c, pqxx::work& w, const pqxx::result& rows) {
         std::vector<EffectRecord> out;
+        std::map<std::string, size_t> at;
+        std::string ids = "{";  // a text[] literal; gallery ids are hex digits, nothing to quote
         for (const auto& row : rows) {
             EffectRecord r;
             r.id = row[0].as<std::string>();
@@ -195,8 +203,14 @@ private:
             r.created = row[4].as<int64_t>();
             r.ratings = row[6].as<int64_t>();
             r.rating = r.ratings > 0 ? static_cast<double>(row[5].as<int64_t>()) / static_cast<double>(r.ratings) : 0.0;
-            for (const auto& p : w.exec_prepared(c.statement(sql::kParents), r.id)) r.parents.push_back(p[0].as<std::string>());
+            ids += (out.empty() ? "" : ",") + r.id;
+            at.emplace(r.id, out.size());
             out.push_back(std::move(r));
+        }
+        if (out.empty()) return out;
+        ids += "}";
+        for (const auto& p : w.exec_prepared(c.statement(kParentsOfRows), ids)) {
+            out[at.at(p[0].as<std::string>())].parents.push_back(p[1].as<std::string>());
         }
         return out;
     }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <map>
+#include <mutex>
 
 #include "gallery/pool.h"
 #include "gallery/repository.h"
@@ -170,6 +171,7 @@ private:
 
     void do_add_token(const std::string& name, const std::string& hash) override {
         auto c = pool_.take();
+        std::lock_guard writing(write_mutex_);
         Transaction tx(*c, true);
         c->query(sql::kAddUser).text(1, name).step();
         c->query(sql::kAddToken).blob(1, hash).blob(2, hash.substr(0, kTokenLookupBytes)).text(3, name).step();
@@ -187,6 +189,7 @@ private:
 
     void do_publish(const EffectRecord& r, const std::string& file) override {
         auto c = pool_.take();
+        std::lock_guard writing(write_mutex_);
         Transaction tx(*c, true);
         int64_t author = 0;
         {
@@ -257,6 +260,7 @@ private:
 
     void do_rate(const std::string& id, const std::string& user, int stars) override {
         auto c = pool_.take();
+        std::lock_guard writing(write_mutex_);
         Transaction tx(*c, true);
         if (!c->query(sql::kEffectExists).text(1, id).step()) throw StoreError(ErrorKind::NotFound, "no such effect: " + id);
         int64_t user_id = 0;
@@ -293,6 +297,9 @@ private:
     }
 
     Pool<Connection> pool_;
+    /// This process's writers take turns here rather than in SQLite's busy handler, which
+    /// sleeps in steps of up to 100 ms (the busy timeout still covers other processes).
+    std::mutex write_mutex_;
 };
 
 }  // namespace

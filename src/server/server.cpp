@@ -70,7 +70,7 @@ struct GalleryServer::Impl {
         const size_t threads = static_cast<size_t>(std::max(1, options.threads));
         http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
         http.set_payload_max_length(gallery::kMaxUploadBytes);
-        http.set_keep_alive_max_count(100);
+        http.set_keep_alive_max_count(1000000);  // a connection keeps its thread anyway (see threads)
         http.set_tcp_nodelay(true);  // headers and body go out as separate writes: no 40 ms Nagle wait
         http.set_read_timeout(5);
         http.set_write_timeout(5);
