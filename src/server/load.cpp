@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <mutex>
 #include <stdexcept>
@@ -56,8 +57,10 @@ struct Shared {
     }
 };
 
-std::string describe(const httplib::Result& r, const char* what) {
-    return std::string(what) + ": " + (r ? "HTTP " + std::to_string(r->status) : httplib::to_string(r.error()));
+std::string describe(const httplib::Result& r, const char* what, double ms) {
+    char took[32];
+    std::snprintf(took, sizeof took, " after %.1f ms", ms);
+    return std::string(what) + ": " + (r ? "HTTP " + std::to_string(r->status) : httplib::to_string(r.error())) + took;
 }
 
 }  // namespace
@@ -123,7 +126,7 @@ LoadReport run_load(const LoadOptions& options) {
                     const auto res = c.Get("/api/effects?sort=new&limit=20");
                     list_ms.push_back(ms_since(t));
                     if (!res || res->status != 200 || !nlohmann::json::parse(res->body, nullptr, false).is_array()) {
-                        shared.error(describe(res, "list"));
+                        shared.error(describe(res, "list", list_ms.back()));
                     }
                     continue;
                 }
@@ -136,7 +139,7 @@ LoadReport run_load(const LoadOptions& options) {
                 const auto res = c.Get("/api/effects/" + pick.first);
                 file_ms.push_back(ms_since(t2));
                 if (!res || res->status != 200) {
-                    shared.error(describe(res, "file"));
+                    shared.error(describe(res, "file", file_ms.back()));
                 } else if (res->body != pick.second) {
                     std::lock_guard lock(shared.mutex);
                     ++shared.mismatched;
@@ -161,7 +164,7 @@ LoadReport run_load(const LoadOptions& options) {
                 ms.push_back(ms_since(t));
                 const auto j = res && res->status == 201 ? nlohmann::json::parse(res->body, nullptr, false) : nlohmann::json();
                 if (!j.is_object() || !j.contains("id") || !j["id"].is_string()) {
-                    shared.error(describe(res, "publish"));
+                    shared.error(describe(res, "publish", ms.back()));
                     continue;
                 }
                 std::lock_guard lock(shared.mutex);
