@@ -32,11 +32,12 @@ void ServerTest::SetUp() {
     o.preview.size = 64;
     o.preview.frames = 8;
     o.preview.warmup = 0.5;
+    configure(o);
     server_ = std::make_unique<GalleryServer>(*store_, o);
-    const int port = server_->bind("127.0.0.1", 0);
-    ASSERT_GT(port, 0);
+    port_ = server_->bind("127.0.0.1", 0);
+    ASSERT_GT(port_, 0);
     serving_ = std::thread([this] { server_->run(); });
-    client_ = std::make_unique<httplib::Client>("127.0.0.1", port);
+    client_ = std::make_unique<httplib::Client>("127.0.0.1", port_);
     client_->set_read_timeout(60);
 }
 

@@ -25,6 +25,8 @@ class ServerTest : public ::testing::Test {
 protected:
     void SetUp() override;
     void TearDown() override;
+    /// Changes the server's options before it starts (the defaults: 8 threads, small previews).
+    virtual void configure(ServerOptions&) {}
 
     /// POST /api/effects with `token` ("" = no Authorization header).
     httplib::Result post(const std::string& body, const std::string& query, const std::string& token);
@@ -37,6 +39,7 @@ protected:
     std::atomic<double> clock_{1000.0};
     std::unique_ptr<GalleryServer> server_;
     std::thread serving_;
+    int port_ = 0;
     std::unique_ptr<httplib::Client> client_;
 };
 

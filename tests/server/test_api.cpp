@@ -1,5 +1,8 @@
 // The HTTP API over loopback (httplib's client): publish and byte-identical read back, the
 // list's sorts and pages, lineage and children, ratings, the cached preview GIF.
+#include <atomic>
+#include <chrono>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -118,6 +121,43 @@ TEST_F(ServerTest, PreviewIsAGifRenderedOnceThenCached) {
     EXPECT_EQ(second->body, first->body);
     EXPECT_EQ(std::filesystem::last_write_time(cached), written);
     EXPECT_EQ(client_->Get("/api/effects/00000000deadbeef/preview.gif")->status, 404);
+}
+
+/// Previews slow enough (400 frames of 128x128: seconds) that other requests come in while one renders.
+class SlowPreviewTest : public ServerTest {
+protected:
+    void configure(ServerOptions& o) override {
+        o.preview.frames = 400;
+        o.preview.size = 128;
+        o.preview.max_waiting = 1;
+    }
+};
+
+TEST_F(SlowPreviewTest, ARenderBlocksNoOtherRequestAndTooManyWaitingAre503) {
+    const std::string slow = publish(effect_file(6), "slow");
+    const std::string other = publish(effect_file(7), "other");
+    std::atomic<bool> rendered{false};
+    int status = 0;
+    std::thread first([&] {
+        httplib::Client c("127.0.0.1", port_);
+        c.set_read_timeout(120);
+        const auto r = c.Get("/api/effects/" + slow + "/preview.gif");
+        status = r ? r->status : -1;
+        rendered = true;
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the render has been queued
+    const auto list = client_->Get("/api/effects");  // answered while the GIF renders
+    ASSERT_TRUE(list);
+    EXPECT_EQ(list->status, 200);
+    const auto busy = client_->Get("/api/effects/" + other + "/preview.gif");
+    const bool still_rendering = !rendered;
+    first.join();
+    EXPECT_TRUE(still_rendering) << "the render ended before the other requests: this test needs a slower preview";
+    ASSERT_TRUE(busy);
+    EXPECT_EQ(busy->status, 503) << busy->body;
+    EXPECT_EQ(busy->get_header_value("Retry-After"), "2");
+    EXPECT_FALSE(body_json(busy).value("error", "").empty());
+    EXPECT_EQ(status, 200);
 }
 
 }  // namespace
