@@ -19,6 +19,7 @@ std::string generate_godot(const fx::Effect& effect, uint32_t seed);
 std::string generate_godot4(const fx::Effect& effect, uint32_t seed);
 std::string generate_vfxgraph(const fx::Effect& effect, uint32_t seed);
 std::string generate_niagara(const fx::Effect& effect, uint32_t seed);
+std::string generate_webgl(const fx::Effect& effect, uint32_t seed);
 
 /// What a Godot particle node cannot do for these settings ("" when it can): a stream and bursts
 /// at once, bursts closer than the longest life, an effect that emits nothing. `engine` ("Godot

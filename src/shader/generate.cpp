@@ -10,7 +10,7 @@ namespace neatfx::shader {
 
 namespace {
 
-constexpr std::array<std::string_view, kBackendCount> kNames = {"glsl", "godot", "godot4", "vfxgraph", "niagara"};
+constexpr std::array<std::string_view, kBackendCount> kNames = {"glsl", "godot", "godot4", "vfxgraph", "niagara", "webgl"};
 
 /// The engine feature each back end lacks for the classes it refuses.
 constexpr std::array<std::string_view, kBackendCount> kLacks = {
@@ -19,6 +19,7 @@ constexpr std::array<std::string_view, kBackendCount> kLacks = {
     "Godot 4's GPUParticles3D has trails, but no curves or quads through coupled particles",
     "a VFX Graph particle is one point; beams and quads need coupled particles",
     "a Niagara particle is one point; beams and quads need coupled particles",
+    "the WebGL 2 preview simulates point particles only",
 };
 
 }  // namespace
@@ -56,6 +57,7 @@ std::string generate(const fx::CheckedEffect& effect, Backend backend, uint32_t 
         case Backend::Godot4: return generate_godot4(effect.get(), seed);
         case Backend::VfxGraph: return generate_vfxgraph(effect.get(), seed);
         case Backend::Niagara: return generate_niagara(effect.get(), seed);
+        case Backend::WebGl: return generate_webgl(effect.get(), seed);
     }
     throw GenerateError("unknown back end");
 }

@@ -22,10 +22,11 @@ enum class Backend : uint8_t {
     Godot4,   ///< Godot 4 `shader_type particles;` (start() and process()) for a GPUParticles3D
     VfxGraph, ///< HLSL functions for Custom HLSL blocks of Unity's VFX Graph (Init and Update)
     Niagara,  ///< HLSL bodies for Custom HLSL nodes of Unreal Niagara scratch-pad modules
+    WebGl,    ///< GLSL ES 3.00 vertex shader for WebGL 2 transform feedback (webgl:: below)
 };
-inline constexpr int kBackendCount = 5;
+inline constexpr int kBackendCount = 6;
 
-/// "glsl", "godot", "godot4", "vfxgraph", "niagara": the names of `neatfx export`.
+/// "glsl", "godot", "godot4", "vfxgraph", "niagara", "webgl": the names of `neatfx export`.
 std::string_view backend_name(Backend backend);
 std::optional<Backend> backend_from_name(std::string_view name);
 
@@ -50,6 +51,18 @@ inline constexpr int kPassEmit = 0;            ///< u_emit new particles into fr
 inline constexpr int kPassCommit = 1;          ///< one invocation: count -= the slots taken
 inline constexpr int kPassUpdate = 2;          ///< one step of every live particle
 }  // namespace glsl
+
+/// The contract between the WebGL 2 back end and the page that runs it (web/preview.js): WebGL 2
+/// has no compute shaders, so one step is a vertex shader drawn as `capacity` points with the
+/// rasterizer off, reading a particle's record from four vec4 attributes and writing the next
+/// record to four vec4 outputs captured by transform feedback (interleaved, in this order) into
+/// the other of two buffers. The record is the GLSL one (glsl:: above). New particles go into a
+/// ring of slots: vertex i spawns when (i + capacity - u_emit_start) % capacity < u_emit and its
+/// slot is free, with spawn number u_serial + that offset.
+namespace webgl {
+inline constexpr const char* kAttributes[4] = {"a_pos_size", "a_colour", "a_vel_age", "a_life"};
+inline constexpr const char* kOutputs[4] = {"o_pos_size", "o_colour", "o_vel_age", "o_life"};
+}  // namespace webgl
 
 /// A GLSL 4.3 compute shader for tests: reads `program.num_inputs` floats per sample from
 /// binding 0, runs the generated network code and writes `num_outputs` floats per sample to

@@ -75,7 +75,8 @@ INSTANTIATE_TEST_SUITE_P(Backends, ShaderGolden,
                                            GoldenCase{Backend::Godot, "evolved.neatfx", "evolved.shader"},
                                            GoldenCase{Backend::Godot4, "evolved.neatfx", "evolved.gdshader"},
                                            GoldenCase{Backend::VfxGraph, "evolved.neatfx", "evolved_vfxgraph.hlsl"},
-                                           GoldenCase{Backend::Niagara, "evolved.neatfx", "evolved_niagara.hlsl"}),
+                                           GoldenCase{Backend::Niagara, "evolved.neatfx", "evolved_niagara.hlsl"},
+                                           GoldenCase{Backend::WebGl, "evolved.neatfx", "evolved_webgl.vert"}),
                          [](const auto& info) { return std::string(backend_name(info.param.backend)); });
 
 // The Godot 4 draw passes (billboards and trail ribbons), which tests/export/test_godot4.sh also
@@ -175,9 +176,31 @@ TEST(ShaderGenerate, ClassesABackendCannotExpressAreRefusedByName) {
               "has no trails, ribbons or quads");
     EXPECT_EQ(unsupported(trail, Backend::VfxGraph), "");  // the heads; the engine draws the trail
     EXPECT_EQ(unsupported(trail, Backend::Godot4), "");    // the heads; trail ribbons draw the trail
+    EXPECT_EQ(unsupported(trail, Backend::WebGl),
+              "webgl: the trail class (trail points dropped behind every particle): the WebGL 2 preview "
+              "simulates point particles only");
     EXPECT_EQ(unsupported(beam, Backend::Godot4),
               "godot4: the beam class (curves through moving control points): Godot 4's GPUParticles3D has "
               "trails, but no curves or quads through coupled particles");
+}
+
+TEST(ShaderGenerate, WebGlIsOneTransformFeedbackStepInGlslEs) {
+    const fx::CheckedEffect e = load("evolved.neatfx");
+    const std::string es = generate(e, Backend::WebGl), gl = generate(e, Backend::Glsl);
+    EXPECT_EQ(es.rfind("#version 300 es\n", 0), 0u);
+    EXPECT_EQ(es.find("precise"), std::string::npos);  // GLSL ES 3.00 has no precise; GLSL 4.3 keeps it
+    EXPECT_NE(gl.find("precise float"), std::string::npos);
+    for (const char* name : webgl::kAttributes) EXPECT_NE(es.find(std::string("in vec4 ") + name + ";"), std::string::npos);
+    for (const char* name : webgl::kOutputs) EXPECT_NE(es.find(std::string("out vec4 ") + name + ";"), std::string::npos);
+    // The same network and update as the compute shader: the text between the network's comment and
+    // the life curves is identical but for `precise`.
+    auto update = [](std::string text) {
+        for (size_t at; (at = text.find("precise ")) != std::string::npos;) text.erase(at, 8);
+        const size_t a = text.find("// the network:");
+        return text.substr(a, text.find("age += dt;") - a);
+    };
+    EXPECT_EQ(update(es), update(gl));
+    EXPECT_NE(generate(e, Backend::WebGl, 1), generate(e, Backend::WebGl, 2));
 }
 
 TEST(ShaderGenerate, Godot4SpawnsInStartAndStepsInProcess) {
