@@ -1,7 +1,8 @@
 // `neatfx export glsl|vfxgraph|niagara FILE -o OUT` (one generated source file), `neatfx export
 // godot FILE -o DIR` (a Godot 3 scene and its files) and `neatfx export godot4 FILE -o DIR` (a
-// Godot 4 scene): the effect in a game engine or on the GPU, its network still live. Back ends:
-// src/shader/; the Godot scenes: src/export/godot.h, godot4.h.
+// Godot 4 scene), `neatfx export webgl FILE -o DIR` (a standalone page with the live WebGL 2
+// preview): the effect in a game engine, on the GPU or in a browser, its network still live. Back
+// ends: src/shader/; the Godot scenes: src/export/godot.h, godot4.h; the page: src/web/assets.h.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -12,6 +13,7 @@
 #include "export/godot4.h"
 #include "io/atomic_write.h"
 #include "shader/generate.h"
+#include "web/assets.h"
 
 namespace neatfx::cli {
 
@@ -76,7 +78,22 @@ int run_godot4(const ExportOptions& o) {
     return report(kCmd, o.input, exports::export_godot4(file->effect, scene_request(o)));
 }
 
+int run_webgl(const ExportOptions& o) {
+    constexpr const char* kCmd = "export webgl";
+    auto file = load_for_render(kCmd, o.input);
+    if (!file) return 1;
+    try {
+        const std::string title = std::filesystem::path(o.input).stem().string();
+        for (const std::string& f : web::write_standalone(file->effect, title, o.out, o.seed))
+            std::printf("wrote %s\n", f.c_str());
+    } catch (const std::invalid_argument& e) {  // web::PageError, shader::GenerateError
+        return fail_with(kCmd, o.input + ": " + e.what());
+    }
+    return 0;
+}
+
 int run(shader::Backend backend, const ExportOptions& o) {
+    if (backend == shader::Backend::WebGl) return run_webgl(o);
     if (backend == shader::Backend::Godot) return run_godot(o);
     if (backend == shader::Backend::Godot4) return run_godot4(o);
     return run_single(backend, o);
@@ -91,13 +108,14 @@ void register_export(CLI::App& app) {
         const auto backend = static_cast<shader::Backend>(b);
         auto o = std::make_shared<ExportOptions>();
         const bool godot = backend == shader::Backend::Godot;
-        const bool folder = godot || backend == shader::Backend::Godot4;
+        const bool folder = godot || backend == shader::Backend::Godot4 || backend == shader::Backend::WebGl;
         static const char* const kHelp[] = {
             "GLSL 4.3 compute shader stepping particle records in buffers (OUT: a .comp file)",
             "Godot 3 scene: a Particles node with the generated shaders (OUT: a folder, made if missing)",
             "Godot 4 scene: a GPUParticles3D with the generated .gdshader files (OUT: a folder, made if missing)",
             "HLSL for Unity VFX Graph Custom HLSL blocks (OUT: a .hlsl file)",
-            "HLSL for Unreal Niagara Custom HLSL nodes (OUT: a .hlsl file)"};
+            "HLSL for Unreal Niagara Custom HLSL nodes (OUT: a .hlsl file)",
+            "Standalone web page with the live WebGL 2 preview (OUT: a folder, made if missing: index.html and its assets)"};
         auto* cmd = group->add_subcommand(std::string(shader::backend_name(backend)), kHelp[b]);
         cmd->add_option("file", o->input, "Effect file (.neatfx)")->required();
         cmd->add_option("-o,--output", o->out, folder ? "Output folder" : "Output file")->required();

@@ -1,5 +1,6 @@
 #!/bin/sh
-# Compiles what `neatfx export` generates for several effects: the GLSL 4.3 compute shader with
+# Compiles what `neatfx export` generates for several effects: the GLSL 4.3 compute shader and the
+# WebGL page's GLSL ES 3.00 shaders (the generated step and the renderer's draw passes) with
 # glslangValidator, the VFX Graph and Niagara HLSL with its HLSL front end (-D) against stand-ins
 # for the engines' attribute structs and pins (tests/shader/stand_ins/). This checks syntax and
 # types only, not the engines' behaviour.
@@ -34,6 +35,32 @@ for f in $effects; do
     contains "wrote $dir/$b.comp"
     validate "$dir/$b.comp" -S comp
 done
+# The WebGL page: its preview data is one JSON line in the script element nfx-preview-data.
+webgl_shader() {  # webgl_shader PAGE_DIR NAME OUT: writes the page's shader NAME to OUT
+    sed -n 's/^<script type="application\/json" id="nfx-preview-data">\(.*\)<\/script>$/\1/p' "$1/index.html" |
+        jq -r ".shaders.$2" >"$3" || fail "no shader $2 in $1/index.html"
+    [ -s "$3" ] || fail "shader $2 of $1/index.html is empty"
+}
+for f in $effects; do
+    b=$(basename "$f" .neatfx)
+    expect 0 "$neatfx" export webgl "$f" -o "$dir/${b}_web"
+    contains "wrote $dir/${b}_web/index.html"
+    webgl_shader "$dir/${b}_web" step "$dir/${b}_step.vert"
+    head -n 1 "$dir/${b}_step.vert" | grep -qx '#version 300 es' || fail "$b: the step shader is not GLSL ES 3.00"
+    validate "$dir/${b}_step.vert" -S vert
+done
+for s in billboard_vertex:vert particle_fragment:frag tone_vertex:vert tone_fragment:frag; do
+    webgl_shader "$dir/evolved_web" "${s%:*}" "$dir/${s%:*}.${s#*:}"
+    validate "$dir/${s%:*}.${s#*:}" -S "${s#*:}"
+done
+# A GLSL 4.3-only word is refused as GLSL ES: the check can fail.
+sed 's/^\( *\)float n\([0-9]*\)_sum = /\1precise float n\2_sum = /' "$dir/evolved_step.vert" >"$dir/precise.vert"
+cmp -s "$dir/evolved_step.vert" "$dir/precise.vert" && fail "the negative control did not change the step shader"
+glslangValidator -S vert "$dir/precise.vert" >/dev/null 2>&1 && fail "GLSL ES accepted precise"
+expect 1 "$neatfx" export webgl "$dir/trail.neatfx" -o "$dir/trail_web"
+contains "webgl: the trail class"
+[ -e "$dir/trail_web" ] && fail "a refused WebGL export made its folder"
+
 for f in $effects "$dir/trail.neatfx"; do
     b=$(basename "$f" .neatfx)
     expect 0 "$neatfx" export vfxgraph "$f" -o "$dir/${b}_vfx.hlsl"
