@@ -57,8 +57,8 @@ Preview make_preview(const fx::CheckedEffect& effect, const PreviewOptions& opti
     d["capped"] = s.max_particles > kMaxPreviewParticles;
     // fx::EmissionClock's inputs; the page runs the same clock (preview.js, EmissionClock).
     d["emission"] = {{"rate", s.emission_rate}, {"burst_count", s.burst_count}, {"burst_interval", s.burst_interval}};
-    // An effect that emits once is shown again after the seconds framing covers.
-    d["restart_seconds"] = single_burst ? render::framing_seconds(s) : 0.0;
+    // An effect that emits once starts again when its longest life is over, after a short pause.
+    d["restart_seconds"] = single_burst ? double(s.ttl_max) + kRestartPause : 0.0;
     d["blend"] = s.blend == fx::BlendMode::Additive ? "additive" : "alpha";
     d["tone_knee"] = render::kToneKnee;
     const glm::vec4 bg = render::FrameOptions{}.background;  // the renders' default background

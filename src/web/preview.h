@@ -15,6 +15,9 @@ namespace neatfx::web {
 /// (the page says so).
 inline constexpr uint32_t kMaxPreviewParticles = 1u << 18;
 
+/// Seconds of darkness before an effect that emits once (a single burst) is shown again.
+inline constexpr double kRestartPause = 0.5;
+
 struct PreviewOptions {
     int width = 512;    ///< canvas pixels, as neatfx render's default --size
     int height = 512;
