@@ -1,8 +1,8 @@
 // The shader generator: an effect's compiled network and update rule as source code for a GPU or
 // a game engine, always generated, never kept by hand. Back ends: a GLSL 4.3 compute shader (the
-// step of particle records in buffers), Godot 3 and Godot 4 particle shaders, and HLSL for Unity's
-// VFX Graph and Unreal's Niagara. What each can express and why: docs/architecture.md ("Generated
-// shaders"); the engine guides are in docs/engines/.
+// step of particle records in buffers), a GLSL ES 3.00 transform-feedback step for WebGL 2, Godot 3
+// and Godot 4 particle shaders, and HLSL for Unity's VFX Graph and Unreal's Niagara. What each can
+// express and why: docs/architecture.md ("Generated shaders"); the engine guides are in docs/engines/.
 #pragma once
 
 #include <cstdint>
