@@ -21,6 +21,13 @@ std::string generate_vfxgraph(const fx::Effect& effect, uint32_t seed);
 std::string generate_niagara(const fx::Effect& effect, uint32_t seed);
 std::string generate_webgl(const fx::Effect& effect, uint32_t seed);
 
+/// Writes the GLSL dialects' step of one particle record (glsl:: in shader/generate.h): reads
+/// `vec3 p`, `age`, `ttl` and `rnd` from the record's vec4 expressions `pos_size`, `vel_age` and
+/// `life`, the time from the uniform u_time, then write_update and `age += dt;`. The caller writes
+/// the record back (alive while age < ttl).
+void write_record_update(Writer& w, Settings& s, const fx::Effect& effect, const net::Program& program,
+                         const std::string& pos_size, const std::string& vel_age, const std::string& life);
+
 /// What a Godot particle node cannot do for these settings ("" when it can): a stream and bursts
 /// at once, bursts closer than the longest life, an effect that emits nothing. `engine` ("Godot
 /// 3") and `node` ("Particles node") name it in the message.

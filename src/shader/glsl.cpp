@@ -32,6 +32,18 @@ void buffers(Writer& w) {
 
 }  // namespace
 
+void write_record_update(Writer& w, Settings& s, const fx::Effect& effect, const net::Program& program,
+                         const std::string& pos_size, const std::string& vel_age, const std::string& life) {
+    w.line("vec3 p = " + pos_size + ".xyz;");
+    w.line("float age = " + vel_age + ".w;");
+    w.line("float ttl = " + life + ".x;");
+    w.line("float rnd = " + life + ".y;");
+    w.line("float time = u_time;");
+    w.line("float dt = " + literal(static_cast<float>(fx::kFixedStep), "the fixed step") + ";");
+    write_update(w, s, effect, program);
+    w.line("age += dt;");
+}
+
 std::string generate_glsl(const fx::Effect& effect, uint32_t seed) {
     const net::Program program = effect_program(effect);
     Settings s{&effect.settings, false, {}};
@@ -55,14 +67,7 @@ std::string generate_glsl(const fx::Effect& effect, uint32_t seed) {
     body.line("}");
     body.line("if (i >= u_capacity || particles[i].life.z < 0.5) return;");
     body.line("Particle q = particles[i];");
-    body.line("vec3 p = q.pos_size.xyz;");
-    body.line("float age = q.vel_age.w;");
-    body.line("float ttl = q.life.x;");
-    body.line("float rnd = q.life.y;");
-    body.line("float time = u_time;");
-    body.line("float dt = " + literal(static_cast<float>(fx::kFixedStep), "the fixed step") + ";");
-    write_update(body, s, effect, program);
-    body.line("age += dt;");
+    write_record_update(body, s, effect, program, "q.pos_size", "q.vel_age", "q.life");
     body.line("if (age < ttl) {");
     body.line("    particles[i] = Particle(vec4(p, size), colour, vec4(v, age), q.life);");
     body.line("} else {  // dies: hidden, and its slot is free for the next emission");

@@ -3,7 +3,6 @@
 // slots (the contract is webgl:: in shader/generate.h; the page that runs it is web/preview.js).
 #include <string>
 
-#include "fx/system.h"
 #include "shader/backends.h"
 #include "shader/generate.h"
 #include "shader/literal.h"
@@ -35,14 +34,7 @@ std::string generate_webgl(const fx::Effect& effect, uint32_t seed) {
     body.line("gl_Position = vec4(0.0);");
     body.line("gl_PointSize = 1.0;");
     body.line("if (life_in.z < 0.5) return;  // a free slot stays as it is");
-    body.line("vec3 p = pos_size.xyz;");
-    body.line("float age = vel_age.w;");
-    body.line("float ttl = life_in.x;");
-    body.line("float rnd = life_in.y;");
-    body.line("float time = u_time;");
-    body.line("float dt = " + literal(static_cast<float>(fx::kFixedStep), "the fixed step") + ";");
-    write_update(body, s, effect, program);
-    body.line("age += dt;");
+    write_record_update(body, s, effect, program, "pos_size", "vel_age", "life_in");
     body.line("if (age < ttl) {");
     body.line("    o_pos_size = vec4(p, size);");
     body.line("    o_colour = colour;");
