@@ -113,9 +113,7 @@ std::string readme(const fx::CheckedEffect& effect, bool has_script) {
 }  // namespace
 
 float godot4_trail_lifetime(const fx::EffectSettings& s) {
-    // fx::System's trail life (fx/system.h, trail_life), from the settings alone.
-    const double life = s.trail_length * std::max<double>(s.trail_interval, fx::kFixedStep);
-    return static_cast<float>(std::clamp(life, 0.01, 10.0));
+    return static_cast<float>(std::clamp(fx::trail_life(s), 0.01, 10.0));
 }
 
 GodotResult export_godot4(const fx::CheckedEffect& effect, const GodotSceneRequest& q) {

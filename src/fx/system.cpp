@@ -55,8 +55,7 @@ void System::allocate() {
         for (auto& c : trail_) c.assign(capacity_ * s.trail_length, 0.0f);
         trail_row_step_.assign(s.trail_length, 0);
         trail_birth_.assign(capacity_, 0);
-        trail_life_ = static_cast<float>(s.trail_length *
-                                         std::max<double>(s.trail_interval, kFixedStep));
+        trail_life_ = static_cast<float>(fx::trail_life(s));
     }
     ensure_threads(1);
 }
@@ -142,6 +141,10 @@ void System::step_fixed(net::ThreadPool* pool) {
     }
     ++steps_;
     time_ = static_cast<double>(steps_) * kFixedStep;
+}
+
+double trail_life(const EffectSettings& s) {
+    return s.trail_length * std::max<double>(s.trail_interval, kFixedStep);
 }
 
 size_t EmissionClock::due(const EffectSettings& s, double time) {

@@ -26,6 +26,10 @@ inline constexpr double kFixedStep = 1.0 / 60.0;
 /// step(dt) runs at most this many internal steps per call; longer stalls drop the excess.
 inline constexpr int kMaxStepsPerCall = 15;
 
+/// Seconds a trail point lives: trail_length drops, at most one per internal step, trail_interval
+/// apart (System::trail_life; the exports and the web preview read it from the settings alone).
+double trail_life(const EffectSettings& s);
+
 /// The emission clock of a system: how many owners are due at each internal step (bursts, and the
 /// rate with its fractions carried over): fx::System's, and the one a host of the generated GLSL
 /// compute shader (shader/generate.h) uses to set its u_emit.
