@@ -19,7 +19,7 @@ constexpr std::array<std::string_view, kBackendCount> kLacks = {
     "Godot 4's GPUParticles3D has trails, but no curves or quads through coupled particles",
     "a VFX Graph particle is one point; beams and quads need coupled particles",
     "a Niagara particle is one point; beams and quads need coupled particles",
-    "the WebGL 2 preview simulates point particles only",
+    "the WebGL 2 preview draws particles and their trail points only",
 };
 
 }  // namespace
@@ -33,8 +33,9 @@ std::optional<Backend> backend_from_name(std::string_view name) {
 }
 
 std::string unsupported(const fx::CheckedEffect& effect, Backend backend) {
-    // These draw a trail behind each head particle themselves.
-    const bool trail_heads = backend == Backend::Godot4 || backend == Backend::VfxGraph || backend == Backend::Niagara;
+    // These draw a trail behind each head particle themselves (the WebGL page keeps its trail points).
+    const bool trail_heads = backend == Backend::Godot4 || backend == Backend::VfxGraph || backend == Backend::Niagara ||
+                             backend == Backend::WebGl;
     const std::string name(backend_name(backend));
     if (std::string missing = unsupported_effect(effect.get(), trail_heads); !missing.empty()) {
         if (missing.rfind("recurrent", 0) == 0) return name + ": " + missing + " cannot be generated";

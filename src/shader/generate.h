@@ -56,9 +56,11 @@ inline constexpr int kPassUpdate = 2;          ///< one step of every live parti
 /// has no compute shaders, so one step is a vertex shader drawn as `capacity` points with the
 /// rasterizer off, reading a particle's record from four vec4 attributes and writing the next
 /// record to four vec4 outputs captured by transform feedback (interleaved, in this order) into
-/// the other of two buffers. The record is the GLSL one (glsl:: above). New particles go into a
-/// ring of slots: vertex i spawns when (i + capacity - u_emit_start) % capacity < u_emit and its
-/// slot is free, with spawn number u_serial + that offset.
+/// the other of two buffers. The record is the GLSL one (glsl:: above) but for its spare float,
+/// which holds the spawn time (seconds): a slot's trail points (copies of its record) belong to the
+/// particle there now only when theirs is the same. New particles go into a ring of slots: vertex
+/// i spawns when (i + capacity - u_emit_start) % capacity < u_emit and its slot is free, with spawn
+/// number u_serial + that offset.
 namespace webgl {
 inline constexpr const char* kAttributes[4] = {"a_pos_size", "a_colour", "a_vel_age", "a_life"};
 inline constexpr const char* kOutputs[4] = {"o_pos_size", "o_colour", "o_vel_age", "o_life"};

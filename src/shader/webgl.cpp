@@ -1,6 +1,7 @@
 // The WebGL 2 back end: one particle step as a GLSL ES 3.00 vertex shader for transform feedback
 // (WebGL 2 has no compute shaders): the record in, the next record out, spawning into a ring of
 // slots (the contract is webgl:: in shader/generate.h; the page that runs it is web/preview.js).
+// Trail particles are stepped alike; the page keeps their trail points itself.
 #include <string>
 
 #include "shader/backends.h"
@@ -24,7 +25,7 @@ std::string generate_webgl(const fx::Effect& effect, uint32_t seed) {
     body.line("pos_size = vec4(p, " + s.get("particle_size") + ");");
     body.line("colour_in = vec4(0.0, 0.0, 0.0, 1.0);");
     body.line("vel_age = vec4(0.0);");
-    body.line("life_in = vec4(ttl, rnd, 1.0, 0.0);");
+    body.line("life_in = vec4(ttl, rnd, 1.0, u_time);  // .w: the spawn time marks whose trail points are whose");
     body.depth = 1;
     body.line("}");
     body.line("o_pos_size = pos_size;");

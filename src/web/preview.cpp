@@ -30,6 +30,36 @@ std::string as_glsl_es(const char* source) {
     return s.substr(at);
 }
 
+/// Trail points (fx::System::trail_point) as billboards: the renderer's billboard of
+/// render/shaders.cpp, fed from a trail row (a copy of the records at a drop) instead of the live
+/// records, and drawn only where the slot still holds the particle that dropped it (the same spawn
+/// time, life.w). Size and alpha fall with the row's age as the CPU's do.
+const char* const kTrailVertexShader = R"glsl(#version 300 es
+precision highp float;
+layout(location = 0) in vec2 a_corner;
+layout(location = 1) in vec4 t_pos_size;  // the slot's record when the row was dropped
+layout(location = 2) in vec4 t_colour;
+layout(location = 3) in vec4 t_life;
+layout(location = 4) in vec4 c_life;      // the slot's record now
+uniform mat4 u_view;
+uniform mat4 u_proj;
+uniform vec3 u_origin;
+uniform float u_left;        // max(0, 1 - the row's age / the trail's life)
+uniform float u_trail_size;  // settings.trail_size: a trail point's size at its drop, of the particle's
+out vec3 v_uvq;
+out vec4 v_colour;
+void main() {
+    bool same = c_life.z > 0.5 && t_life.z > 0.5 && c_life.w == t_life.w;
+    float size = same ? t_pos_size.w * u_trail_size * u_left : 0.0;
+    vec3 right = vec3(u_view[0][0], u_view[1][0], u_view[2][0]);
+    vec3 up = vec3(u_view[0][1], u_view[1][1], u_view[2][1]);
+    vec3 world = u_origin + t_pos_size.xyz + (right * a_corner.x + up * a_corner.y) * size;
+    gl_Position = u_proj * u_view * vec4(world, 1.0);
+    v_uvq = vec3(a_corner + 0.5, 1.0);
+    v_colour = vec4(t_colour.rgb, same ? t_colour.a * u_left : 0.0);
+}
+)glsl";
+
 nlohmann::json matrix(const glm::mat4& m) {
     const float* f = glm::value_ptr(m);  // column-major, as uniformMatrix4fv takes it
     return nlohmann::json(std::vector<float>(f, f + 16));
@@ -53,10 +83,19 @@ Preview make_preview(const fx::CheckedEffect& effect, const PreviewOptions& opti
     d["height"] = out.height;
     d["step_seconds"] = fx::kFixedStep;
     d["max_steps_per_frame"] = fx::kMaxStepsPerCall;
-    d["capacity"] = std::min(s.max_particles, kMaxPreviewParticles);
-    d["capped"] = s.max_particles > kMaxPreviewParticles;
-    // fx::EmissionClock's inputs; the page runs the same clock (preview.js, EmissionClock).
-    d["emission"] = {{"rate", s.emission_rate}, {"burst_count", s.burst_count}, {"burst_interval", s.burst_interval}};
+    const bool trail = effect->cls == fx::EffectClass::Trail;
+    const uint32_t rows = trail ? s.trail_length : 0;  // trail rows of `capacity` records each
+    const uint32_t capacity = std::min({s.max_particles, kMaxPreviewParticles, kMaxPreviewRecords / (rows + 1)});
+    d["capacity"] = capacity;
+    d["capped"] = capacity < s.max_particles;
+    if (trail) {  // fx::System's trail: a ring of rows, one drop clock, the points' life
+        d["trail"] = {{"length", s.trail_length}, {"interval", s.trail_interval}, {"size", s.trail_size},
+                      {"life", fx::trail_life(s)}};
+    }
+    // fx::EmissionClock's inputs; the page runs the same clock (preview.js, EmissionClock); the
+    // longest life bounds when a slot is free again.
+    d["emission"] = {{"rate", s.emission_rate}, {"burst_count", s.burst_count}, {"burst_interval", s.burst_interval},
+                     {"ttl_max", s.ttl_max}};
     // An effect that emits once starts again when its longest life is over, after a short pause.
     d["restart_seconds"] = single_burst ? double(s.ttl_max) + kRestartPause : 0.0;
     d["blend"] = s.blend == fx::BlendMode::Additive ? "additive" : "alpha";
@@ -73,6 +112,7 @@ Preview make_preview(const fx::CheckedEffect& effect, const PreviewOptions& opti
         {"particle_fragment", as_glsl_es(render::kParticleFragmentShader)},
         {"tone_vertex", as_glsl_es(render::kToneMapVertexShader)},
         {"tone_fragment", as_glsl_es(render::kToneMapFragmentShader)},
+        {"trail_vertex", kTrailVertexShader},
     };
     out.data_json = d.dump();
     return out;

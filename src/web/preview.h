@@ -14,6 +14,9 @@ namespace neatfx::web {
 /// The most particle records a page simulates; an effect allowing more is previewed with this many
 /// (the page says so).
 inline constexpr uint32_t kMaxPreviewParticles = 1u << 18;
+/// The most records a page keeps, trail rows included (64 bytes each: 64 MiB): a long trail lowers
+/// the particles the page simulates.
+inline constexpr uint32_t kMaxPreviewRecords = 1u << 20;
 
 /// Seconds of darkness before an effect that emits once (a single burst) is shown again.
 inline constexpr double kRestartPause = 0.5;

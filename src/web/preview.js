@@ -4,7 +4,8 @@
 // and neatfx render's camera. WebGL 2 has no compute shaders, so each 1/60 s step is a transform
 // feedback pass: the step shader reads every particle record from one buffer and writes the next
 // record into the other, then the two swap; the live records are drawn as instanced billboards,
-// additive light tone-mapped from a float buffer as neatfx's renderer does. `?t=SECONDS` in the
+// additive light tone-mapped from a float buffer as neatfx's renderer does; a trail effect's points
+// are copies of the records in a ring of rows, dropped on fx::System's clock. `?t=SECONDS` in the
 // page's address shows the still frame at that time instead (round(t * 60) steps, as neatfx render).
 // Each canvas reports its state in data-state: "loading", "running", "still" or "error".
 'use strict';
@@ -111,6 +112,7 @@
         instance(3, 1, 12);  // i_size: size (0 for a free slot: nothing drawn)
         return vao;
       });
+      if (data.trail) this.make_trail(corners);
       this.tone_vao = gl.createVertexArray();
       this.feedback = gl.createTransformFeedback();
       gl.bindVertexArray(null);
@@ -129,6 +131,26 @@
       gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
       this.hdr = data.blend === 'additive' ? this.make_hdr() : null;
       this.reset();
+    }
+
+    // Trail points (fx::System's trail): a ring of `length` rows, each a copy of every record at a
+    // drop, drawn row by row with the slot's record now beside it (a point shows only while its
+    // particle lives: the same spawn time).
+    make_trail(corners) {
+      const gl = this.gl, t = this.d.trail;
+      this.trail_program = program(gl, this.d.shaders.trail_vertex, this.d.shaders.particle_fragment, 'trail point');
+      this.trail_buffer = gl.createBuffer();
+      this.trail_vao = gl.createVertexArray();
+      gl.bindVertexArray(this.trail_vao);
+      gl.bindBuffer(gl.ARRAY_BUFFER, corners);
+      gl.enableVertexAttribArray(0);
+      gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 8, 0);
+      for (let loc = 1; loc <= 4; ++loc) {
+        gl.enableVertexAttribArray(loc);
+        gl.vertexAttribDivisor(loc, 1);
+      }
+      gl.bindVertexArray(null);
+      this.row_step = new Array(t.length).fill(0);
     }
 
     // The additive light's float buffer (RGBA16F, as the renderer's); without float render targets
@@ -162,19 +184,47 @@
         gl.bindBuffer(gl.ARRAY_BUFFER, b);
         gl.bufferData(gl.ARRAY_BUFFER, zeros, gl.DYNAMIC_COPY);
       }
+      if (this.d.trail) {
+        gl.bindBuffer(gl.ARRAY_BUFFER, this.trail_buffer);
+        gl.bufferData(gl.ARRAY_BUFFER, this.capacity * RECORD_BYTES * this.d.trail.length, gl.DYNAMIC_COPY);
+        this.row_step.fill(0);
+        this.trail_clock = 0;
+        this.trail_head = 0;
+      }
       gl.bindBuffer(gl.ARRAY_BUFFER, null);
       this.current = 0;
       this.steps = 0;
       this.serial = 0;   // spawn number of the next particle
       this.ring = 0;     // its slot
       this.clock = new EmissionClock(this.d.emission, this.d.step_seconds);
+      this.free_at = new Float64Array(this.capacity);  // per slot: when it is surely free again
     }
 
     // One internal step of 1/60 s.
     step() {
       const gl = this.gl, p = this.step_program;
       const time = this.steps * this.d.step_seconds;
-      const due = Math.min(this.clock.due(time), this.capacity);
+      // Slots are taken in ring order, and each is free again by its spawn time plus the longest
+      // life, so the free ones always follow the ring's position: this step's new particles go into
+      // the run of free slots there, and what does not fit is dropped, not banked (fx::System caps
+      // its particles so). A slot whose particle dies early waits for the longest life.
+      const want = this.clock.due(time), life = this.d.emission.ttl_max + this.d.step_seconds;
+      let due = 0;
+      while (due < want && due < this.capacity && this.free_at[(this.ring + due) % this.capacity] <= time) {
+        this.free_at[(this.ring + due) % this.capacity] = time + life;
+        ++due;
+      }
+      // fx::System::step_fixed's drop clock: at most one drop a step, the slack absorbing drift.
+      let drop = false;
+      if (this.d.trail) {
+        const interval = this.d.trail.interval;
+        this.trail_clock += this.d.step_seconds;
+        drop = this.trail_clock >= interval - 1e-6;
+        if (drop) {
+          this.trail_clock = Math.min(this.trail_clock - interval, interval);
+          this.row_step[this.trail_head] = this.steps;
+        }
+      }
       gl.useProgram(p);
       gl.uniform1ui(gl.getUniformLocation(p, 'u_capacity'), this.capacity);
       gl.uniform1ui(gl.getUniformLocation(p, 'u_emit_start'), this.ring);
@@ -194,6 +244,15 @@
       gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, null);
       gl.bindVertexArray(null);
       this.current = next;
+      if (drop) {  // the records after this step's move into the head row
+        const row_bytes = this.capacity * RECORD_BYTES;
+        gl.bindBuffer(gl.COPY_READ_BUFFER, this.buffers[next]);
+        gl.bindBuffer(gl.COPY_WRITE_BUFFER, this.trail_buffer);
+        gl.copyBufferSubData(gl.COPY_READ_BUFFER, gl.COPY_WRITE_BUFFER, 0, this.trail_head * row_bytes, row_bytes);
+        gl.bindBuffer(gl.COPY_READ_BUFFER, null);
+        gl.bindBuffer(gl.COPY_WRITE_BUFFER, null);
+        this.trail_head = (this.trail_head + 1) % this.d.trail.length;
+      }
       this.ring = (this.ring + due) % this.capacity;
       this.serial += due;
       this.steps += 1;
@@ -218,6 +277,9 @@
       gl.blendEquation(gl.FUNC_ADD);
       if (d.blend === 'additive') gl.blendFuncSeparate(gl.ONE, gl.ONE, gl.ONE, gl.ONE);
       else gl.blendFuncSeparate(gl.ONE, gl.ONE_MINUS_SRC_ALPHA, gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+      gl.activeTexture(gl.TEXTURE0);
+      gl.bindTexture(gl.TEXTURE_2D, this.texture);
+      if (this.d.trail) this.draw_trail();
       const b = this.billboard;
       gl.useProgram(b);
       gl.uniformMatrix4fv(gl.getUniformLocation(b, 'u_view'), false, d.view);
@@ -226,8 +288,6 @@
       gl.uniform1i(gl.getUniformLocation(b, 'u_texture'), 0);
       gl.uniform1i(gl.getUniformLocation(b, 'u_textured'), 1);
       gl.uniform1f(gl.getUniformLocation(b, 'u_intensity'), 1);
-      gl.activeTexture(gl.TEXTURE0);
-      gl.bindTexture(gl.TEXTURE_2D, this.texture);
       gl.bindVertexArray(this.draw_vaos[this.current]);
       gl.drawArraysInstanced(gl.TRIANGLES, 0, 6, this.capacity);
       if (this.hdr) {  // tone-map the light onto the background
@@ -244,6 +304,37 @@
       gl.useProgram(null);
       const error = gl.getError();
       if (error !== gl.NO_ERROR) throw new Error('WebGL error 0x' + error.toString(16));
+    }
+
+    // The trail points, oldest row first, as fx::System::trail_point ages them: a row's points
+    // shrink and fade over the trail's life and are gone after it.
+    draw_trail() {
+      const gl = this.gl, d = this.d, t = d.trail, p = this.trail_program, L = t.length;
+      gl.useProgram(p);
+      gl.uniformMatrix4fv(gl.getUniformLocation(p, 'u_view'), false, d.view);
+      gl.uniformMatrix4fv(gl.getUniformLocation(p, 'u_proj'), false, d.projection);
+      gl.uniform3f(gl.getUniformLocation(p, 'u_origin'), 0, 0, 0);
+      gl.uniform1f(gl.getUniformLocation(p, 'u_trail_size'), t.size);
+      gl.uniform1i(gl.getUniformLocation(p, 'u_texture'), 0);
+      gl.uniform1i(gl.getUniformLocation(p, 'u_textured'), 1);
+      gl.uniform1f(gl.getUniformLocation(p, 'u_intensity'), 1);
+      gl.bindVertexArray(this.trail_vao);
+      gl.bindBuffer(gl.ARRAY_BUFFER, this.buffers[this.current]);
+      gl.vertexAttribPointer(4, 4, gl.FLOAT, false, RECORD_BYTES, 48);  // c_life: the slot now
+      gl.bindBuffer(gl.ARRAY_BUFFER, this.trail_buffer);
+      for (let k = L - 1; k >= 0; --k) {
+        const row = (this.trail_head + L - 1 - k) % L;
+        const age = (this.steps - 1 - this.row_step[row]) * d.step_seconds;
+        if (this.steps === 0 || age >= t.life || age < 0) continue;
+        const base = row * this.capacity * RECORD_BYTES;
+        gl.vertexAttribPointer(1, 4, gl.FLOAT, false, RECORD_BYTES, base);       // t_pos_size
+        gl.vertexAttribPointer(2, 4, gl.FLOAT, false, RECORD_BYTES, base + 16);  // t_colour
+        gl.vertexAttribPointer(3, 4, gl.FLOAT, false, RECORD_BYTES, base + 48);  // t_life
+        gl.uniform1f(gl.getUniformLocation(p, 'u_left'), Math.max(0, 1 - age / t.life));
+        gl.drawArraysInstanced(gl.TRIANGLES, 0, 6, this.capacity);
+      }
+      gl.bindBuffer(gl.ARRAY_BUFFER, null);
+      gl.bindVertexArray(null);
     }
 
     // Runs in real time from now on: the internal steps that fit, at most max_steps_per_frame per

@@ -176,9 +176,10 @@ TEST(ShaderGenerate, ClassesABackendCannotExpressAreRefusedByName) {
               "has no trails, ribbons or quads");
     EXPECT_EQ(unsupported(trail, Backend::VfxGraph), "");  // the heads; the engine draws the trail
     EXPECT_EQ(unsupported(trail, Backend::Godot4), "");    // the heads; trail ribbons draw the trail
-    EXPECT_EQ(unsupported(trail, Backend::WebGl),
-              "webgl: the trail class (trail points dropped behind every particle): the WebGL 2 preview "
-              "simulates point particles only");
+    EXPECT_EQ(unsupported(trail, Backend::WebGl), "");  // the heads; the page keeps the trail points
+    EXPECT_EQ(unsupported(plane, Backend::WebGl),
+              "webgl: the plane class (quads of four coupled corners): the WebGL 2 preview draws particles "
+              "and their trail points only");
     EXPECT_EQ(unsupported(beam, Backend::Godot4),
               "godot4: the beam class (curves through moving control points): Godot 4's GPUParticles3D has "
               "trails, but no curves or quads through coupled particles");

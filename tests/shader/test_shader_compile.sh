@@ -57,9 +57,11 @@ done
 sed 's/^\( *\)float n\([0-9]*\)_sum = /\1precise float n\2_sum = /' "$dir/evolved_step.vert" >"$dir/precise.vert"
 cmp -s "$dir/evolved_step.vert" "$dir/precise.vert" && fail "the negative control did not change the step shader"
 glslangValidator -S vert "$dir/precise.vert" >/dev/null 2>&1 && fail "GLSL ES accepted precise"
-expect 1 "$neatfx" export webgl "$dir/trail.neatfx" -o "$dir/trail_web"
-contains "webgl: the trail class"
-[ -e "$dir/trail_web" ] && fail "a refused WebGL export made its folder"
+expect 0 "$neatfx" export webgl "$dir/trail.neatfx" -o "$dir/trail_web"
+webgl_shader "$dir/trail_web" step "$dir/trail_step.vert"
+validate "$dir/trail_step.vert" -S vert
+webgl_shader "$dir/trail_web" trail_vertex "$dir/trail_vertex.vert"
+validate "$dir/trail_vertex.vert" -S vert
 
 for f in $effects "$dir/trail.neatfx"; do
     b=$(basename "$f" .neatfx)
@@ -81,6 +83,9 @@ expect 0 "$neatfx" random --class beam --seed 4 -o "$dir/beam.neatfx"
 expect 1 "$neatfx" export glsl "$dir/beam.neatfx" -o "$dir/beam.comp"
 contains "the beam class"
 [ -e "$dir/beam.comp" ] && fail "a refused export wrote a file"
+expect 1 "$neatfx" export webgl "$dir/beam.neatfx" -o "$dir/beam_web"
+contains "webgl: the beam class"
+[ -e "$dir/beam_web" ] && fail "a refused WebGL export made its folder"
 expect 1 "$neatfx" export niagara "$dir/beam.neatfx" -o "$dir/beam.hlsl"
 contains "niagara: the beam class"
 expect 1 "$neatfx" export vfxgraph "$here/effects/evolved.neatfx" -o "$dir/no/such/dir/x.hlsl"

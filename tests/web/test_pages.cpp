@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "fx/system.h"
 #include "io/effect_file.h"
 #include "neat/random.h"
 #include "render/framing.h"
@@ -262,8 +263,15 @@ TEST(WebPreview, WhatWebGlCannotShowIsNamedNotThrown) {
     const Preview beam = make_preview(fixtures::minimal_effect(fx::EffectClass::Beam, rng));
     EXPECT_EQ(beam.data_json, "");
     EXPECT_NE(beam.unsupported.find("webgl: the beam class"), std::string::npos);
+    const Preview plane = make_preview(fixtures::minimal_effect(fx::EffectClass::Plane, rng));
+    EXPECT_NE(plane.unsupported.find("webgl: the plane class"), std::string::npos);
+    // A trail effect is shown: its heads stepped by the shader, its points kept by the page.
     const Preview trail = make_preview(fixtures::minimal_effect(fx::EffectClass::Trail, rng));
-    EXPECT_NE(trail.unsupported.find("webgl: the trail class"), std::string::npos);
+    ASSERT_EQ(trail.unsupported, "");
+    const nlohmann::json t = nlohmann::json::parse(trail.data_json)["trail"];
+    EXPECT_EQ(t["length"], 16);
+    EXPECT_DOUBLE_EQ(t["life"].get<double>(), fx::trail_life(fixtures::minimal_effect(fx::EffectClass::Trail, rng)->settings));
+    EXPECT_FALSE(nlohmann::json::parse(make_preview(fixtures::minimal_effect(fx::EffectClass::Generic, rng)).data_json).contains("trail"));
 }
 
 }  // namespace

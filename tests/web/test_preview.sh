@@ -2,7 +2,7 @@
 # The live WebGL 2 preview in headless Chromium (check_preview.mjs: Debian's chromium-headless-shell,
 # software WebGL 2 through SwiftShader, puppeteer-core from tests/export/godot4/node_modules).
 # 1. Pages of `neatfx export webgl`, served from 127.0.0.1, for several effects (the generator's
-#    golden effect, random networks, alpha blending, repeating bursts, input T): the preview runs
+#    golden effect, random networks, alpha blending, repeating bursts, input T, a trail): the preview runs
 #    with no WebGL, shader or page error, its canvas has lit pixels that change between two frames.
 # 2. The effect page of the gallery (web::effect_page, written by web_page_fixture with its assets at
 #    /assets/): the same, and its lineage and children links are there.
@@ -40,9 +40,12 @@ golden="$SRC/tests/shader/effects/evolved.neatfx"
 jq '.settings.blend = "alpha"' "$golden" >"$WORK/alpha.neatfx" || fail "jq"
 jq '.settings.emission_rate = 0 | .settings.burst_count = 40 | .settings.burst_interval = 0.5' "$golden" >"$WORK/burst.neatfx" || fail "jq"
 loop="$SRC/tests/io/data/v3/generic_time_loop.neatfx"
+# A trail effect whose particles reach max_particles: the page's slots and trail points.
+"$NEATFX" random --class trail --seed 4 -o "$WORK/trail4.neatfx" >/dev/null || fail "neatfx random"
 
 # 1. The standalone pages run.
-for f in "$golden" "$WORK/random7.neatfx" "$WORK/gaussian11.neatfx" "$WORK/alpha.neatfx" "$WORK/burst.neatfx" "$loop"; do
+for f in "$golden" "$WORK/random7.neatfx" "$WORK/gaussian11.neatfx" "$WORK/alpha.neatfx" "$WORK/burst.neatfx" "$loop" \
+         "$WORK/trail4.neatfx"; do
   b=$(basename "$f" .neatfx)
   "$NEATFX" export webgl "$f" -o "$WORK/$b" >"$WORK/export.log" 2>&1 || fail "neatfx export webgl $f: $(cat "$WORK/export.log")"
   for a in index.html preview.js style.css glow.png; do [ -s "$WORK/$b/$a" ] || fail "export webgl $b did not write $a"; done
@@ -69,16 +72,26 @@ still() {  # still NAME EFFECT_PAGE_DIR RENDERS_OF: the page of NAME against the
   done
   check --serve "$2" --still 3 "${refs[@]}" --save "$WORK/$1_page.png" /
 }
-for f in "$golden" "$WORK/random7.neatfx" "$WORK/alpha.neatfx" "$loop"; do
+for f in "$golden" "$WORK/random7.neatfx" "$WORK/alpha.neatfx" "$loop" "$WORK/trail4.neatfx"; do
   b=$(basename "$f" .neatfx)
   echo "match: $b"
   still "$b" "$WORK/$b" "$f" || fail "the page of $b does not match neatfx render"
+  grep '^{' "$WORK/check.log" | jq '.page.lit' >"$WORK/${b}_lit.json"
 done
 echo "negative control: the golden effect's page against the renders of random7"
 mkdir -p "$WORK/control"
 cp "$WORK/evolved/"{index.html,preview.js,style.css,glow.png} "$WORK/control/"
 still control "$WORK/control" "$WORK/random7.neatfx" && fail "another effect's render matched the page"
 grep -q '^FAIL: mean' "$WORK/check.log" || fail "the control did not fail on colour"
+
+# The trail effect's page drew trail points: more lit pixels than the same page without them.
+jq '.settings.trail_size = 0' "$WORK/trail4.neatfx" >"$WORK/no_trail.neatfx" || fail "jq"
+"$NEATFX" export webgl "$WORK/no_trail.neatfx" -o "$WORK/no_trail" >/dev/null || fail "neatfx export webgl"
+cp "$WORK/trail4/render_1.png" "$WORK/no_trail/" || fail "cp"
+check --serve "$WORK/no_trail" --still 3 --reference /render_1.png / >/dev/null || fail "the page without trail points"
+with=$(head -n 1 "$WORK/trail4_lit.json" 2>/dev/null)
+without=$(grep '^{' "$WORK/check.log" | jq '.page.lit')
+[ -n "$with" ] && [ "$without" -lt "$with" ] || fail "the trail points added no light ($without lit pixels without them, ${with:-?} with)"
 
 # What WebGL 2 cannot show is refused by name, and nothing is written.
 "$NEATFX" random --class beam --seed 4 -o "$WORK/beam.neatfx" >/dev/null || fail "neatfx random"

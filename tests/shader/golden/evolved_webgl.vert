@@ -74,7 +74,7 @@ void main() {
         pos_size = vec4(p, 0.3);
         colour_in = vec4(0.0, 0.0, 0.0, 1.0);
         vel_age = vec4(0.0);
-        life_in = vec4(ttl, rnd, 1.0, 0.0);
+        life_in = vec4(ttl, rnd, 1.0, u_time);  // .w: the spawn time marks whose trail points are whose
     }
     o_pos_size = pos_size;
     o_colour = colour_in;
