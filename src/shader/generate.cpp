@@ -10,7 +10,7 @@ namespace neatfx::shader {
 
 namespace {
 
-constexpr std::array<std::string_view, kBackendCount> kNames = {"glsl", "godot", "godot4", "vfxgraph", "niagara"};
+constexpr std::array<std::string_view, kBackendCount> kNames = {"glsl", "godot", "godot4", "vfxgraph", "niagara", "webgl"};
 
 /// The engine feature each back end lacks for the classes it refuses.
 constexpr std::array<std::string_view, kBackendCount> kLacks = {
@@ -19,6 +19,7 @@ constexpr std::array<std::string_view, kBackendCount> kLacks = {
     "Godot 4's GPUParticles3D has trails, but no curves or quads through coupled particles",
     "a VFX Graph particle is one point; beams and quads need coupled particles",
     "a Niagara particle is one point; beams and quads need coupled particles",
+    "the WebGL 2 preview draws particles and their trail points only",
 };
 
 }  // namespace
@@ -32,8 +33,9 @@ std::optional<Backend> backend_from_name(std::string_view name) {
 }
 
 std::string unsupported(const fx::CheckedEffect& effect, Backend backend) {
-    // These draw a trail behind each head particle themselves.
-    const bool trail_heads = backend == Backend::Godot4 || backend == Backend::VfxGraph || backend == Backend::Niagara;
+    // These draw a trail behind each head particle themselves (the WebGL page keeps its trail points).
+    const bool trail_heads = backend == Backend::Godot4 || backend == Backend::VfxGraph || backend == Backend::Niagara ||
+                             backend == Backend::WebGl;
     const std::string name(backend_name(backend));
     if (std::string missing = unsupported_effect(effect.get(), trail_heads); !missing.empty()) {
         if (missing.rfind("recurrent", 0) == 0) return name + ": " + missing + " cannot be generated";
@@ -56,6 +58,7 @@ std::string generate(const fx::CheckedEffect& effect, Backend backend, uint32_t 
         case Backend::Godot4: return generate_godot4(effect.get(), seed);
         case Backend::VfxGraph: return generate_vfxgraph(effect.get(), seed);
         case Backend::Niagara: return generate_niagara(effect.get(), seed);
+        case Backend::WebGl: return generate_webgl(effect.get(), seed);
     }
     throw GenerateError("unknown back end");
 }
