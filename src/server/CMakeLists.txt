@@ -1,4 +1,4 @@
-# server/: `neatfx serve`, the gallery's HTTP API on cpp-httplib (Debian's libcpp-httplib, built
+# server/: `neatfx serve`, the gallery's HTTP API and web pages (web/) on cpp-httplib (Debian's libcpp-httplib, built
 # with OpenSSL) over the gallery store, the preview GIFs through export/, and the client calls
 # that `neatfx publish` and the editor make.
 find_package(PkgConfig REQUIRED)
@@ -8,10 +8,11 @@ add_library(neatfx_server STATIC
   client.cpp
   json.cpp
   load.cpp
+  pages.cpp
   previews.cpp
   rate_limit.cpp
   server.cpp
 )
 target_compile_options(neatfx_server PRIVATE ${NEATFX_WARNINGS})
-target_link_libraries(neatfx_server PUBLIC neatfx_gallery neatfx_export neatfx_core nlohmann_json::nlohmann_json
+target_link_libraries(neatfx_server PUBLIC neatfx_gallery neatfx_web neatfx_export neatfx_core nlohmann_json::nlohmann_json
                       PRIVATE PkgConfig::HTTPLIB Threads::Threads)

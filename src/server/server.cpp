@@ -1,5 +1,5 @@
-// The gallery server's HTTP side (server.h): the routes of the API, token checks and rate
-// limits, and the JSON answers. Every id from a URL or a query is checked with
+// The gallery server's HTTP side (server.h): the routes of the API and of the web pages
+// (pages.h), token checks and rate limits, and the JSON answers. Every id from a URL or a query is checked with
 // gallery::valid_gallery_id before it reaches the store or names a file.
 #include "server/server.h"
 
@@ -12,6 +12,7 @@
 #include "gallery/upload.h"
 #include "io/readable_text.h"
 #include "server/json.h"
+#include "server/pages.h"
 #include "server/rate_limit.h"
 
 namespace neatfx::server {
@@ -61,7 +62,8 @@ struct GalleryServer::Impl {
         : store(s),
           options(std::move(o)),
           limiter(options.writes_per_second, options.write_burst, options.clock),
-          previews(options.data / "previews", options.preview) {
+          previews(options.data / "previews", options.preview),
+          pages(s) {
         if (!options.now) {
             options.now = [] {
                 return std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -190,6 +192,9 @@ struct GalleryServer::Impl {
         http.Get("/api/effects/" + kId + "/children", [this](const Request& q, Response& r) { lineage(q, r, false); });
         http.Get("/api/effects/" + kId + "/preview\\.gif", [this](const Request& q, Response& r) { preview(q, r); });
         http.Post("/api/effects/" + kId + "/rating", [this](const Request& q, Response& r) { rate(q, r); });
+        http.Get("/", [this](const Request& q, Response& r) { pages.gallery(q, r); });
+        http.Get("/effects/" + kId, [this](const Request& q, Response& r) { pages.effect(q, r); });
+        http.Get("/assets/" + kId, [this](const Request& q, Response& r) { pages.asset(q, r); });
         // Answers httplib makes itself (404 for no route, 413 over the body cap) get a message too.
         http.set_error_handler(httplib::Server::HandlerWithResponse([](const Request&, Response& res) {
             if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
@@ -215,6 +220,7 @@ struct GalleryServer::Impl {
     ServerOptions options;
     RateLimiter limiter;
     Previews previews;
+    Pages pages;
     httplib::Server http;
 };
 
