@@ -1,6 +1,7 @@
 // Google Benchmark for the network evaluators (the same figures as `neatfx bench net`):
 // bench/genomes small/medium/large x tanh/sine hidden, reference and graph walk per particle,
-// batched on 1 thread and on all hardware threads. items_per_second = particle evaluations/s.
+// batched on 1 thread and on all hardware threads; the small genome's hand-written straight-line
+// yardstick (research/straight_line.h) on 1 thread. items_per_second = particle evaluations/s.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -11,6 +12,7 @@
 #include "net/reference.h"
 #include "net/thread_pool.h"
 #include "research/graph_walk.h"
+#include "research/straight_line.h"
 
 namespace {
 
@@ -92,11 +94,30 @@ void batched(benchmark::State& state, size_t threads) {
 }
 
 void BM_Batched1Thread(benchmark::State& state) { batched(state, 1); }
+
+/// Small genome only (0: tanh hidden, 1: sine hidden).
+void BM_StraightLine1Thread(benchmark::State& state) {
+    const net::Program p = net::compile(bench_genome(state.range(0)));
+    std::string why;
+    const auto straight = research::StraightLineSmall::from(p, &why);
+    if (!straight) {
+        state.SkipWithError(why.c_str());
+        return;
+    }
+    Columns c(p, kParticles);
+    for (auto _ : state) {
+        straight->evaluate(c.io(), kParticles);
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * kParticles);
+    label(state);
+}
 void BM_BatchedAllThreads(benchmark::State& state) { batched(state, 0); }
 
 BENCHMARK(BM_Reference)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GraphWalk)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Batched1Thread)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StraightLine1Thread)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BatchedAllThreads)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

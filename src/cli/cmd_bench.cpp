@@ -1,11 +1,13 @@
 // `neatfx bench net`: the network evaluators on the bench genomes (small, medium, large; tanh
 // and sine hidden nodes) over N particles: reference, graph walk and batched on 1 and all threads,
+// and for the small genome the hand-written straight-line yardstick (research/straight_line.h),
 // in evaluations per second, one run. `bench` is the group of every benchmark.
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -22,6 +24,7 @@
 #include "net/reference.h"
 #include "net/thread_pool.h"
 #include "research/graph_walk.h"
+#include "research/straight_line.h"
 
 #ifndef NEATFX_SOURCE_DIR
 #define NEATFX_SOURCE_DIR "."
@@ -36,6 +39,7 @@ struct BenchNetOptions {
     size_t threads = 0;            ///< 0 = all hardware threads
     size_t particles = 1000000;
     int repeats = 5;               ///< batched runs per figure; the fastest counts
+    bool avx2 = false;             ///< cap the SIMD target at AVX2 (no AVX-512)
     std::string genomes = std::string(NEATFX_SOURCE_DIR) + "/bench/genomes";
 };
 
@@ -44,6 +48,9 @@ struct Row {
     size_t nodes = 0, connections = 0;
     double reference = 0, graph_walk = 0, batched_1t = 0, batched_nt = 0;  ///< evals/s
     double max_abs_diff = 0;  ///< batched vs reference over all outputs
+    double straight_1t = 0, straight_nt = 0;  ///< the straight-line yardstick (small only), evals/s
+    double batched_vs_straight = 0;           ///< batched 1t / straight-line 1t, alternated runs
+    bool straight_exact = false;              ///< its outputs equal the reference's, bit for bit
 };
 
 using Clock = std::chrono::steady_clock;
@@ -118,21 +125,44 @@ Row measure(const std::string& name, neat::Genome genome, neat::Activation hidde
     const double t_1 = best_seconds(opt.repeats, [&] { batched.evaluate(bat.io(), n, nullptr); });
     batched.evaluate(bat.io(), n, &pool);
     const double t_n = best_seconds(opt.repeats, [&] { batched.evaluate(bat.io(), n, &pool); });
-
-    for (uint32_t o = 0; o < program.num_outputs; ++o)
-        for (size_t i = 0; i < n; ++i)
-            row.max_abs_diff = std::max(
-                row.max_abs_diff, static_cast<double>(std::fabs(bat.out[o][i] - ref.out[o][i])));
     row.reference = n / t_ref;
     row.graph_walk = n / t_walk;
     row.batched_1t = n / t_1;
     row.batched_nt = n / t_n;
+
+    if (const auto straight = research::StraightLineSmall::from(program)) {
+        Columns sl = bat;
+        sl.in_ptr.clear();
+        sl.out_ptr.clear();
+        for (auto& c : sl.in) sl.in_ptr.push_back(c.data());
+        for (auto& c : sl.out) sl.out_ptr.push_back(c.data());
+        straight->evaluate(sl.io(), n, nullptr);
+        // Alternated with the batched runs, the fastest of each counts: on a shared machine
+        // both see the same quiet moments, so their ratio is steadier than either figure.
+        double s1 = 1e300, b1 = 1e300;
+        for (int r = 0; r < opt.repeats; ++r) {
+            s1 = std::min(s1, best_seconds(1, [&] { straight->evaluate(sl.io(), n, nullptr); }));
+            b1 = std::min(b1, best_seconds(1, [&] { batched.evaluate(bat.io(), n, nullptr); }));
+        }
+        row.straight_1t = n / s1;
+        row.batched_vs_straight = s1 / b1;
+        row.straight_nt = n / best_seconds(opt.repeats, [&] { straight->evaluate(sl.io(), n, &pool); });
+        row.straight_exact = true;
+        for (uint32_t o = 0; o < program.num_outputs; ++o)
+            row.straight_exact = row.straight_exact &&
+                                 std::memcmp(sl.out[o].data(), ref.out[o].data(), n * sizeof(float)) == 0;
+    }
+    for (uint32_t o = 0; o < program.num_outputs; ++o)
+        for (size_t i = 0; i < n; ++i)
+            row.max_abs_diff = std::max(
+                row.max_abs_diff, static_cast<double>(std::fabs(bat.out[o][i] - ref.out[o][i])));
     return row;
 }
 
 int run_bench_net(const BenchNetOptions& opt) {
     if (opt.particles == 0) throw CLI::ValidationError("--particles", "must be at least 1");
     net::ThreadPool pool(opt.threads);
+    if (opt.avx2) hwy::DisableTargets(HWY_AVX3 | HWY_AVX3_DL);
     const std::string target = hwy::TargetName(hwy::SupportedAndGeneratedTargets().front());
     std::vector<Row> rows;
     for (const char* name : {"small", "medium", "large"}) {
@@ -157,6 +187,14 @@ int run_bench_net(const BenchNetOptions& opt) {
                                {"batched_threads_vs_graph_walk", r.batched_nt / r.graph_walk},
                                {"threads_vs_one_thread", r.batched_nt / r.batched_1t},
                                {"max_abs_diff_vs_reference", r.max_abs_diff}});
+        for (size_t k = 0; k < rows.size(); ++k) {
+            const Row& r = rows[k];
+            if (r.straight_1t == 0) continue;
+            results[k]["straight_line_1_thread_evals_per_s"] = r.straight_1t;
+            results[k]["straight_line_threads_evals_per_s"] = r.straight_nt;
+            results[k]["straight_line_bit_identical_to_reference"] = r.straight_exact;
+            results[k]["batched_vs_straight_line"] = r.batched_vs_straight;
+        }
         const nlohmann::json doc = {{"benchmark", "net"},
                                     {"particles", opt.particles},
                                     {"threads", pool.size()},
@@ -177,7 +215,14 @@ int run_bench_net(const BenchNetOptions& opt) {
                     r.reference / 1e6, r.graph_walk / 1e6, r.batched_1t / 1e6,
                     r.batched_nt / 1e6, r.batched_1t / r.graph_walk, r.batched_nt / r.batched_1t,
                     r.max_abs_diff);
-    std::printf("\n(N = %zu threads; 1t/walk = batched on one thread over the graph walk; "
+    for (const Row& r : rows)
+        if (r.straight_1t > 0)
+            std::printf("\n%s/%s, hand-written straight-line SIMD: %.1f M/s on 1 thread, %.1f M/s on "
+                        "%zu (%s the reference); batched 1t / straight-line 1t (alternated runs) = %.2fx",
+                        r.genome.c_str(), r.hidden.c_str(), r.straight_1t / 1e6, r.straight_nt / 1e6,
+                        pool.size(), r.straight_exact ? "bit-identical to" : "DIFFERS from",
+                        r.batched_vs_straight);
+    std::printf("\n\n(N = %zu threads; 1t/walk = batched on one thread over the graph walk; "
                 "max diff = batched vs reference, all outputs)\n",
                 pool.size());
     return 0;
@@ -199,6 +244,7 @@ void register_bench(CLI::App& app) {
     net->add_option("--repeats", opt->repeats, "Batched runs per figure (the fastest counts)")
         ->check(CLI::Range(1, 1000))
         ->capture_default_str();
+    net->add_flag("--avx2", opt->avx2, "Cap the SIMD target at AVX2, to compare with AVX-512 on one machine");
     net->add_option("--genomes", opt->genomes, "Folder with small/medium/large.json")
         ->capture_default_str();
     net->callback([opt] {

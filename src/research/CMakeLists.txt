@@ -3,6 +3,7 @@
 # support. Linked by the CLI, the tests and the benchmarks; never by the C API (tests/capi/).
 add_library(neatfx_research STATIC
   graph_walk.cpp
+  straight_line.cpp
   evolve.cpp
   targets.cpp
   variety.cpp
