@@ -1,5 +1,7 @@
 // `neatfx bench sim`: the simulation step at steady state per class, bench genome, 100k and 1M
-// elements, on 1 thread and on all; then the editor's frame of nine systems. One run, ~1 minute.
+// elements, on 1 thread and on all, beside the network alone (the small genome's hand-written
+// straight-line SIMD form, research/straight_line.h, timed right after each step figure at the
+// same count and threads); then the editor's frame of nine systems. One run, ~1 minute.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,8 +16,10 @@
 #include "fx/system.h"
 #include "hwy/targets.h"
 #include "io/genome_json.h"
+#include "neat/random.h"
 #include "net/thread_pool.h"
 #include "research/sim_bench_setup.h"
+#include "research/straight_line.h"
 
 #ifndef NEATFX_SOURCE_DIR
 #define NEATFX_SOURCE_DIR "."
@@ -29,6 +33,7 @@ struct BenchSimOptions {
     bool json = false;
     size_t threads = 0;         ///< 0 = all hardware threads
     double seconds = 0.25;      ///< measuring time per figure (after warm-up)
+    bool avx2 = false;          ///< cap the SIMD target at AVX2 (no AVX-512)
     std::string genomes = std::string(NEATFX_SOURCE_DIR) + "/bench/genomes";
 };
 
@@ -36,6 +41,7 @@ struct Row {
     std::string cls, genome;
     size_t elements = 0, threads = 0;
     double updates_per_s = 0;
+    double network_alone_per_s = 0;  ///< the straight-line network over as many lanes (small genome)
 };
 
 struct EditorFrame {
@@ -66,6 +72,34 @@ double measure(fx::System& sys, net::ThreadPool* pool, double seconds) {
     return best;
 }
 
+/// Evaluations per second of the straight-line network over `lanes` random inputs in [-1, 1],
+/// measured as `measure` measures a step.
+double measure_network_alone(const research::StraightLineSmall& net, size_t lanes,
+                             net::ThreadPool* pool, double seconds) {
+    Rng rng(5);
+    std::vector<std::vector<float>> in(4, std::vector<float>(lanes)), out(6, std::vector<float>(lanes));
+    std::vector<const float*> in_ptr;
+    std::vector<float*> out_ptr;
+    for (auto& c : in) {
+        for (float& x : c) x = static_cast<float>(rng.uniform(-1.0, 1.0));
+        in_ptr.push_back(c.data());
+    }
+    for (auto& c : out) out_ptr.push_back(c.data());
+    const net::BatchIO io{in_ptr, out_ptr, {}};
+    net.evaluate(io, lanes, pool);
+    double best = 0;
+    for (int batch = 0; batch < 3; ++batch) {
+        size_t evaluations = 0;
+        const auto t0 = Clock::now();
+        do {
+            net.evaluate(io, lanes, pool);
+            evaluations += lanes;
+        } while (seconds_since(t0) < seconds / 3);
+        best = std::max(best, evaluations / seconds_since(t0));
+    }
+    return best;
+}
+
 EditorFrame measure_editor(const neat::Genome& small, net::ThreadPool* pool, size_t threads) {
     EditorFrame f;
     f.threads = threads;
@@ -91,6 +125,7 @@ EditorFrame measure_editor(const neat::Genome& small, net::ThreadPool* pool, siz
 
 int run_bench_sim(const BenchSimOptions& opt) {
     net::ThreadPool pool(opt.threads);
+    if (opt.avx2) hwy::DisableTargets(HWY_AVX3 | HWY_AVX3_DL);
     const std::string target = hwy::TargetName(hwy::SupportedAndGeneratedTargets().front());
     std::vector<Row> rows;
     neat::Genome small;
@@ -103,6 +138,7 @@ int run_bench_sim(const BenchSimOptions& opt) {
             for (size_t n : {size_t{100000}, size_t{1000000}}) {
                 fx::System sys(research::bench_effect(cls, g, n), 7);
                 sys.prefill();
+                const auto alone = research::StraightLineSmall::from(sys.program());
                 for (net::ThreadPool* p : {static_cast<net::ThreadPool*>(nullptr), &pool}) {
                     Row r;
                     r.cls = std::string(fx::class_name(cls));
@@ -110,6 +146,7 @@ int run_bench_sim(const BenchSimOptions& opt) {
                     r.threads = p ? p->size() : 1;
                     r.updates_per_s = measure(sys, p, opt.seconds);
                     r.elements = sys.element_count();
+                    if (alone) r.network_alone_per_s = measure_network_alone(*alone, r.elements, p, opt.seconds);
                     rows.push_back(r);
                 }
             }
@@ -126,13 +163,18 @@ int run_bench_sim(const BenchSimOptions& opt) {
 
     if (opt.json) {
         nlohmann::json results = nlohmann::json::array();
-        for (const Row& r : rows)
+        for (const Row& r : rows) {
             results.push_back({{"class", r.cls},
                                {"genome", r.genome},
                                {"elements", r.elements},
                                {"threads", r.threads},
                                {"updates_per_s", r.updates_per_s},
                                {"ns_per_update", 1e9 / r.updates_per_s}});
+            if (r.network_alone_per_s > 0) {
+                results.back()["network_alone_per_s"] = r.network_alone_per_s;
+                results.back()["step_vs_network_alone"] = r.updates_per_s / r.network_alone_per_s;
+            }
+        }
         auto frame = [](const EditorFrame& f) {
             return nlohmann::json{{"systems", f.systems},         {"particles_each", f.particles},
                                   {"threads", f.threads},         {"median_ms", f.median_ms},
@@ -160,11 +202,18 @@ int run_bench_sim(const BenchSimOptions& opt) {
                 pool.size(), target.c_str(), fx::kFixedStep);
     std::printf("element updates per second at steady state (M/s; particle, control point or "
                 "corner = one)\n\n");
-    std::printf("%-8s %-7s %9s %8s %12s %10s\n", "class", "genome", "elements", "threads",
-                "updates M/s", "ns/update");
-    for (const Row& r : rows)
-        std::printf("%-8s %-7s %9zu %8zu %12.1f %10.2f\n", r.cls.c_str(), r.genome.c_str(),
+    std::printf("%-8s %-7s %9s %8s %12s %10s %13s %10s\n", "class", "genome", "elements", "threads",
+                "updates M/s", "ns/update", "net alone M/s", "step/net");
+    for (const Row& r : rows) {
+        std::printf("%-8s %-7s %9zu %8zu %12.1f %10.2f", r.cls.c_str(), r.genome.c_str(),
                     r.elements, r.threads, r.updates_per_s / 1e6, 1e9 / r.updates_per_s);
+        if (r.network_alone_per_s > 0)
+            std::printf(" %13.1f %9.2fx", r.network_alone_per_s / 1e6,
+                        r.updates_per_s / r.network_alone_per_s);
+        std::printf("\n");
+    }
+    std::printf("\n(net alone: the small genome's hand-written straight-line SIMD network over as "
+                "many lanes, timed after the step; the plane's network differs)\n");
     std::printf("\neditor frame: %zu generic systems x %zu particles, step_systems, small genome\n",
                 one.systems, one.particles);
     for (const EditorFrame* f : {&one, &all})
@@ -189,6 +238,7 @@ void register_bench_sim(CLI::App& bench) {
     sim->add_option("--seconds", opt->seconds, "Measuring time per figure")
         ->check(CLI::Range(0.01, 60.0))
         ->capture_default_str();
+    sim->add_flag("--avx2", opt->avx2, "Cap the SIMD target at AVX2, to compare with AVX-512 on one machine");
     sim->add_option("--genomes", opt->genomes, "Folder with small/medium.json")
         ->capture_default_str();
     sim->callback([opt] {
