@@ -20,7 +20,20 @@ System::System(const CheckedEffect& effect, uint64_t seed, Vec3 position)
     layout_ = effect_layout(effect_);
     const EffectSettings& s = effect_.settings;
     squash_ = !net::within_unit(effect_.genome.output_activation);
-    curves_ = s.fade_in > 0.0f || s.fade_out > 0.0f || s.size_start != 1.0f || s.size_end != 1.0f;
+    // The look pass's constants. The life curves (docs/architecture.md, "Life") run when they
+    // change something (else the columns stay as set): x_in = life / fade_in and x_out =
+    // (1 - life) / fade_out, each capped at 1 (1 throughout when that fade is off).
+    look_.squash = squash_;
+    look_.net_size = layout_.has(Output::Size);
+    look_.net_alpha = layout_.has(Output::A);
+    look_.curves = s.fade_in > 0.0f || s.fade_out > 0.0f || s.size_start != 1.0f || s.size_end != 1.0f;
+    look_.base_size = s.particle_size;
+    look_.in_scale = s.fade_in > 0.0f ? 1.0f / s.fade_in : 0.0f;
+    look_.in_bias = s.fade_in > 0.0f ? 0.0f : 1.0f;
+    look_.out_scale = s.fade_out > 0.0f ? 1.0f / s.fade_out : 0.0f;
+    look_.out_bias = s.fade_out > 0.0f ? 0.0f : 1.0f;
+    look_.grow0 = s.size_start;
+    look_.grow1 = s.size_end - s.size_start;
     nets_.push_back(std::make_unique<net::BatchedNetwork>(
         net::compile(effect_.genome, layout_.io_names())));
     allocate();

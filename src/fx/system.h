@@ -13,6 +13,7 @@
 
 #include "fx/aligned.h"
 #include "fx/effect.h"
+#include "fx/kernels.h"
 #include "fx/layout.h"
 #include "fx/vec3.h"
 #include "neat/random.h"
@@ -151,9 +152,9 @@ private:
     void spawn(size_t count_to_add);
     void init_owner(size_t o);
     void update_chunk(size_t chunk, size_t thread);
-    void apply_frame(size_t e0, size_t n, float st);  ///< turns a frame's velocity into x, y, z
-    void apply_life(size_t o0, size_t n, float st);   ///< gravity over the chunk's elements
-    void apply_curves(size_t o0, size_t n);         ///< fade and size over life
+    const float* life_fractions(size_t o0, size_t n, ThreadScratch& sc) const;
+    const float* gravity_ages(size_t o0, size_t n, ThreadScratch& sc) const;
+    kernels::Frame velocity_frame() const;
     void resolve_deaths(size_t num_chunks);
     void move_owner(size_t from, size_t to);
     float* col(Col c) { return cols_[c].data(); }
@@ -173,8 +174,8 @@ private:
     double accumulator_ = 0.0;
     EmissionClock emission_;
     float trail_life_ = 0.0f;
-    bool curves_ = false;  ///< the life curves change something (else the columns stay as set)
     bool squash_ = true;   ///< outputs bounded by tanh (else their activation keeps them in [-1, 1])
+    kernels::Look look_;   ///< the look pass's constants: bounds, outputs, fades, growth
 
     std::array<AlignedVector<float>, kCols> cols_;  ///< per element
     std::vector<AlignedVector<float>> state_;     ///< per element, one per network state slot

@@ -8,10 +8,10 @@
 
 namespace neatfx::fx {
 
-/// Computed input columns of one chunk (distance, age fraction, time), chunk-sized, and the
-/// chunk's state-column pointers; allocated once per thread, then reused.
+/// Computed columns of one chunk (distance, life fraction, time, the owners' ages per element),
+/// chunk-sized, and the chunk's state-column pointers; allocated once per thread, then reused.
 struct System::ThreadScratch {
-    std::array<std::vector<float>, 3> cols;
+    std::array<std::vector<float>, 4> cols;
     std::vector<float*> state;
 };
 

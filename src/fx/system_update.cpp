@@ -32,6 +32,8 @@ void System::update_chunk(size_t chunk, size_t thread) {
     float* __restrict cg = col(G) + e0;
     float* __restrict cb = col(B) + e0;
 
+    const float* life = life_fractions(o0, n, sc);
+
     // --- inputs, bound to columns by the layout (fx/layout.h): positions are read in place;
     // the distance, age and time inputs are computed into scratch columns ---
     float* dist = nullptr;
@@ -62,12 +64,7 @@ void System::update_chunk(size_t chunk, size_t thread) {
             case Input::Pz: in[ni++] = pz; break;
             case Input::Dc:
             case Input::Dt: in[ni++] = distance(); break;
-            case Input::Age: {
-                float* a = sc.cols[1].data();
-                for (size_t i = 0; i < n; ++i) a[i] = age_[o0 + i / E] / ttl_[o0 + i / E];
-                in[ni++] = a;
-                break;
-            }
+            case Input::Age: in[ni++] = life; break;
             case Input::Rnd: in[ni++] = col(Rnd) + e0; break;
             case Input::T: {
                 float* t = sc.cols[2].data();
@@ -103,35 +100,36 @@ void System::update_chunk(size_t chunk, size_t thread) {
                           std::span<float* const>(sc.state.data(), sc.state.size())};
     nets_[thread]->evaluate(io, n, nullptr);
 
-    // --- bounded outputs and P += S*V*T ---
+    // --- bounded outputs and P += S*V*T, gravity, the look and the life curves ---
     const float st = static_cast<float>(static_cast<double>(s.speed_scale) * kFixedStep);
-    // Cartesian velocity moves at once; another frame's is bounded here (a step of 0) and turned
-    // into x, y, z and moved by apply_frame.
-    const bool cartesian = s.velocity_frame == VelocityFrame::Cartesian;
-    const float move = cartesian ? st : 0.0f;
-    kernels::velocity(vx, px, s.max_speed, move, squash_, n);
-    kernels::velocity(vz, pz, s.max_speed, move, squash_, n);
+    const float* age = gravity_ages(o0, n, sc);
     if (cls == EffectClass::Plane) {
         // The fixed y velocity: every corner adds the same float to the same y, so the four
         // corners of a quad keep exactly equal y (coplanar) for ever, unless the network lifts
-        // each corner itself (output_rise: warped quads).
+        // each corner itself (output_rise: warped quads). The frame is in the quads' plane.
+        const float move = s.velocity_frame == VelocityFrame::Cartesian ? st : 0.0f;
+        kernels::velocity(vx, px, s.max_speed, move, squash_, n);
+        kernels::velocity(vz, pz, s.max_speed, move, squash_, n);
         const float dy = st * s.rise_speed;
         if (layout_.has(Output::Vy)) {
             kernels::velocity(vy, py, s.max_speed, st, squash_, n);
             for (size_t i = 0; i < n; ++i) vy[i] += s.rise_speed;
         }
         for (size_t i = 0; i < n; ++i) py[i] += dy;
+        if (s.velocity_frame != VelocityFrame::Cartesian)
+            kernels::frame(vx, vy, vz, px, py, pz, velocity_frame(), st, n);
+        if (age) kernels::gravity(vy, py, age, s.gravity, st, n);
+    } else if (s.velocity_frame == VelocityFrame::Cartesian) {
+        kernels::motion(vx, vy, vz, px, py, pz, age, s.max_speed, st, age ? s.gravity : 0.0f, squash_, n);
     } else {
-        kernels::velocity(vy, py, s.max_speed, move, squash_, n);
+        // Bounded first (a step of 0), then turned into x, y, z and moved.
+        kernels::velocity(vx, px, s.max_speed, 0.0f, squash_, n);
+        kernels::velocity(vy, py, s.max_speed, 0.0f, squash_, n);
+        kernels::velocity(vz, pz, s.max_speed, 0.0f, squash_, n);
+        kernels::frame(vx, vy, vz, px, py, pz, velocity_frame(), st, n);
+        if (age) kernels::gravity(vy, py, age, s.gravity, st, n);
     }
-    if (!cartesian) apply_frame(e0, n, st);
-    apply_life(o0, n, st);
-    kernels::unit(cr, squash_, n);
-    kernels::unit(cg, squash_, n);
-    kernels::unit(cb, squash_, n);
-    if (layout_.has(Output::Size)) kernels::size(col(Size) + e0, s.particle_size, squash_, n);
-    if (layout_.has(Output::A)) kernels::unit(col(Alpha) + e0, squash_, n);
-    apply_curves(o0, n);
+    kernels::look(cr, cg, cb, col(Size) + e0, col(Alpha) + e0, life, look_, n);
     if (cls == EffectClass::Beam && s.beam_pin_ends) {
         for (size_t b = 0; b < n; b += E) {
             const size_t last = b + E - 1;
@@ -172,9 +170,38 @@ void System::update_chunk(size_t chunk, size_t thread) {
     }
 }
 
-void System::apply_frame(size_t e0, size_t n, float st) {
+const float* System::life_fractions(size_t o0, size_t n, ThreadScratch& sc) const {
+    // The owners' life fractions (age / ttl) per element, once per chunk for the Age input and
+    // the curves; nullptr when neither reads them.
+    if (!look_.curves && !layout_.has(Input::Age)) return nullptr;
+    float* life = sc.cols[1].data();
+    const size_t E = per_owner_;
+    if (E == 1) {
+        kernels::life_fraction(age_.data() + o0, ttl_.data() + o0, life, n);
+    } else {
+        for (size_t o = o0, i = 0; i < n; ++o) {
+            const float f = age_[o] / ttl_[o];
+            for (size_t k = 0; k < E; ++k) life[i++] = f;
+        }
+    }
+    return life;
+}
+
+const float* System::gravity_ages(size_t o0, size_t n, ThreadScratch& sc) const {
+    // The owners' ages per element for gravity (V.y -= g * age); nullptr without gravity.
+    if (effect_.settings.gravity == 0.0f) return nullptr;
+    const size_t E = per_owner_;
+    if (E == 1) return age_.data() + o0;
+    float* age = sc.cols[3].data();
+    for (size_t o = o0, i = 0; i < n; ++o)
+        for (size_t k = 0; k < E; ++k) age[i++] = age_[o];
+    return age;
+}
+
+kernels::Frame System::velocity_frame() const {
     // (first, along, around) -> x, y, z: first is out from the axis (cylinder) or the centre
-    // (sphere); the axis is vertical, or a beam's direction to its target.
+    // (sphere); the axis is vertical, or a beam's direction to its target (read every step:
+    // a game may move the target).
     const EffectSettings& s = effect_.settings;
     Vec3 axis{0.0f, 1.0f, 0.0f};
     if (effect_.cls == EffectClass::Beam) {
@@ -182,80 +209,10 @@ void System::apply_frame(size_t e0, size_t n, float st) {
         if (len > 1e-6f) axis = s.beam_target * (1.0f / len);
     }
     const Vec3 fallback = std::fabs(axis.y) < 0.9f ? cross(axis, Vec3{0, 1, 0}) : Vec3{1, 0, 0};
-    const bool sphere = s.velocity_frame == VelocityFrame::Sphere && effect_.cls != EffectClass::Plane;
-    const bool plane = effect_.cls == EffectClass::Plane;
-    float* __restrict px = col(Px) + e0;
-    float* __restrict py = col(Py) + e0;
-    float* __restrict pz = col(Pz) + e0;
-    float* __restrict vx = col(Vx) + e0;
-    float* __restrict vy = col(Vy) + e0;
-    float* __restrict vz = col(Vz) + e0;
-    for (size_t i = 0; i < n; ++i) {
-        const Vec3 p{px[i], py[i], pz[i]};
-        const Vec3 radial = p - axis * dot(p, axis);
-        const float r = length(radial);
-        const Vec3 out = r > 1e-6f ? radial * (1.0f / r) : fallback;
-        const Vec3 around = cross(axis, out);
-        Vec3 first = out;
-        if (sphere) {
-            const float d = length(p);
-            first = d > 1e-6f ? p * (1.0f / d) : axis;
-        }
-        const float along = plane ? 0.0f : vy[i];
-        const Vec3 v = first * vx[i] + axis * along + around * vz[i];
-        vx[i] = v.x;
-        vz[i] = v.z;
-        px[i] += st * v.x;
-        pz[i] += st * v.z;
-        if (!plane) {
-            vy[i] = v.y;
-            py[i] += st * v.y;
-        }
-    }
-}
-
-void System::apply_life(size_t o0, size_t n, float st) {
-    // Gravity: V.y -= g * age, so P.y moves by S * T * that too (all corners of a quad alike).
-    const float g = effect_.settings.gravity;
-    if (g == 0.0f) return;
-    const size_t E = per_owner_, e0 = o0 * E;
-    float* __restrict vy = col(Vy) + e0;
-    float* __restrict py = col(Py) + e0;
-    for (size_t o = o0, i = 0; o < o0 + n / E; ++o) {
-        const float fall = g * age_[o];
-        for (size_t k = 0; k < E; ++k, ++i) {
-            vy[i] -= fall;
-            py[i] -= st * fall;
-        }
-    }
-}
-
-void System::apply_curves(size_t o0, size_t n) {
-    // Life curves (docs/architecture.md, "Life"): opacity fades in and out with smoothsteps,
-    // size goes linearly from size_start to size_end times the base (particle_size, or the
-    // Size output's), so nothing pops at the end of its life.
-    const EffectSettings& s = effect_.settings;
-    if (!curves_) return;
-    const size_t E = per_owner_, e0 = o0 * E;
-    float* __restrict alpha = col(Alpha) + e0;
-    float* __restrict size = col(Size) + e0;
-    const bool net_alpha = layout_.has(Output::A), net_size = layout_.has(Output::Size);
-    auto smooth = [](float x) { return x * x * (3.0f - 2.0f * x); };
-    // x_in = life / fade_in and x_out = (1 - life) / fade_out, each capped at 1 (1 throughout
-    // when that fade is off), without branches in the loop.
-    const float in_scale = s.fade_in > 0.0f ? 1.0f / s.fade_in : 0.0f, in_bias = s.fade_in > 0.0f ? 0.0f : 1.0f;
-    const float out_scale = s.fade_out > 0.0f ? 1.0f / s.fade_out : 0.0f, out_bias = s.fade_out > 0.0f ? 0.0f : 1.0f;
-    const float grow0 = s.size_start, grow1 = s.size_end - s.size_start;
-    for (size_t o = o0, i = 0; o < o0 + n / E; ++o) {
-        const float life = std::clamp(age_[o] / ttl_[o], 0.0f, 1.0f);
-        const float a = smooth(std::min(1.0f, life * in_scale + in_bias)) *
-                        smooth(std::min(1.0f, (1.0f - life) * out_scale + out_bias));
-        const float grow = grow0 + grow1 * life;
-        for (size_t k = 0; k < E; ++k, ++i) {
-            alpha[i] = (net_alpha ? alpha[i] : 1.0f) * a;
-            size[i] = (net_size ? size[i] : s.particle_size) * grow;
-        }
-    }
+    kernels::Frame f{{axis.x, axis.y, axis.z}, {fallback.x, fallback.y, fallback.z}};
+    f.plane = effect_.cls == EffectClass::Plane;
+    f.sphere = s.velocity_frame == VelocityFrame::Sphere && !f.plane;
+    return f;
 }
 
 }  // namespace neatfx::fx
