@@ -209,14 +209,20 @@ void Look(float* r, float* g, float* b, float* size, float* alpha, const float* 
     }
 }
 
-size_t Age(float* HWY_RESTRICT age, const float* HWY_RESTRICT ttl, float dt, size_t n) {
-    size_t dead = 0;
+size_t Age(float* HWY_RESTRICT age, const float* HWY_RESTRICT ttl, float dt, uint32_t first,
+           uint32_t* HWY_RESTRICT dead, size_t n) {
+    size_t count = 0;
     ForLanes(n, [&](auto d, size_t i) {
+        const hn::RebindToUnsigned<decltype(d)> du;
         const auto a = hn::Add(hn::LoadU(d, age + i), hn::Set(d, dt));
         hn::StoreU(a, d, age + i);
-        dead += hn::CountTrue(d, hn::Ge(a, hn::LoadU(d, ttl + i)));
+        const auto died = hn::Ge(a, hn::LoadU(d, ttl + i));
+        if (hn::AllFalse(d, died)) return;
+        // The dead's indices in order; writes only the lanes it lists.
+        const auto index = hn::Iota(du, static_cast<uint32_t>(first + i));
+        count += hn::CompressBlendedStore(index, hn::RebindMask(du, died), du, dead + count);
     });
-    return dead;
+    return count;
 }
 
 }  // namespace
@@ -260,8 +266,8 @@ void look(float* r, float* g, float* b, float* size, float* alpha, const float* 
           const Look& look, size_t n) {
     HWY_DYNAMIC_DISPATCH(Look)(r, g, b, size, alpha, life_raw, look, n);
 }
-size_t age(float* age, const float* ttl, float dt, size_t n) {
-    return HWY_DYNAMIC_DISPATCH(Age)(age, ttl, dt, n);
+size_t age(float* age, const float* ttl, float dt, uint32_t first, uint32_t* dead, size_t n) {
+    return HWY_DYNAMIC_DISPATCH(Age)(age, ttl, dt, first, dead, n);
 }
 
 }  // namespace neatfx::fx::kernels

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 namespace neatfx::fx::kernels {
 
@@ -56,7 +57,8 @@ struct Look {
 void look(float* r, float* g, float* b, float* size, float* alpha, const float* life_raw,
           const Look& look, size_t n);
 
-/// age[i] += dt (seconds); returns how many now have age[i] >= ttl[i].
-size_t age(float* age, const float* ttl, float dt, size_t n);
+/// age[i] += dt (seconds); lists first + i for each i that now has age[i] >= ttl[i] in `dead`,
+/// in increasing order (writing nothing past them), and returns how many.
+size_t age(float* age, const float* ttl, float dt, uint32_t first, uint32_t* dead, size_t n);
 
 }  // namespace neatfx::fx::kernels

@@ -249,8 +249,11 @@ void System::resolve_deaths(size_t num_chunks) {
 
 void System::move_owner(size_t from, size_t to) {
     const size_t E = per_owner_;
-    for (auto& c : cols_) std::memcpy(&c[to * E], &c[from * E], E * sizeof(float));
-    for (auto& c : state_) std::memcpy(&c[to * E], &c[from * E], E * sizeof(float));
+    // Plain loops: E is 1 for particles, where a call to memcpy per column would cost more.
+    for (auto& c : cols_)
+        for (size_t k = 0; k < E; ++k) c[to * E + k] = c[from * E + k];
+    for (auto& c : state_)
+        for (size_t k = 0; k < E; ++k) c[to * E + k] = c[from * E + k];
     age_[to] = age_[from];
     ttl_[to] = ttl_[from];
     if (effect_.cls == EffectClass::Trail) {

@@ -143,14 +143,9 @@ void System::update_chunk(size_t chunk, size_t thread) {
 
     // --- ages; the chunk's dead owners are listed in index order for resolve_deaths ---
     const float T = static_cast<float>(kFixedStep);
-    const size_t dead = kernels::age(age_.data() + o0, ttl_.data() + o0, T, o1 - o0);
-    dead_[chunk] = static_cast<uint32_t>(dead);
-    if (dead > 0) {
-        uint32_t* list = dead_list_.data() + o0;
-        size_t k = 0;
-        for (size_t o = o0; o < o1; ++o)
-            if (age_[o] >= ttl_[o]) list[k++] = static_cast<uint32_t>(o);
-    }
+    dead_[chunk] = static_cast<uint32_t>(kernels::age(age_.data() + o0, ttl_.data() + o0, T,
+                                                      static_cast<uint32_t>(o0),
+                                                      dead_list_.data() + o0, o1 - o0));
 
     // --- trail drop: the chunk's columns (after this step's move) into the ring's head row ---
     // Before the death pass, so a particle dying now leaves its last point in a row nobody reads.
