@@ -34,11 +34,14 @@ HWY_INLINE V SanitizeInput(D d, V x) {
 /// (rounding overshoots by an ulp or two near saturation): bounded, and saturating exactly on
 /// every target. 20 operations and one division, against ~45 for contrib's Tanh
 /// (expm1 + division), whose error bound (4 ulp) is about the same.
-template <class D, class V = hn::Vec<D>>
+/// kClamp = false leaves out the clamp of x, for x known to be within +-kTanhClamp already.
+template <bool kClamp = true, class D, class V = hn::Vec<D>>
 HWY_INLINE V TanhRational(D d, V x) {
-    const V c = hn::Set(d, kTanhClamp);  // r(9.1f) == 1 exactly, with FMA and without
     const V one = hn::Set(d, 1.0f);
-    x = hn::Min(hn::Max(x, hn::Neg(c)), c);
+    if constexpr (kClamp) {
+        const V c = hn::Set(d, kTanhClamp);  // r(9.1f) == 1 exactly, with FMA and without
+        x = hn::Min(hn::Max(x, hn::Neg(c)), c);
+    }
     const V u = hn::Mul(x, x);
     V p = hn::MulAdd(u, hn::Set(d, kTanhP[0]), hn::Set(d, kTanhP[1]));
     for (int k = 2; k < 6; ++k) p = hn::MulAdd(u, p, hn::Set(d, kTanhP[k]));
@@ -90,6 +93,18 @@ HWY_INLINE V ActivateT(D d, V x) {
         return TanhRational(d, hn::IfThenElseZero(hn::Eq(x, x), x));
     } else {
         return ActivateSanitized<A>(d, SanitizeInput(d, x));
+    }
+}
+
+/// Activation `A` on a vector known to hold no NaN and to lie within A's input clamp (+-kTanhClamp
+/// for tanh, +-kInputLimit otherwise): ActivateT's result bit for bit, without the clamps, which
+/// would change nothing (net/batched.h: BatchedNetwork's range analysis proves it per node).
+template <neat::Activation A, class D, class V = hn::Vec<D>>
+HWY_INLINE V ActivateInRange(D d, V x) {
+    if constexpr (A == neat::Activation::Tanh) {
+        return TanhRational<false>(d, x);
+    } else {
+        return ActivateSanitized<A>(d, x);
     }
 }
 

@@ -3,14 +3,50 @@
 #include "net/batched.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
+
+#include "net/activation.h"
 
 namespace neatfx::net {
 
-void eval_block_dispatch(const Program& p, float* const* cols, size_t lanes);  // batched_simd.cpp
+void eval_block_dispatch(const Program& p, const uint8_t* in_range, float* const* cols,
+                         size_t lanes);                                        // batched_simd.cpp
 size_t chunk_lanes_dispatch();                                                 // batched_simd.cpp
 
 namespace {
+
+/// The largest |output| of activation `a` for any input (net/activation.h's clamps).
+float output_bound(neat::Activation a) {
+    using neat::Activation;
+    switch (a) {
+        case Activation::Tangent: return kTangentLimit;
+        case Activation::Abs:
+        case Activation::Identity: return kInputLimit;
+        default: return 1.0f;  // the others map into [-1, 1]
+    }
+}
+
+/// Per node of `p`: 1 if its weighted sum is finite and within its activation's input clamp
+/// whatever the inputs, 0 if that is not proved. Inputs and state slots are unbounded; the bias
+/// is 1; a computed node is bounded by its activation. The sum of |weight| x bound, in double
+/// with a margin of 1e-3 for float rounding, must stay within the clamp.
+std::vector<uint8_t> clamp_free_nodes(const Program& p) {
+    std::vector<double> bound(p.num_values, std::numeric_limits<double>::infinity());
+    if (p.has_bias) bound[p.bias_index()] = 1.0;
+    std::vector<uint8_t> in_range(p.nodes.size(), 0);
+    for (size_t n = 0; n < p.nodes.size(); ++n) {
+        const ProgramNode& node = p.nodes[n];
+        double sum = 0.0;
+        for (uint32_t e = node.first_edge; e < node.first_edge + node.num_edges; ++e)
+            sum += std::fabs(static_cast<double>(p.edge_weight[e])) * bound[p.edge_source[e]];
+        const double limit = node.activation == neat::Activation::Tanh ? kTanhClamp : kInputLimit;
+        in_range[n] = sum * (1.0 + 1e-3) <= limit ? 1 : 0;  // false for inf and NaN
+        bound[node.index] = output_bound(node.activation);
+    }
+    return in_range;
+}
 
 /// Largest power of two <= x (x >= 1).
 size_t floor_pow2(size_t x) {
@@ -21,7 +57,8 @@ size_t floor_pow2(size_t x) {
 
 }  // namespace
 
-BatchedNetwork::BatchedNetwork(Program program) : program_(std::move(program)) {
+BatchedNetwork::BatchedNetwork(Program program)
+    : program_(std::move(program)), in_range_(clamp_free_nodes(program_)) {
     chunk_ = std::max<size_t>(chunk_lanes_dispatch(), 64);
     // One block's columns (inputs, bias, state, computed) within ~96 KiB: mostly L1, the rest
     // L2 (measured on Zen 5: a little faster than 48 KiB, less per-node loop overhead).
@@ -81,7 +118,7 @@ void BatchedNetwork::run_block(Scratch& s, const BatchIO& io, size_t offset, siz
         for (uint32_t o = 0; o < p.num_outputs; ++o) s.cols[p.output_index[o]] = tail_out + o * B;
     }
 
-    eval_block_dispatch(p, s.cols.data(), B);
+    eval_block_dispatch(p, in_range_.data(), s.cols.data(), B);
 
     // New state: the values of the state-source nodes in this activation.
     for (uint32_t k = 0; k < p.num_state_slots; ++k)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -37,6 +38,9 @@ private:
     void run_block(Scratch& s, const BatchIO& io, size_t offset, size_t lanes) const;
 
     Program program_;
+    /// Per program node: its sum is proved finite and within its activation's input clamp, so
+    /// the kernel leaves the clamp out (the same result bit for bit; net/batched.cpp).
+    std::vector<uint8_t> in_range_;
     size_t block_ = 512;
     size_t chunk_ = 64;
     std::vector<Scratch> scratch_;  ///< one per pool thread

@@ -1,6 +1,7 @@
 // The batched evaluator's SIMD kernel, compiled per Highway target and chosen at run time: per
 // node, the weighted sources summed in edge order (the reference's operations), then the
-// activation, four accumulators at a time.
+// activation, four accumulators at a time; without the input clamps where the range analysis
+// (net/batched.cpp) proved them idle.
 #include <cstddef>
 #include <cstdint>
 
@@ -17,8 +18,9 @@ HWY_BEFORE_NAMESPACE();
 namespace neatfx::net::HWY_NAMESPACE {
 namespace {
 
-/// One node over `lanes` lanes (a multiple of 4 vectors) with activation A.
-template <neat::Activation A>
+/// One node over `lanes` lanes (a multiple of 4 vectors) with activation A; kInRange: its sum is
+/// known finite and within A's input clamp (ActivateInRange).
+template <neat::Activation A, bool kInRange>
 HWY_NOINLINE void NodeLoop(const uint32_t* HWY_RESTRICT src, const float* HWY_RESTRICT w,
                            uint32_t k, float* const* HWY_RESTRICT cols, float* HWY_RESTRICT out,
                            size_t lanes) {
@@ -43,24 +45,33 @@ HWY_NOINLINE void NodeLoop(const uint32_t* HWY_RESTRICT src, const float* HWY_RE
             a2 = hn::Add(a2, hn::Mul(hn::LoadU(d, s + 2 * N), wv));
             a3 = hn::Add(a3, hn::Mul(hn::LoadU(d, s + 3 * N), wv));
         }
-        hn::StoreU(ActivateT<A>(d, a0), d, out + i);
-        hn::StoreU(ActivateT<A>(d, a1), d, out + i + N);
-        hn::StoreU(ActivateT<A>(d, a2), d, out + i + 2 * N);
-        hn::StoreU(ActivateT<A>(d, a3), d, out + i + 3 * N);
+        const auto act = [&](V x) {
+            if constexpr (kInRange) return ActivateInRange<A>(d, x);
+            else return ActivateT<A>(d, x);
+        };
+        hn::StoreU(act(a0), d, out + i);
+        hn::StoreU(act(a1), d, out + i + N);
+        hn::StoreU(act(a2), d, out + i + 2 * N);
+        hn::StoreU(act(a3), d, out + i + 3 * N);
     }
 }
 
-/// Evaluates every node of `p` over one block; cols[dense index] points at the block's lane 0.
-void EvalBlock(const Program& p, float* const* cols, size_t lanes) {
+/// Evaluates every node of `p` over one block; cols[dense index] points at the block's lane 0;
+/// in_range[k]: node k's sum needs no clamp.
+void EvalBlock(const Program& p, const uint8_t* in_range, float* const* cols, size_t lanes) {
     using neat::Activation;
-    for (const ProgramNode& node : p.nodes) {
+    for (size_t n = 0; n < p.nodes.size(); ++n) {
+        const ProgramNode& node = p.nodes[n];
         const uint32_t* src = p.edge_source.data() + node.first_edge;
         const float* w = p.edge_weight.data() + node.first_edge;
         const uint32_t k = node.num_edges;
         float* out = cols[node.index];
         switch (node.activation) {
-#define NEATFX_CASE(NAME) \
-    case Activation::NAME: NodeLoop<Activation::NAME>(src, w, k, cols, out, lanes); break;
+#define NEATFX_CASE(NAME)                                                          \
+    case Activation::NAME:                                                         \
+        if (in_range[n]) NodeLoop<Activation::NAME, true>(src, w, k, cols, out, lanes); \
+        else NodeLoop<Activation::NAME, false>(src, w, k, cols, out, lanes);          \
+        break;
             NEATFX_CASE(BipolarSigmoid)
             NEATFX_CASE(Tanh)
             NEATFX_CASE(Sine)
@@ -91,8 +102,9 @@ HWY_EXPORT(EvalBlock);
 HWY_EXPORT(ChunkLanes);
 
 /// Dispatching entry points used by net/batched.cpp.
-void eval_block_dispatch(const Program& p, float* const* cols, size_t lanes) {
-    HWY_DYNAMIC_DISPATCH(EvalBlock)(p, cols, lanes);
+void eval_block_dispatch(const Program& p, const uint8_t* in_range, float* const* cols,
+                         size_t lanes) {
+    HWY_DYNAMIC_DISPATCH(EvalBlock)(p, in_range, cols, lanes);
 }
 size_t chunk_lanes_dispatch() { return HWY_DYNAMIC_DISPATCH(ChunkLanes)(); }
 

@@ -1,5 +1,6 @@
 // The hand-written straight-line SIMD form of the small bench genome (research/straight_line.h),
 // once per Highway target, chosen at run time; and the check that a program has its topology.
+// Groups of vectors live in arrays: fixed-size vector targets only (x86, NEON; not SVE or RVV).
 #include "research/straight_line.h"
 
 #include <algorithm>
@@ -13,6 +14,8 @@
 #include "hwy/highway.h"
 #include "net/activation-inl.h"
 
+
+
 HWY_BEFORE_NAMESPACE();
 namespace neatfx::research::HWY_NAMESPACE {
 namespace {
@@ -20,31 +23,44 @@ namespace {
 namespace hn = hwy::HWY_NAMESPACE;
 using neat::Activation;
 
-/// One vector of particles at lane i: inputs to outputs with every value in a register. Each sum
-/// is the program's (w0 * s0) + (w1 * s1) in its canonical edge order.
-template <Activation H, class D>
+/// Vectors per group: 8 was the fastest of 1, 2, 4 and 8 on AVX-512 (Zen 5), 4 close behind;
+/// one vector at a time is latency-bound (each output waits on four activations in a chain).
+constexpr size_t kGroup = 8;
+
+/// K vectors of particles from lane i: inputs to outputs with every value in a register (or
+/// its spill slot), each node computed for the K vectors together so their chains overlap. Each
+/// sum is the program's (w0 * s0) + (w1 * s1) in its canonical edge order.
+template <Activation H, size_t K, class D>
 HWY_INLINE void Particles(D d, const float* HWY_RESTRICT w, const float* const* in,
                           float* const* out, size_t i) {
     using V = hn::Vec<D>;
-    const auto sum = [&](V a, V b, int k) {
-        return hn::Add(hn::Mul(a, hn::Set(d, w[k])), hn::Mul(b, hn::Set(d, w[k + 1])));
+    const size_t N = hn::Lanes(d);
+    const auto node = [&](auto act, const V* a, const V* b, int k, V* to) {
+        const V wa = hn::Set(d, w[k]), wb = hn::Set(d, w[k + 1]);
+        for (size_t j = 0; j < K; ++j) to[j] = act(hn::Add(hn::Mul(a[j], wa), hn::Mul(b[j], wb)));
     };
-    const auto hidden = [&](V a, V b, int k) { return net::HWY_NAMESPACE::ActivateT<H>(d, sum(a, b, k)); };
-    const auto output = [&](V a, V b, int k) {
-        return net::HWY_NAMESPACE::ActivateT<Activation::Tanh>(d, sum(a, b, k));
+    const auto hidden = [&](V x) { return net::HWY_NAMESPACE::ActivateT<H>(d, x); };
+    const auto output = [&](V x) { return net::HWY_NAMESPACE::ActivateT<Activation::Tanh>(d, x); };
+    V x0[K], x1[K], x2[K], x3[K], h0[K], h1[K], h2[K], h3[K], o[K];
+    for (size_t j = 0; j < K; ++j) {
+        x0[j] = hn::LoadU(d, in[0] + i + j * N);
+        x1[j] = hn::LoadU(d, in[1] + i + j * N);
+        x2[j] = hn::LoadU(d, in[2] + i + j * N);
+        x3[j] = hn::LoadU(d, in[3] + i + j * N);
+    }
+    node(hidden, x0, x1, 0, h0);
+    node(hidden, x0, x2, 2, h1);
+    node(hidden, x3, h1, 4, h2);
+    node(hidden, h0, h2, 6, h3);
+    const auto store = [&](int c) {
+        for (size_t j = 0; j < K; ++j) hn::StoreU(o[j], d, out[c] + i + j * N);
     };
-    const V x0 = hn::LoadU(d, in[0] + i), x1 = hn::LoadU(d, in[1] + i);
-    const V x2 = hn::LoadU(d, in[2] + i), x3 = hn::LoadU(d, in[3] + i);
-    const V h0 = hidden(x0, x1, 0);
-    const V h1 = hidden(x0, x2, 2);
-    const V h2 = hidden(x3, h1, 4);
-    const V h3 = hidden(h0, h2, 6);
-    hn::StoreU(output(h0, h1, 8), d, out[0] + i);
-    hn::StoreU(output(h1, h3, 10), d, out[1] + i);
-    hn::StoreU(output(h0, h2, 12), d, out[2] + i);
-    hn::StoreU(output(h1, h2, 14), d, out[3] + i);
-    hn::StoreU(output(x1, h0, 16), d, out[4] + i);
-    hn::StoreU(output(h0, h1, 18), d, out[5] + i);
+    node(output, h0, h1, 8, o), store(0);
+    node(output, h1, h3, 10, o), store(1);
+    node(output, h0, h2, 12, o), store(2);
+    node(output, h1, h2, 14, o), store(3);
+    node(output, x1, h0, 16, o), store(4);
+    node(output, h0, h1, 18, o), store(5);
 }
 
 template <Activation H>
@@ -53,13 +69,10 @@ void Run(const float* HWY_RESTRICT w, const float* const* in, float* const* out,
     const hn::ScalableTag<float> d;
     const size_t N = hn::Lanes(d);
     size_t i = begin;
-    for (; i + 2 * N <= end; i += 2 * N) {
-        Particles<H>(d, w, in, out, i);
-        Particles<H>(d, w, in, out, i + N);
-    }
-    for (; i + N <= end; i += N) Particles<H>(d, w, in, out, i);
+    for (; i + kGroup * N <= end; i += kGroup * N) Particles<H, kGroup>(d, w, in, out, i);
+    for (; i + N <= end; i += N) Particles<H, 1>(d, w, in, out, i);
     const hn::CappedTag<float, 1> d1;
-    for (; i < end; ++i) Particles<H>(d1, w, in, out, i);
+    for (; i < end; ++i) Particles<H, 1>(d1, w, in, out, i);
 }
 
 void StraightLine(const float* w, bool sine, const float* const* in, float* const* out,

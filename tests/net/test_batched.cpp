@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "hwy/targets.h"
@@ -166,6 +167,39 @@ TEST(Batched, ZeroCountTouchesNothingAndBlockIsChunkMultiple) {
     EXPECT_EQ(net.block_lanes() % 64, 0u);
     EXPECT_GE(net.block_lanes(), 128u);
     EXPECT_LE(net.block_lanes(), 1024u);
+}
+
+/// in -> two tanh hidden nodes (weight 1 and -1) -> the output, each hidden weighted `w`.
+neat::Genome saturating_genome(double w, neat::Activation output) {
+    neat::Genome g;
+    g.nodes = {{0, neat::NodeKind::Input}, {1, neat::NodeKind::Bias}, {2, neat::NodeKind::Output},
+               {3, neat::NodeKind::Hidden}, {4, neat::NodeKind::Hidden}};
+    g.connections = {{0, 0, 3, 1.0}, {1, 0, 4, -1.0}, {2, 3, 2, w}, {3, 4, 2, -w}};
+    g.output_activation = output;
+    return g;
+}
+
+TEST(Batched, NodesLeftUnclampedByTheRangeAnalysisEqualTheReference) {
+    // The batched evaluator leaves out the input clamp of a node whose sum is bounded within it
+    // (hidden tanh nodes bounded by 1, weights summing to 9.0 < 9.1 for a tanh output, 63.8 < 64
+    // for identity). Saturated hidden nodes put the sums at those bounds; just past them
+    // (9.2, 64.2) the clamp is kept and acts. Either way the result is the reference's, bit for bit.
+    const float huge = std::numeric_limits<float>::infinity();
+    for (const auto& [w, act] : {std::pair{4.5, neat::Activation::Tanh}, std::pair{4.6, neat::Activation::Tanh},
+                                 std::pair{31.9, neat::Activation::Identity},
+                                 std::pair{32.1, neat::Activation::Identity}}) {
+        const Program p = compile(saturating_genome(w, act));
+        const size_t count = 67;
+        Columns ref(p, count), bat(p, count);
+        for (size_t i = 0; i < count; ++i)
+            ref.in[0][i] = bat.in[0][i] = i % 3 == 0 ? huge : (i % 3 == 1 ? -1e30f : static_cast<float>(i) - 33.0f);
+        reference_evaluate(p, ref.io(), count);
+        BatchedNetwork(p).evaluate(bat.io(), count);
+        EXPECT_EQ(std::memcmp(ref.out[0].data(), bat.out[0].data(), count * sizeof(float)), 0)
+            << "weight " << w << ", output " << neat::activation_name(act);
+        // The saturated particles reach the bound: tanh(9) < 1, identity 63.8 (clamped: 64).
+        EXPECT_NEAR(std::fabs(bat.out[0][0]), act == neat::Activation::Tanh ? std::tanh(2 * w) : std::min(2 * w, 64.0), 1e-5);
+    }
 }
 
 }  // namespace
