@@ -18,9 +18,9 @@ std::string error_text(const std::filesystem::path& path, const char* what, int 
     return path.string() + ": " + what + " (" + std::strerror(err) + ")";
 }
 
-/// Creates a new file "DIR/.NAME.tmp-XXXXXXXX" (O_EXCL, mode 0666 less the umask: the mode any
+/// Creates a new file "DIR/.NAME.tmp-XXXXXXXX" (O_EXCL, `mode` less the umask: the mode any
 /// new file gets; mkstemp would give 0600) and returns its descriptor, or -1 with errno set.
-int create_temporary(const std::filesystem::path& dir, const std::filesystem::path& name,
+int create_temporary(const std::filesystem::path& dir, const std::filesystem::path& name, unsigned mode,
                      std::string& tmp_path) {
     static std::atomic<uint64_t> counter{0};
     static constexpr char kDigits[] = "0123456789abcdefghijklmnopqrstuvwxyz";
@@ -33,7 +33,7 @@ int create_temporary(const std::filesystem::path& dir, const std::filesystem::pa
         tmp_name += ".tmp-";
         for (int i = 0; i < 8; ++i, x /= 36) tmp_name += kDigits[x % 36];
         tmp_path = (dir / tmp_name).string();
-        const int fd = ::open(tmp_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        const int fd = ::open(tmp_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, static_cast<mode_t>(mode & 0777));
         if (fd >= 0 || errno != EEXIST) return fd;
     }
     errno = EEXIST;
@@ -42,13 +42,13 @@ int create_temporary(const std::filesystem::path& dir, const std::filesystem::pa
 
 }  // namespace
 
-std::string write_file_atomic(const std::filesystem::path& path, std::string_view data) {
+std::string write_file_atomic(const std::filesystem::path& path, std::string_view data, unsigned mode) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         return path.string() + ": cannot save: the path is a folder";
     const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
     std::string tmp;
-    const int fd = create_temporary(dir, path.filename(), tmp);
+    const int fd = create_temporary(dir, path.filename(), mode, tmp);
     if (fd < 0) return error_text(path, "cannot create a temporary file next to it", errno);
     const auto abandon = [&](const char* what) {
         const int err = errno;

@@ -1,4 +1,5 @@
-// io::write_file_atomic: the mode is 0666 less the umask (the old file's does not carry over),
+// io::write_file_atomic: the mode is 0666 (or the one asked for) less the umask (the old file's
+// does not carry over),
 // a replaced file is whole, and a failed write leaves the old file and no temporary behind.
 #include <sys/stat.h>
 #include <unistd.h>
@@ -44,14 +45,14 @@ std::string read_all(const fs::path& p) {
     return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
-/// Writes a new and a replaced file under `mask`; both must get `mode`.
-void expect_mode_under(mode_t mask, int mode) {
+/// Writes a new and a replaced file under `mask`, asking for `asked`; both must get `mode`.
+void expect_mode_under(mode_t mask, int mode, unsigned asked = 0666) {
     ScratchDir dir;
     const mode_t old_mask = ::umask(mask);
     const fs::path fresh = dir.path / "fresh.txt", replaced = dir.path / "replaced.txt";
     std::ofstream(replaced) << "old";
     fs::permissions(replaced, fs::perms(0640));
-    const std::string a = write_file_atomic(fresh, "new"), b = write_file_atomic(replaced, "new");
+    const std::string a = write_file_atomic(fresh, "new", asked), b = write_file_atomic(replaced, "new", asked);
     ::umask(old_mask);
     ASSERT_EQ(a, "");
     ASSERT_EQ(b, "");
@@ -64,6 +65,11 @@ void expect_mode_under(mode_t mask, int mode) {
 TEST(AtomicWrite, ModeIs0644UnderUmask022) { expect_mode_under(022, 0644); }
 TEST(AtomicWrite, ModeIs0600UnderUmask077) { expect_mode_under(077, 0600); }
 TEST(AtomicWrite, ModeIs0664UnderUmask002) { expect_mode_under(002, 0664); }
+// A secret's file (the editor's preferences hold a token): 0600 asked, never more under any umask.
+TEST(AtomicWrite, Mode0600AskedIs0600UnderUmask022And002) {
+    expect_mode_under(022, 0600, 0600);
+    expect_mode_under(002, 0600, 0600);
+}
 
 TEST(AtomicWrite, AFailedWriteLeavesTheOldFileAndNoTemporary) {
     ScratchDir dir;
