@@ -81,6 +81,9 @@ Preferences load_preferences(const std::filesystem::path& path, std::string* war
         if (p.recent_folders.size() > kMaxRecentFolders) p.recent_folders.resize(kMaxRecentFolders);
         read(j, "recent_files", p.recent_files, [](const std::vector<std::string>& v) { return v.size() <= 64; }, &bad);
         if (p.recent_files.size() > kMaxRecentFiles) p.recent_files.resize(kMaxRecentFiles);
+        const auto field = [](const std::string& s) { return s.size() <= kMaxGalleryField; };
+        read(j, "gallery_server", p.gallery_server, field, &bad);
+        read(j, "gallery_token", p.gallery_token, field, &bad);
     }
     if (!bad.empty() && warning != nullptr) *warning = "preferences " + path.string() + ": " + bad + "; the defaults are used";
     return p;
@@ -101,8 +104,10 @@ std::string save_preferences(const std::filesystem::path& path, const Preference
                     {"gpu_simulation", p.gpu_simulation},
                     {"last_folder", p.last_folder},
                     {"recent_folders", p.recent_folders},
-                    {"recent_files", p.recent_files}};
-    return io::write_file_atomic(path, j.dump(2) + "\n");
+                    {"recent_files", p.recent_files},
+                    {"gallery_server", p.gallery_server},
+                    {"gallery_token", p.gallery_token}};
+    return io::write_file_atomic(path, j.dump(2) + "\n", 0600);
 }
 
 std::filesystem::path start_folder(const Preferences& prefs, const std::filesystem::path& fallback) {

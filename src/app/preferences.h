@@ -1,6 +1,7 @@
 // The editor's view preferences (ground grid, background, glow, grid cell size, one camera for
-// all nine, trail ribbons, GPU simulation), whether the first-run hint was used, and the folders of the file browser: a small
-// JSON file in the XDG config folder, read at start and written when something changes.
+// all nine, trail ribbons, GPU simulation), whether the first-run hint was used, the folders of
+// the file browser, and the gallery server and publishing token: a small JSON file in the XDG
+// config folder, read at start and written (mode 0600: it holds the token) when something changes.
 #pragma once
 
 #include <filesystem>
@@ -13,6 +14,7 @@ namespace neatfx::app {
 
 inline constexpr size_t kMaxRecentFolders = 8;
 inline constexpr size_t kMaxRecentFiles = 12;
+inline constexpr size_t kMaxGalleryField = 1024;  ///< bytes of the server address or the token
 
 struct Preferences {
     bool ground_grid = true;                            ///< a floor under every effect
@@ -27,6 +29,8 @@ struct Preferences {
     std::string last_folder;                            ///< Save, Open, Export and the library
     std::vector<std::string> recent_folders;            ///< newest first, at most kMaxRecentFolders
     std::vector<std::string> recent_files;              ///< effects opened or saved, newest first, at most kMaxRecentFiles
+    std::string gallery_server;                         ///< Publish's and the Gallery tab's server ("http://host:port")
+    std::string gallery_token;                          ///< Publish's token (neatfx serve --add-user); the one secret here
 
     friend bool operator==(const Preferences&, const Preferences&) = default;
 };
@@ -38,7 +42,8 @@ std::filesystem::path preferences_path();
 /// The file's preferences; defaults for a missing file, and for each field that is missing or
 /// not valid (`*warning` then says which, once).
 Preferences load_preferences(const std::filesystem::path& path, std::string* warning = nullptr);
-/// Written atomically (mode 0666 less the umask; the folder is created). "" or the error.
+/// Written atomically with mode 0600 (it holds the publishing token; the umask may only take
+/// more away), the folder created. "" or the error.
 std::string save_preferences(const std::filesystem::path& path, const Preferences& prefs);
 
 /// The folder Save, Open and Export start in: the last one used when it still exists, else

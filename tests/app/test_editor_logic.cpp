@@ -97,7 +97,7 @@ TEST(Preferences, MissingFileGivesDefaultsWithTheGridOn) {
     fs::remove_all(d);
 }
 
-TEST(Preferences, SavedAndLoadedBackWithTheUmasksMode) {
+TEST(Preferences, SavedAndLoadedBackWithTheTokenInMode0600) {
     const fs::path d = temp_dir("round");
     const fs::path path = d / "neatfx" / "preferences.json";
     Preferences p;
@@ -119,16 +119,31 @@ TEST(Preferences, SavedAndLoadedBackWithTheUmasksMode) {
     for (int i = 0; i < 20; ++i) remember_file(p, "/tmp/f" + std::to_string(i) + ".neatfx");
     EXPECT_EQ(p.recent_files.size(), kMaxRecentFiles);
     EXPECT_EQ(p.recent_files.front(), "/tmp/f19.neatfx");
+    p.gallery_server = "http://127.0.0.1:8080";
+    p.gallery_token = std::string(64, 'a') + "\"\\";  // JSON-escaped characters survive too
+    // A file left readable by others (an older editor wrote 0644) becomes 0600: it holds the token.
+    fs::create_directories(path.parent_path());
+    std::ofstream(path) << "{}";
+    ASSERT_EQ(::chmod(path.c_str(), 0644), 0);
     const mode_t old = ::umask(022);
     const std::string err = save_preferences(path, p);
     ::umask(old);
     ASSERT_EQ(err, "");
     struct stat st{};
     ASSERT_EQ(::stat(path.c_str(), &st), 0);
-    EXPECT_EQ(st.st_mode & 0777, 0644u);
+    EXPECT_EQ(st.st_mode & 0777, 0600u);
     std::string warning;
-    EXPECT_EQ(load_preferences(path, &warning), p);
+    const Preferences back = load_preferences(path, &warning);
+    EXPECT_EQ(back, p);
+    EXPECT_EQ(back.gallery_token, p.gallery_token);
+    EXPECT_EQ(back.gallery_server, "http://127.0.0.1:8080");
     EXPECT_EQ(warning, "");
+    // A token too long for a preferences file is refused by name, and the rest still loads.
+    std::ofstream(path) << R"({"glow": 2.5, "gallery_token": ")" << std::string(kMaxGalleryField + 1, 'b') << R"("})";
+    const Preferences bad = load_preferences(path, &warning);
+    EXPECT_EQ(bad.gallery_token, "");
+    EXPECT_EQ(bad.glow, 2.5f);
+    EXPECT_NE(warning.find("\"gallery_token\" is not valid"), std::string::npos) << warning;
     fs::remove_all(d);
 }
 
