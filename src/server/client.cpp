@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gallery/upload.h"
 #include "server/json.h"
 
 namespace neatfx::server {
@@ -92,10 +93,13 @@ FileAnswer fetch_file(const std::string& server, const std::string& id) {
         return out;
     }
     auto c = connect(server);
-    const auto r = c.Get("/api/effects/" + id);
+    // No file bigger than an upload may be is read: the download stops there.
+    const auto r = c.Get("/api/effects/" + id, [](uint64_t done, uint64_t) { return done <= gallery::kMaxUploadBytes; });
     out.status = r ? r->status : 0;
     if (out.status == 200) {
         out.bytes = r->body;
+    } else if (!r && r.error() == httplib::Error::Canceled) {
+        out.error = "the file is larger than a published effect may be (" + std::to_string(gallery::kMaxUploadBytes) + " bytes)";
     } else {
         out.error = error_of(r);
     }

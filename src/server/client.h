@@ -43,7 +43,8 @@ struct FileAnswer {
     bool ok() const { return status == 200; }
 };
 
-/// GET /api/effects/ID: the file, to open as a seed.
+/// GET /api/effects/ID: the file, to open as a seed; the download stops (an error) past
+/// gallery::kMaxUploadBytes.
 FileAnswer fetch_file(const std::string& server, const std::string& id);
 
 }  // namespace neatfx::server
