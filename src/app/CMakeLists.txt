@@ -41,7 +41,7 @@ if(NEATFX_SANITIZE)
 endif()
 
 # The pure parts (no GL, no ImGui) in a library of their own, so unit tests link nothing else.
-add_library(neatfx_app_core STATIC folder_listing.cpp frame_rate.cpp history_tree.cpp network_graph.cpp preferences.cpp probe.cpp settings_edit.cpp words.cpp)
+add_library(neatfx_app_core STATIC folder_listing.cpp frame_rate.cpp gallery_links.cpp history_tree.cpp network_graph.cpp preferences.cpp probe.cpp settings_edit.cpp words.cpp)
 target_compile_options(neatfx_app_core PRIVATE ${NEATFX_WARNINGS})
 target_link_libraries(neatfx_app_core PUBLIC neatfx_core nlohmann_json::nlohmann_json)
 

@@ -1,7 +1,7 @@
 # The editor (src/app/): the pure parts (network-graph layout, words, panel commits, preferences,
 # frame times), and the real window under Xvfb driven by xdotool (tests/app/test_editor.sh,
 # test_editor_pins.sh; they fail when Xvfb, xdotool or jq is missing).
-add_executable(test_app test_network_graph.cpp test_editor_logic.cpp test_history_tree.cpp test_folder_listing.cpp)
+add_executable(test_app test_network_graph.cpp test_editor_logic.cpp test_history_tree.cpp test_folder_listing.cpp test_gallery_links.cpp)
 target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR})  # tests/fx/minimal_effect.h
 target_compile_options(test_app PRIVATE ${NEATFX_WARNINGS})
 target_link_libraries(test_app PRIVATE neatfx_app_core GTest::gtest_main)
