@@ -9,7 +9,9 @@
 #include <span>
 #include <string>
 
+#include "app/gallery_links.h"
 #include "app/preferences.h"
+#include "evo/asset.h"
 #include "export/background.h"
 #include "iec/session.h"
 #include "render/renderer.h"
@@ -26,6 +28,14 @@ struct TowardTarget {
     int generation = 0;          ///< Star: the starred candidate's generation
     int slot = 0;                ///< Candidate: a slot of the generation on screen; Star: its slot
     std::filesystem::path file;  ///< File: a typed path (made full as Open's)
+};
+
+/// What Publish sends (publish_dialog.h fills it in).
+struct PublishRequest {
+    std::string title;
+    std::string server;  ///< "http://host:port"
+    std::string token;
+    std::string parent;  ///< the gallery id it branches from; "" for none
 };
 
 /// The editor's state a panel reads, besides the session (App fills it in each frame).
@@ -47,6 +57,11 @@ struct View {
     std::filesystem::path effects_home;    ///< the effects folder (XDG data): where Save starts
     std::filesystem::path session_path;
     render::RenderStyle style;  ///< how candidates are drawn now
+    std::string target_look;    ///< the target slot's caption words ("rising orange swirl"); "" for none
+    const GalleryIds* gallery_ids = nullptr;  ///< effects opened from the gallery or published in this run
+    bool publishing = false;    ///< a publish is on its way
+    int publish_count = 0;      ///< publishes answered (or failed) in this run
+    std::string publish_error;  ///< the last one's failure; "" when it was published
 };
 
 class Actions {
@@ -97,6 +112,12 @@ public:
     virtual void open_preset(const std::filesystem::path& path) = 0;
     /// A new generation seeded by a starred candidate (slot 1 it, eight mutants), as Open does.
     virtual void seed_from_star(int generation, int slot) = 0;
+    /// Publishes candidate `slot` to a gallery server in the background (one at a time); the
+    /// answer shows in the status bar, and the server and token become the preferences'.
+    virtual void start_publish(int slot, const PublishRequest& request) = 0;
+    /// A gallery effect (already through the strict loader) seeds a new generation, as Open
+    /// does; `gallery_id` is remembered for Publish's "Branch of".
+    virtual void open_gallery_seed(const evo::EffectAsset& effect, const std::string& gallery_id, const std::string& title) = 0;
     /// Starts exporting candidate `slot` in the background (one export at a time).
     virtual void start_export(int slot, exports::Request request) = 0;
     virtual void cancel_export() = 0;

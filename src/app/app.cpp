@@ -161,6 +161,11 @@ View App::view() const {
     v.effects_home = default_effects_dir();
     v.session_path = disk_->path();
     v.style = view_style();
+    if (v.target_slot >= 0) v.target_look = candidates_[v.target_slot].look;
+    v.gallery_ids = &gallery_ids_;
+    v.publishing = publish_job_.valid();
+    v.publish_count = last_publish_.count;
+    v.publish_error = last_publish_.outcome == "failed" ? last_publish_.error : "";
     return v;
 }
 
@@ -356,6 +361,8 @@ void App::frame_ui() {
         tab("Stars", "Your favourite candidates: name them, go back to them", [&] { favourites_panel_.Draw(session_, *this, probe_); });
         tab("Library", "Presets, your stars and recent files, to start a new generation from",
             [&] { library_panel_.Draw(session_, view(), *this, thumbnails_, probe_); });
+        tab("Gallery", "A gallery server's effects (neatfx serve), to open as seeds; Publish sends yours there",
+            [&] { gallery_panel_.Draw(view(), *this, thumbnails_, probe_); });
         ImGui::EndTabBar();
     }
     ImGui::EndChild();
@@ -413,6 +420,7 @@ int App::run() {
         sync_candidates();
         poll_export();
         poll_toward();
+        poll_publish();
         if (!paused_) {
             candidates_.step(dt * playback_speed_);
         } else if (step_once_) {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <optional>
 #include <span>
@@ -19,6 +20,8 @@
 #include "app/dialogs.h"
 #include "app/favourites_panel.h"
 #include "app/frame_rate.h"
+#include "app/gallery_links.h"
+#include "app/gallery_panel.h"
 #include "app/help_overlay.h"
 #include "app/history_panel.h"
 #include "app/library_panel.h"
@@ -35,6 +38,7 @@
 #include "net/thread_pool.h"
 #include "render/renderer.h"
 #include "search/background.h"
+#include "server/client.h"
 
 struct GLFWwindow;
 
@@ -113,6 +117,8 @@ public:
     void cancel_export() override;
     void start_evolve_toward(const TowardTarget& target, double seconds) override;
     void cancel_evolve_toward() override;
+    void start_publish(int slot, const PublishRequest& request) override;
+    void open_gallery_seed(const evo::EffectAsset& effect, const std::string& gallery_id, const std::string& title) override;
     void zoom(int slot) override;
     void unzoom() override;
     void restart_all() override;
@@ -162,6 +168,10 @@ private:
     void poll_export();
     /// Enters a finished search's nine (or reports its cancel or failure) and drops it (each frame).
     void poll_toward();
+    /// Reports a finished publish (each frame): its link, or the server's message.
+    void poll_publish();
+    /// A publish that ends before it is sent (or after): counted, its message shown.
+    void publish_failed(const std::string& message);
 
     AppOptions options_;
     GLFWwindow* window_ = nullptr;
@@ -198,6 +208,7 @@ private:
     SettingsPanel settings_panel_;
     HistoryPanel history_panel_;
     LibraryPanel library_panel_;
+    GalleryPanel gallery_panel_;
     Thumbnails thumbnails_;  ///< the pictures of the history, the file browser and the library
     FavouritesPanel favourites_panel_;
     HelpOverlay help_overlay_;
@@ -230,6 +241,21 @@ private:
         uint64_t frames_during = 0;  ///< window frames drawn while it ran
         int cancel_ms = 0;           ///< from Cancel to the first frame that saw it end
     } last_toward_;
+
+    /// The publish on its way (a thread of its own, std::async), what it publishes and where.
+    std::future<server::PublishAnswer> publish_job_;
+    std::string publish_server_, publish_lineage_;
+    uint64_t publish_started_frame_ = 0;
+    /// Lineage id -> gallery id of each effect opened from the gallery or published in this run:
+    /// what Publish's "Branch of" looks for among a candidate's ancestors (gallery_links.h).
+    GalleryIds gallery_ids_;
+    /// The last publish, for the Publish dialog and --test-capture's state.json.
+    struct PublishRecord {
+        int count = 0;               ///< publishes answered or refused this run
+        std::string outcome;         ///< "published" or "failed"
+        std::string id, url, error;  ///< the new effect's gallery id and page; or why not
+        uint64_t frames_during = 0;  ///< window frames drawn while it ran
+    } last_publish_;
 
     int capture_count_ = 0;
     bool capture_requested_ = false;

@@ -200,6 +200,7 @@ void Dialogs::Draw(const iec::Session& session, const View& view, Actions& act, 
         ImGui::EndPopup();
     }
     toward.Draw(session, view, act, probe);
+    publish.Draw(view, act, probe);
 }
 
 void Dialogs::DrawExportProgress(const View& view, Actions& act, Probe& probe) {

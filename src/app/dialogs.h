@@ -1,7 +1,7 @@
 // The Save, Open and Export dialogs (a path field; Save and Open with a file browser, Save
 // starting in the effects folder and Open in the folder last used; Save and Export ask before
 // replacing a file; the export runs in the background), the export's progress bar with its
-// Cancel button at the start of the status bar, and Evolve toward's dialog.
+// Cancel button at the start of the status bar, and Evolve toward's and Publish's dialogs.
 #pragma once
 
 #include <string>
@@ -10,6 +10,7 @@
 #include "app/file_browser.h"
 #include "app/probe.h"
 #include "app/thumbnails.h"
+#include "app/publish_dialog.h"
 #include "app/toward_dialog.h"
 
 namespace neatfx::app {
@@ -28,12 +29,13 @@ struct Dialogs {
     float export_fps = 24.0f;
     FileBrowser open_browser, save_browser;  ///< each keeps its folder while the editor runs
     TowardDialog toward;  ///< Evolve toward (toward_dialog.h)
+    PublishDialog publish;  ///< Publish to a gallery server (publish_dialog.h)
 
     /// Ctrl+S, Ctrl+O, Ctrl+E and the toolbar's buttons: the dialog opens next frame.
     void RequestSave(const iec::Session& session, const View& view, Actions& act);
     void RequestOpen(const View& view);
     void RequestExport(const iec::Session& session, const View& view, Actions& act);
-    /// The popups, Evolve toward's too (every frame, after the rest of the UI).
+    /// The popups, Evolve toward's and Publish's too (every frame, after the rest of the UI).
     void Draw(const iec::Session& session, const View& view, Actions& act, Thumbnails& thumbnails, Probe& probe);
     /// The running export's phase, counts and progress bar, and its Cancel button.
     void DrawExportProgress(const View& view, Actions& act, Probe& probe);

@@ -40,6 +40,7 @@ void HelpOverlay::Draw(const View& view, Actions& act, Probe& probe) {
         {"Ctrl+S", "save the picked candidate as an effect file"},
         {"Ctrl+O", "open an effect file as the seed of a new generation"},
         {"Ctrl+E", "export the picked candidate: PNG, GIF or sprite sheet"},
+        {"Ctrl+P", "publish the picked candidate to a gallery server (Gallery tab: its effects, to open as seeds)"},
         {"Space", "pause or play the animation"},
         {". (full stop)", "one frame forward while paused"},
         {"zoom view: drag / wheel", "turn the camera / move it closer or further"},

@@ -11,13 +11,10 @@
 #include "app/style.h"
 
 namespace neatfx::app {
-namespace {
 
-constexpr float kPicture = 40.0f;
-
-/// One row: the thumbnail `tex` (0: a plain square) and two lines of text; true when clicked.
 bool library_row(const char* id, unsigned tex, const std::string& title, const std::string& detail, const char* tip,
                  Probe& probe, const std::string& probe_id) {
+    constexpr float kPicture = 40.0f;
     const ImVec2 at = ImGui::GetCursorScreenPos();
     const bool clicked = ImGui::Selectable(id, false, 0, ImVec2(0, kPicture));
     probe.rect(probe_id, last_item_rect());
@@ -31,8 +28,6 @@ bool library_row(const char* id, unsigned tex, const std::string& title, const s
     dl->AddText(ImVec2(end.x + 8.0f, at.y + 4.0f + line), ImGui::GetColorU32(kColourCaption), detail.c_str());
     return clicked;
 }
-
-}  // namespace
 
 std::filesystem::path presets_folder() {
     if (const char* env = std::getenv("NEATFX_PRESETS_DIR"); env != nullptr && env[0] != '\0') return env;

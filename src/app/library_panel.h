@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "app/actions.h"
 #include "app/folder_listing.h"
@@ -12,6 +13,11 @@
 #include "app/thumbnails.h"
 
 namespace neatfx::app {
+
+/// One row of an effect list (the Library's, the Gallery's): the thumbnail `tex` (0: a plain
+/// square), `title` and `detail` beside it, `tip` on hover; registered as `probe_id`; true when clicked.
+bool library_row(const char* id, unsigned tex, const std::string& title, const std::string& detail, const char* tip,
+                 Probe& probe, const std::string& probe_id);
 
 /// The presets folder (see above).
 std::filesystem::path presets_folder();

@@ -38,6 +38,7 @@ void App::handle_keys() {
             else if (key == GLFW_KEY_S) dialogs_.RequestSave(session_, view(), *this);
             else if (key == GLFW_KEY_O) dialogs_.RequestOpen(view());
             else if (key == GLFW_KEY_E) dialogs_.RequestExport(session_, view(), *this);
+            else if (key == GLFW_KEY_P) dialogs_.publish.Request(session_, view(), *this);
             continue;
         }
         switch (key) {

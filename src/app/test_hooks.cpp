@@ -81,6 +81,14 @@ nlohmann::json App::test_state() const {
     } else {
         j["toward"] = nullptr;
     }
+    j["publishing"] = publish_job_.valid();
+    j["last_publish"] = {{"count", last_publish_.count},
+                         {"outcome", last_publish_.outcome},
+                         {"id", last_publish_.id},
+                         {"url", last_publish_.url},
+                         {"error", last_publish_.error},
+                         {"frames_during", last_publish_.frames_during}};
+    j["gallery_ids"] = gallery_ids_;
     j["last_toward"] = {{"count", last_toward_.count},
                         {"outcome", last_toward_.outcome},
                         {"target", last_toward_.target},

@@ -76,6 +76,10 @@ void Toolbar::Draw(const iec::Session& session, const View& view, Actions& act, 
         dialogs.toward.Request(session, view, act);
     }
     probe.rect("toolbar/evolve_toward", last_item_rect());
+    if (button("Publish...", "Ctrl+P: the selected candidate to a gallery server (neatfx serve), as a branch of the gallery "
+                             "effect it descends from", view.target_slot >= 0))
+        dialogs.publish.Request(session, view, act);
+    probe.rect("toolbar/publish", last_item_rect());
     separator();
     if (button(view.paused ? "Play (Space)" : "Pause (Space)", "Stop or restart the animation of the nine")) act.set_paused(!view.paused);
     if (button("Step", "One frame forward while paused (.)", view.paused)) act.step_once();

@@ -1,4 +1,4 @@
-// The toolbar: New generation, Reset (and the class arrow), Undo, Redo, Save, Open, Export,
+// The toolbar: New generation, Reset (and the class arrow), Undo, Redo, Save, Open, Export, Publish,
 // Play/Pause, Step, Restart, speed, Zoom, View, help; then the steering row: change size,
 // fine-tune, More like this, Surprise me. Its buttons open the dialogs (dialogs.h).
 #pragma once
