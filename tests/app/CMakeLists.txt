@@ -51,3 +51,11 @@ add_test(NAME app_editor_gpu
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_editor_gpu.sh $<TARGET_FILE:neatfx>
                  $<TARGET_FILE:image_regions> ${CMAKE_CURRENT_BINARY_DIR}/editor_gpu)
 set_tests_properties(app_editor_gpu PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
+# Publish and Browse with real input against a gallery server the test starts (neatfx serve on a
+# free loopback port): listed, opened as a seed, a candidate published as its branch
+# (tests/app/test_editor_gallery.sh).
+add_test(NAME app_editor_gallery
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_editor_gallery.sh $<TARGET_FILE:neatfx>
+                 ${CMAKE_CURRENT_BINARY_DIR}/editor_gallery)
+set_tests_properties(app_editor_gallery PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
