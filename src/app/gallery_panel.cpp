@@ -117,6 +117,7 @@ void GalleryPanel::Draw(const View& view, Actions& act, Thumbnails& thumbnails, 
     probe.value("gallery/loading", job.valid());
     probe.value("gallery/offset", offset);
     probe.value("gallery/sort", sort == gallery::Sort::Top ? "top" : "new");
+    probe.value("gallery/more", page && page->more);
     if (job.valid()) {
         ImGui::TextColored(kColourInfo, "Fetching the gallery's effects...");
     }

@@ -5,8 +5,9 @@
 #
 #   test_editor_gallery.sh NEATFX WORKDIR
 #
-# Steps: a user and one effect published with `neatfx publish`; in the editor the Gallery tab,
-# the server's address typed (Enter lists it): the effect is listed with its thumbnail; a click
+# Steps: a user, one effect and then 24 more published with `neatfx publish`; in the editor the
+# Gallery tab, the server's address typed (Enter lists it): the newest 24 with their thumbnails
+# and a next page; Top rated lists 24 too; Newest, Next: the first effect alone on page 2; a click
 # opens it as a seed (a new generation); candidate 3 selected; Publish... (Branch of: the first
 # effect's id), title, server and a wrong token typed: the server's 401 shows and the dialog keeps
 # its fields; the right token: "Published: SERVER/effects/ID", and the API lists the new effect
@@ -45,7 +46,12 @@ echo "$TOKEN" >"$WORK/token"
   || fail "neatfx publish: $(cat "$WORK/pub.out")"
 FIRST=$(sed -n 's/.* as \([0-9a-f]\{16\}\): .*/\1/p' "$WORK/pub.out")
 [ -n "$FIRST" ] || fail "no id in: $(cat "$WORK/pub.out")"
-note "server $URL, first effect $FIRST; editor on :$DISP"
+for s in 1 2 3 4; do "$NEATFX" random --class generic --seed "$((s + 10))" -o "$WORK/more$s.neatfx" >/dev/null; done
+for i in $(seq 1 24); do
+  "$NEATFX" publish "$WORK/more$(( (i - 1) % 4 + 1 )).neatfx" --server "$URL" --title "More $i" --token-file "$WORK/token" \
+    >"$WORK/pub.out" || fail "neatfx publish: $(cat "$WORK/pub.out")"
+done
+note "server $URL, first effect $FIRST and 24 more; editor on :$DISP"
 
 start_editor "$CAP"
 wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
@@ -56,11 +62,20 @@ wait_for "the Gallery tab" state_is '.tab == "Gallery"'
 click_at .gallery.server
 xdotool type --delay 20 "$URL"
 xdotool key Return
-wait_for "the first effect listed" state_is ".gallery.entries | length == 1 and .[0].id == \"$FIRST\" and .[0].opened"
+wait_for "the newest 24 listed" state_is '.gallery.entries | length == 24 and .[0].title == "More 24" and .[23].title == "More 1" and all(.opened)'
+wait_for "their thumbnails" state_is '[.gallery.entries[].thumbnail] | all'
+state_is '.gallery.more and .gallery.sort == "new" and .gallery.offset == 0' >/dev/null \
+  || fail "page 1: $(jq -c '.gallery | del(.entries)' "$CAP/state.json")"
+xdotool mousemove --window "$WID" 640 400  # no tooltip over the tab in the picture
+capture gallery-tab >/dev/null
+click_at .gallery.top
+wait_for "Top rated" state_is '.gallery.sort == "top" and .gallery.loading == false and (.gallery.entries | length) == 24'
+click_at .gallery.newest
+wait_for "Newest again" state_is '.gallery.sort == "new" and .gallery.loading == false and .gallery.entries[0].title == "More 24"'
+click_at .gallery.next
+wait_for "page 2: the first effect" state_is ".gallery.offset == 24 and .gallery.loading == false and (.gallery.entries | length) == 1 and .gallery.entries[0].id == \"$FIRST\" and .gallery.entries[0].opened and (.gallery.more | not)"
 state_is '.gallery.entries[0] | .title == "First light" and .author == "ada" and .class == "generic"' >/dev/null \
   || fail "the listed effect: $(jq -c .gallery.entries "$CAP/state.json")"
-wait_for "its thumbnail" state_is '.gallery.entries[0].thumbnail'
-capture gallery-tab >/dev/null
 
 note "a click opens it as a seed"
 click_at '.gallery.rows[0]'
