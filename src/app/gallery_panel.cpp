@@ -26,11 +26,15 @@ GalleryPage fetch_gallery_page(const std::string& server, gallery::Sort sort, in
     }
     page.more = list.effects.size() > limit;
     if (page.more) list.effects.resize(limit);
+    std::string unreachable;  // once the server stops answering, the rest are not asked for
     for (gallery::EffectRecord& r : list.effects) {
         GalleryEntry e;
-        const server::FileAnswer file = server::fetch_file(server, r.id);
-        if (!file.ok()) {
+        const server::FileAnswer file = unreachable.empty() ? server::fetch_file(server, r.id) : server::FileAnswer{};
+        if (!unreachable.empty()) {
+            e.error = unreachable;
+        } else if (!file.ok()) {
             e.error = file.error;
+            if (file.status == 0) unreachable = file.error;
         } else {
             try {
                 e.effect = io::effect_from_text(file.bytes);  // the strict loader, as a file opened from disk

@@ -39,7 +39,9 @@ struct GalleryPage {
 };
 
 /// Lists `limit` effects from `offset` and fetches each one's file (blocking: run it off the
-/// window's thread). Never throws.
+/// window's thread); after a file the server did not answer for (a timeout, a dropped
+/// connection), the rest are not asked for, so a stalled server costs at most two of the
+/// client's timeouts. Never throws.
 GalleryPage fetch_gallery_page(const std::string& server, gallery::Sort sort, int64_t offset, size_t limit);
 
 struct GalleryPanel {
