@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The editor survives random real input: for each class, a fresh session under Xvfb gets a fixed
 # time of seeded random X events from xdotool (clicks with and without Ctrl/Shift, double clicks,
-# drags, the wheel, every shortcut, the Save/Open/Export dialogs opened, typed into and closed or
+# drags, the wheel, every shortcut, the Save/Open/Export/Publish dialogs opened, typed into and closed or
 # confirmed, typing anywhere). The editor must stay alive (under ASan + UBSan in the sanitizer
 # pass, any report fails), and after kill -9 the session must reopen as it was autosaved.
 # Before the beam run: the crash of issue 19, Surprise me with a strength of 30 kept in the
@@ -23,7 +23,7 @@ mkdir -p "$HOME"
 
 KEYS=(n shift+n m 1 2 3 t r f z Return Escape space period question F1 F12 ctrl+z ctrl+y ctrl+shift+z
       Tab BackSpace Delete Up Down Left Right Home End)
-DIALOGS=(ctrl+s ctrl+o ctrl+e)
+DIALOGS=(ctrl+s ctrl+o ctrl+e ctrl+p)
 CHARS=abcdefghijklmnopqrstuvwxyz0123456789._   # no leading '-': xdotool would take it for an option
 W=1280 H=800
 
