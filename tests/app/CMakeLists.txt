@@ -1,7 +1,7 @@
 # The editor (src/app/): the pure parts (network-graph layout, words, panel commits, preferences,
 # frame times), and the real window under Xvfb driven by xdotool (tests/app/test_editor.sh,
 # test_editor_pins.sh; they fail when Xvfb, xdotool or jq is missing).
-add_executable(test_app test_network_graph.cpp test_editor_logic.cpp test_history_tree.cpp test_folder_listing.cpp)
+add_executable(test_app test_network_graph.cpp test_editor_logic.cpp test_history_tree.cpp test_folder_listing.cpp test_gallery_links.cpp)
 target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR})  # tests/fx/minimal_effect.h
 target_compile_options(test_app PRIVATE ${NEATFX_WARNINGS})
 target_link_libraries(test_app PRIVATE neatfx_app_core GTest::gtest_main)
@@ -51,3 +51,11 @@ add_test(NAME app_editor_gpu
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_editor_gpu.sh $<TARGET_FILE:neatfx>
                  $<TARGET_FILE:image_regions> ${CMAKE_CURRENT_BINARY_DIR}/editor_gpu)
 set_tests_properties(app_editor_gpu PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
+# Publish and Browse with real input against a gallery server the test starts (neatfx serve on a
+# free loopback port): listed, opened as a seed, a candidate published as its branch
+# (tests/app/test_editor_gallery.sh).
+add_test(NAME app_editor_gallery
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_editor_gallery.sh $<TARGET_FILE:neatfx>
+                 ${CMAKE_CURRENT_BINARY_DIR}/editor_gallery)
+set_tests_properties(app_editor_gallery PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
