@@ -13,11 +13,13 @@ WORK=$3
 # shellcheck source=tests/app/editor_harness.sh
 source "$(dirname "$0")/editor_harness.sh"
 
-# toggle_gpu: open the View menu and click the checkbox, as a person does.
+# toggle_gpu ON: open the View menu and click the checkbox, as a person does (the pointer rests on
+# each before the click), until the preferences say ON; then close the menu.
 toggle_gpu() {
-  click_tab_at '.toolbar.view'  # the pointer rests on the button first, as a person's does
+  click_tab_at '.toolbar.view'
   wait_for "the View menu open" state_is '.view.gpu_simulation != null'
-  click_at '.view.gpu_simulation'
+  click_tab_at '.view.gpu_simulation'
+  wait_for "the choice saved" jq -e ".gpu_simulation == $1" "$PREFS"
   xdotool mousemove --window "$WID" 640 790 sleep 0.25 click 1  # on the status line: closes the menu
   wait_for "the View menu closed" state_is '.view == null'
 }
@@ -28,19 +30,17 @@ state_is '.gpu == [false,false,false,false,false,false,false,false,false]' >/dev
   || fail "cells on the GPU before it was asked: $(jq -c .gpu "$CAP/state.json")"
 
 note "View > Simulate on the graphics card"
-toggle_gpu
+toggle_gpu true
 # A candidate the GPU cannot express (a recurrent network) stays on the processor and says so.
 wait_for "the candidates on the GPU" state_is '[.gpu[] | select(.)] | length >= 7'
 note "on the GPU: $(jq -c .gpu "$CAP/state.json")"
-wait_for "the choice saved" jq -e '.gpu_simulation == true' "$PREFS"
 F0=$(jq .frame "$CAP/state.json")
 check_nine_cells gpu
 wait_for "frames drawn after the captures, still on the GPU" state_is ".frame > $F0 and ([.gpu[] | select(.)] | length >= 7)"
 
 note "untick it: back to the processor"
-toggle_gpu
+toggle_gpu false
 wait_for "the candidates on the processor" state_is '.gpu == [false,false,false,false,false,false,false,false,false]'
-wait_for "the choice saved" jq -e '.gpu_simulation == false' "$PREFS"
 check_nine_cells cpu
 kill_editor
 echo "app_editor_gpu: passed"
