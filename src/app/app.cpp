@@ -329,7 +329,7 @@ void App::frame_ui() {
     probe_.begin_frame();
     toolbar_.Draw(session_, view(), *this, dialogs_, probe_);
 
-    const float side = std::clamp(vp->WorkSize.x * 0.27f, 280.0f, 380.0f);
+    const float side = std::clamp(vp->WorkSize.x * 0.3f, 300.0f, 420.0f);  // room for the six tabs' names
     const float status_h = ImGui::GetFrameHeightWithSpacing();
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     ImGui::BeginChild("##stage", ImVec2(avail.x - side - ImGui::GetStyle().ItemSpacing.x, avail.y - status_h), false,
@@ -342,9 +342,17 @@ void App::frame_ui() {
     // The side panel: its tabs stay in place, the content under them scrolls.
     ImGui::BeginChild("##side", ImVec2(0, avail.y - status_h), false,
                       ImGuiWindowFlags_AlwaysUseWindowPadding | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
-    if (ImGui::BeginTabBar("##tabs")) {
+    // Narrower tab padding, so the six names fit whole; ImGui lays the tabs out in BeginTabBar and
+    // EndTabBar as well as in each BeginTabItem, so all three get it (and the content does not).
+    const auto tab_padding = [] { ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(5.0f, ImGui::GetStyle().FramePadding.y)); };
+    tab_padding();
+    const bool tabs = ImGui::BeginTabBar("##tabs");
+    ImGui::PopStyleVar();
+    if (tabs) {
         auto tab = [&](const char* name, const char* help, auto&& draw) {
+            tab_padding();
             const bool open = ImGui::BeginTabItem(name);
+            ImGui::PopStyleVar();
             probe_.rect(std::string("tabs/") + name, last_item_rect());
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", help);
             if (!open) return;
@@ -363,7 +371,9 @@ void App::frame_ui() {
             [&] { library_panel_.Draw(session_, view(), *this, thumbnails_, probe_); });
         tab("Gallery", "A gallery server's effects (neatfx serve), to open as seeds; Publish sends yours there",
             [&] { gallery_panel_.Draw(view(), *this, thumbnails_, probe_); });
+        tab_padding();
         ImGui::EndTabBar();
+        ImGui::PopStyleVar();
     }
     ImGui::EndChild();
     thumbnails_.draw_queued(*renderer_, prefs_.background, view_style(), 1);  // one a frame: the rest wait
