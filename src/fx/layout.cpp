@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "fx/effect_class.h"
 #include "neat/markings.h"
 
 namespace neatfx::fx {
@@ -78,12 +79,13 @@ neat::MinimalLayout NetworkLayout::minimal() const {
 NetworkLayout network_layout(EffectClass cls, const EffectSettings& s) {
     NetworkLayout l;
     const VelocityFrame frame = s.velocity_frame;
-    if (cls == EffectClass::Plane) {
-        l.inputs = {Input::Px, Input::Pz, Input::Dc};
+    const ClassInfo& info = class_info(cls);
+    if (info.planar) {
+        l.inputs = {Input::Px, Input::Pz, info.distance};
         if (frame == VelocityFrame::Cartesian) l.outputs = {Output::Vx, Output::Vz};
         else l.outputs = {Output::Vr, Output::Vt};  // in the plane of the quads
     } else {
-        l.inputs = {Input::Px, Input::Py, Input::Pz, cls == EffectClass::Beam ? Input::Dt : Input::Dc};
+        l.inputs = {Input::Px, Input::Py, Input::Pz, info.distance};
         switch (frame) {
             case VelocityFrame::Cartesian: l.outputs = {Output::Vx, Output::Vy, Output::Vz}; break;
             case VelocityFrame::Cylinder: l.outputs = {Output::Vr, Output::Va, Output::Vt}; break;
@@ -94,7 +96,7 @@ NetworkLayout network_layout(EffectClass cls, const EffectSettings& s) {
     if (s.input_age) l.inputs.push_back(Input::Age);
     if (s.input_random) l.inputs.push_back(Input::Rnd);
     if (s.input_time) l.inputs.push_back(Input::T);
-    if (cls == EffectClass::Plane && s.output_rise) l.outputs.push_back(Output::Vy);
+    if (info.planar && s.output_rise) l.outputs.push_back(Output::Vy);
     if (s.output_size) l.outputs.push_back(Output::Size);
     if (s.output_alpha) l.outputs.push_back(Output::A);
     return l;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "fx/effect_class.h"
 #include "fx/settings_schema.h"
 
 namespace neatfx::fx {
@@ -31,9 +32,6 @@ std::string_view name_at(std::span<const std::string_view> names, size_t i) {
     if (i >= names.size()) throw std::out_of_range("fx: no name for enum value " + std::to_string(i));
     return names[i];
 }
-
-constexpr std::array<std::string_view, kEffectClassCount> kClassNames = {"generic", "beam",
-                                                                         "plane", "trail"};
 
 }  // namespace
 
@@ -89,13 +87,15 @@ EffectSettings clamp_settings(EffectSettings s, EffectClass cls) {
     return s;
 }
 
-std::string_view class_name(EffectClass c) { return kClassNames.at(static_cast<size_t>(c)); }
+std::string_view class_name(EffectClass c) { return class_info(c).name; }
 std::string_view shape_name(Shape s) { return name_at(shape_names(), static_cast<size_t>(s)); }
 std::string_view blend_name(BlendMode b) { return name_at(blend_names(), static_cast<size_t>(b)); }
 std::string_view beam_curve_name(BeamCurve c) { return name_at(beam_curve_names(), static_cast<size_t>(c)); }
 
 std::optional<EffectClass> class_from_name(std::string_view name) {
-    return from_name<EffectClass>(name, kClassNames);
+    for (int c = 0; c < kEffectClassCount; ++c)
+        if (class_info(static_cast<EffectClass>(c)).name == name) return static_cast<EffectClass>(c);
+    return std::nullopt;
 }
 std::optional<Shape> shape_from_name(std::string_view name) {
     return from_name<Shape>(name, shape_names());

@@ -1,6 +1,6 @@
 // System lifecycle: construction, stepping, emission, death and compaction, prefill, position,
 // and step_systems. The per-chunk network pass is fx/system_update.cpp; read-back and hashing
-// are fx/system_readback.cpp.
+// are fx/system_readback.cpp; what is the class's is asked of fx/effect_class.h.
 #include "fx/system.h"
 
 #include <algorithm>
@@ -9,14 +9,14 @@
 #include <limits>
 #include <stdexcept>
 
-#include "fx/shapes.h"
+#include "fx/class_step.h"
 #include "fx/system_scratch.h"
 #include "net/activation.h"
 
 namespace neatfx::fx {
 
 System::System(const CheckedEffect& effect, uint64_t seed, Vec3 position)
-    : effect_(effect.get()), position_(position), rng_(seed) {
+    : effect_(effect.get()), info_(&fx::class_info(effect_.cls)), position_(position), rng_(seed) {
     layout_ = effect_layout(effect_);
     const EffectSettings& s = effect_.settings;
     squash_ = !net::within_unit(effect_.genome.output_activation);
@@ -48,12 +48,8 @@ const net::Program& System::program() const { return nets_.front()->program(); }
 
 void System::allocate() {
     const EffectSettings& s = effect_.settings;
-    switch (effect_.cls) {
-        case EffectClass::Generic:
-        case EffectClass::Trail: per_owner_ = 1; capacity_ = s.max_particles; break;
-        case EffectClass::Beam: per_owner_ = s.control_points; capacity_ = s.beams_per_system; break;
-        case EffectClass::Plane: per_owner_ = 4; capacity_ = s.max_particles; break;
-    }
+    per_owner_ = fx::elements_per_owner(effect_.cls, s);
+    capacity_ = owner_capacity(effect_.cls, s);
     const size_t elements = capacity_ * per_owner_;
     for (auto& c : cols_) c.assign(elements, 0.0f);
     state_.assign(program().num_state_slots, AlignedVector<float>(elements, 0.0f));
@@ -64,12 +60,7 @@ void System::allocate() {
     chunk_owners_ = std::max<size_t>(16, nets_.front()->block_lanes() / per_owner_ / 16 * 16);
     dead_.assign((capacity_ + chunk_owners_ - 1) / chunk_owners_, 0);
     dead_list_.assign(capacity_, 0);
-    if (effect_.cls == EffectClass::Trail) {
-        for (auto& c : trail_) c.assign(capacity_ * s.trail_length, 0.0f);
-        trail_row_step_.assign(s.trail_length, 0);
-        trail_birth_.assign(capacity_, 0);
-        trail_life_ = static_cast<float>(fx::trail_life(s));
-    }
+    if (info_->trails) trail_.allocate(capacity_, s);
     ensure_threads(1);
 }
 
@@ -92,15 +83,8 @@ void System::restart(uint64_t seed) {
     steps_ = 0;
     accumulator_ = 0.0;
     emission_ = {};
-    trail_head_ = 0;
-    trail_drops_ = 0;
-    trail_clock_ = 0.0;
-    trail_drop_now_ = false;
-    std::fill(trail_row_step_.begin(), trail_row_step_.end(), 0u);
-    // Old trail rows are never drawn (a particle's points are the rows since its birth), but
-    // clearing them makes a restarted system the same state as a new one (state_hash).
-    for (auto& col : trail_) std::fill(col.begin(), col.end(), 0.0f);
-    if (effect_.cls == EffectClass::Beam) spawn(capacity_);
+    trail_.restart();
+    if (!info_->emits) spawn(capacity_);
 }
 
 void System::step(double dt, net::ThreadPool* pool) {
@@ -119,16 +103,7 @@ void System::step(double dt, net::ThreadPool* pool) {
 
 void System::step_fixed(net::ThreadPool* pool) {
     emit();
-    if (effect_.cls == EffectClass::Trail) {
-        // One system-wide drop clock; the slack absorbs float drift; at most one drop a step.
-        const double interval = effect_.settings.trail_interval;
-        trail_clock_ += kFixedStep;
-        trail_drop_now_ = trail_clock_ >= interval - 1e-6;
-        if (trail_drop_now_) {
-            trail_clock_ = std::min(trail_clock_ - interval, interval);
-            trail_row_step_[trail_head_] = static_cast<uint32_t>(steps_);
-        }
-    }
+    if (info_->trails) trail_.tick(steps_);
     const size_t num_chunks = (count_ + chunk_owners_ - 1) / chunk_owners_;
     if (num_chunks > 0) {
         const size_t threads = pool && num_chunks > 1 ? pool->size() : 1;
@@ -147,17 +122,9 @@ void System::step_fixed(net::ThreadPool* pool) {
         }
         resolve_deaths(num_chunks);
     }
-    if (trail_drop_now_) {
-        trail_head_ = (trail_head_ + 1) % effect_.settings.trail_length;
-        ++trail_drops_;
-        trail_drop_now_ = false;
-    }
+    trail_.advance();
     ++steps_;
     time_ = static_cast<double>(steps_) * kFixedStep;
-}
-
-double trail_life(const EffectSettings& s) {
-    return s.trail_length * std::max<double>(s.trail_interval, kFixedStep);
 }
 
 size_t EmissionClock::due(const EffectSettings& s, double time) {
@@ -173,7 +140,7 @@ size_t EmissionClock::due(const EffectSettings& s, double time) {
 }
 
 void System::emit() {
-    if (effect_.cls == EffectClass::Beam) return;
+    if (!info_->emits) return;
     const size_t want = emission_.due(effect_.settings, time_);
     spawn(std::min(want, capacity_ - count_));  // beyond the cap is dropped, not banked
 }
@@ -195,47 +162,13 @@ void System::init_owner(size_t o) {
         cols_[Rnd][e] = rnd;
         for (auto& st : state_) st[e] = 0.0f;
     }
-    auto put = [&](size_t e, Vec3 p) {
-        cols_[Px][e] = p.x;
-        cols_[Py][e] = p.y;
-        cols_[Pz][e] = p.z;
-    };
-    switch (effect_.cls) {
-        case EffectClass::Generic:
-        case EffectClass::Trail:
-            put(e0, sample_shape(s.shape, s.shape_size, rng_));
-            if (effect_.cls == EffectClass::Trail) {
-                trail_birth_[o] = trail_drops_;
-            }
-            break;
-        case EffectClass::Beam:
-            // Control points evenly along system -> target, each jittered by the shape.
-            for (size_t k = 0; k < E; ++k) {
-                const float t = static_cast<float>(k) / static_cast<float>(E - 1);
-                const Vec3 on_line = s.beam_target * t;
-                const bool pinned = s.beam_pin_ends && (k == 0 || k == E - 1);
-                const Vec3 jitter = sample_shape(s.shape, s.shape_size, rng_);
-                put(e0 + k, pinned ? on_line : on_line + jitter);
-            }
-            break;
-        case EffectClass::Plane: {
-            // A square of side quad_size in the xz plane around a spawn point; counter-clockwise
-            // seen from +y. Every corner rises at the fixed y velocity.
-            const Vec3 c = sample_shape(s.shape, s.shape_size, rng_);
-            const float h = 0.5f * s.quad_size;
-            const float dx[4] = {-h, -h, +h, +h}, dz[4] = {-h, +h, +h, -h};
-            for (size_t k = 0; k < 4; ++k) {
-                put(e0 + k, {c.x + dx[k], c.y, c.z + dz[k]});
-                cols_[Vy][e0 + k] = s.rise_speed;
-            }
-            break;
-        }
-    }
+    place_owner(effect_.cls, s, rng_, {col(Px) + e0, col(Py) + e0, col(Pz) + e0, col(Vy) + e0, E});
+    if (info_->trails) trail_.born(o);
 }
 
 void System::resolve_deaths(size_t num_chunks) {
     const size_t C = chunk_owners_;
-    if (effect_.cls == EffectClass::Beam) {  // beams respawn in place, in index order
+    if (!info_->emits) {  // reborn in place (beams), in index order
         for (size_t c = 0; c < num_chunks; ++c)
             for (uint32_t k = 0; k < dead_[c]; ++k) init_owner(dead_list_[c * C + k]);
         return;
@@ -259,17 +192,12 @@ void System::move_owner(size_t from, size_t to) {
         for (size_t k = 0; k < E; ++k) c[to * E + k] = c[from * E + k];
     age_[to] = age_[from];
     ttl_[to] = ttl_[from];
-    if (effect_.cls == EffectClass::Trail) {
-        const size_t L = effect_.settings.trail_length;
-        for (auto& c : trail_)
-            for (size_t r = 0; r < L; ++r) c[r * capacity_ + to] = c[r * capacity_ + from];
-        trail_birth_[to] = trail_birth_[from];
-    }
+    if (info_->trails) trail_.move_owner(from, to);
 }
 
 void System::prefill() {
     const EffectSettings& s = effect_.settings;
-    if (effect_.cls == EffectClass::Beam) {
+    if (!info_->emits) {  // all born already: random ages
         for (size_t o = 0; o < count_; ++o)
             age_[o] = static_cast<float>(rng_.uniform() * ttl_[o]);
         return;
@@ -294,14 +222,7 @@ void System::set_position(Vec3 p, bool carry_particles) {
         cols_[Py][e] -= d.y;
         cols_[Pz][e] -= d.z;
     }
-    if (effect_.cls == EffectClass::Trail) {
-        for (size_t r = 0; r < effect_.settings.trail_length; ++r)
-            for (size_t o = 0; o < count_; ++o) {
-                trail_[TX][r * capacity_ + o] -= d.x;
-                trail_[TY][r * capacity_ + o] -= d.y;
-                trail_[TZ][r * capacity_ + o] -= d.z;
-            }
-    }
+    if (info_->trails) trail_.shift(d, count_);
 }
 
 void step_systems(std::span<System* const> systems, double dt, net::ThreadPool* pool) {

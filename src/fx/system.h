@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "fx/aligned.h"
+#include "fx/class_trail.h"
 #include "fx/effect.h"
+#include "fx/effect_class.h"
 #include "fx/kernels.h"
 #include "fx/layout.h"
 #include "fx/vec3.h"
@@ -59,15 +61,6 @@ struct BeamSample {
     float alpha;     ///< 0..1
 };
 
-/// One trail point, as the renderer draws it.
-struct TrailPoint {
-    Vec3 position;        ///< system space
-    float r, g, b;        ///< the colour its particle had when it was dropped
-    float size;           ///< shrinks linearly to 0 over its life
-    float alpha;          ///< fades linearly to 0 over its life
-    float age;            ///< seconds since it was dropped
-};
-
 class System {
 public:
     /// An instance of `effect` at `position` with its generator seeded by `seed`; allocates every
@@ -101,6 +94,7 @@ public:
 
     const Effect& effect() const { return effect_; }
     EffectClass effect_class() const { return effect_.cls; }
+    const ClassInfo& class_info() const { return *info_; }  ///< the class's description
     const EffectSettings& settings() const { return effect_.settings; }
     const NetworkLayout& layout() const { return layout_; }
     const net::Program& program() const;
@@ -140,7 +134,7 @@ public:
     /// Trail: trail point k of `particle`, k = 0 the newest, k < trail_count(particle).
     TrailPoint trail_point(size_t particle, size_t k) const;
     /// Trail: seconds a trail point lives (trail_length * max(trail_interval, kFixedStep)).
-    float trail_life() const { return trail_life_; }
+    float trail_life() const { return trail_.life(); }
 
     /// 64-bit FNV-1a over the whole simulation state (live columns, trails, time, generator):
     /// equal states hash equal. For determinism tests.
@@ -158,13 +152,13 @@ private:
     void update_chunk(size_t chunk, size_t thread);
     const float* life_fractions(size_t o0, size_t n, ThreadScratch& sc) const;
     const float* gravity_ages(size_t o0, size_t n, ThreadScratch& sc) const;
-    kernels::Frame velocity_frame() const;
     void resolve_deaths(size_t num_chunks);
     void move_owner(size_t from, size_t to);
     float* col(Col c) { return cols_[c].data(); }
     const float* col(Col c) const { return cols_[c].data(); }
 
     Effect effect_;
+    const ClassInfo* info_;  ///< class_info(effect_.cls)
     NetworkLayout layout_;
     Vec3 position_;
     Rng rng_;
@@ -177,7 +171,6 @@ private:
     uint64_t steps_ = 0;
     double accumulator_ = 0.0;
     EmissionClock emission_;
-    float trail_life_ = 0.0f;
     bool squash_ = true;   ///< outputs bounded by tanh (else their activation keeps them in [-1, 1])
     kernels::Look look_;   ///< the look pass's constants: bounds, outputs, fades, growth
 
@@ -187,18 +180,7 @@ private:
     std::vector<uint32_t> dead_;                  ///< per chunk: owners that died this step
     std::vector<uint32_t> dead_list_;  ///< per owner slot: chunk c lists its dead from c*C on
 
-    // Trail ring buffer, shared clock: every trail_interval (a system-wide clock) all particles
-    // drop a point into ring row `trail_head_`, so a drop is a sequential copy of the columns
-    // into one row, not a scattered write per particle. Row r holds particle o's point at
-    // r * capacity + o; particle o's points are the rows written since its birth (at most L).
-    enum TrailCol : int { TX, TY, TZ, TR, TG, TB, TSize, TAlpha, kTrailCols };
-    std::array<AlignedVector<float>, kTrailCols> trail_;  ///< per row and owner
-    std::vector<uint32_t> trail_row_step_;  ///< per row: internal step of its drop
-    std::vector<uint64_t> trail_birth_;     ///< per owner: trail_drops_ when it was born
-    size_t trail_head_ = 0;                 ///< next row to write
-    uint64_t trail_drops_ = 0;              ///< drops so far (rows written)
-    double trail_clock_ = 0.0;              ///< seconds since the last drop
-    bool trail_drop_now_ = false;           ///< this step drops (decided before the pass)
+    TrailRing trail_;  ///< trail: the ring of trail points (fx/class_trail.h)
 
     std::vector<std::unique_ptr<net::BatchedNetwork>> nets_;  ///< one per pool thread
     std::vector<std::unique_ptr<ThreadScratch>> scratch_;     ///< one per pool thread

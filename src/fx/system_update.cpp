@@ -1,13 +1,12 @@
 // The per-chunk pass of one internal step: network inputs, one batched evaluation, bounded
 // outputs, integration (P += S*V*T), ages, trail drops. Chunks hold whole owners and are
 // independent, so any thread may run any chunk with the same result. The column loops are the
-// SIMD kernels of fx/kernels.h (f = tanh); the plane's centre distance is a plain loop
-// (built with -fno-math-errno so its sqrt vectorises).
+// SIMD kernels of fx/kernels.h (f = tanh); the class's distance input and move are its class
+// file's, reached once per chunk through fx/effect_class.cpp.
 #include <algorithm>
 #include <array>
-#include <cmath>
-#include <cstring>
 
+#include "fx/class_step.h"
 #include "fx/system.h"
 #include "fx/kernels.h"
 #include "fx/system_scratch.h"
@@ -16,7 +15,6 @@ namespace neatfx::fx {
 
 void System::update_chunk(size_t chunk, size_t thread) {
     const EffectSettings& s = effect_.settings;
-    const EffectClass cls = effect_.cls;
     const size_t E = per_owner_;
     const size_t o0 = chunk * chunk_owners_, o1 = std::min(count_, o0 + chunk_owners_);
     const size_t e0 = o0 * E, n = (o1 - o0) * E;
@@ -31,6 +29,7 @@ void System::update_chunk(size_t chunk, size_t thread) {
     float* __restrict cr = col(R) + e0;
     float* __restrict cg = col(G) + e0;
     float* __restrict cb = col(B) + e0;
+    const ChunkColumns cc{px, py, pz, vx, vy, vz, n, E};
 
     const float* life = life_fractions(o0, n, sc);
 
@@ -40,19 +39,7 @@ void System::update_chunk(size_t chunk, size_t thread) {
     auto distance = [&]() -> const float* {
         if (dist) return dist;
         dist = sc.cols[0].data();
-        if (cls == EffectClass::Plane) {
-            for (size_t q = 0; q < n; q += 4) {  // distance to the quad's centre (same y)
-                const float cx = ((px[q] + px[q + 1]) + (px[q + 2] + px[q + 3])) * 0.25f;
-                const float cz = ((pz[q] + pz[q + 1]) + (pz[q + 2] + pz[q + 3])) * 0.25f;
-                for (size_t k = q; k < q + 4; ++k) {
-                    const float dx = px[k] - cx, dz = pz[k] - cz;
-                    dist[k] = std::sqrt(dx * dx + dz * dz);
-                }
-            }
-        } else {  // Dc: distance to the system centre; Dt: distance to the beam target
-            const Vec3 t = cls == EffectClass::Beam ? s.beam_target : Vec3{};
-            kernels::distance3(px, py, pz, t.x, t.y, t.z, dist, n);
-        }
+        chunk_distance(effect_.cls, s, cc, dist);
         return dist;
     };
     std::array<const float*, kInputCount> in{};
@@ -102,44 +89,8 @@ void System::update_chunk(size_t chunk, size_t thread) {
 
     // --- bounded outputs and P += S*V*T, gravity, the look and the life curves ---
     const float st = static_cast<float>(static_cast<double>(s.speed_scale) * kFixedStep);
-    const float* age = gravity_ages(o0, n, sc);
-    if (cls == EffectClass::Plane) {
-        // The fixed y velocity: every corner adds the same float to the same y, so the four
-        // corners of a quad keep exactly equal y (coplanar) for ever, unless the network lifts
-        // each corner itself (output_rise: warped quads). The frame is in the quads' plane.
-        const float move = s.velocity_frame == VelocityFrame::Cartesian ? st : 0.0f;
-        kernels::velocity(vx, px, s.max_speed, move, squash_, n);
-        kernels::velocity(vz, pz, s.max_speed, move, squash_, n);
-        const float dy = st * s.rise_speed;
-        if (layout_.has(Output::Vy)) {
-            kernels::velocity(vy, py, s.max_speed, st, squash_, n);
-            for (size_t i = 0; i < n; ++i) vy[i] += s.rise_speed;
-        }
-        for (size_t i = 0; i < n; ++i) py[i] += dy;
-        if (s.velocity_frame != VelocityFrame::Cartesian)
-            kernels::frame(vx, vy, vz, px, py, pz, velocity_frame(), st, n);
-        if (age) kernels::gravity(vy, py, age, s.gravity, st, n);
-    } else if (s.velocity_frame == VelocityFrame::Cartesian) {
-        kernels::motion(vx, vy, vz, px, py, pz, age, s.max_speed, st, age ? s.gravity : 0.0f, squash_, n);
-    } else {
-        // Bounded first (a step of 0), then turned into x, y, z and moved.
-        kernels::velocity(vx, px, s.max_speed, 0.0f, squash_, n);
-        kernels::velocity(vy, py, s.max_speed, 0.0f, squash_, n);
-        kernels::velocity(vz, pz, s.max_speed, 0.0f, squash_, n);
-        kernels::frame(vx, vy, vz, px, py, pz, velocity_frame(), st, n);
-        if (age) kernels::gravity(vy, py, age, s.gravity, st, n);
-    }
+    chunk_move(effect_.cls, s, cc, {st, gravity_ages(o0, n, sc), squash_});
     kernels::look(cr, cg, cb, col(Size) + e0, col(Alpha) + e0, life, look_, n);
-    if (cls == EffectClass::Beam && s.beam_pin_ends) {
-        for (size_t b = 0; b < n; b += E) {
-            const size_t last = b + E - 1;
-            px[b] = py[b] = pz[b] = vx[b] = vy[b] = vz[b] = 0.0f;
-            px[last] = s.beam_target.x;
-            py[last] = s.beam_target.y;
-            pz[last] = s.beam_target.z;
-            vx[last] = vy[last] = vz[last] = 0.0f;
-        }
-    }
 
     // --- ages; the chunk's dead owners are listed in index order for resolve_deaths ---
     const float T = static_cast<float>(kFixedStep);
@@ -149,20 +100,8 @@ void System::update_chunk(size_t chunk, size_t thread) {
 
     // --- trail drop: the chunk's columns (after this step's move) into the ring's head row ---
     // Before the death pass, so a particle dying now leaves its last point in a row nobody reads.
-    if (trail_drop_now_) {
-        const size_t row = trail_head_ * capacity_ + o0;
-        const size_t bytes = n * sizeof(float);
-        std::memcpy(trail_[TX].data() + row, px, bytes);
-        std::memcpy(trail_[TY].data() + row, py, bytes);
-        std::memcpy(trail_[TZ].data() + row, pz, bytes);
-        std::memcpy(trail_[TR].data() + row, cr, bytes);
-        std::memcpy(trail_[TG].data() + row, cg, bytes);
-        std::memcpy(trail_[TB].data() + row, cb, bytes);
-        std::memcpy(trail_[TAlpha].data() + row, col(Alpha) + e0, bytes);
-        const float* sz = col(Size) + e0;
-        float* tsz = trail_[TSize].data() + row;
-        for (size_t i = 0; i < n; ++i) tsz[i] = sz[i] * s.trail_size;
-    }
+    if (trail_.dropping())
+        trail_.drop(o0, {px, py, pz, cr, cg, cb, col(Size) + e0, col(Alpha) + e0}, n);
 }
 
 const float* System::life_fractions(size_t o0, size_t n, ThreadScratch& sc) const {
@@ -191,23 +130,6 @@ const float* System::gravity_ages(size_t o0, size_t n, ThreadScratch& sc) const 
     for (size_t o = o0, i = 0; i < n; ++o)
         for (size_t k = 0; k < E; ++k) age[i++] = age_[o];
     return age;
-}
-
-kernels::Frame System::velocity_frame() const {
-    // (first, along, around) -> x, y, z: first is out from the axis (cylinder) or the centre
-    // (sphere); the axis is vertical, or a beam's direction to its target (read every step:
-    // a game may move the target).
-    const EffectSettings& s = effect_.settings;
-    Vec3 axis{0.0f, 1.0f, 0.0f};
-    if (effect_.cls == EffectClass::Beam) {
-        const float len = length(s.beam_target);
-        if (len > 1e-6f) axis = s.beam_target * (1.0f / len);
-    }
-    const Vec3 fallback = std::fabs(axis.y) < 0.9f ? cross(axis, Vec3{0, 1, 0}) : Vec3{1, 0, 0};
-    kernels::Frame f{{axis.x, axis.y, axis.z}, {fallback.x, fallback.y, fallback.z}};
-    f.plane = effect_.cls == EffectClass::Plane;
-    f.sphere = s.velocity_frame == VelocityFrame::Sphere && !f.plane;
-    return f;
 }
 
 }  // namespace neatfx::fx
