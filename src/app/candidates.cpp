@@ -81,7 +81,8 @@ void advance_gpu(render::GpuSystem& gpu, double seconds) {
 void Candidates::use_gpu(const iec::Session& session, bool on) {
     for (int slot = 0; slot < iec::kCandidates; ++slot) {
         CandidateView& v = views_[static_cast<size_t>(slot)];
-        const bool wanted = on && v.system && v.system->effect_class() == fx::EffectClass::Generic;
+        // The GPU compute step runs the classes the generated code runs whole (generic).
+        const bool wanted = on && v.system && v.system->class_info().engine_refusal.empty();
         if (!wanted) {
             v.gpu.reset();
             v.gpu_key.clear();

@@ -6,6 +6,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "fx/effect_class.h"
+
 namespace neatfx::app {
 
 namespace {
@@ -104,15 +106,7 @@ std::string port_words(std::string_view name) {
     return std::string(p != nullptr ? p->label : name);
 }
 
-std::string_view class_help(fx::EffectClass c) {
-    switch (c) {
-        case fx::EffectClass::Generic: return "Generic: particles fly from a source, like fire, smoke or sparks";
-        case fx::EffectClass::Beam: return "Beam: a line of particles between two points, like lightning or a laser";
-        case fx::EffectClass::Plane: return "Plane: a sheet of particles that ripples, like water or a flag";
-        case fx::EffectClass::Trail: return "Trail: particles left behind a moving point, like a comet or a sword swing";
-    }
-    return "";
-}
+std::string_view class_help(fx::EffectClass c) { return fx::class_info(c).help; }
 
 std::string colour_word(const std::array<float, 3>& rgb) {
     const float r = std::clamp(rgb[0], 0.0f, 1.0f), g = std::clamp(rgb[1], 0.0f, 1.0f), b = std::clamp(rgb[2], 0.0f, 1.0f);
@@ -146,11 +140,10 @@ std::string look_words(const evo::Descriptor& d, fx::EffectClass cls) {
     const evo::MotionKind kind = evo::classify(d);
     const std::string young = colour_word(d.colour_by_age[0]), old = colour_word(d.colour_by_age[2]);
     const std::string colour = d.colour_change > 0.35f && young != old ? young + " to " + old : colour_word(s.colour);
-    if (cls != fx::EffectClass::Generic) {
+    if (const std::string_view noun = fx::class_info(cls).noun; !noun.empty()) {
         static constexpr const char* kAdjective[evo::kMotionKindCount] = {"still", "straight", "bursting", "swirling",
                                                                           "arcing", "ring-shaped", "drifting"};
-        const char* noun = cls == fx::EffectClass::Beam ? "beam" : cls == fx::EffectClass::Plane ? "sheet" : "trail";
-        return std::string(kAdjective[static_cast<int>(kind)]) + " " + colour + " " + noun;
+        return std::string(kAdjective[static_cast<int>(kind)]) + " " + colour + " " + std::string(noun);
     }
     static constexpr const char* kNoun[evo::kMotionKindCount] = {"glow", "jet", "burst", "swirl", "fountain", "ring", "drift"};
     const char* rise = kind == evo::MotionKind::Fountain ? "" : s.rise > 0.3f ? "rising " : s.rise < -0.3f ? "falling " : "";

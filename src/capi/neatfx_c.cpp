@@ -357,7 +357,7 @@ size_t nfx_system_read_particles(const nfx_system* sys, nfx_particle* buf, size_
 
 size_t nfx_system_read_beam_points(const nfx_system* sys, size_t segments_per_beam,
                                    nfx_particle* buf, size_t capacity) {
-    if (sys == nullptr || sys->system.effect_class() != fx::EffectClass::Beam) return 0;
+    if (sys == nullptr || sys->system.class_info().geometry != fx::Geometry::Curves) return 0;
     const fx::System& s = sys->system;
     const size_t segments = std::clamp<size_t>(segments_per_beam, 1, 4096);
     const size_t per_beam = segments + 1;
@@ -376,7 +376,7 @@ size_t nfx_system_read_beam_points(const nfx_system* sys, size_t segments_per_be
 }
 
 size_t nfx_system_read_plane_corners(const nfx_system* sys, nfx_particle* buf, size_t capacity) {
-    if (sys == nullptr || sys->system.effect_class() != fx::EffectClass::Plane) return 0;
+    if (sys == nullptr || sys->system.class_info().geometry != fx::Geometry::Quads) return 0;
     const fx::System& s = sys->system;
     const size_t n = s.count() * 4;
     if (buf == nullptr || capacity == 0) return n;
@@ -385,7 +385,7 @@ size_t nfx_system_read_plane_corners(const nfx_system* sys, nfx_particle* buf, s
 }
 
 size_t nfx_system_read_trail_points(const nfx_system* sys, nfx_particle* buf, size_t capacity) {
-    if (sys == nullptr || sys->system.effect_class() != fx::EffectClass::Trail) return 0;
+    if (sys == nullptr || !sys->system.class_info().trails) return 0;
     const fx::System& s = sys->system;
     const size_t particles = s.count();
     if (buf == nullptr || capacity == 0) {
@@ -407,7 +407,7 @@ size_t nfx_system_read_trail_points(const nfx_system* sys, nfx_particle* buf, si
 }
 
 size_t nfx_system_read_trail_lengths(const nfx_system* sys, uint32_t* buf, size_t capacity) {
-    if (sys == nullptr || sys->system.effect_class() != fx::EffectClass::Trail) return 0;
+    if (sys == nullptr || !sys->system.class_info().trails) return 0;
     const fx::System& s = sys->system;
     const size_t particles = s.count();
     if (buf == nullptr || capacity == 0) return particles;

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "fx/effect_class.h"
 #include "fx/system.h"
 #include "hwy/targets.h"
 #include "io/genome_json.h"
@@ -133,8 +134,7 @@ int run_bench_sim(const BenchSimOptions& opt) {
         const neat::Genome g =
             io::load_genome(std::filesystem::path(opt.genomes) / (std::string(name) + ".json"));
         if (std::string(name) == "small") small = g;
-        for (fx::EffectClass cls : {fx::EffectClass::Generic, fx::EffectClass::Beam,
-                                    fx::EffectClass::Plane, fx::EffectClass::Trail}) {
+        for (const fx::EffectClass cls : fx::kEffectClasses) {
             for (size_t n : {size_t{100000}, size_t{1000000}}) {
                 fx::System sys(research::bench_effect(cls, g, n), 7);
                 sys.prefill();

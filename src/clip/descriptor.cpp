@@ -79,22 +79,22 @@ void splat_sprite(float* frame, const Projector& pr, const fx::Vec3& p, const fl
 
 void splat_system(float* frame, const fx::System& sys, const Projector& pr) {
     const fx::ElementView e = sys.elements();
-    switch (sys.effect_class()) {
-    case fx::EffectClass::Trail:
-        for (size_t i = 0; i < sys.count(); ++i)
-            for (size_t k = 0; k < sys.trail_count(i); ++k) {
-                const fx::TrailPoint t = sys.trail_point(i, k);
-                const float rgb[3] = {t.r, t.g, t.b};
-                splat_sprite(frame, pr, t.position, rgb, t.size, t.alpha);
-            }
-        [[fallthrough]];
-    case fx::EffectClass::Generic:
+    const fx::ClassInfo& info = sys.class_info();
+    switch (info.geometry) {
+    case fx::Geometry::Particles:
+        if (info.trails)
+            for (size_t i = 0; i < sys.count(); ++i)
+                for (size_t k = 0; k < sys.trail_count(i); ++k) {
+                    const fx::TrailPoint t = sys.trail_point(i, k);
+                    const float rgb[3] = {t.r, t.g, t.b};
+                    splat_sprite(frame, pr, t.position, rgb, t.size, t.alpha);
+                }
         for (size_t i = 0; i < e.px.size(); ++i) {
             const float rgb[3] = {e.r[i], e.g[i], e.b[i]};
             splat_sprite(frame, pr, fx::Vec3{e.px[i], e.py[i], e.pz[i]}, rgb, e.size[i], e.alpha[i]);
         }
         break;
-    case fx::EffectClass::Beam: {
+    case fx::Geometry::Curves: {
         constexpr int kSamples = 16;
         for (size_t b = 0; b < sys.count(); ++b) {
             float px = 0, py = 0, pw = 0;
@@ -116,7 +116,7 @@ void splat_system(float* frame, const fx::System& sys, const Projector& pr) {
         }
         break;
     }
-    case fx::EffectClass::Plane:
+    case fx::Geometry::Quads:
         for (size_t q = 0; q < sys.count(); ++q) {
             float cx[4], cy[4], cw[4];
             bool ok = true;

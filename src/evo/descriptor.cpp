@@ -182,8 +182,9 @@ void gather(const fx::System& sys, std::vector<Point>& points, std::vector<Mover
         const float visibility = std::clamp(e.alpha[i] * std::min(1.0f, e.size[i] / size0), 0.0f, 1.0f);
         movers.push_back({p, v, life, visibility});
     }
-    if (sys.effect_class() == fx::EffectClass::Beam && per > 1 && points.size() == e.px.size()) {
-        // A beam is drawn as a ribbon 2 x particle_size wide through its control points: each
+    const fx::ClassInfo& info = sys.class_info();
+    if (info.geometry == fx::Geometry::Curves && per > 1 && points.size() == e.px.size()) {
+        // A curve (beam) is drawn as a ribbon 2 x particle_size wide through its points: each
         // point stands for half of the curve on either side of it, so a long thin beam counts by
         // its area, not as a few dots.
         const float width = 2.0f * sys.settings().particle_size;
@@ -198,7 +199,7 @@ void gather(const fx::System& sys, std::vector<Point>& points, std::vector<Mover
             points[i].weight = std::min(share * width / (size * size), 1e4f);
         }
     }
-    if (sys.effect_class() == fx::EffectClass::Trail) {
+    if (info.trails) {
         // Every stride-th trail point, so the snapshot reads at most about kMaxTrailPoints.
         size_t total = 0;
         for (size_t o = 0; o < sys.count(); ++o) total += sys.trail_count(o);
@@ -228,34 +229,30 @@ fx::CheckedEffect thinned_effect(const fx::CheckedEffect& effect, uint32_t cap, 
     *scale = 1.0;
     fx::Effect e = effect.edit();
     fx::EffectSettings& s = e.settings;
-    switch (e.cls) {
-        case fx::EffectClass::Beam: {
-            const uint32_t beams = std::max<uint32_t>(1, cap / std::max<uint32_t>(1, s.control_points));
-            *scale = static_cast<double>(s.beams_per_system) / std::min(s.beams_per_system, beams);
-            s.beams_per_system = std::min(s.beams_per_system, beams);
-            break;
-        }
-        case fx::EffectClass::Generic:
-        case fx::EffectClass::Plane:
-        case fx::EffectClass::Trail: {
-            const uint32_t per_owner = e.cls == fx::EffectClass::Plane ? 4 : 1;
-            const double owners_cap = std::max(1.0, static_cast<double>(cap) / per_owner);
-            const double mean_ttl = 0.5 * (static_cast<double>(s.ttl_min) + s.ttl_max);
-            const double steady = std::min<double>(s.max_particles,
-                                                   s.emission_rate * mean_ttl + s.burst_count);
-            if (steady <= owners_cap) break;
+    const fx::ClassInfo& info = fx::class_info(e.cls);
+    if (!info.emits) {  // a fixed number of owners (beams): fewer of them
+        const uint32_t per_owner = static_cast<uint32_t>(std::max<size_t>(1, fx::elements_per_owner(e.cls, s)));
+        const uint32_t owners = static_cast<uint32_t>(fx::owner_capacity(e.cls, s));
+        const uint32_t kept = std::min(owners, std::max<uint32_t>(1, cap / per_owner));
+        *scale = static_cast<double>(owners) / kept;
+        fx::set_fixed_owners(e.cls, s, kept);
+    } else {  // emitted owners: a thinner stream
+        const double per_owner = static_cast<double>(fx::elements_per_owner(e.cls, s));
+        const double owners_cap = std::max(1.0, static_cast<double>(cap) / per_owner);
+        const double mean_ttl = 0.5 * (static_cast<double>(s.ttl_min) + s.ttl_max);
+        const double steady = std::min<double>(s.max_particles, s.emission_rate * mean_ttl + s.burst_count);
+        if (steady > owners_cap) {
             const double f = owners_cap / steady;
             *scale = 1.0 / f;
             s.emission_rate = static_cast<float>(s.emission_rate * f);
             s.burst_count = static_cast<uint32_t>(std::ceil(s.burst_count * f));
             s.max_particles = std::max<uint32_t>(1, static_cast<uint32_t>(std::ceil(s.max_particles * f)));
-            break;
         }
     }
     // The System allocates for max_particles: no more than the run can have alive at once (the
     // stream over the longest life, and every burst that can overlap), so the cap never binds
     // sooner than it did and a large budget costs no allocation.
-    if (e.cls != fx::EffectClass::Beam) {
+    if (info.emits) {
         const double bursts = s.burst_interval > 0.0f ? std::ceil(s.ttl_max / s.burst_interval) + 1.0 : 1.0;
         const double most = s.emission_rate * s.ttl_max + s.burst_count * bursts;
         s.max_particles = static_cast<uint32_t>(std::clamp(std::ceil(most * 1.1) + 8.0, 1.0, static_cast<double>(s.max_particles)));

@@ -22,7 +22,6 @@ const ClassInfo& beam_info() {
         .trails = false,
         .planar = false,
         .distance = Input::Dt,
-        .gpu = false,
         .engine_refusal = "the beam class (curves through moving control points)",
         .engine_heads = false,
     };

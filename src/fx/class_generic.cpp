@@ -19,7 +19,6 @@ const ClassInfo& generic_info() {
         .trails = false,
         .planar = false,
         .distance = Input::Dc,
-        .gpu = true,
         .engine_refusal = "",
         .engine_heads = false,
     };

@@ -20,7 +20,6 @@ const ClassInfo& plane_info() {
         .trails = false,
         .planar = true,
         .distance = Input::Dc,
-        .gpu = false,
         .engine_refusal = "the plane class (quads of four coupled corners)",
         .engine_heads = false,
     };

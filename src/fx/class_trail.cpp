@@ -22,7 +22,6 @@ const ClassInfo& trail_info() {
         .trails = true,
         .planar = false,
         .distance = Input::Dc,
-        .gpu = false,
         .engine_refusal = "the trail class (trail points dropped behind every particle)",
         .engine_heads = true,
     };

@@ -4,6 +4,7 @@
 // own file, fx/class_<name>.cpp (docs/architecture.md, "Adding an effect class").
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -36,12 +37,16 @@ struct ClassInfo {
     /// Moves in the xz plane: no Py input and no y velocity output, a fixed rise instead (plane).
     bool planar = false;
     Input distance = Input::Dc;  ///< the distance input: Dc (to the centre) or Dt (to the beam target)
-    bool gpu = false;  ///< the GPU simulation (render/gpu_system.h) runs it
-    /// What the generated engine code (shader/) cannot express, "" when it can run the class.
+    /// What the generated code (shader/: the GPU compute step, the engines) cannot express, ""
+    /// when it runs the class whole.
     std::string_view engine_refusal;
     /// With an engine_refusal: a back end that draws trails itself runs the head particles.
     bool engine_heads = false;
 };
+
+/// Every class, in enum order (a new class is added here and to the dispatcher's switches).
+inline constexpr std::array<EffectClass, kEffectClassCount> kEffectClasses = {
+    EffectClass::Generic, EffectClass::Beam, EffectClass::Plane, EffectClass::Trail};
 
 /// The description of `cls`; throws std::out_of_range for a value with no class file.
 const ClassInfo& class_info(EffectClass cls);

@@ -93,8 +93,8 @@ std::string_view blend_name(BlendMode b) { return name_at(blend_names(), static_
 std::string_view beam_curve_name(BeamCurve c) { return name_at(beam_curve_names(), static_cast<size_t>(c)); }
 
 std::optional<EffectClass> class_from_name(std::string_view name) {
-    for (int c = 0; c < kEffectClassCount; ++c)
-        if (class_info(static_cast<EffectClass>(c)).name == name) return static_cast<EffectClass>(c);
+    for (const EffectClass c : kEffectClasses)
+        if (class_info(c).name == name) return c;
     return std::nullopt;
 }
 std::optional<Shape> shape_from_name(std::string_view name) {

@@ -51,11 +51,9 @@ void build_billboards(const fx::System& system, bool with_trail_points,
                       std::vector<BillboardInstance>& out) {
     out.clear();
     const fx::ElementView e = system.elements();
-    const size_t count = system.effect_class() == fx::EffectClass::Generic ||
-                                 system.effect_class() == fx::EffectClass::Trail
-                             ? e.px.size()
-                             : 0;
-    if (with_trail_points && system.effect_class() == fx::EffectClass::Trail) {
+    const fx::ClassInfo& info = system.class_info();
+    const size_t count = info.geometry == fx::Geometry::Particles ? e.px.size() : 0;
+    if (with_trail_points && info.trails) {
         for (size_t p = 0; p < count; ++p) {
             const size_t n = system.trail_count(p);
             for (size_t k = n; k-- > 0;) {  // oldest first: newer points draw over older ones
@@ -83,7 +81,7 @@ void sort_back_to_front(std::vector<BillboardInstance>& billboards, const glm::v
 
 void build_beams(const fx::System& system, const glm::vec3& eye, int segments, float width,
                  bool cross_section, std::vector<MeshVertex>& out) {
-    if (system.effect_class() != fx::EffectClass::Beam) return;
+    if (system.class_info().geometry != fx::Geometry::Curves) return;
     const glm::vec3 origin = to_glm(system.position());
     segments = std::clamp(segments, 1, 4096);
     std::vector<RibbonPoint> points(size_t(segments) + 1);
@@ -102,7 +100,7 @@ void build_beams(const fx::System& system, const glm::vec3& eye, int segments, f
 
 void build_planes(const fx::System& system, const glm::vec3& eye, bool sort,
                   std::vector<MeshVertex>& out) {
-    if (system.effect_class() != fx::EffectClass::Plane) return;
+    if (system.class_info().geometry != fx::Geometry::Quads) return;
     const glm::vec3 origin = to_glm(system.position());
     const fx::ElementView e = system.elements();
     std::vector<size_t> order(system.count());
@@ -154,7 +152,7 @@ std::array<MeshVertex, 4> plane_quad(const std::array<glm::vec3, 4>& p,
 
 void build_trail_ribbons(const fx::System& system, const glm::vec3& eye,
                          std::vector<MeshVertex>& out) {
-    if (system.effect_class() != fx::EffectClass::Trail) return;
+    if (!system.class_info().trails) return;
     const glm::vec3 origin = to_glm(system.position());
     const fx::ElementView e = system.elements();
     const float trail_scale = system.settings().trail_size;

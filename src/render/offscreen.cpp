@@ -41,10 +41,8 @@ OffscreenEffect::OffscreenEffect(const fx::CheckedEffect& effect, const FrameOpt
         camera_.pitch_deg = options_.camera->pitch_deg;
         camera_.distance = options_.camera->distance;
         camera_.fov_deg = options_.fov_deg;
-        if (effect_->cls == fx::EffectClass::Beam) {
-            const fx::Vec3 t = effect_->settings.beam_target;
-            camera_.target = 0.5f * glm::vec3(t.x, t.y, t.z);
-        }
+        const fx::Vec3 c = fx::view_centre(effect_->cls, effect_->settings);
+        camera_.target = glm::vec3(c.x, c.y, c.z);
     } else {
         camera_ = auto_frame(effect_, options_.seed, options_.fov_deg,
                              float(options_.width) / float(std::max(options_.height, 1)));

@@ -307,20 +307,20 @@ void Renderer::draw(const fx::System& system, const OrbitCamera& camera, const R
     const Pass pass = begin_pass(glm::vec3(sp.x, sp.y, sp.z), system.settings().blend, system.settings().texture,
                                  camera, style, width, height);
     g.vertices.clear();
-    switch (system.effect_class()) {
-        case fx::EffectClass::Beam: {
+    const fx::ClassInfo& info = system.class_info();
+    switch (info.geometry) {
+        case fx::Geometry::Curves: {
             const float w =
                 style.beam_width > 0.0f ? style.beam_width : system.settings().particle_size * 2.0f;
             build_beams(system, pass.eye, style.beam_segments, w, texture_builtin_, g.vertices);
             break;
         }
-        case fx::EffectClass::Plane:
+        case fx::Geometry::Quads:
             build_planes(system, pass.eye, pass.blend == fx::BlendMode::Alpha, g.vertices);
             break;
-        case fx::EffectClass::Trail:
-            if (style.trail_ribbon) build_trail_ribbons(system, pass.eye, g.vertices);
+        case fx::Geometry::Particles:
+            if (style.trail_ribbon && info.trails) build_trail_ribbons(system, pass.eye, g.vertices);
             break;
-        case fx::EffectClass::Generic: break;
     }
     draw_mesh(pass, GL_TRIANGLES, true);
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fx/effect.h"
+#include "fx/effect_class.h"
 #include "neat/genome.h"
 #include "neat/markings.h"
 
@@ -16,7 +17,7 @@ namespace neatfx::research {
 
 /// The bench genome (bench/genomes: the generic layout, Px Py Pz Dc + bias -> Vx Vy Vz R G B)
 /// fitted to class `cls`: generic, trail and beam use it as it is (beam reads Dt where generic
-/// reads Dc); plane drops the Py input and the Vy output with their connections. Its input, bias
+/// reads Dc); a planar class (plane) drops the Py input and the Vy output with their connections. Its input, bias
 /// and output nodes are renamed to the class layout's ids (neat/markings.h) in column order.
 inline neat::Genome fit_bench_genome(neat::Genome g, fx::EffectClass cls) {
     auto nth = [&](neat::NodeKind kind, int n) {
@@ -24,7 +25,7 @@ inline neat::Genome fit_bench_genome(neat::Genome g, fx::EffectClass cls) {
             if (node.kind == kind && n-- == 0) return node.id;
         return neat::NodeId(~0ull);
     };
-    if (cls == fx::EffectClass::Plane) {
+    if (fx::class_info(cls).planar) {
         const neat::NodeId py = nth(neat::NodeKind::Input, 1), vy = nth(neat::NodeKind::Output, 1);
         std::erase_if(g.nodes, [&](const neat::NodeGene& n) { return n.id == py || n.id == vy; });
         std::erase_if(g.connections, [&](const neat::ConnectionGene& c) {
@@ -67,13 +68,9 @@ inline fx::CheckedEffect bench_effect(fx::EffectClass cls, const neat::Genome& g
     s.shape_size = {1.0f, 1.0f, 1.0f};
     s.ttl_min = 8.0f;
     s.ttl_max = 12.0f;
-    size_t owners = elements;
-    if (cls == fx::EffectClass::Plane) owners = elements / 4;
-    if (cls == fx::EffectClass::Beam) {
-        s.control_points = 8;
-        owners = elements / 8;
-        s.beams_per_system = static_cast<uint32_t>(std::max<size_t>(owners, 1));
-    }
+    s.control_points = 8;  // beams of 8 points (the other classes ignore it)
+    const size_t owners = elements / fx::elements_per_owner(cls, s);
+    fx::set_fixed_owners(cls, s, static_cast<uint32_t>(std::max<size_t>(owners, 1)));
     s.max_particles = static_cast<uint32_t>(std::max<size_t>(owners, 1));
     s.emission_rate = static_cast<float>(1.02 * static_cast<double>(owners) / 10.0);
     s.trail_length = 8;

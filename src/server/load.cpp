@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "evo/variation.h"
+#include "fx/effect_class.h"
 #include "gallery/repository.h"
 #include "io/effect_file.h"
 #include "neat/random.h"
@@ -90,7 +91,7 @@ LoadReport run_load(const LoadOptions& options) {
 
     // The effects: a few random ones per class, each publish made distinct by its notes.
     std::vector<evo::EffectAsset> bases;
-    for (const auto cls : {fx::EffectClass::Generic, fx::EffectClass::Beam, fx::EffectClass::Plane, fx::EffectClass::Trail}) {
+    for (const fx::EffectClass cls : fx::kEffectClasses) {
         for (auto& a : evo::editor_reset(cls, fx::default_settings(cls), {}, 2, options.seed)) bases.push_back(std::move(a));
     }
     std::atomic<int64_t> serial{0};

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 
+#include "fx/effect_class.h"
 #include "net/activation.h"
 #include "shader/literal.h"
 #include "shader/network.h"
@@ -38,14 +39,8 @@ net::Program effect_program(const fx::Effect& effect) {
 }
 
 std::string unsupported_effect(const fx::Effect& effect, bool trail_heads) {
-    switch (effect.cls) {
-        case fx::EffectClass::Generic: break;
-        case fx::EffectClass::Trail:
-            if (!trail_heads) return "the trail class (trail points dropped behind every particle)";
-            break;
-        case fx::EffectClass::Beam: return "the beam class (curves through moving control points)";
-        case fx::EffectClass::Plane: return "the plane class (quads of four coupled corners)";
-    }
+    const fx::ClassInfo& info = fx::class_info(effect.cls);
+    if (!info.engine_refusal.empty() && !(info.engine_heads && trail_heads)) return std::string(info.engine_refusal);
     if (effect_program(effect).num_state_slots > 0)
         return "recurrent connections (per-particle network state)";
     return {};

@@ -83,7 +83,7 @@ Preview make_preview(const fx::CheckedEffect& effect, const PreviewOptions& opti
     d["height"] = out.height;
     d["step_seconds"] = fx::kFixedStep;
     d["max_steps_per_frame"] = fx::kMaxStepsPerCall;
-    const bool trail = effect->cls == fx::EffectClass::Trail;
+    const bool trail = fx::class_info(effect->cls).trails;
     const uint32_t rows = trail ? s.trail_length : 0;  // trail rows of `capacity` records each
     const uint32_t capacity = std::min({s.max_particles, kMaxPreviewParticles, kMaxPreviewRecords / (rows + 1)});
     d["capacity"] = capacity;

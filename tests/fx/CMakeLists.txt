@@ -1,5 +1,6 @@
 add_executable(test_fx
   test_effect.cpp
+  test_effect_class.cpp
   test_shapes.cpp
   test_generic.cpp
   test_life.cpp
