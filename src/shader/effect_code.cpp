@@ -1,5 +1,6 @@
 // The shared parts of generated effect code (shader/effect_code.h), line for line the update of
-// fx/system_update.cpp for one element and the spawn of fx/system.cpp and fx/shapes.cpp.
+// fx/system_update.cpp and fx/class_generic.cpp for one element and the spawn of fx/system.cpp,
+// fx/class_generic.cpp and fx/shapes.cpp.
 #include "shader/effect_code.h"
 
 #include <algorithm>
