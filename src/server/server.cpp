@@ -5,6 +5,8 @@
 
 #include <httplib.h>
 
+#include <sys/socket.h>
+
 #include <chrono>
 #include <cmath>
 
@@ -77,8 +79,20 @@ struct GalleryServer::Impl {
         http.set_read_timeout(5);
         http.set_write_timeout(5);
         http.set_default_headers({{"X-Content-Type-Options", "nosniff"}, {"Cache-Control", "no-store"}});
+        http.set_socket_options([this](socket_t sock) {
+            httplib::default_socket_options(sock);
+            listening = sock;  // the last one made is the one bound (bind tries each address in turn)
+        });
         routes();
     }
+
+    /// httplib's listen() asks for a backlog of 5 (CPPHTTPLIB_LISTEN_BACKLOG, compiled into
+    /// Debian's library). A burst of connections beyond it overflows the accept queue: the kernel
+    /// drops their handshakes and answers with SYN cookies, and a request sent in two segments
+    /// (httplib's client writes headers and body apart) whose first segment was dropped fails the
+    /// cookie check on its second and is reset, so the client loses its request unanswered.
+    /// Listening again on the bound socket raises the backlog to the system's limit.
+    bool widen_backlog() const { return listening >= 0 && ::listen(listening, SOMAXCONN) == 0; }
 
     /// The user of the request's Bearer token, after its rate limit; else answers 401 or 429.
     std::optional<std::string> writer(const Request& req, Response& res) {
@@ -222,6 +236,7 @@ struct GalleryServer::Impl {
     Previews previews;
     Pages pages;
     httplib::Server http;
+    socket_t listening = -1;  ///< the listening socket, once bind() has made it
 };
 
 GalleryServer::GalleryServer(gallery::Repository& store, ServerOptions options)
@@ -230,8 +245,8 @@ GalleryServer::GalleryServer(gallery::Repository& store, ServerOptions options)
 GalleryServer::~GalleryServer() { stop(); }
 
 int GalleryServer::bind(const std::string& host, int port) {
-    if (port == 0) return impl_->http.bind_to_any_port(host);
-    return impl_->http.bind_to_port(host, port) ? port : -1;
+    const int bound = port == 0 ? impl_->http.bind_to_any_port(host) : impl_->http.bind_to_port(host, port) ? port : -1;
+    return bound >= 0 && impl_->widen_backlog() ? bound : -1;
 }
 
 bool GalleryServer::run() { return impl_->http.listen_after_bind(); }

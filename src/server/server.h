@@ -42,7 +42,9 @@ public:
     GalleryServer(const GalleryServer&) = delete;
     GalleryServer& operator=(const GalleryServer&) = delete;
 
-    /// Binds `host`:`port` (0: any free port). Returns the port, or -1 if it cannot bind.
+    /// Binds `host`:`port` (0: any free port) and listens with the system's largest backlog
+    /// (SOMAXCONN), so a burst of connections waits for accept. Returns the port, or -1 if it
+    /// cannot bind.
     int bind(const std::string& host, int port);
     /// Serves until stop(); false if it could not (not bound).
     bool run();
