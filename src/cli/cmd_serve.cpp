@@ -28,6 +28,7 @@ struct ServeOptions {
     std::string db, host = "127.0.0.1", data, add_user;
     int port = 8080;
     server::ServerOptions server;
+    int file_cache_mb = static_cast<int>(server.file_cache_bytes >> 20);
 };
 
 std::filesystem::path default_folder() {
@@ -54,6 +55,7 @@ int run_serve(ServeOptions& o) {
         std::fprintf(stderr, "neatfx serve: %s\n", e.what());
         return 1;
     }
+    o.server.file_cache_bytes = static_cast<size_t>(o.file_cache_mb) << 20;
     o.server.data = o.data.empty() ? default_folder() / "gallery" : std::filesystem::path(o.data);
     // SIGTERM and SIGINT are blocked in every thread and taken by one that stops the server.
     sigset_t stop_signals;
@@ -151,6 +153,8 @@ void register_serve(CLI::App& app) {
         ->capture_default_str()->check(CLI::Range(1.0, 1e9));
     cmd->add_option("--render-workers", o->server.preview.workers, "Preview GIFs rendered at once")
         ->capture_default_str()->check(CLI::Range(1, 16));
+    cmd->add_option("--file-cache-mb", o->file_cache_mb, "MiB of published files kept in memory (0: none)")
+        ->capture_default_str()->check(CLI::Range(0, 65536));
     cmd->callback([o] { throw CLI::RuntimeError(run_serve(*o)); });
 }
 

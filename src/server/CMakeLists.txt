@@ -11,6 +11,7 @@ add_library(neatfx_server STATIC
   pages.cpp
   previews.cpp
   rate_limit.cpp
+  read_cache.cpp
   server.cpp
 )
 target_compile_options(neatfx_server PRIVATE ${NEATFX_WARNINGS})

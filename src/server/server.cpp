@@ -16,6 +16,7 @@
 #include "server/json.h"
 #include "server/pages.h"
 #include "server/rate_limit.h"
+#include "server/read_cache.h"
 
 namespace neatfx::server {
 
@@ -65,7 +66,8 @@ struct GalleryServer::Impl {
           options(std::move(o)),
           limiter(options.writes_per_second, options.write_burst, options.clock),
           previews(options.data / "previews", options.preview),
-          pages(s) {
+          pages(s),
+          files(options.file_cache_bytes) {
         if (!options.now) {
             options.now = [] {
                 return std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -126,6 +128,7 @@ struct GalleryServer::Impl {
         upload.author = *user;
         upload.created = options.now();
         const gallery::UploadResult result = gallery::upload_effect(store, upload);
+        lists.advance();  // before the answer, whatever it is (a failed commit may still have landed)
         if (result.too_large) return refuse(res, 413, result.error);
         if (!result.record) return refuse(res, status_for(result.kind), result.error);
         res.set_header("Location", effect_url(result.record->id));
@@ -145,16 +148,28 @@ struct GalleryServer::Impl {
         if (!limit || !offset) return refuse(res, 400, "limit and offset are whole numbers");
         query.limit = static_cast<size_t>(*limit);
         query.offset = *offset;
+        const std::string key = sort + "/" + std::to_string(*limit) + "/" + std::to_string(*offset);
         try {
-            answer(res, 200, records_json(store.list(query)));
+            const SharedText text = lists.answer(key, [&] { return answer_text(records_json(store.list(query))); });
+            res.set_content(*text, "application/json");
         } catch (const gallery::StoreError& e) {
             refuse(res, status_for(e.kind), e.what());
         }
     }
 
+    /// The published file of `id` from the cache, else from the store (then kept); null if unknown.
+    SharedText published_file(const std::string& id) {
+        if (SharedText kept = files.get(id)) return kept;
+        auto bytes = store.file(id);  // a malformed id reads as unknown
+        if (!bytes) return nullptr;
+        auto shared = std::make_shared<const std::string>(std::move(*bytes));
+        files.put(id, shared);
+        return shared;
+    }
+
     void file(const Request& req, Response& res) {
         const std::string id = req.matches[1];
-        const auto bytes = store.file(id);
+        const SharedText bytes = published_file(id);
         if (!bytes) return refuse(res, 404, "no such effect");
         res.set_header("Content-Disposition", "attachment; filename=\"" + id + ".neatfx\"");
         res.set_content(*bytes, "application/json");
@@ -169,7 +184,7 @@ struct GalleryServer::Impl {
 
     void preview(const Request& req, Response& res) {
         const std::string id = req.matches[1];
-        const auto bytes = store.file(id);  // a malformed id reads as unknown
+        const SharedText bytes = published_file(id);
         if (!bytes) return refuse(res, 404, "no such effect");
         Preview p = previews.get(id, *bytes);
         if (p.status == Preview::Status::Busy) {
@@ -191,8 +206,11 @@ struct GalleryServer::Impl {
         try {
             const auto stars = body["stars"].get<int64_t>();
             const int clamped = stars < 0 || stars > 5 ? 0 : static_cast<int>(stars);
-            answer(res, 200, record_to_json(store.rate(req.matches[1], *user, clamped)));
+            const json rated = record_to_json(store.rate(req.matches[1], *user, clamped));
+            lists.advance();
+            answer(res, 200, rated);
         } catch (const gallery::StoreError& e) {
+            lists.advance();  // the outcome of a failed commit is not known
             refuse(res, status_for(e.kind), e.what());
         }
     }
@@ -235,6 +253,8 @@ struct GalleryServer::Impl {
     RateLimiter limiter;
     Previews previews;
     Pages pages;
+    FileCache files;
+    ListCache lists;
     httplib::Server http;
     socket_t listening = -1;  ///< the listening socket, once bind() has made it
 };

@@ -31,6 +31,8 @@ struct ServerOptions {
     std::function<double()> clock;   ///< seconds for the rate limits (default: steady clock)
     std::function<int64_t()> now;    ///< seconds since 1970 for `created` (default: system clock)
     PreviewOptions preview;
+    /// Bytes of published files kept in memory for GET /api/effects/ID (they never change).
+    size_t file_cache_bytes = size_t{64} << 20;
 };
 
 class GalleryServer {

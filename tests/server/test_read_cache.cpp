@@ -1,0 +1,144 @@
+// The read caches (server/read_cache.h): the file cache's byte bound and least-recently-used
+// order, the list cache's generations and age; and over HTTP, that an acknowledged publish or
+// rating is in the very next list while other clients keep the cached list busy.
+#include <atomic>
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "server/read_cache.h"
+#include "tests/server/server_fixture.h"
+
+namespace neatfx::server::testing {
+namespace {
+
+using nlohmann::json;
+
+SharedText text(size_t n, char c) { return std::make_shared<const std::string>(n, c); }
+
+TEST(FileCache, KeepsAtMostItsBytesAndDropsTheLeastRecentlyUsed) {
+    FileCache cache(100);
+    cache.put("a", text(40, 'a'));
+    cache.put("b", text(40, 'b'));
+    ASSERT_TRUE(cache.get("a"));  // now a is the most recently used
+    cache.put("c", text(40, 'c'));
+    EXPECT_EQ(cache.bytes(), 80u);
+    EXPECT_FALSE(cache.get("b"));
+    ASSERT_TRUE(cache.get("a"));
+    EXPECT_EQ(*cache.get("a"), std::string(40, 'a'));
+    EXPECT_EQ(*cache.get("c"), std::string(40, 'c'));
+    cache.put("c", text(40, 'c'));  // kept once
+    EXPECT_EQ(cache.bytes(), 80u);
+    cache.put("d", text(101, 'd'));  // over the whole capacity: not kept, nothing dropped for it
+    EXPECT_FALSE(cache.get("d"));
+    EXPECT_EQ(cache.bytes(), 80u);
+    FileCache none(0);
+    none.put("a", text(1, 'a'));
+    EXPECT_FALSE(none.get("a"));
+}
+
+TEST(ListCache, AnAnswerServesOnlyInItsGenerationAndAge) {
+    ListCache cache;
+    int made = 0;
+    const auto make = [&] { return "answer " + std::to_string(++made); };
+    EXPECT_EQ(*cache.answer("new/20/0", make), "answer 1");
+    EXPECT_EQ(*cache.answer("new/20/0", make), "answer 1");
+    EXPECT_EQ(*cache.answer("new/20/1", make), "answer 2");
+    cache.advance();
+    EXPECT_EQ(*cache.answer("new/20/0", make), "answer 3");
+    EXPECT_EQ(*cache.answer("new/20/0", make), "answer 3");
+    std::this_thread::sleep_for(kMaxListAge + std::chrono::milliseconds(100));
+    EXPECT_EQ(*cache.answer("new/20/0", make), "answer 4");
+    EXPECT_THROW(cache.answer("top/20/0", [] () -> std::string { throw std::runtime_error("store down"); }), std::runtime_error);
+    EXPECT_EQ(*cache.answer("top/20/0", make), "answer 5");  // a failure is not kept
+}
+
+TEST(ListCache, ConcurrentMissesInOneGenerationMakeTheAnswerOnce) {
+    ListCache cache;
+    std::atomic<int> made{0};
+    const auto make = [&] {
+        ++made;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        return std::string("rows");
+    };
+    std::vector<std::thread> readers;
+    std::atomic<int> right{0};
+    for (int i = 0; i < 8; ++i) {
+        readers.emplace_back([&] { right += *cache.answer("new/20/0", make) == "rows" ? 1 : 0; });
+    }
+    for (auto& t : readers) t.join();
+    EXPECT_EQ(right.load(), 8);
+    EXPECT_EQ(made.load(), 1);
+}
+
+std::vector<std::string> listed_ids(httplib::Client& c, const std::string& query) {
+    const auto r = c.Get("/api/effects?" + query);
+    std::vector<std::string> out;
+    const json rows = r && r->status == 200 ? json::parse(r->body, nullptr, false) : json();
+    if (rows.is_array()) {
+        for (const auto& row : rows) out.push_back(row.value("id", ""));
+    }
+    return out;
+}
+
+TEST_F(ServerTest, AnAcknowledgedPublishIsInTheNextListWhileOthersReadIt) {
+    std::atomic<bool> stop{false};
+    std::atomic<int> lists{0};
+    std::thread reader([&] {  // keeps the cached answer being made and served
+        httplib::Client c("127.0.0.1", port_);
+        while (!stop) {
+            listed_ids(c, "sort=new&limit=20");
+            ++lists;
+        }
+    });
+    httplib::Client other("127.0.0.1", port_);
+    std::vector<std::string> published;
+    for (uint64_t i = 0; i < 15; ++i) {
+        const std::string id = publish(effect_file(50 + i), std::to_string(i));
+        ASSERT_FALSE(id.empty());
+        published.insert(published.begin(), id);
+        const auto expected = std::vector<std::string>(published.begin(), published.begin() + std::min<size_t>(published.size(), 20));
+        EXPECT_EQ(listed_ids(other, "sort=new&limit=20"), expected) << "after publish " << i;
+        EXPECT_EQ(listed_ids(*client_, "sort=new&limit=20"), expected) << "after publish " << i;
+    }
+    stop = true;
+    reader.join();
+    EXPECT_GT(lists.load(), 0);
+}
+
+TEST_F(ServerTest, AnAcknowledgedRatingIsInTheNextTopList) {
+    const std::string a = publish(effect_file(1), "a");
+    const std::string b = publish(effect_file(2), "b");
+    const auto rate = [&](const std::string& id, const std::string& token, int stars) {
+        const auto r = client_->Post("/api/effects/" + id + "/rating", {{"Authorization", "Bearer " + token}},
+                                     "{\"stars\": " + std::to_string(stars) + "}", "application/json");
+        ASSERT_TRUE(r);
+        ASSERT_EQ(r->status, 200) << r->body;
+    };
+    rate(a, ada_, 4);
+    EXPECT_EQ(listed_ids(*client_, "sort=top&limit=2"), (std::vector<std::string>{a, b}));
+    EXPECT_EQ(listed_ids(*client_, "sort=top&limit=2"), (std::vector<std::string>{a, b}));  // cached
+    rate(b, ada_, 5);
+    EXPECT_EQ(listed_ids(*client_, "sort=top&limit=2"), (std::vector<std::string>{b, a}));
+    rate(b, bob_, 1);  // b's mean 3 < a's 4
+    EXPECT_EQ(listed_ids(*client_, "sort=top&limit=2"), (std::vector<std::string>{a, b}));
+}
+
+TEST_F(ServerTest, AFileReadTwiceIsTheSameBytesAndUnknownIdsStay404) {
+    const std::string file = effect_file(9);
+    const std::string id = publish(file);
+    for (int i = 0; i < 2; ++i) {
+        const auto r = client_->Get("/api/effects/" + id);
+        ASSERT_TRUE(r);
+        EXPECT_EQ(r->status, 200);
+        EXPECT_EQ(r->body, file);
+    }
+    EXPECT_EQ(client_->Get("/api/effects/00000000deadbeef")->status, 404);
+    EXPECT_EQ(client_->Get("/api/effects/00000000deadbeef")->status, 404);
+}
+
+}  // namespace
+}  // namespace neatfx::server::testing
