@@ -170,8 +170,8 @@ private:
     }
 
     void do_add_token(const std::string& name, const std::string& hash) override {
+        std::lock_guard writing(write_mutex_);  // first: a writer waiting its turn holds no connection
         auto c = pool_.take();
-        std::lock_guard writing(write_mutex_);
         Transaction tx(*c, true);
         c->query(sql::kAddUser).text(1, name).step();
         c->query(sql::kAddToken).blob(1, hash).blob(2, hash.substr(0, kTokenLookupBytes)).text(3, name).step();
@@ -188,8 +188,8 @@ private:
     }
 
     void do_publish(const EffectRecord& r, const std::string& file) override {
+        std::lock_guard writing(write_mutex_);  // first: a writer waiting its turn holds no connection
         auto c = pool_.take();
-        std::lock_guard writing(write_mutex_);
         Transaction tx(*c, true);
         int64_t author = 0;
         {
@@ -259,8 +259,8 @@ private:
     }
 
     void do_rate(const std::string& id, const std::string& user, int stars) override {
+        std::lock_guard writing(write_mutex_);  // first: a writer waiting its turn holds no connection
         auto c = pool_.take();
-        std::lock_guard writing(write_mutex_);
         Transaction tx(*c, true);
         if (!c->query(sql::kEffectExists).text(1, id).step()) throw StoreError(ErrorKind::NotFound, "no such effect: " + id);
         int64_t user_id = 0;
