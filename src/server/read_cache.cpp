@@ -1,45 +1,78 @@
 // The file and list caches (read_cache.h).
 #include "server/read_cache.h"
 
-#include <iterator>
+#include <algorithm>
+#include <shared_mutex>
+#include <vector>
 
 namespace neatfx::server {
 
+WriterFirstLock::WriterFirstLock() {
+    pthread_rwlockattr_t attr;
+    pthread_rwlockattr_init(&attr);
+    pthread_rwlockattr_setkind_np(&attr, PTHREAD_RWLOCK_PREFER_WRITER_NONRECURSIVE_NP);
+    pthread_rwlock_init(&lock_, &attr);
+    pthread_rwlockattr_destroy(&attr);
+}
+
+WriterFirstLock::~WriterFirstLock() { pthread_rwlock_destroy(&lock_); }
+void WriterFirstLock::lock() { pthread_rwlock_wrlock(&lock_); }
+void WriterFirstLock::unlock() { pthread_rwlock_unlock(&lock_); }
+void WriterFirstLock::lock_shared() { pthread_rwlock_rdlock(&lock_); }
+void WriterFirstLock::unlock_shared() { pthread_rwlock_unlock(&lock_); }
+
+namespace {
+
+int64_t ticks() { return std::chrono::steady_clock::now().time_since_epoch().count(); }
+
+}  // namespace
+
 SharedText FileCache::get(const std::string& id) {
-    std::lock_guard lock(mutex_);
-    const auto it = index_.find(id);
-    if (it == index_.end()) return nullptr;
-    order_.splice(order_.begin(), order_, it->second);
-    return it->second->second;
+    std::shared_lock lock(mutex_);
+    const auto it = entries_.find(id);
+    if (it == entries_.end()) return nullptr;
+    it->second.used.store(ticks(), std::memory_order_relaxed);
+    return it->second.bytes;
 }
 
 void FileCache::put(const std::string& id, SharedText bytes) {
     if (!bytes || bytes->size() > capacity_) return;
-    std::lock_guard lock(mutex_);
-    if (index_.contains(id)) return;  // a file never changes: the kept copy is the same
-    order_.emplace_front(id, std::move(bytes));
-    index_.emplace(id, order_.begin());
-    used_ += order_.front().second->size();
+    std::unique_lock lock(mutex_);
+    const size_t size = bytes->size();
+    if (!entries_.try_emplace(id, std::move(bytes), ticks()).second) return;  // a file never changes
+    used_ += size;
     while (used_ > capacity_) {
-        const Entry& last = order_.back();
-        used_ -= last.second->size();
-        index_.erase(last.first);
-        order_.pop_back();
+        auto oldest = entries_.begin();
+        for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+            if (it->second.used.load(std::memory_order_relaxed) < oldest->second.used.load(std::memory_order_relaxed)) oldest = it;
+        }
+        used_ -= oldest->second.bytes->size();
+        entries_.erase(oldest);
     }
 }
 
 size_t FileCache::bytes() const {
-    std::lock_guard lock(mutex_);
+    std::shared_lock lock(mutex_);
     return used_;
 }
 
-SharedText ListCache::answer(const std::string& query, const std::function<std::string()>& make) {
+SharedText ListCache::answer(const std::string& query, const Make& make) {
+    {
+        std::shared_lock lock(mutex_);
+        const auto it = answers_.find(query);
+        if (it != answers_.end() && it->second.generation == generation_.load() && Clock::now() - it->second.made <= kMaxListAge) {
+            it->second.used->store(ticks(), std::memory_order_relaxed);
+            return it->second.text;
+        }
+    }
     std::unique_lock lock(mutex_);
     for (;;) {
-        // Loaded after every write acknowledged before this request advanced it.
+        // At least the generation of every write acknowledged before this request.
         const uint64_t generation = generation_.load();
+        const auto now = Clock::now();
         const auto it = answers_.find(query);
-        if (it != answers_.end() && it->second.generation == generation && Clock::now() - it->second.made <= kMaxListAge) {
+        if (it != answers_.end() && it->second.generation == generation && now - it->second.made <= kMaxListAge) {
+            it->second.used->store(ticks(), std::memory_order_relaxed);
             return it->second.text;
         }
         const std::pair<std::string, uint64_t> job{query, generation};
@@ -60,7 +93,7 @@ SharedText ListCache::answer(const std::string& query, const std::function<std::
         }
         lock.lock();
         making_.erase(job);
-        keep(query, Entry{generation, Clock::now(), text});
+        keep(query, Entry{generation, Clock::now(), text, make, std::make_shared<std::atomic<int64_t>>(ticks())});
         made_.notify_all();
         return text;
     }
@@ -75,6 +108,48 @@ void ListCache::keep(const std::string& query, Entry entry) {
         if (answers_.size() >= kMaxCachedLists) return;
     }
     answers_.insert_or_assign(query, std::move(entry));
+}
+
+void ListCache::written() {
+    const uint64_t write = ++writes_;
+    std::lock_guard turn(remaking_);
+    if (covered_ >= write) return;  // a remake whose read began after this write is current already
+    const uint64_t covering = writes_.load();  // each write counted so far has finished
+    struct Remade {
+        int64_t used;  ///< loaded once: readers stamp the entry meanwhile
+        std::string query;
+        Entry entry;
+    };
+    std::vector<Remade> remade;
+    {
+        std::shared_lock lock(mutex_);
+        const uint64_t generation = generation_.load();
+        for (const auto& [query, entry] : answers_) {
+            if (entry.generation == generation) remade.push_back({entry.used->load(), query, entry});
+        }
+    }
+    const size_t n = std::min(remade.size(), kRemadeLists);
+    std::partial_sort(remade.begin(), remade.begin() + static_cast<std::ptrdiff_t>(n), remade.end(),
+                      [](const Remade& a, const Remade& b) { return a.used > b.used; });
+    remade.resize(n);
+    std::erase_if(remade, [](Remade& r) {
+        try {
+            r.entry.text = std::make_shared<const std::string>(r.entry.make());
+            r.entry.made = Clock::now();
+            return false;
+        } catch (...) {
+            return true;  // readers will make it (and meet the failure) themselves
+        }
+    });
+    std::lock_guard lock(mutex_);
+    const uint64_t generation = ++generation_;
+    answers_.clear();
+    for (Remade& r : remade) {
+        r.entry.generation = generation;
+        answers_.emplace(std::move(r.query), std::move(r.entry));
+    }
+    covered_ = covering;
+    made_.notify_all();
 }
 
 }  // namespace neatfx::server

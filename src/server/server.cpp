@@ -128,7 +128,8 @@ struct GalleryServer::Impl {
         upload.author = *user;
         upload.created = options.now();
         const gallery::UploadResult result = gallery::upload_effect(store, upload);
-        lists.advance();  // before the answer, whatever it is (a failed commit may still have landed)
+        // Before the answer. A refusal stored nothing; a storage failure may have committed.
+        if (result.record || result.kind == gallery::ErrorKind::Storage) lists.written();
         if (result.too_large) return refuse(res, 413, result.error);
         if (!result.record) return refuse(res, status_for(result.kind), result.error);
         res.set_header("Location", effect_url(result.record->id));
@@ -150,7 +151,7 @@ struct GalleryServer::Impl {
         query.offset = *offset;
         const std::string key = sort + "/" + std::to_string(*limit) + "/" + std::to_string(*offset);
         try {
-            const SharedText text = lists.answer(key, [&] { return answer_text(records_json(store.list(query))); });
+            const SharedText text = lists.answer(key, [this, query] { return answer_text(records_json(store.list(query))); });
             res.set_content(*text, "application/json");
         } catch (const gallery::StoreError& e) {
             refuse(res, status_for(e.kind), e.what());
@@ -207,10 +208,10 @@ struct GalleryServer::Impl {
             const auto stars = body["stars"].get<int64_t>();
             const int clamped = stars < 0 || stars > 5 ? 0 : static_cast<int>(stars);
             const json rated = record_to_json(store.rate(req.matches[1], *user, clamped));
-            lists.advance();
+            lists.written();
             answer(res, 200, rated);
         } catch (const gallery::StoreError& e) {
-            lists.advance();  // the outcome of a failed commit is not known
+            if (e.kind == gallery::ErrorKind::Storage) lists.written();  // it may have committed
             refuse(res, status_for(e.kind), e.what());
         }
     }

@@ -1,8 +1,9 @@
 // The read caches (server/read_cache.h): the file cache's byte bound and least-recently-used
-// order, the list cache's generations and age; and over HTTP, that an acknowledged publish or
-// rating is in the very next list while other clients keep the cached list busy.
+// order, the list cache's remakes after a write, generations and age; and over HTTP, that an
+// acknowledged publish or rating is in the very next list while other clients keep it busy.
 #include <atomic>
 #include <chrono>
+#include <future>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -40,20 +41,57 @@ TEST(FileCache, KeepsAtMostItsBytesAndDropsTheLeastRecentlyUsed) {
     EXPECT_FALSE(none.get("a"));
 }
 
-TEST(ListCache, AnAnswerServesOnlyInItsGenerationAndAge) {
+/// A maker of answers "NAME 1", "NAME 2", ... counting its calls in `calls`.
+ListCache::Make counting(const std::string& name, std::atomic<int>& calls) {
+    return [name, &calls] { return name + " " + std::to_string(++calls); };
+}
+
+TEST(ListCache, AnswersAreRemadeByAWriteAndServeUntilTheNextOrTheirAge) {
     ListCache cache;
-    int made = 0;
-    const auto make = [&] { return "answer " + std::to_string(++made); };
-    EXPECT_EQ(*cache.answer("new/20/0", make), "answer 1");
-    EXPECT_EQ(*cache.answer("new/20/0", make), "answer 1");
-    EXPECT_EQ(*cache.answer("new/20/1", make), "answer 2");
-    cache.advance();
-    EXPECT_EQ(*cache.answer("new/20/0", make), "answer 3");
-    EXPECT_EQ(*cache.answer("new/20/0", make), "answer 3");
+    std::atomic<int> a{0}, b{0};
+    EXPECT_EQ(*cache.answer("new/20/0", counting("a", a)), "a 1");
+    EXPECT_EQ(*cache.answer("new/20/0", counting("a", a)), "a 1");
+    EXPECT_EQ(*cache.answer("new/20/1", counting("b", b)), "b 1");
+    cache.written();  // both remade by the write itself
+    EXPECT_EQ(a.load(), 2);
+    EXPECT_EQ(b.load(), 2);
+    EXPECT_EQ(*cache.answer("new/20/0", counting("a", a)), "a 2");
+    EXPECT_EQ(*cache.answer("new/20/1", counting("b", b)), "b 2");
+    EXPECT_EQ(a.load() + b.load(), 4);
     std::this_thread::sleep_for(kMaxListAge + std::chrono::milliseconds(100));
-    EXPECT_EQ(*cache.answer("new/20/0", make), "answer 4");
-    EXPECT_THROW(cache.answer("top/20/0", [] () -> std::string { throw std::runtime_error("store down"); }), std::runtime_error);
-    EXPECT_EQ(*cache.answer("top/20/0", make), "answer 5");  // a failure is not kept
+    EXPECT_EQ(*cache.answer("new/20/0", counting("a", a)), "a 3");
+    EXPECT_THROW(cache.answer("top/20/0", []() -> std::string { throw std::runtime_error("store down"); }), std::runtime_error);
+    EXPECT_EQ(*cache.answer("top/20/0", counting("c", a)), "c 4");  // a failure is not kept
+}
+
+TEST(ListCache, AWriteRemakesOnlyTheMostRecentlyAskedFor) {
+    ListCache cache;
+    std::vector<std::atomic<int>> calls(kRemadeLists + 2);
+    const auto query = [](size_t i) { return "new/20/" + std::to_string(i); };
+    for (size_t i = 0; i < calls.size(); ++i) cache.answer(query(i), counting("q", calls[i]));
+    cache.written();
+    for (size_t i = 0; i < calls.size(); ++i) EXPECT_EQ(calls[i].load(), i < 2 ? 1 : 2) << i;  // 0, 1 asked for first
+    for (size_t i = 0; i < calls.size(); ++i) EXPECT_EQ(*cache.answer(query(i), counting("q", calls[i])), "q 2") << i;
+}
+
+TEST(ListCache, ReadersGetTheAnswerFromBeforeAWriteWhileItIsRemade) {
+    ListCache cache;
+    std::promise<void> remaking, release;
+    std::shared_future<void> released = release.get_future().share();
+    int made = 0;
+    EXPECT_EQ(*cache.answer("new/20/0", [&] {
+        if (++made == 2) {  // the write's remake holds here
+            remaking.set_value();
+            released.wait();
+        }
+        return "rows " + std::to_string(made);
+    }), "rows 1");
+    std::thread writer([&] { cache.written(); });
+    remaking.get_future().wait();
+    EXPECT_EQ(*cache.answer("new/20/0", [] { return std::string("a reader's own read"); }), "rows 1");
+    release.set_value();
+    writer.join();
+    EXPECT_EQ(*cache.answer("new/20/0", [] { return std::string("a reader's own read"); }), "rows 2");
 }
 
 TEST(ListCache, ConcurrentMissesInOneGenerationMakeTheAnswerOnce) {
