@@ -90,9 +90,9 @@ struct GalleryServer::Impl {
 
     /// httplib's listen() asks for a backlog of 5 (CPPHTTPLIB_LISTEN_BACKLOG, compiled into
     /// Debian's library). A burst of connections beyond it overflows the accept queue: the kernel
-    /// drops their handshakes and answers with SYN cookies, and a request sent in two segments
-    /// (httplib's client writes headers and body apart) whose first segment was dropped fails the
-    /// cookie check on its second and is reset, so the client loses its request unanswered.
+    /// drops their handshakes and segments and answers with SYN cookies; a request sent in two
+    /// segments (httplib's client writes headers and body apart) whose first was dropped fails
+    /// the cookie check on its second and is reset, and others wait past the client's timeout.
     /// Listening again on the bound socket raises the backlog to the system's limit.
     bool widen_backlog() const { return listening >= 0 && ::listen(listening, SOMAXCONN) == 0; }
 
