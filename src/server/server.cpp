@@ -5,6 +5,8 @@
 
 #include <httplib.h>
 
+#include <sys/socket.h>
+
 #include <chrono>
 #include <cmath>
 
@@ -14,6 +16,7 @@
 #include "server/json.h"
 #include "server/pages.h"
 #include "server/rate_limit.h"
+#include "server/read_cache.h"
 
 namespace neatfx::server {
 
@@ -63,7 +66,8 @@ struct GalleryServer::Impl {
           options(std::move(o)),
           limiter(options.writes_per_second, options.write_burst, options.clock),
           previews(options.data / "previews", options.preview),
-          pages(s) {
+          pages(s),
+          files(options.file_cache_bytes) {
         if (!options.now) {
             options.now = [] {
                 return std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -77,8 +81,20 @@ struct GalleryServer::Impl {
         http.set_read_timeout(5);
         http.set_write_timeout(5);
         http.set_default_headers({{"X-Content-Type-Options", "nosniff"}, {"Cache-Control", "no-store"}});
+        http.set_socket_options([this](socket_t sock) {
+            httplib::default_socket_options(sock);
+            listening = sock;  // the last one made is the one bound (bind tries each address in turn)
+        });
         routes();
     }
+
+    /// httplib's listen() asks for a backlog of 5 (CPPHTTPLIB_LISTEN_BACKLOG, compiled into
+    /// Debian's library). A burst of connections beyond it overflows the accept queue: the kernel
+    /// drops their handshakes and segments and answers with SYN cookies; a request sent in two
+    /// segments (httplib's client writes headers and body apart) whose first was dropped fails
+    /// the cookie check on its second and is reset, and others wait past the client's timeout.
+    /// Listening again on the bound socket raises the backlog to the system's limit.
+    bool widen_backlog() const { return listening >= 0 && ::listen(listening, SOMAXCONN) == 0; }
 
     /// The user of the request's Bearer token, after its rate limit; else answers 401 or 429.
     std::optional<std::string> writer(const Request& req, Response& res) {
@@ -112,6 +128,8 @@ struct GalleryServer::Impl {
         upload.author = *user;
         upload.created = options.now();
         const gallery::UploadResult result = gallery::upload_effect(store, upload);
+        // Before the answer. A refusal stored nothing; a storage failure may have committed.
+        if (result.record || result.kind == gallery::ErrorKind::Storage) lists.written();
         if (result.too_large) return refuse(res, 413, result.error);
         if (!result.record) return refuse(res, status_for(result.kind), result.error);
         res.set_header("Location", effect_url(result.record->id));
@@ -131,16 +149,28 @@ struct GalleryServer::Impl {
         if (!limit || !offset) return refuse(res, 400, "limit and offset are whole numbers");
         query.limit = static_cast<size_t>(*limit);
         query.offset = *offset;
+        const std::string key = sort + "/" + std::to_string(*limit) + "/" + std::to_string(*offset);
         try {
-            answer(res, 200, records_json(store.list(query)));
+            const SharedText text = lists.answer(key, [this, query] { return answer_text(records_json(store.list(query))); });
+            res.set_content(*text, "application/json");
         } catch (const gallery::StoreError& e) {
             refuse(res, status_for(e.kind), e.what());
         }
     }
 
+    /// The published file of `id` from the cache, else from the store (then kept); null if unknown.
+    SharedText published_file(const std::string& id) {
+        if (SharedText kept = files.get(id)) return kept;
+        auto bytes = store.file(id);  // a malformed id reads as unknown
+        if (!bytes) return nullptr;
+        auto shared = std::make_shared<const std::string>(std::move(*bytes));
+        files.put(id, shared);
+        return shared;
+    }
+
     void file(const Request& req, Response& res) {
         const std::string id = req.matches[1];
-        const auto bytes = store.file(id);
+        const SharedText bytes = published_file(id);
         if (!bytes) return refuse(res, 404, "no such effect");
         res.set_header("Content-Disposition", "attachment; filename=\"" + id + ".neatfx\"");
         res.set_content(*bytes, "application/json");
@@ -155,7 +185,7 @@ struct GalleryServer::Impl {
 
     void preview(const Request& req, Response& res) {
         const std::string id = req.matches[1];
-        const auto bytes = store.file(id);  // a malformed id reads as unknown
+        const SharedText bytes = published_file(id);
         if (!bytes) return refuse(res, 404, "no such effect");
         Preview p = previews.get(id, *bytes);
         if (p.status == Preview::Status::Busy) {
@@ -177,8 +207,11 @@ struct GalleryServer::Impl {
         try {
             const auto stars = body["stars"].get<int64_t>();
             const int clamped = stars < 0 || stars > 5 ? 0 : static_cast<int>(stars);
-            answer(res, 200, record_to_json(store.rate(req.matches[1], *user, clamped)));
+            const json rated = record_to_json(store.rate(req.matches[1], *user, clamped));
+            lists.written();
+            answer(res, 200, rated);
         } catch (const gallery::StoreError& e) {
+            if (e.kind == gallery::ErrorKind::Storage) lists.written();  // it may have committed
             refuse(res, status_for(e.kind), e.what());
         }
     }
@@ -221,7 +254,10 @@ struct GalleryServer::Impl {
     RateLimiter limiter;
     Previews previews;
     Pages pages;
+    FileCache files;
+    ListCache lists;
     httplib::Server http;
+    socket_t listening = -1;  ///< the listening socket, once bind() has made it
 };
 
 GalleryServer::GalleryServer(gallery::Repository& store, ServerOptions options)
@@ -230,8 +266,8 @@ GalleryServer::GalleryServer(gallery::Repository& store, ServerOptions options)
 GalleryServer::~GalleryServer() { stop(); }
 
 int GalleryServer::bind(const std::string& host, int port) {
-    if (port == 0) return impl_->http.bind_to_any_port(host);
-    return impl_->http.bind_to_port(host, port) ? port : -1;
+    const int bound = port == 0 ? impl_->http.bind_to_any_port(host) : impl_->http.bind_to_port(host, port) ? port : -1;
+    return bound >= 0 && impl_->widen_backlog() ? bound : -1;
 }
 
 bool GalleryServer::run() { return impl_->http.listen_after_bind(); }

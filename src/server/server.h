@@ -31,6 +31,8 @@ struct ServerOptions {
     std::function<double()> clock;   ///< seconds for the rate limits (default: steady clock)
     std::function<int64_t()> now;    ///< seconds since 1970 for `created` (default: system clock)
     PreviewOptions preview;
+    /// Bytes of published files kept in memory for GET /api/effects/ID (they never change).
+    size_t file_cache_bytes = size_t{64} << 20;
 };
 
 class GalleryServer {
@@ -42,7 +44,9 @@ public:
     GalleryServer(const GalleryServer&) = delete;
     GalleryServer& operator=(const GalleryServer&) = delete;
 
-    /// Binds `host`:`port` (0: any free port). Returns the port, or -1 if it cannot bind.
+    /// Binds `host`:`port` (0: any free port) and listens with the system's largest backlog
+    /// (SOMAXCONN), so a burst of connections waits for accept. Returns the port, or -1 if it
+    /// cannot bind.
     int bind(const std::string& host, int port);
     /// Serves until stop(); false if it could not (not bound).
     bool run();

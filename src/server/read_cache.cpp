@@ -1,0 +1,155 @@
+// The file and list caches (read_cache.h).
+#include "server/read_cache.h"
+
+#include <algorithm>
+#include <shared_mutex>
+#include <vector>
+
+namespace neatfx::server {
+
+WriterFirstLock::WriterFirstLock() {
+    pthread_rwlockattr_t attr;
+    pthread_rwlockattr_init(&attr);
+    pthread_rwlockattr_setkind_np(&attr, PTHREAD_RWLOCK_PREFER_WRITER_NONRECURSIVE_NP);
+    pthread_rwlock_init(&lock_, &attr);
+    pthread_rwlockattr_destroy(&attr);
+}
+
+WriterFirstLock::~WriterFirstLock() { pthread_rwlock_destroy(&lock_); }
+void WriterFirstLock::lock() { pthread_rwlock_wrlock(&lock_); }
+void WriterFirstLock::unlock() { pthread_rwlock_unlock(&lock_); }
+void WriterFirstLock::lock_shared() { pthread_rwlock_rdlock(&lock_); }
+void WriterFirstLock::unlock_shared() { pthread_rwlock_unlock(&lock_); }
+
+namespace {
+
+int64_t ticks() { return std::chrono::steady_clock::now().time_since_epoch().count(); }
+
+}  // namespace
+
+SharedText FileCache::get(const std::string& id) {
+    std::shared_lock lock(mutex_);
+    const auto it = entries_.find(id);
+    if (it == entries_.end()) return nullptr;
+    it->second.used.store(ticks(), std::memory_order_relaxed);
+    return it->second.bytes;
+}
+
+void FileCache::put(const std::string& id, SharedText bytes) {
+    if (!bytes || bytes->size() > capacity_) return;
+    std::unique_lock lock(mutex_);
+    const size_t size = bytes->size();
+    if (!entries_.try_emplace(id, std::move(bytes), ticks()).second) return;  // a file never changes
+    used_ += size;
+    while (used_ > capacity_) {
+        auto oldest = entries_.begin();
+        for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+            if (it->second.used.load(std::memory_order_relaxed) < oldest->second.used.load(std::memory_order_relaxed)) oldest = it;
+        }
+        used_ -= oldest->second.bytes->size();
+        entries_.erase(oldest);
+    }
+}
+
+size_t FileCache::bytes() const {
+    std::shared_lock lock(mutex_);
+    return used_;
+}
+
+SharedText ListCache::answer(const std::string& query, const Make& make) {
+    {
+        std::shared_lock lock(mutex_);
+        const auto it = answers_.find(query);
+        if (it != answers_.end() && it->second.generation == generation_.load() && Clock::now() - it->second.made <= kMaxListAge) {
+            it->second.used->store(ticks(), std::memory_order_relaxed);
+            return it->second.text;
+        }
+    }
+    std::unique_lock lock(mutex_);
+    for (;;) {
+        // At least the generation of every write acknowledged before this request.
+        const uint64_t generation = generation_.load();
+        const auto now = Clock::now();
+        const auto it = answers_.find(query);
+        if (it != answers_.end() && it->second.generation == generation && now - it->second.made <= kMaxListAge) {
+            it->second.used->store(ticks(), std::memory_order_relaxed);
+            return it->second.text;
+        }
+        const std::pair<std::string, uint64_t> job{query, generation};
+        if (making_.contains(job)) {  // made from a read of the store begun in this generation
+            made_.wait(lock);
+            continue;
+        }
+        making_.insert(job);
+        lock.unlock();
+        SharedText text;
+        try {
+            text = std::make_shared<const std::string>(make());
+        } catch (...) {
+            lock.lock();
+            making_.erase(job);
+            made_.notify_all();
+            throw;
+        }
+        lock.lock();
+        making_.erase(job);
+        keep(query, Entry{generation, Clock::now(), text, make, std::make_shared<std::atomic<int64_t>>(ticks())});
+        made_.notify_all();
+        return text;
+    }
+}
+
+void ListCache::keep(const std::string& query, Entry entry) {
+    if (entry.generation != generation_.load()) return;  // a write came in between: already stale
+    if (answers_.size() >= kMaxCachedLists && !answers_.contains(query)) {
+        std::erase_if(answers_, [&](const auto& kv) {
+            return kv.second.generation != entry.generation || entry.made - kv.second.made > kMaxListAge;
+        });
+        if (answers_.size() >= kMaxCachedLists) return;
+    }
+    answers_.insert_or_assign(query, std::move(entry));
+}
+
+void ListCache::written() {
+    const uint64_t write = ++writes_;
+    std::lock_guard turn(remaking_);
+    if (covered_ >= write) return;  // a remake whose read began after this write is current already
+    const uint64_t covering = writes_.load();  // each write counted so far has finished
+    struct Remade {
+        int64_t used;  ///< loaded once: readers stamp the entry meanwhile
+        std::string query;
+        Entry entry;
+    };
+    std::vector<Remade> remade;
+    {
+        std::shared_lock lock(mutex_);
+        const uint64_t generation = generation_.load();
+        for (const auto& [query, entry] : answers_) {
+            if (entry.generation == generation) remade.push_back({entry.used->load(), query, entry});
+        }
+    }
+    const size_t n = std::min(remade.size(), kRemadeLists);
+    std::partial_sort(remade.begin(), remade.begin() + static_cast<std::ptrdiff_t>(n), remade.end(),
+                      [](const Remade& a, const Remade& b) { return a.used > b.used; });
+    remade.resize(n);
+    std::erase_if(remade, [](Remade& r) {
+        try {
+            r.entry.text = std::make_shared<const std::string>(r.entry.make());
+            r.entry.made = Clock::now();
+            return false;
+        } catch (...) {
+            return true;  // readers will make it (and meet the failure) themselves
+        }
+    });
+    std::lock_guard lock(mutex_);
+    const uint64_t generation = ++generation_;
+    answers_.clear();
+    for (Remade& r : remade) {
+        r.entry.generation = generation;
+        answers_.emplace(std::move(r.query), std::move(r.entry));
+    }
+    covered_ = covering;
+    made_.notify_all();
+}
+
+}  // namespace neatfx::server
