@@ -195,14 +195,20 @@ void App::new_generation(iec::Steer steer) {
 }
 
 void App::slider() {
-    const auto ends = session_.slider_ends();
-    if (!ends) {
-        error("Slider: select the candidate to slide toward (from candidate 1), or two candidates");
-        return;
+    const std::vector<int> cells = session_.slider_cells();
+    auto one = [](int slot) { return std::to_string(slot + 1); };
+    if (cells.size() == 3) {
+        report(session_.plane(cells[0], cells[1], cells[2]),
+               "Plane of candidates " + one(cells[0]) + ", " + one(cells[1]) + " and " + one(cells[2]) +
+                   ": pick the blend you like best");
+    } else if (cells.size() == 2) {
+        report(session_.slider(cells[0], cells[1]),
+               "Slider from candidate " + one(cells[0]) + " to " + one(cells[1]) + ": pick the step you like best");
+    } else {
+        const std::string err = session_.aimed_slider();
+        report(err.empty() ? err : "Slider: " + err,
+               "Slider from candidate 1 toward where your picks point: pick the step you like best");
     }
-    const auto [from, to] = *ends;
-    report(session_.slider(from, to), "Slider from candidate " + std::to_string(from + 1) + " to " +
-                                          std::to_string(to + 1) + ": pick the step you like best");
 }
 
 void App::set_change(double strength) {

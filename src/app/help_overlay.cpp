@@ -28,7 +28,8 @@ void HelpOverlay::Draw(const View& view, Actions& act, Probe& probe) {
         {"N", "new generation: nine variations of what you picked"},
         {"M", "more like this: nine close variations of what you picked"},
         {"Shift+N", "surprise me: nine bold variations of what you picked"},
-        {"L", "slider: nine steps from candidate 1 to the one you picked (or from your first pick to your second)"},
+        {"L", "slider: nine steps from candidate 1 to the one you picked, from your first pick to your second, a "
+              "3x3 plane of three picks, or with none picked toward where your picks point"},
         {"1, 2, 3", "offspring make a small, medium or large change"},
         {"T", "fine-tune on or off: small steps that still differ"},
         {"R", "reset: nine brand-new random candidates"},

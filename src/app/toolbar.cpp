@@ -42,9 +42,9 @@ void Toolbar::Draw(const iec::Session& session, const View& view, Actions& act, 
                !session.selection().empty())) {
         act.new_generation(iec::Steer::AsSet);
     }
-    if (button("Slider (L)", "Nine steps in between: from candidate 1 to the one you clicked, or from the first of two "
-                             "you clicked to the second. Pick the step you like best",
-               session.slider_ends().has_value())) {
+    if (button("Slider (L)", "Nine steps in between: from candidate 1 to the one you clicked, from the first of two "
+                             "you clicked to the second, or a 3x3 plane of three you clicked. With none clicked, nine "
+                             "steps from candidate 1 toward where your picks point. Pick the step you like best")) {
         act.slider();
     }
     probe.rect("toolbar/slider", last_item_rect());

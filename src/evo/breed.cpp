@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -168,24 +169,50 @@ EffectAsset cross(const EffectAsset& a, const EffectAsset& b, uint64_t seed) {
     return make_child(a, std::move(e), parents, seed);
 }
 
-EffectAsset blend(const EffectAsset& a, const EffectAsset& b, double t, uint64_t seed) {
-    require_same_class(a, b);
-    if (!(t >= 0.0 && t <= 1.0)) throw BreedError("blend: the share of the way must be in [0, 1]");
-    const EffectAsset& near = t < 0.5 ? a : b;
-    fx::Effect e = near.effect.edit();
-    e.settings = blend_genes(a.effect->settings, b.effect->settings, e.cls, t);
-    const neat::Genome& ga = a.effect->genome;
-    const neat::Genome& gb = b.effect->genome;
-    for (neat::ConnectionGene& c : e.genome.connections) {
-        const int ia = ga.connection_index(c.innovation), ib = gb.connection_index(c.innovation);
-        if (ia >= 0 && ib >= 0) {
-            const double wa = ga.connections[static_cast<size_t>(ia)].weight, wb = gb.connections[static_cast<size_t>(ib)].weight;
-            c.weight = wa + (wb - wa) * t;
+EffectAsset blend(std::span<const EffectAsset* const> parts, std::span<const double> weights, uint64_t seed) {
+    if (parts.empty() || parts.size() != weights.size()) throw BreedError("blend: one weight per effect, at least one");
+    double sum = 0.0;
+    for (double w : weights) {
+        if (!(w >= 0.0 && w <= 1.0)) throw BreedError("blend: each weight must be in [0, 1]");
+        sum += w;
+    }
+    if (!(std::abs(sum - 1.0) <= 1e-9)) throw BreedError("blend: the weights must sum to 1");
+    for (const EffectAsset* p : parts) require_same_class(*parts[0], *p);
+    size_t near = 0;
+    for (size_t i = 1; i < parts.size(); ++i)
+        if (weights[i] >= weights[near]) near = i;
+    fx::Effect e = parts[near]->effect.edit();
+    if (weights[near] == 1.0) {
+        e = parts[near]->effect.get();  // the part exactly, whatever rounding would do
+    } else {
+        std::vector<const fx::EffectSettings*> settings;
+        for (const EffectAsset* p : parts) settings.push_back(&p->effect->settings);
+        e.settings = blend_genes(settings, weights, e.cls);
+        for (neat::ConnectionGene& c : e.genome.connections) {
+            double w = 0.0, sum_of = 0.0;
+            int having = 0;
+            for (size_t i = 0; i < parts.size(); ++i) {
+                const neat::Genome& g = parts[i]->effect->genome;
+                if (const int k = g.connection_index(c.innovation); k >= 0 && weights[i] > 0.0) {
+                    w += weights[i] * g.connections[static_cast<size_t>(k)].weight;
+                    sum_of += weights[i];
+                    ++having;
+                }
+            }
+            if (having > 1) c.weight = w / sum_of;  // one alone (near): kept as it is
         }
     }
-    if (t == 0.0 || t == 1.0) e = near.effect.get();  // the ends exactly, whatever rounding did
-    const EffectAsset* parents[] = {&a, &b};
-    return make_child(near, std::move(e), parents, seed);
+    std::vector<const EffectAsset*> from;
+    for (size_t i = 0; i < parts.size(); ++i)
+        if (weights[i] > 0.0) from.push_back(parts[i]);
+    return make_child(*parts[near], std::move(e), from, seed);
+}
+
+EffectAsset blend(const EffectAsset& a, const EffectAsset& b, double t, uint64_t seed) {
+    if (!(t >= 0.0 && t <= 1.0)) throw BreedError("blend: the share of the way must be in [0, 1]");
+    const EffectAsset* parts[] = {&a, &b};
+    const double weights[] = {1.0 - t, t};
+    return blend(parts, weights, seed);
 }
 
 EffectAsset offspring(std::span<const EffectAsset> parents, const BreedSettings& settings,

@@ -78,11 +78,15 @@ EffectAsset mutate(const EffectAsset& parent, const BreedSettings& settings, uin
 /// inputs they share). Throws BreedError if the classes differ.
 EffectAsset cross(const EffectAsset& a, const EffectAsset& b, uint64_t seed);
 
-/// The effect a share `t` of the way from `a` to `b` in genome space, for the slider gallery: the
-/// topology, activations and layout of whichever is nearer (b from t = 0.5 on), the weights of
-/// connections both have (aligned by marking) interpolated, the others kept, and the settings as
-/// blend_genes. t = 0 gives a's effect and t = 1 b's, exactly. Lineage: parents {a, b}. Throws
-/// BreedError if the classes differ or t is not in [0, 1].
+/// The effect at convex `weights` (finite, >= 0, summing to 1 within 1e-9) of `parts` (one class)
+/// in genome space, for the slider gallery and its plane: the topology, activations and layout of
+/// the part of the largest weight (the later of a tie), the weight of each of its connections the
+/// weighted mean over the parts that have it (aligned by marking), and the settings as
+/// blend_genes. A weight of 1 gives that part's effect exactly. Lineage: parents = the parts of
+/// weight > 0. Throws BreedError for mixed classes or bad weights.
+EffectAsset blend(std::span<const EffectAsset* const> parts, std::span<const double> weights, uint64_t seed);
+
+/// blend of {a, b} at weights {1 - t, t}: the effect a share `t` (0..1) of the way from a to b.
 EffectAsset blend(const EffectAsset& a, const EffectAsset& b, double t, uint64_t seed);
 
 /// One offspring as the editor makes it: one parent is mutated; of several, a random pair of

@@ -101,15 +101,26 @@ void draw_genes(fx::EffectSettings& s, fx::EffectClass cls, bool paper_layouts, 
     keep_consistent(s);
 }
 
-fx::EffectSettings blend_genes(const fx::EffectSettings& a, const fx::EffectSettings& b, fx::EffectClass cls, double t) {
-    fx::EffectSettings s = t < 0.5 ? a : b;
-    const bool same_pattern = bursts(a) == bursts(b);
+fx::EffectSettings blend_genes(std::span<const fx::EffectSettings* const> parts, std::span<const double> weights,
+                               fx::EffectClass cls) {
+    size_t near = 0;
+    for (size_t i = 1; i < parts.size(); ++i)
+        if (weights[i] >= weights[near]) near = i;
+    fx::EffectSettings s = *parts[near];
+    bool same_pattern = true;
+    for (const fx::EffectSettings* p : parts) same_pattern = same_pattern && bursts(*p) == bursts(*parts[0]);
     for (const fx::SettingField& f : fx::settings_schema()) {
         if (!touches(f, cls, false) || (f.type != fx::FieldType::Number && f.type != fx::FieldType::Count)) continue;
         if (in_emission_pattern(f) && (!same_pattern || idle_in_pattern(f, s))) continue;
-        const double va = fx::field_value(a, f), vb = fx::field_value(b, f);
-        double v = va + (vb - va) * t;
-        if (f.gene.log_scale && va > 0.0 && vb > 0.0) v = std::exp(std::log(va) + (std::log(vb) - std::log(va)) * t);
+        double v = 0.0, log_v = 0.0;
+        bool positive = f.gene.log_scale;
+        for (size_t i = 0; i < parts.size(); ++i) {
+            const double x = fx::field_value(*parts[i], f);
+            v += weights[i] * x;
+            positive = positive && x > 0.0;
+            if (positive) log_v += weights[i] * std::log(x);
+        }
+        if (positive) v = std::exp(log_v);
         fx::set_field_value(s, f, std::clamp(f.type == fx::FieldType::Count ? std::round(v) : v, f.lo, f.hi));
     }
     keep_consistent(s);

@@ -3,6 +3,8 @@
 // the input set changes, the genome gains or loses those inputs' nodes.
 #pragma once
 
+#include <span>
+
 #include <optional>
 #include <string>
 
@@ -21,11 +23,12 @@ void draw_genes(fx::EffectSettings& s, fx::EffectClass cls, bool paper_layouts, 
 /// true if a setting changed. `paper_layouts` keeps the network options as they are.
 bool mutate_genes(fx::EffectSettings& s, fx::EffectClass cls, double strength, bool paper_layouts, Rng& rng);
 
-/// The settings a share `t` (0..1) of the way from `a` to `b`, for the slider gallery: numbers and
-/// counts interpolated (geometrically where the schema mutates them on a log scale), the rest
-/// (flags, choices, designer-fixed fields, and an emission pattern that differs) from whichever
-/// end is nearer, b from t = 0.5 on.
-fx::EffectSettings blend_genes(const fx::EffectSettings& a, const fx::EffectSettings& b, fx::EffectClass cls, double t);
+/// The settings at convex `weights` (>= 0, summing to 1) of `parts`, for the slider gallery and
+/// its plane: numbers and counts the weighted mean (geometric where the schema mutates them on a
+/// log scale), the rest (flags, choices, designer-fixed fields, and an emission pattern that
+/// differs) from the part of the largest weight (the later of a tie).
+fx::EffectSettings blend_genes(std::span<const fx::EffectSettings* const> parts, std::span<const double> weights,
+                               fx::EffectClass cls);
 
 /// Which settings an edit changes: the per-candidate genes or the designer-fixed rest.
 enum class SettingsPart : uint8_t { Genes, Fixed };

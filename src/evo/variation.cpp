@@ -325,6 +325,34 @@ std::vector<EffectAsset> editor_generation(std::span<const EffectAsset> parents,
     return out;
 }
 
+std::optional<EffectAsset> aimed_mutant(const EffectAsset& parent, const BreedSettings& breed, const Listening& listening,
+                                        uint64_t seed, net::ThreadPool* pool) {
+    if (std::string err = validate_breed(breed); !err.empty()) throw BreedError(err);
+    if (!listening.model.trusted()) return std::nullopt;
+    Rng rng(seed);
+    BreedSettings b = breed;
+    b.strength = 1.0;  // as editor_offspring: the pool spreads the strength around the step
+    const double step = step_of(breed).behaviour_step();
+    std::vector<PoolMember> members = breeding_pool(std::span(&parent, 1), VariationOptions{}.pool, b, step, 1, rng);
+    std::vector<EffectAsset> cands;
+    for (PoolMember& m : members) cands.push_back(std::move(m.child));
+    const std::vector<Descriptor> d = describe_all(cands, pool);
+    const Descriptor pd = describe(parent.effect);
+    const double floor = std::max(noise_floor(parent.effect), 1e-3);
+    size_t best = cands.size();
+    double best_cost = 0.0;
+    for (size_t i = 0; i < cands.size(); ++i) {
+        if (*dud_reason(d[i]) != '\0' || descriptor_distance(d[i], pd) <= floor) continue;
+        bool off = true;
+        for (const Descriptor& r : listening.rejected) off = off && descriptor_distance(d[i], r) > floor;
+        if (!off) continue;
+        const double c = listening.model.cost(listening.model.scaled(d[i]));
+        if (best == cands.size() || c < best_cost) best = i, best_cost = c;
+    }
+    if (best == cands.size()) return std::nullopt;
+    return std::move(cands[best]);
+}
+
 std::vector<EffectAsset> editor_reset(fx::EffectClass cls, const fx::EffectSettings& settings,
                                       const BreedSettings& breed, size_t count, uint64_t seed,
                                       net::ThreadPool* pool) {

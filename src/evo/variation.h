@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -100,6 +101,14 @@ std::vector<EffectAsset> editor_offspring(std::span<const EffectAsset> parents, 
 std::vector<EffectAsset> editor_generation(std::span<const EffectAsset> parents, size_t count, bool keep_first,
                                            const BreedSettings& breed, Steer steer, uint64_t seed,
                                            net::ThreadPool* pool = nullptr, const Listening* listening = nullptr);
+
+/// The end of the slider toward the designer model's aim from `parent`: of a breeding pool of
+/// `parent` at twice the step of `breed` (the slider's nine cover the way there), the candidate
+/// that is no dud, lies beyond the parent's noise floor and off every rejected one, and that the
+/// model puts closest to its estimate. nullopt while the model is not trusted, or when no
+/// candidate qualifies.
+std::optional<EffectAsset> aimed_mutant(const EffectAsset& parent, const BreedSettings& breed, const Listening& listening,
+                                        uint64_t seed, net::ThreadPool* pool = nullptr);
 
 /// The editor's reset: `count` random candidates of class `cls` by diverse_reset, with the
 /// allowed activations, layouts and pins of `breed`.

@@ -163,9 +163,19 @@ public:
     /// generation bred from both ("slider from 1 to 5" in the history); one undo goes back. Both
     /// must be distinct slots 0..8; a rejected one is refused, as it is never bred.
     std::string slider(int from, int to);
-    /// The slider's ends for the selection on screen: from the first selected to the second, or
-    /// from slot 0 (the kept parent) to the one selected; nullopt when neither applies.
-    std::optional<std::pair<int, int>> slider_ends() const;
+    /// The slider on a plane: the 3x3 spanned by candidates a (top left), b (top right) and c
+    /// (bottom left), each cell a convex blend of the three, the bottom right the midpoint of b and
+    /// c ("plane of 1, 5 and 7"); the three are their cells exactly. As slider otherwise.
+    std::string plane(int a, int b, int c);
+    /// The slider from candidate 1 toward where the designer's picks point: to the breeding pool's
+    /// candidate that the designer model (fitted to galleries()) puts closest to its estimate
+    /// (evo::aimed_mutant), "slider from 1 toward your aim". Refused, with why, while the model
+    /// has not learned enough to be trusted. As slider otherwise.
+    std::string aimed_slider();
+    /// The slider's cells for the selection on screen: the first three selected (a plane), the
+    /// first two (a line), or slot 0 (the kept parent) and the one selected; none when nothing or
+    /// only slot 0 is selected (then the slider aims: aimed_slider).
+    std::vector<int> slider_cells() const;
     /// The options evolve_toward searches with for a budget of `evaluations` or `seconds`
     /// (search::SearchOptions' defaults otherwise): the seed is the session generator's next draw,
     /// which enter_search takes, so a cancelled search leaves the generator as it was; the pins
@@ -304,6 +314,14 @@ private:
     void push_generation(Generation g);
     /// Runs a step that breeds, resets or describes (evo/ may throw): "" when it returned, else a
     /// sentence naming the failure. Actions call it before changing the state, so they never throw.
+    /// The slider's checks of `cells` (as slider, plane and aimed_slider refuse), "" if fine.
+    std::string check_slider_cells(std::span<const int> cells) const;
+    /// Enters the slider gallery `make` builds from a seed (the generator's next draw, taken only
+    /// when it succeeds) as a new generation bred from `from`, labelled `source`.
+    std::string enter_slider(std::vector<int> from, std::string source,
+                             const std::function<std::array<evo::EffectAsset, kCandidates>(uint64_t)>& make);
+    /// The nine on the line from a to b (a and b themselves at the ends).
+    static std::array<evo::EffectAsset, kCandidates> line(const evo::EffectAsset& a, const evo::EffectAsset& b, uint64_t seed);
     static std::string caught(const std::function<void()>& step);
     /// `values` holds one entry for every slot, or one per slot; the rows of `pin` are pinned.
     std::string edit(std::span<const int> slots, std::span<const fx::EffectSettings> values, evo::SettingsPart part,

@@ -5,13 +5,14 @@
 #
 #   test_editor_choices.sh NEATFX WORKDIR
 #
-# Steps: X over candidate 3 rejects it; a click on candidate 7's Not this button rejects it; a
+# Steps: L with nothing picked is refused with why (the slider cannot aim yet). X over candidate 3 rejects it; a click on candidate 7's Not this button rejects it; a
 # click on candidate 5 and a ctrl-click on candidate 1 select them in that order (5 the
 # favourite); N. Check: the new nine hold neither rejected effect, slot 1 is candidate 5 kept, and
 # generation 1 was bred from [4, 0] in that order; Ctrl+Z shows generation 0 again with its two
 # rejections and its selection. A second X over a rejected candidate takes the rejection back.
 # The toolbar's Slider with 5 and 1 selected: nine steps from 5 to 1, the ends those two exactly;
-# then L with candidate 4 selected: from candidate 1 to 4.
+# then L with candidate 4 selected: from candidate 1 to 4; then L with 1, 3 and 7 selected: the
+# 3x3 plane with those three at its corners.
 set -euo pipefail
 
 NEATFX=$1
@@ -24,6 +25,11 @@ start_editor "$WORK/cap1"
 wait_for "the session file" session_is '.generations | length == 1'
 wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
 IDS=$(jq -c .candidate_ids "$CAP/state.json")
+
+note "L with nothing picked yet: the slider cannot aim (no picks to learn from), says so, adds nothing"
+xdotool key l
+wait_for "the status says why" state_is '.status | test("cannot aim yet")'
+session_is '.generations | length == 1' >/dev/null || fail "a refused aimed slider added a generation"
 
 read -r X Y < <(cell_xy 2)
 note "X over candidate 3 at $X,$Y"
@@ -89,4 +95,24 @@ xdotool mousemove --window "$WID" "$X" "$Y" click 1
 wait_for "candidate 4 selected" state_is '.selection == [3]'
 xdotool key l
 wait_for "the nine from 1 to 4" ends_are "$(echo "$SLID" | jq -r '.[0]')" "$(echo "$SLID" | jq -r '.[3]')"
-note "ok: screenshots in $WORK (rejected.png, slider.png)"
+PREV=$(jq -c .candidate_ids "$CAP/state.json")
+
+note "click candidate 1, ctrl-click 3 and 7, L: the 3x3 plane of the three"
+read -r X Y < <(cell_xy 0)
+xdotool mousemove --window "$WID" "$X" "$Y" click 1
+wait_for "candidate 1 selected" state_is '.selection == [0]'
+for slot in 2 6; do
+  read -r X Y < <(cell_xy $slot)
+  xdotool mousemove --window "$WID" "$X" "$Y" keydown ctrl click 1 keyup ctrl
+  wait_for "candidate $((slot + 1)) selected too" state_is ".selection | index($slot) != null"
+done
+xdotool key l
+corners_are() {
+  state_is ".candidate_ids[0] == \"$1\" and .candidate_ids[2] == \"$2\" and .candidate_ids[6] == \"$3\" and ([.particles[] | select(. > 0)] | length == 9)"
+}
+wait_for "the plane: 1, 3 and 7 at its corners, all nine live" corners_are \
+  "$(echo "$PREV" | jq -r '.[0]')" "$(echo "$PREV" | jq -r '.[2]')" "$(echo "$PREV" | jq -r '.[6]')"
+wait_for "the plane saved, bred from [0, 2, 6]" session_is '.generations[.current].bred_from == [0, 2, 6]'
+capture plane >/dev/null
+
+note "ok: screenshots in $WORK (rejected.png, slider.png, plane.png)"

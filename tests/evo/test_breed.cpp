@@ -2,6 +2,8 @@
 // the C API all use them.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cmath>
 #include <set>
 #include <string>
@@ -281,6 +283,55 @@ TEST(Breed, BlendInterpolatesSharedWeightsAndNumbersOnTheNearerTopology) {
     }
     EXPECT_GT(between, 0) << "the pair should differ in some number";
     EXPECT_EQ(blend(a, b, 0.75, 7).effect->genome.connections.size(), gb.connections.size());  // b's from 0.5 on
+}
+
+TEST(Breed, BlendOfThreeGivesEachAtItsCornerAndTheWeightedMeanBetween) {
+    const auto [a, b] = related_pair(fx::EffectClass::Generic, 8);
+    EffectAsset c = a;
+    for (uint64_t k = 1; k <= 3; ++k) c = mutate(c, at_strength(3.0), 900 + k);
+    const EffectAsset* parts[] = {&a, &b, &c};
+    for (size_t corner = 0; corner < 3; ++corner) {
+        double w[3] = {0.0, 0.0, 0.0};
+        w[corner] = 1.0;
+        EXPECT_EQ(blend(parts, w, 3).effect.get(), parts[corner]->effect.get()) << corner;
+    }
+    const double w[] = {0.5, 0.2, 0.3};  // a's topology (its weight is the largest)
+    const EffectAsset q = blend(parts, w, 3);
+    EXPECT_EQ(q.lineage.parents, (std::vector<std::string>{a.lineage.id, b.lineage.id, c.lineage.id}));
+    const neat::Genome& gq = q.effect->genome;
+    ASSERT_EQ(gq.nodes, a.effect->genome.nodes);
+    int all_three = 0;
+    for (const neat::ConnectionGene& g : gq.connections) {
+        double sum = 0.0, of = 0.0;
+        int having = 0;
+        for (size_t i = 0; i < 3; ++i) {
+            const neat::Genome& pg = parts[i]->effect->genome;
+            if (const int k = pg.connection_index(g.innovation); k >= 0)
+                sum += w[i] * pg.connections[static_cast<size_t>(k)].weight, of += w[i], ++having;
+        }
+        EXPECT_NEAR(g.weight, sum / of, 1e-12);
+        all_three += having == 3;
+    }
+    EXPECT_GT(all_three, 0);
+    for (const fx::SettingField& f : fx::settings_schema()) {
+        if (!f.gene.gene || f.type != fx::FieldType::Number || !f.applies_to(fx::EffectClass::Generic) ||
+            evo::in_emission_pattern(f))
+            continue;
+        double lo = 1e300, hi = -1e300;
+        for (const EffectAsset* p : parts) lo = std::min(lo, fx::field_value(p->effect->settings, f)), hi = std::max(hi, fx::field_value(p->effect->settings, f));
+        const double v = fx::field_value(q.effect->settings, f);
+        EXPECT_GE(v, lo - 1e-6) << f.key;
+        EXPECT_LE(v, hi + 1e-6) << f.key;
+    }
+}
+
+TEST(Breed, BlendRefusesWeightsThatAreNotConvex) {
+    const EffectAsset a = sample_effect(fx::EffectClass::Trail, 4), b = sample_effect(fx::EffectClass::Trail, 5);
+    const EffectAsset* parts[] = {&a, &b};
+    for (const auto& w : std::vector<std::array<double, 2>>{{0.7, 0.7}, {-0.5, 1.5}, {std::nan(""), 1.0}, {0.2, 0.2}})
+        EXPECT_THROW((void)blend(parts, w, 1), BreedError) << w[0] << ", " << w[1];
+    const double one[] = {1.0};
+    EXPECT_THROW((void)blend(parts, one, 1), BreedError) << "one weight for two effects";
 }
 
 TEST(Breed, BlendRefusesAnotherClassAndASharePastTheEnds) {

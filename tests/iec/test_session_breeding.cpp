@@ -9,6 +9,8 @@
 #include <string>
 
 #include "evo/breed.h"
+#include "evo/descriptor.h"
+#include "evo/designer_model.h"
 #include "evo/variation.h"
 #include "iec/session.h"
 #include "io/effect_file.h"
@@ -115,15 +117,78 @@ TEST(SessionBreeding, TheSliderGalleryRunsFromOneCandidateToTheOtherAsOneUndoSte
     EXPECT_EQ(s.current(), before);
 }
 
-TEST(SessionBreeding, TheSlidersEndsFollowTheSelection) {
+TEST(SessionBreeding, TheSlidersCellsFollowTheSelection) {
     Session s(11, fx::EffectClass::Plane);
-    EXPECT_EQ(s.slider_ends(), std::nullopt);
+    EXPECT_EQ(s.slider_cells(), std::vector<int>{});
     s.select(0);
-    EXPECT_EQ(s.slider_ends(), std::nullopt) << "candidate 1 alone: no line to slide along";
+    EXPECT_EQ(s.slider_cells(), std::vector<int>{}) << "candidate 1 alone: the slider aims";
     s.select(6);
-    EXPECT_EQ(s.slider_ends(), (std::pair{0, 6}));
+    EXPECT_EQ(s.slider_cells(), (std::vector<int>{0, 6}));
     s.toggle_select(2);
-    EXPECT_EQ(s.slider_ends(), (std::pair{6, 2}));
+    EXPECT_EQ(s.slider_cells(), (std::vector<int>{6, 2}));
+    s.toggle_select(4);
+    EXPECT_EQ(s.slider_cells(), (std::vector<int>{6, 2, 4})) << "three: a plane";
+}
+
+TEST(SessionBreeding, ThePlaneSpansThreeCandidatesAsOneUndoStep) {
+    Session s(12, fx::EffectClass::Generic);
+    s.select(4);
+    ASSERT_EQ(s.new_generation(), "");  // relatives, as a designer's are
+    const int before = s.current();
+    const evo::EffectAsset a = s.candidate(0), b = s.candidate(3), c = s.candidate(7);
+    Rng rng = s.state().rng;
+    const uint64_t seed = rng.next();
+    ASSERT_EQ(s.plane(0, 3, 7), "");
+    EXPECT_EQ(s.generation(s.current()).bred_from, (std::vector<int>{0, 3, 7}));
+    EXPECT_EQ(s.candidate(0), a);  // the three corners are the three exactly
+    EXPECT_EQ(s.candidate(2), b);
+    EXPECT_EQ(s.candidate(6), c);
+    const evo::EffectAsset* parts[] = {&a, &b, &c};
+    const double centre[] = {0.25, 0.375, 0.375}, far_corner[] = {0.0, 0.5, 0.5}, top[] = {0.5, 0.5, 0.0};
+    EXPECT_EQ(s.candidate(4), evo::blend(parts, centre, seed + 4));
+    EXPECT_EQ(s.candidate(8), evo::blend(parts, far_corner, seed + 8)) << "the bottom right: midway from b to c";
+    EXPECT_EQ(s.candidate(1), evo::blend(parts, top, seed + 1)) << "the top edge: midway from a to b";
+    std::set<std::string> ids;
+    for (int k = 0; k < kCandidates; ++k) ids.insert(s.candidate(k).lineage.id);
+    EXPECT_EQ(ids.size(), static_cast<size_t>(kCandidates));
+    EXPECT_NE(s.label(s.current()).find("plane of 1, 4 and 8"), std::string::npos) << s.label(s.current());
+    EXPECT_EQ(s.plane(0, 0, 5), "a plane needs three different candidates");
+    ASSERT_EQ(s.undo(), "");
+    EXPECT_EQ(s.current(), before);
+}
+
+TEST(SessionBreeding, TheSliderAimsWhereThePicksPointOnceTheModelIsTrusted) {
+    Session s(13, fx::EffectClass::Generic);
+    const SessionState was = s.state();
+    EXPECT_NE(s.aimed_slider().find("cannot aim yet"), std::string::npos) << "no picks yet";
+    EXPECT_EQ(s.state().generations.size(), was.generations.size());
+    // A designer after one effect picks the closest of each nine, until the model trusts itself.
+    const evo::Descriptor want = evo::describe(evo::editor_reset(fx::EffectClass::Generic, fx::default_settings(fx::EffectClass::Generic), {}, 1, 99)[0].effect);
+    bool trusted = false;
+    for (int g = 0; g < 12 && !trusted; ++g) {
+        int best = 0;
+        double best_d = 1e300;
+        for (int k = 0; k < kCandidates; ++k) {
+            const double d = evo::descriptor_distance(evo::describe(s.candidate(k).effect), want);
+            if (d < best_d) best_d = d, best = k;
+        }
+        ASSERT_EQ(s.select(best), "");
+        ASSERT_EQ(s.new_generation(), "");
+        trusted = evo::listen_to(s.galleries()).model.trusted();
+    }
+    ASSERT_TRUE(trusted) << "the model never trusted itself in 12 generations of a consistent designer";
+    const evo::Listening listening = evo::listen_to(s.galleries());
+    const evo::EffectAsset from = s.candidate(0);
+    evo::BreedSettings b = s.evolution();
+    b.pins.assign(s.pins().begin(), s.pins().end());
+    Rng rng = s.state().rng;
+    const std::optional<evo::EffectAsset> to = evo::aimed_mutant(from, b, listening, rng.next());
+    ASSERT_TRUE(to.has_value());
+    ASSERT_EQ(s.aimed_slider(), "");
+    EXPECT_EQ(s.candidate(0), from);
+    EXPECT_EQ(s.candidate(kCandidates - 1), *to) << "the far end: the pool's candidate the model likes best";
+    EXPECT_EQ(*evo::dud_reason(evo::describe(to->effect)), '\0');
+    EXPECT_NE(s.label(s.current()).find("toward your aim"), std::string::npos) << s.label(s.current());
 }
 
 TEST(SessionBreeding, TheSliderRefusesBadSlotsAndRejectedCandidatesAndChangesNothing) {
