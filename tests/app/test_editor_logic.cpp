@@ -184,8 +184,9 @@ TEST(Preferences, TypedPathsAreFullAndStartInTheLastFolder) {
     EXPECT_EQ(effect_file_path("fire.v2", "/data/effects"), fs::path("/data/effects/fire.v2.neatfx"));
     EXPECT_EQ(effect_file_path("fx/", "/data/effects"), fs::path("/data/effects/fx/"));
     EXPECT_EQ(effect_file_path("", "/data/effects"), fs::path());
-    if (const char* home = std::getenv("HOME"); home != nullptr && *home == '/')
+    if (const char* home = std::getenv("HOME"); home != nullptr && *home == '/') {
         EXPECT_EQ(full_path("~/fx/a.neatfx", "/data"), (fs::path(home) / "fx/a.neatfx").lexically_normal());
+    }
     const fs::path d = temp_dir("folders");
     Preferences p;
     EXPECT_EQ(start_folder(p, "/fallback"), fs::path("/fallback"));

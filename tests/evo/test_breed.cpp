@@ -200,17 +200,26 @@ TEST(Breed, EveryGeneOfTheSchemaAndTheOutputActivationMutate) {
                     ASSERT_TRUE(std::isfinite(v)) << f.key;
                     ASSERT_GE(v, f.lo) << f.key;
                     ASSERT_LE(v, f.hi) << f.key;
-                    if (!f.gene.gene) EXPECT_EQ(v, fx::field_value(ps, f)) << f.key << " is designer-fixed";
-                    else if (same_pattern && v != fx::field_value(ps, f)) changed.insert(f.key);
+                    if (!f.gene.gene) {
+                        EXPECT_EQ(v, fx::field_value(ps, f)) << f.key << " is designer-fixed";
+                    } else if (same_pattern && v != fx::field_value(ps, f)) {
+                        changed.insert(f.key);
+                    }
                 }
-                if (e.settings.emission_rate == 0.0f && has_pattern) ASSERT_GE(e.settings.burst_count, 1u);
+                if (e.settings.emission_rate == 0.0f && has_pattern) {
+                    ASSERT_GE(e.settings.burst_count, 1u);
+                }
             }
         }
-        for (const fx::SettingField& f : fx::settings_schema())
-            if (f.gene.gene && f.applies_to(cls))
+        for (const fx::SettingField& f : fx::settings_schema()) {
+            if (f.gene.gene && f.applies_to(cls)) {
                 EXPECT_TRUE(changed.count(f.key)) << fx::class_name(cls) << ": gene " << f.key << " never mutated";
+            }
+        }
         EXPECT_GT(output_changed, 0) << fx::class_name(cls) << ": the output activation never mutated";
-        if (has_pattern) EXPECT_GT(switched, 0) << fx::class_name(cls) << ": stream and bursts never switched";
+        if (has_pattern) {
+            EXPECT_GT(switched, 0) << fx::class_name(cls) << ": stream and bursts never switched";
+        }
     }
 }
 

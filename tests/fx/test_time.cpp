@@ -74,9 +74,11 @@ TEST(Time, ALoopingSystemShowsTheSameColourALoopLaterAndASinceStartOneDrifts) {
             sys.step_fixed();
             if (sys.steps() < 60) continue;  // particles alive
             const float r = red_now(sys);
-            if (sys.steps() < 60 + loop_steps) first.push_back(r);
-            else if (mode == TimeMode::Loop)
+            if (sys.steps() < 60 + loop_steps) {
+                first.push_back(r);
+            } else if (mode == TimeMode::Loop) {
                 ASSERT_NEAR(r, first[(sys.steps() - 60) % loop_steps], 1e-5) << "step " << sys.steps();
+            }
         }
         if (mode == TimeMode::SinceStart) {  // 0.3 s of red per second: it has moved a loop later
             System again(wired_effect(EffectClass::Generic, timed(mode, kPeriod), {{"T", "R", 0.3}}), 3);
