@@ -58,7 +58,6 @@ struct View {
     std::filesystem::path session_path;
     render::RenderStyle style;  ///< how candidates are drawn now
     std::string target_look;    ///< the target slot's caption words ("rising orange swirl"); "" for none
-    const GalleryIds* gallery_ids = nullptr;  ///< effects opened from the gallery or published in this run
     bool publishing = false;    ///< a publish is on its way
     int publish_count = 0;      ///< publishes answered (or failed) in this run
     std::string publish_error;  ///< the last one's failure; "" when it was published

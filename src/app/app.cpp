@@ -162,7 +162,6 @@ View App::view() const {
     v.session_path = disk_->path();
     v.style = view_style();
     if (v.target_slot >= 0) v.target_look = candidates_[v.target_slot].look;
-    v.gallery_ids = &gallery_ids_;
     v.publishing = publish_job_.valid();
     v.publish_count = last_publish_.count;
     v.publish_error = last_publish_.outcome == "failed" ? last_publish_.error : "";

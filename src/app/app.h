@@ -248,7 +248,6 @@ private:
     uint64_t publish_started_frame_ = 0;
     /// Lineage id -> gallery id of each effect opened from the gallery or published in this run:
     /// what Publish's "Branch of" looks for among a candidate's ancestors (gallery_links.h).
-    GalleryIds gallery_ids_;
     /// The last publish, for the Publish dialog and --test-capture's state.json.
     struct PublishRecord {
         int count = 0;               ///< publishes answered or refused this run

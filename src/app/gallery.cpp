@@ -52,17 +52,15 @@ void App::poll_publish() {
     last_publish_.id = a.id;
     last_publish_.url = a.url;
     last_publish_.error.clear();
-    if (!publish_lineage_.empty()) gallery_ids_[publish_lineage_] = a.id;
-    info("Published: " + publish_server_ + a.url);
+    const std::string noted = publish_lineage_.empty() ? "" : session_.note_gallery_id(publish_lineage_, a.id);
+    report(noted.empty() ? noted : "Published, but not remembered as a gallery effect: " + noted,
+           "Published: " + publish_server_ + a.url);
 }
 
 void App::open_gallery_seed(const evo::EffectAsset& effect, const std::string& gallery_id, const std::string& title) {
-    const std::string result = session_.load_effect_as_seed(effect, title);
-    if (result.empty()) {
-        // The seed's lineage id as the session holds it (it gives one to a file without).
-        const std::string lineage = session_.candidate(0).lineage.id;
-        if (!lineage.empty()) gallery_ids_[lineage] = gallery_id;
-    }
+    std::string result = session_.load_effect_as_seed(effect, title);
+    // The seed's lineage id as the session holds it (it gives one to a file without).
+    if (result.empty()) result = session_.note_gallery_id(session_.candidate(0).lineage.id, gallery_id);
     report(result, "Opened \"" + title + "\" from the gallery as the seed of a new generation");
     if (mode_ == Mode::Zoom) zoom_slot_ = 0;
 }

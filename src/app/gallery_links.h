@@ -13,7 +13,8 @@ namespace neatfx::app {
 
 /// Lineage id -> the ids of its lineage parents, as the session's candidates say.
 using LineageParents = std::unordered_map<std::string, std::vector<std::string>>;
-/// Lineage id -> the gallery id of that effect (opened from the gallery or published in this run).
+/// Lineage id -> the gallery id of that effect (opened from the gallery or published; the session
+/// keeps them, iec::SessionState::gallery_ids).
 using GalleryIds = std::map<std::string, std::string>;
 
 /// The gallery id of the nearest effect among `lineage_id` itself and its ancestors (breadth

@@ -30,8 +30,7 @@ void PublishDialog::Request(const iec::Session& session, const View& view, Actio
     slot = view.target_slot;
     if (server[0] == '\0') std::snprintf(server, sizeof server, "%s", view.prefs->gallery_server.c_str());
     if (token[0] == '\0') std::snprintf(token, sizeof token, "%s", view.prefs->gallery_token.c_str());
-    const std::string parent =
-        view.gallery_ids ? nearest_gallery_ancestor(c.lineage.id, session_lineage(session), *view.gallery_ids) : "";
+    const std::string parent = nearest_gallery_ancestor(c.lineage.id, session_lineage(session), session.gallery_ids());
     std::snprintf(branch_of, sizeof branch_of, "%s", parent.c_str());
     failed.clear();
     waiting_for = 0;

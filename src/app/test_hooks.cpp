@@ -88,7 +88,7 @@ nlohmann::json App::test_state() const {
                          {"url", last_publish_.url},
                          {"error", last_publish_.error},
                          {"frames_during", last_publish_.frames_during}};
-    j["gallery_ids"] = gallery_ids_;
+    j["gallery_ids"] = session_.gallery_ids();
     j["last_toward"] = {{"count", last_toward_.count},
                         {"outcome", last_toward_.outcome},
                         {"target", last_toward_.target},

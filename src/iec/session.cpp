@@ -215,6 +215,16 @@ void Session::clear_selection() {
     changed();
 }
 
+std::string Session::note_gallery_id(const std::string& lineage, const std::string& gallery_id) {
+    if (lineage.empty() || !evo::valid_effect_id(lineage)) return "not an effect's lineage id: \"" + clean_text(lineage, 40) + "\"";
+    if (gallery_id.empty() || !evo::valid_effect_id(gallery_id)) return "not a gallery id: \"" + clean_text(gallery_id, 40) + "\"";
+    if (state_.gallery_ids.size() >= kMaxGalleryIds && !state_.gallery_ids.contains(lineage))
+        return "this session remembers the most gallery links it can (" + std::to_string(kMaxGalleryIds) + ")";
+    state_.gallery_ids[lineage] = gallery_id;
+    changed();
+    return "";
+}
+
 std::string Session::toggle_reject(int slot) {
     if (slot < 0 || slot >= kCandidates) return no_slot(slot);
     auto& rej = cur().rejected;

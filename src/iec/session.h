@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <utility>
 #include <span>
@@ -93,7 +94,13 @@ struct SessionState {
     std::vector<int> undo, redo;      ///< generation indices; the back is the next to pop
     Rng rng;                          ///< the session generator (its state words are saved)
     std::vector<Favourite> favourites;  ///< starred candidates, in the order they were starred
+    /// Lineage id -> gallery id of each effect opened from a gallery server or published to one
+    /// (the editor's "Branch of" is the nearest of these among a candidate's ancestors).
+    std::map<std::string, std::string> gallery_ids;
 };
+
+/// Gallery ids a session remembers (each entry is two ids of at most evo::kMaxIdBytes).
+inline constexpr size_t kMaxGalleryIds = 10000;
 
 /// What the editor prints under a candidate (paper Fig. 4): "tanh · sphere · Px Py Pz Dc".
 struct Caption {
@@ -254,6 +261,13 @@ public:
     /// Names a starred candidate.
     std::string rename_favourite(int generation, int slot, const std::string& name);
     std::span<const Favourite> favourites() const { return state_.favourites; }
+
+    // --- gallery links (not undoable: a fact about an effect, not a change to one) --------------
+    /// Remembers that the effect of lineage id `lineage` is `gallery_id` on a gallery server
+    /// (opened from it or published to it); "" or why not (an id empty or not valid_effect_id, or
+    /// kMaxGalleryIds already remembered).
+    std::string note_gallery_id(const std::string& lineage, const std::string& gallery_id);
+    const std::map<std::string, std::string>& gallery_ids() const { return state_.gallery_ids; }
     /// The favourite at (generation, slot), or nullptr.
     const Favourite* favourite(int generation, int slot) const;
 

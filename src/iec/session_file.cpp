@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <initializer_list>
+#include <map>
 #include <tuple>
 #include <utility>
 
@@ -284,6 +285,22 @@ std::vector<Favourite> favourites_from_json(const json& j, size_t generations) {
     return out;
 }
 
+// --- gallery links (version 6; older files have none) -------------------------------------------
+
+std::map<std::string, std::string> gallery_ids_from_json(const json& j) {
+    if (!j.is_object()) fail("gallery_ids", "expected an object of lineage id: gallery id");
+    if (j.size() > kMaxGalleryIds) fail("gallery_ids", "more than " + std::to_string(kMaxGalleryIds) + " links");
+    std::map<std::string, std::string> out;
+    for (const auto& [lineage, id] : j.items()) {
+        const std::string w = "gallery_ids." + clean_text(lineage, 40);
+        if (lineage.empty() || !evo::valid_effect_id(lineage)) fail(w, "the key is not a lineage id");
+        const std::string gallery_id = get_string(id, w, evo::kMaxIdBytes);
+        if (gallery_id.empty() || !evo::valid_effect_id(gallery_id)) fail(w, "not a gallery id");
+        out[lineage] = gallery_id;
+    }
+    return out;
+}
+
 /// The session's object with "generations" null (see generation_head_json).
 json session_head_json(const SessionState& s) {
     json j = {{"format", {{"name", kFormatName}, {"version", kSessionFormatVersion}}},
@@ -296,14 +313,12 @@ json session_head_json(const SessionState& s) {
             {"redo", s.redo},
             {"generations", nullptr}};
     j["favourites"] = favourites_to_json(s.favourites);
+    j["gallery_ids"] = s.gallery_ids;
     return j;
 }
 
 std::string dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
 
-/// Version 3 -> 4: a generation also holds the designer's rejections ("Not this", slots in
-/// order); an older one had none, so it gains an empty list (a "rejected" key in it is an
-/// unknown field of its version). Leaves what is not an object for the reader to refuse by name.
 /// A key that came in with a newer format: an older generation gains `key` as an empty list
 /// (having it already is an unknown field of its version, `why`). Skips what is not an object.
 void add_generation_list(json& j, const char* key, const char* why) {
@@ -316,6 +331,9 @@ void add_generation_list(json& j, const char* key, const char* why) {
     }
 }
 
+/// Version 3 -> 4: a generation also holds the designer's rejections ("Not this", slots in
+/// order); an older one had none, so it gains an empty list (a "rejected" key in it is an
+/// unknown field of its version). Leaves what is not an object for the reader to refuse by name.
 void migrate_3_to_4(json& j) { add_generation_list(j, "rejected", "format 3 had no rejections"); }
 
 /// Version 4 -> 5: pins came in, each generation's (an older session has none), and the
@@ -329,6 +347,13 @@ void migrate_4_to_5(json& j) {
         j["evolution"]["output_activation_prob"] = evo::kOutputActivationRate;
     }
     add_generation_list(j, "pins", "format 4 had no pins");
+}
+
+/// Version 5 -> 6: the gallery links came in (lineage id -> gallery id, editor "Branch of"); an
+/// older session has none.
+void migrate_5_to_6(json& j) {
+    if (j.contains("gallery_ids")) fail("gallery_ids", "unknown field (format 5 had no gallery links)");
+    j["gallery_ids"] = json::object();
 }
 
 /// Appends `object` as dump() writes it (compact, keys in the object's sorted order), with the
@@ -364,6 +389,7 @@ Session read_session(const json& j, int64_t version, std::optional<uint64_t> leg
     st.undo = get_ints(j["undo"], "undo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
     st.redo = get_ints(j["redo"], "redo", kMaxUndo, 0, std::max<int64_t>(0, n - 1));
     if (version >= 3) st.favourites = favourites_from_json(j["favourites"], gens.size());
+    st.gallery_ids = gallery_ids_from_json(j["gallery_ids"]);
     std::string err;
     std::optional<Session> session = Session::restored(std::move(st), &err);
     if (!session) throw SessionFileError(err);
@@ -405,14 +431,18 @@ Session session_from_json(const json& j) {
     } else if (version == 2) {  // version 3 added the favourites: a version-2 file has none
         require_keys(j, "", {"format", "class", "settings", "evolution", "rng", "generations",
                              "current", "undo", "redo"}, /*allow_x=*/true);
-    } else {
+    } else if (version < 6) {  // version 6 added the gallery links
         require_keys(j, "", {"format", "class", "settings", "evolution", "rng", "generations",
                              "current", "undo", "redo", "favourites"}, /*allow_x=*/true);
+    } else {
+        require_keys(j, "", {"format", "class", "settings", "evolution", "rng", "generations",
+                             "current", "undo", "redo", "favourites", "gallery_ids"}, /*allow_x=*/true);
     }
     if (version == kSessionFormatVersion) return read_session(j, version, legacy_salt);
     json migrated = j;  // an older format is brought to the newest first, on a copy
     if (version < 4) migrate_3_to_4(migrated);
-    migrate_4_to_5(migrated);
+    if (version < 5) migrate_4_to_5(migrated);
+    migrate_5_to_6(migrated);
     return read_session(migrated, version, legacy_salt);
 }
 

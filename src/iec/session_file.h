@@ -1,9 +1,9 @@
 // The session file: a whole iec::Session as versioned, strictly validated JSON (compact, keys
 // sorted), autosaved after every action so the editor reopens where it was, after kill -9 too.
-// Candidates are effect-file objects (io/effect_file.h). Version 5 added each generation's pins
-// and the evolution's output_activation_prob, 4 each generation's rejections, 3 the favourites;
-// files of versions 4, 3, 2 and 1 (an innovation history) still load, tests/iec/data keeps one
-// of each. Errors name the field ("generations[2].candidates[4].genome...").
+// Candidates are effect-file objects (io/effect_file.h). Version 6 added the gallery links, 5 each
+// generation's pins and the evolution's output_activation_prob, 4 each generation's rejections, 3
+// the favourites; files of versions 5 to 1 (an innovation history) still load, tests/iec/data
+// keeps one of each. Errors name the field ("generations[2].candidates[4].genome...").
 #pragma once
 
 #include <array>
@@ -26,7 +26,7 @@ struct SessionFileError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-inline constexpr int kSessionFormatVersion = 5;
+inline constexpr int kSessionFormatVersion = 6;
 inline constexpr size_t kMaxSessionFileBytes = size_t{256} << 20;  ///< bytes (~40 KB per generation of small genomes)
 
 /// The JSON object for `session` (format above).

@@ -12,7 +12,8 @@
 # effect's id), title, server and a wrong token typed: the server's 401 shows and the dialog keeps
 # its fields; the right token: "Published: SERVER/effects/ID", and the API lists the new effect
 # with the first as its parent. The preferences file holds the token with mode 0600. A server
-# that cannot be reached gives a message in the tab.
+# that cannot be reached gives a message in the tab. The session file keeps both gallery links:
+# after a restart on it, Publish on the published candidate fills Branch of with its own id.
 set -euo pipefail
 
 NEATFX=$1
@@ -143,5 +144,19 @@ stop_server
 click_at .gallery.refresh
 wait_for "the message" state_is '.gallery.error | test("cannot reach")'
 capture gallery-unreachable >/dev/null
+wait_for "the session file keeps both gallery links" \
+  session_is ".gallery_ids == {\"$SEED\": \"$FIRST\", \"$CHILD\": \"$NEW\"}"
+kill_editor
+
+note "the editor again on the same session: the links are back, and Publish on candidate 3 branches from it"
+start_editor "$WORK/cap2"
+state_is ".gallery_ids == {\"$SEED\": \"$FIRST\", \"$CHILD\": \"$NEW\"}" >/dev/null \
+  || fail "the gallery links after a restart: $(jq -c .gallery_ids "$CAP/state.json")"
+read -r X Y < <(cell_xy 2)
+xdotool mousemove --window "$WID" "$X" "$Y" click 1
+wait_for "candidate 3 selected" state_is ".selection == [2] and .candidate_ids[2] == \"$CHILD\""
+click_at .toolbar.publish
+wait_for "the Publish dialog, Branch of the published candidate" \
+  state_is ".publish_dialog.slot == 2 and .publish_dialog.branch_of_text == \"$NEW\""
 kill_editor
 note "ok: screenshots in $WORK (gallery-tab.png, publish-dialog.png, publish-refused.png, gallery-unreachable.png)"

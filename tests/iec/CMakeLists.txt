@@ -8,6 +8,7 @@ add_executable(test_iec
   test_session_marks.cpp
   test_session_listen.cpp
   test_session_pins.cpp
+  test_session_gallery.cpp
 )
 target_include_directories(test_iec PRIVATE ${PROJECT_SOURCE_DIR})  # tests/fx/minimal_effect.h
 target_compile_options(test_iec PRIVATE ${NEATFX_WARNINGS})
