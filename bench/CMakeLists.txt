@@ -24,3 +24,9 @@ add_executable(neatfx_bench_descriptor bench_descriptor.cpp)
 target_compile_options(neatfx_bench_descriptor PRIVATE ${NEATFX_WARNINGS})
 target_link_libraries(neatfx_bench_descriptor PRIVATE neatfx_core benchmark::benchmark)
 set_target_properties(neatfx_bench_descriptor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# What the designer waits for: a reset and a new generation 30 generations in, per class, 2 cores.
+add_executable(neatfx_bench_generation bench_generation.cpp)
+target_compile_options(neatfx_bench_generation PRIVATE ${NEATFX_WARNINGS})
+target_link_libraries(neatfx_bench_generation PRIVATE neatfx_core benchmark::benchmark)
+set_target_properties(neatfx_bench_generation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -7,9 +7,11 @@
 
 #include "app/app.h"
 #include "cli/commands.h"
+#include "fx/heap.h"
 #include "fx/settings.h"
 
 int main(int argc, char** argv) {
+    neatfx::fx::keep_freed_heap();  // a new generation's descriptors reuse the heap (fx/heap.h)
     CLI::App app{"neatfx: evolve particle effects with NEAT (NEAT Particles, Hastings et al. 2007)"};
     app.require_subcommand(0, 1);
     // The editor's options (no subcommand); documented in README.md, "The editor".

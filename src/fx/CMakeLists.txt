@@ -5,6 +5,7 @@ target_sources(neatfx_core PRIVATE
   class_trail.cpp
   effect.cpp
   effect_class.cpp
+  heap.cpp
   kernels.cpp
   layout.cpp
   settings.cpp

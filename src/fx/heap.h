@@ -1,0 +1,20 @@
+// The process's heap policy for the simulation's allocation pattern: every behaviour descriptor
+// (and every System) allocates and frees a few hundred KiB of columns and scratch, which glibc's
+// default would hand back to the system and fault in again each time.
+#pragma once
+
+#include <cstddef>
+
+namespace neatfx::fx {
+
+/// The default top-of-heap trim threshold of glibc (M_TRIM_THRESHOLD), bytes.
+inline constexpr size_t kDefaultHeapTrim = 128 * 1024;
+/// What keep_freed_heap keeps, bytes.
+inline constexpr size_t kKeptHeap = size_t{64} << 20;
+
+/// Keeps up to `bytes` of freed memory at the top of the heap for reuse instead of giving it back
+/// (glibc's M_TRIM_THRESHOLD; M_TOP_PAD grows it in larger steps). A whole-process setting: the
+/// programs call it once at start (the CLI and editor, the benchmarks); a library never does.
+void keep_freed_heap(size_t bytes = kKeptHeap);
+
+}  // namespace neatfx::fx
