@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -46,7 +47,9 @@ double ms_since(Clock::time_point t) { return std::chrono::duration<double, std:
 /// What the threads share: the effects published so far, the errors, the latencies.
 struct Shared {
     std::mutex mutex;
-    std::vector<std::pair<std::string, std::string>> published;  ///< (id, bytes)
+    /// (id, bytes), each shared so that a reader's pick under the mutex is a pointer copy, not
+    /// a copy of the file (which held every other reader back).
+    std::vector<std::shared_ptr<const std::pair<std::string, std::string>>> published;
     std::vector<double> list_ms, file_ms, publish_ms;
     int64_t errors = 0, mismatched = 0;
     std::vector<std::string> samples;
@@ -108,7 +111,7 @@ LoadReport run_load(const LoadOptions& options) {
         const std::string bytes = next_file();
         const PublishAnswer a = publish(url, tokens.empty() ? store->add_user("bench-seed") : tokens[0], "seed", {}, bytes);
         if (!a.ok()) throw std::runtime_error("bench serve: the seed publish failed: " + a.error);
-        shared.published.emplace_back(a.id, bytes);
+        shared.published.push_back(std::make_shared<const std::pair<std::string, std::string>>(a.id, bytes));
     }
 
     const auto started = Clock::now();
@@ -131,17 +134,17 @@ LoadReport run_load(const LoadOptions& options) {
                     }
                     continue;
                 }
-                std::pair<std::string, std::string> pick;
+                std::shared_ptr<const std::pair<std::string, std::string>> pick;
                 {
                     std::lock_guard lock(shared.mutex);
                     pick = shared.published[rng.below(shared.published.size())];
                 }
                 const auto t2 = Clock::now();
-                const auto res = c.Get("/api/effects/" + pick.first);
+                const auto res = c.Get("/api/effects/" + pick->first);
                 file_ms.push_back(ms_since(t2));
                 if (!res || res->status != 200) {
                     shared.error(describe(res, "file", file_ms.back()));
-                } else if (res->body != pick.second) {
+                } else if (res->body != pick->second) {
                     std::lock_guard lock(shared.mutex);
                     ++shared.mismatched;
                 }
@@ -169,7 +172,8 @@ LoadReport run_load(const LoadOptions& options) {
                     continue;
                 }
                 std::lock_guard lock(shared.mutex);
-                shared.published.emplace_back(j["id"].get<std::string>(), bytes);
+                shared.published.push_back(
+                    std::make_shared<const std::pair<std::string, std::string>>(j["id"].get<std::string>(), bytes));
             }
             std::lock_guard lock(shared.mutex);
             shared.publish_ms.insert(shared.publish_ms.end(), ms.begin(), ms.end());
@@ -182,7 +186,8 @@ LoadReport run_load(const LoadOptions& options) {
     httplib::Client c(url);
     c.set_keep_alive(true);
     c.set_tcp_nodelay(true);
-    for (const auto& [id, bytes] : shared.published) {
+    for (const auto& p : shared.published) {
+        const auto& [id, bytes] = *p;
         const auto res = c.Get("/api/effects/" + id);
         if (res && res->status == 200 && res->body == bytes) ++report.identical;
     }
