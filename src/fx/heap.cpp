@@ -11,7 +11,7 @@ namespace neatfx::fx {
 void keep_freed_heap(size_t bytes) {
     const int kept = static_cast<int>(std::min<size_t>(bytes, INT_MAX));
     mallopt(M_TRIM_THRESHOLD, kept);
-    mallopt(M_TOP_PAD, bytes > kDefaultHeapTrim ? 4 << 20 : 0);
+    mallopt(M_TOP_PAD, bytes > kDefaultHeapTrim ? 4 << 20 : static_cast<int>(kDefaultHeapTrim));
 }
 
 }  // namespace neatfx::fx
