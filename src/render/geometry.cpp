@@ -89,8 +89,8 @@ void build_beams(const fx::System& system, const glm::vec3& eye, int segments, f
         for (int s = 0; s <= segments; ++s) {
             const float t = float(s) / float(segments);
             const fx::BeamSample b = system.beam_sample(beam, t);  // the curve and its blend
-            // Soft ends: alpha eases in and out over the first and last 6% of the curve.
-            const float end = std::min(t, 1.0f - t) / 0.06f;
+            // Soft ends: alpha eases in and out over the first and last kBeamTip of the curve.
+            const float end = std::min(t, 1.0f - t) / kBeamTip;
             const float fade = end >= 1.0f ? 1.0f : end * end * (3.0f - 2.0f * end);
             points[size_t(s)] = {origin + to_glm(b.position), glm::vec4(b.r, b.g, b.b, b.alpha * fade), width};
         }

@@ -52,8 +52,11 @@ void build_billboards(const fx::System& system, bool with_trail_points,
 void sort_back_to_front(std::vector<BillboardInstance>& billboards, const glm::vec3& origin,
                         const glm::vec3& eye);
 
+/// The fraction of a beam's curve at each end over which its alpha eases to 0 (soft tips).
+inline constexpr float kBeamTip = 0.06f;
+
 /// Each beam as a ribbon of `segments` pieces, width `width` (units), colour Bernstein-blended
-/// from the control points, alpha eased to 0 over the last 6% at each end (soft tips).
+/// from the control points, alpha eased to 0 over the last kBeamTip at each end (soft tips).
 void build_beams(const fx::System& system, const glm::vec3& eye, int segments, float width,
                  bool cross_section, std::vector<MeshVertex>& out);
 

@@ -80,6 +80,10 @@ struct Renderer::Gl {
     }
 };
 
+float beam_width(const RenderStyle& style, const fx::EffectSettings& settings) {
+    return style.beam_width > 0.0f ? style.beam_width : settings.particle_size * 2.0f;
+}
+
 float tone_curve(float m) {
     if (!(m > kToneKnee)) return m;
     return kToneKnee + (1.0f - kToneKnee) * (1.0f - std::exp(-(m - kToneKnee) / (1.0f - kToneKnee)));
@@ -309,12 +313,10 @@ void Renderer::draw(const fx::System& system, const OrbitCamera& camera, const R
     g.vertices.clear();
     const fx::ClassInfo& info = system.class_info();
     switch (info.geometry) {
-        case fx::Geometry::Curves: {
-            const float w =
-                style.beam_width > 0.0f ? style.beam_width : system.settings().particle_size * 2.0f;
-            build_beams(system, pass.eye, style.beam_segments, w, texture_builtin_, g.vertices);
+        case fx::Geometry::Curves:
+            build_beams(system, pass.eye, style.beam_segments, beam_width(style, system.settings()), texture_builtin_,
+                        g.vertices);
             break;
-        }
         case fx::Geometry::Quads:
             build_planes(system, pass.eye, pass.blend == fx::BlendMode::Alpha, g.vertices);
             break;

@@ -38,6 +38,10 @@ struct RenderStyle {
     bool tone_map = true;
 };
 
+/// The ribbon width of `settings`' beams drawn in `style`, units: style.beam_width, or
+/// particle_size * 2 when that is <= 0.
+float beam_width(const RenderStyle& style, const fx::EffectSettings& settings);
+
 /// Where the tone curve leaves the identity, 0..1 of full brightness.
 inline constexpr float kToneKnee = 0.6f;
 
