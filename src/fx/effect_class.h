@@ -38,7 +38,7 @@ struct ClassInfo {
     bool planar = false;
     Input distance = Input::Dc;  ///< the distance input: Dc (to the centre) or Dt (to the beam target)
     /// What the generated code (shader/: the GPU compute step, the engines) cannot express, ""
-    /// when it runs the class whole.
+    /// when it runs the class whole. The WebGL page runs coupled elements (curves, quads) itself.
     std::string_view engine_refusal;
     /// With an engine_refusal: a back end that draws trails itself runs the head particles.
     bool engine_heads = false;

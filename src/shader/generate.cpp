@@ -12,14 +12,14 @@ namespace {
 
 constexpr std::array<std::string_view, kBackendCount> kNames = {"glsl", "godot", "godot4", "vfxgraph", "niagara", "webgl"};
 
-/// The engine feature each back end lacks for the classes it refuses.
+/// The engine feature each back end lacks for the classes it refuses (WebGL refuses none).
 constexpr std::array<std::string_view, kBackendCount> kLacks = {
     "the GPU path simulates point particles only",
     "Godot 3's Particles node has no trails, ribbons or quads",
     "Godot 4's GPUParticles3D has trails, but no curves or quads through coupled particles",
     "a VFX Graph particle is one point; beams and quads need coupled particles",
     "a Niagara particle is one point; beams and quads need coupled particles",
-    "the WebGL 2 preview draws particles and their trail points only",
+    "",  // the WebGL 2 page runs every class
 };
 
 }  // namespace
@@ -36,8 +36,10 @@ std::string unsupported(const fx::CheckedEffect& effect, Backend backend) {
     // These draw a trail behind each head particle themselves (the WebGL page keeps its trail points).
     const bool trail_heads = backend == Backend::Godot4 || backend == Backend::VfxGraph || backend == Backend::Niagara ||
                              backend == Backend::WebGl;
+    // The WebGL page steps coupled elements (web/preview.js): each knows its owner and its index.
+    const bool coupled = backend == Backend::WebGl;
     const std::string name(backend_name(backend));
-    if (std::string missing = unsupported_effect(effect.get(), trail_heads); !missing.empty()) {
+    if (std::string missing = unsupported_effect(effect.get(), trail_heads, coupled); !missing.empty()) {
         if (missing.rfind("recurrent", 0) == 0) return name + ": " + missing + " cannot be generated";
         return name + ": " + missing + ": " + std::string(kLacks.at(static_cast<size_t>(backend)));
     }

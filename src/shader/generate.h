@@ -53,17 +53,23 @@ inline constexpr int kPassUpdate = 2;          ///< one step of every live parti
 }  // namespace glsl
 
 /// The contract between the WebGL 2 back end and the page that runs it (web/preview.js): WebGL 2
-/// has no compute shaders, so one step is a vertex shader drawn as `capacity` points with the
-/// rasterizer off, reading a particle's record from four vec4 attributes and writing the next
-/// record to four vec4 outputs captured by transform feedback (interleaved, in this order) into
-/// the other of two buffers. The record is the GLSL one (glsl:: above) but for its spare float,
-/// which holds the spawn time (seconds): a slot's trail points (copies of its record) belong to the
-/// particle there now only when theirs is the same. New particles go into a ring of slots: vertex
-/// i spawns when (i + capacity - u_emit_start) % capacity < u_emit and its slot is free, with spawn
-/// number u_serial + that offset.
+/// has no compute shaders, so one step is a vertex shader drawn as one point per element record
+/// (capacity owners of elements_per_owner records each, owner by owner) with the rasterizer off,
+/// reading the record from four vec4 attributes and writing the next record to four vec4 outputs
+/// captured by transform feedback (interleaved, in this order) into the other of two buffers. The
+/// record is the GLSL one (glsl:: above) but for its spare float, which holds the spawn time
+/// (seconds): a slot's trail points (copies of its record) belong to the particle there now only
+/// when theirs is the same. A plane corner also reads its quad's corners before the step from
+/// kRecordTexture, the record buffer copied into an RGBA32F texture of kRecordTextureWidth texels a
+/// row (four texels a record; a quad's four records on one row). New owners go into a ring of
+/// slots: owner o spawns when (o + capacity - u_emit_start) % capacity < u_emit and its slot is
+/// free, with spawn number u_serial + that offset (all its elements alike); beams, which do not
+/// emit, are reborn so in every free slot when the page sets u_emit to the capacity.
 namespace webgl {
 inline constexpr const char* kAttributes[4] = {"a_pos_size", "a_colour", "a_vel_age", "a_life"};
 inline constexpr const char* kOutputs[4] = {"o_pos_size", "o_colour", "o_vel_age", "o_life"};
+inline constexpr const char* kRecordTexture = "u_records";
+inline constexpr int kRecordTextureWidth = 1024;
 }  // namespace webgl
 
 /// A GLSL 4.3 compute shader for tests: reads `program.num_inputs` floats per sample from

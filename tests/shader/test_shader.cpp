@@ -17,7 +17,9 @@
 
 #include <gtest/gtest.h>
 
+#include "fx/effect.h"
 #include "io/effect_file.h"
+#include "neat/genome.h"
 #include "neat/random.h"
 #include "shader/generate.h"
 #include "shader/literal.h"
@@ -167,19 +169,19 @@ TEST(ShaderGenerate, ClassesABackendCannotExpressAreRefusedByName) {
     const fx::CheckedEffect plane = neatfx::fixtures::minimal_effect(fx::EffectClass::Plane, rng);
     const fx::CheckedEffect trail = neatfx::fixtures::minimal_effect(fx::EffectClass::Trail, rng);
     for (int b = 0; b < kBackendCount; ++b) {
+        if (Backend(b) == Backend::WebGl) continue;  // the page steps coupled elements (below)
         EXPECT_NE(unsupported(beam, Backend(b)).find("the beam class"), std::string::npos);
         EXPECT_NE(unsupported(plane, Backend(b)).find("the plane class"), std::string::npos);
         EXPECT_THROW((void)generate(beam, Backend(b)), GenerateError);
     }
+    EXPECT_EQ(unsupported(beam, Backend::WebGl), "");
+    EXPECT_EQ(unsupported(plane, Backend::WebGl), "");
     EXPECT_EQ(unsupported(trail, Backend::Godot),
               "godot: the trail class (trail points dropped behind every particle): Godot 3's Particles node "
               "has no trails, ribbons or quads");
     EXPECT_EQ(unsupported(trail, Backend::VfxGraph), "");  // the heads; the engine draws the trail
     EXPECT_EQ(unsupported(trail, Backend::Godot4), "");    // the heads; trail ribbons draw the trail
     EXPECT_EQ(unsupported(trail, Backend::WebGl), "");  // the heads; the page keeps the trail points
-    EXPECT_EQ(unsupported(plane, Backend::WebGl),
-              "webgl: the plane class (quads of four coupled corners): the WebGL 2 preview draws particles "
-              "and their trail points only");
     EXPECT_EQ(unsupported(beam, Backend::Godot4),
               "godot4: the beam class (curves through moving control points): Godot 4's GPUParticles3D has "
               "trails, but no curves or quads through coupled particles");
@@ -202,6 +204,46 @@ TEST(ShaderGenerate, WebGlIsOneTransformFeedbackStepInGlslEs) {
     };
     EXPECT_EQ(update(es), update(gl));
     EXPECT_NE(generate(e, Backend::WebGl, 1), generate(e, Backend::WebGl, 2));
+}
+
+TEST(ShaderGenerate, WebGlStepsBeamPointsAndPlaneCornersAsTheirClassesMoveThem) {
+    Rng rng(5);
+    fx::Effect b = neatfx::fixtures::minimal_effect(fx::EffectClass::Beam, rng).edit();
+    b.settings.control_points = 7;
+    b.settings.beam_pin_ends = true;
+    b.settings.beam_target = {1.5f, 2.0f, -0.5f};
+    const std::string beam = generate(fx::CheckedEffect::check_or_throw(std::move(b)), Backend::WebGl);
+    // One vertex per control point: its beam and its index; the points along the line to the
+    // target, the ends pinned there after the move; the distance input to the target.
+    EXPECT_NE(beam.find("uint i = uint(gl_VertexID) / uint(7), k = uint(gl_VertexID) % uint(7);"), std::string::npos);
+    EXPECT_NE(beam.find("vec3 p = vec3(1.5, 2.0, -0.5) * line_t;"), std::string::npos);
+    EXPECT_NE(beam.find("if (k != uint(0) && k != uint(6)) p += jitter;"), std::string::npos);
+    EXPECT_NE(beam.find("if (k == uint(6)) { p = vec3(1.5, 2.0, -0.5); v = vec3(0.0, 0.0, 0.0); }"), std::string::npos);
+    EXPECT_NE(beam.find("length(p - vec3(1.5, 2.0, -0.5))"), std::string::npos);
+    EXPECT_EQ(beam.find(webgl::kRecordTexture), std::string::npos);
+    // A frame other than cartesian turns about the beam's axis, not the vertical.
+    fx::Effect c = neatfx::fixtures::minimal_effect(fx::EffectClass::Beam, rng).edit();
+    c.settings.velocity_frame = fx::VelocityFrame::Cylinder;
+    c.genome = neat::minimal_genome(fx::effect_layout(c).minimal(), neat::Activation::Tanh, neat::Activation::Identity, 1.0, rng);
+    EXPECT_NE(generate(fx::CheckedEffect::check_or_throw(std::move(c)), Backend::WebGl).find("vec3 axis = beam_len > 1.0e-06"),
+              std::string::npos);
+
+    fx::Effect q = neatfx::fixtures::minimal_effect(fx::EffectClass::Plane, rng).edit();
+    q.settings.output_rise = true;
+    q.settings.rise_speed = 0.75f;
+    q.genome = neat::minimal_genome(fx::effect_layout(q).minimal(), neat::Activation::Tanh, neat::Activation::Identity, 1.0, rng);
+    const std::string plane = generate(fx::CheckedEffect::check_or_throw(std::move(q)), Backend::WebGl);
+    // Four vertices a quad; each reads its quad's corners from the records' texture for the
+    // distance input (to the quad's centre, in the xz plane), rises at the fixed speed and by the
+    // network's Vy output, and is born a corner of a square around the shape's point.
+    EXPECT_NE(plane.find("uint i = uint(gl_VertexID) / uint(4), k = uint(gl_VertexID) % uint(4);"), std::string::npos);
+    EXPECT_NE(plane.find(std::string("uniform highp sampler2D ") + webgl::kRecordTexture + ";"), std::string::npos);
+    EXPECT_NE(plane.find("float quad_cx = ((c0.x + c1.x) + (c2.x + c3.x)) * 0.25;"), std::string::npos);
+    EXPECT_NE(plane.find("length(vec2(p.x - quad_cx, p.z - quad_cz))"), std::string::npos);
+    EXPECT_NE(plane.find("p.y += st * 0.75;"), std::string::npos);
+    EXPECT_NE(plane.find("v.y = f_vy * "), std::string::npos);
+    EXPECT_NE(plane.find("vec3 p = centre + vec3("), std::string::npos);
+    EXPECT_EQ(plane.find("n1 = p.y"), std::string::npos);  // no Py input: the corners of a quad share one y
 }
 
 TEST(ShaderGenerate, Godot4SpawnsInStartAndStepsInProcess) {

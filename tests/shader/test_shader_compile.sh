@@ -62,6 +62,22 @@ webgl_shader "$dir/trail_web" step "$dir/trail_step.vert"
 validate "$dir/trail_step.vert" -S vert
 webgl_shader "$dir/trail_web" trail_vertex "$dir/trail_vertex.vert"
 validate "$dir/trail_vertex.vert" -S vert
+# Beams and planes: control points and corners stepped one vertex each (every velocity frame among
+# the seeds, pinned ends, the plane's Vy output), drawn with the renderer's mesh shader.
+for c in beam plane; do
+    for seed in 1 2 3 4 5; do
+        expect 0 "$neatfx" random --class $c --seed $seed -o "$dir/${c}_$seed.neatfx"
+        jq '.settings.beam_pin_ends = true' "$dir/${c}_$seed.neatfx" >"$dir/${c}_pinned_$seed.neatfx" || fail "jq"
+        for f in "$dir/${c}_$seed.neatfx" "$dir/${c}_pinned_$seed.neatfx"; do
+            b=$(basename "$f" .neatfx)
+            expect 0 "$neatfx" export webgl "$f" -o "$dir/${b}_web"
+            webgl_shader "$dir/${b}_web" step "$dir/${b}_step.vert"
+            validate "$dir/${b}_step.vert" -S vert
+        done
+    done
+done
+webgl_shader "$dir/plane_1_web" mesh_vertex "$dir/mesh_vertex.vert"
+validate "$dir/mesh_vertex.vert" -S vert
 
 for f in $effects "$dir/trail.neatfx"; do
     b=$(basename "$f" .neatfx)
@@ -83,9 +99,6 @@ expect 0 "$neatfx" random --class beam --seed 4 -o "$dir/beam.neatfx"
 expect 1 "$neatfx" export glsl "$dir/beam.neatfx" -o "$dir/beam.comp"
 contains "the beam class"
 [ -e "$dir/beam.comp" ] && fail "a refused export wrote a file"
-expect 1 "$neatfx" export webgl "$dir/beam.neatfx" -o "$dir/beam_web"
-contains "webgl: the beam class"
-[ -e "$dir/beam_web" ] && fail "a refused WebGL export made its folder"
 expect 1 "$neatfx" export niagara "$dir/beam.neatfx" -o "$dir/beam.hlsl"
 contains "niagara: the beam class"
 expect 1 "$neatfx" export vfxgraph "$here/effects/evolved.neatfx" -o "$dir/no/such/dir/x.hlsl"

@@ -29,9 +29,9 @@ out vec4 o_pos_size;
 out vec4 o_colour;
 out vec4 o_vel_age;
 out vec4 o_life;
-uniform uint u_capacity;    // particle records (slots in the ring)
-uniform uint u_emit_start;  // the slot of the first particle due this step
-uniform uint u_emit;        // particles due this step
+uniform uint u_capacity;    // owners (slots in the ring): particles, beams or quads
+uniform uint u_emit_start;  // the slot of the first owner due this step
+uniform uint u_emit;        // owners due this step
 uniform uint u_serial;      // spawn number of the first of them: seeds its draws
 uniform float u_time;       // seconds since the effect started, at this step
 void main() {
