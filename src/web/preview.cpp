@@ -8,8 +8,11 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
 
+#include "fx/effect_class.h"
+#include "fx/settings_schema.h"
 #include "fx/system.h"
 #include "render/framing.h"
+#include "render/geometry.h"
 #include "render/offscreen.h"
 #include "render/renderer.h"
 #include "render/shaders.h"
@@ -76,18 +79,43 @@ Preview make_preview(const fx::CheckedEffect& effect, const PreviewOptions& opti
     const fx::EffectSettings& s = effect->settings;
     const float aspect = float(out.width) / float(out.height);
     const render::OrbitCamera camera = render::auto_frame(effect, options.seed, render::kDefaultFovDeg, aspect);
-    const bool single_burst = s.emission_rate <= 0.0f && (s.burst_count == 0 || s.burst_interval <= 0.0f);
+    const bool single_burst = fx::class_info(effect->cls).emits && s.emission_rate <= 0.0f &&
+                              (s.burst_count == 0 || s.burst_interval <= 0.0f);
 
     nlohmann::json d;
     d["width"] = out.width;
     d["height"] = out.height;
     d["step_seconds"] = fx::kFixedStep;
     d["max_steps_per_frame"] = fx::kMaxStepsPerCall;
-    const bool trail = fx::class_info(effect->cls).trails;
+    const fx::ClassInfo& info = fx::class_info(effect->cls);
+    const bool trail = info.trails;
     const uint32_t rows = trail ? s.trail_length : 0;  // trail rows of `capacity` records each
-    const uint32_t capacity = std::min({s.max_particles, kMaxPreviewParticles, kMaxPreviewRecords / (rows + 1)});
+    // Owners (particles, beams or quads) of E element records each.
+    const auto E = static_cast<uint32_t>(fx::elements_per_owner(effect->cls, s));
+    const auto owners = static_cast<uint32_t>(fx::owner_capacity(effect->cls, s));
+    const uint32_t capacity = std::min({owners, kMaxPreviewParticles / E, kMaxPreviewRecords / (E * (rows + 1))});
     d["capacity"] = capacity;
-    d["capped"] = capacity < s.max_particles;
+    d["capped"] = capacity < owners;
+    d["owners"] = info.noun.empty() ? "particles" : std::string(info.noun) + "s";  // for the page's note
+    d["elements"] = E;
+    d["emits"] = info.emits;
+    // The step's attributes (shader::webgl::, one vec4 each of the interleaved record) and, for
+    // plane corners, the width of the records' texture.
+    nlohmann::json attributes = nlohmann::json::array();
+    for (int k = 0; k < 4; ++k)
+        attributes.push_back({{"name", shader::webgl::kAttributes[k]}, {"offset", 16 * k}});
+    d["step"] = {{"attributes", attributes},
+                 {"texture", info.geometry == fx::Geometry::Quads ? shader::webgl::kRecordTexture : ""},
+                 {"texture_width", shader::webgl::kRecordTextureWidth}};
+    static constexpr const char* kGeometry[] = {"particles", "curves", "quads"};
+    d["geometry"] = kGeometry[static_cast<size_t>(info.geometry)];
+    if (info.geometry == fx::Geometry::Curves) {  // render::build_beams as neatfx render draws them
+        const render::RenderStyle style;
+        d["beam"] = {{"curve", fx::beam_curve_names()[static_cast<size_t>(s.beam_curve)]},
+                     {"segments", style.beam_segments},
+                     {"width", render::beam_width(style, s)},
+                     {"tip", render::kBeamTip}};
+    }
     if (trail) {  // fx::System's trail: a ring of rows, one drop clock, the points' life
         d["trail"] = {{"length", s.trail_length}, {"interval", s.trail_interval}, {"size", s.trail_size},
                       {"life", fx::trail_life(s)}};
@@ -102,13 +130,15 @@ Preview make_preview(const fx::CheckedEffect& effect, const PreviewOptions& opti
     d["tone_knee"] = render::kToneKnee;
     const glm::vec4 bg = render::FrameOptions{}.background;  // the renders' default background
     d["background"] = {bg.r, bg.g, bg.b};
+    const glm::vec3 eye = camera.eye();  // the ribbons face it
+    d["eye"] = {eye.x, eye.y, eye.z};
     d["view"] = matrix(camera.view());
     d["projection"] = matrix(camera.projection(aspect));
-    d["attributes"] = std::vector<std::string>(std::begin(shader::webgl::kAttributes), std::end(shader::webgl::kAttributes));
     d["outputs"] = std::vector<std::string>(std::begin(shader::webgl::kOutputs), std::end(shader::webgl::kOutputs));
     d["shaders"] = {
         {"step", shader::generate(effect, shader::Backend::WebGl, options.seed)},
         {"billboard_vertex", as_glsl_es(render::kBillboardVertexShader)},
+        {"mesh_vertex", as_glsl_es(render::kMeshVertexShader)},
         {"particle_fragment", as_glsl_es(render::kParticleFragmentShader)},
         {"tone_vertex", as_glsl_es(render::kToneMapVertexShader)},
         {"tone_fragment", as_glsl_es(render::kToneMapFragmentShader)},

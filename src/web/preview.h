@@ -1,7 +1,8 @@
 // The live WebGL 2 preview of one effect, as data for the page's runtime (web/preview.js): the
-// generated GLSL ES step shader (shader/ webgl back end), the renderer's own billboard and tone
-// shaders in GLSL ES, the emission settings, and the camera that neatfx render frames the effect
-// with (render/framing.h), computed here so the page and `neatfx render` see the same view.
+// generated GLSL ES step shader (shader/ webgl back end), the renderer's own billboard, mesh and
+// tone shaders in GLSL ES, the emission settings, the beams' drawing constants, and the camera that
+// neatfx render frames the effect with (render/framing.h), computed here so the page and `neatfx
+// render` see the same view.
 #pragma once
 
 #include <cstdint>
@@ -11,8 +12,8 @@
 
 namespace neatfx::web {
 
-/// The most particle records a page simulates; an effect allowing more is previewed with this many
-/// (the page says so).
+/// The most element records (particles, beam control points, plane corners) a page simulates; an
+/// effect allowing more is previewed with as many owners as fit (the page says so).
 inline constexpr uint32_t kMaxPreviewParticles = 1u << 18;
 /// The most records a page keeps, trail rows included (64 bytes each: 64 MiB): a long trail lowers
 /// the particles the page simulates.

@@ -1,16 +1,21 @@
 // neatfx's live effect preview in WebGL 2 (docs/architecture.md, "Web pages"). The page holds the
 // data web/preview.cpp makes (JSON in the script element a canvas's data-preview names): the
-// generated GLSL ES step shader, the renderer's billboard and tone shaders, the emission settings
-// and neatfx render's camera. WebGL 2 has no compute shaders, so each 1/60 s step is a transform
-// feedback pass: the step shader reads every particle record from one buffer and writes the next
-// record into the other, then the two swap; the live records are drawn as instanced billboards,
-// additive light tone-mapped from a float buffer as neatfx's renderer does; a trail effect's points
-// are copies of the records in a ring of rows, dropped on fx::System's clock. `?t=SECONDS` in the
-// page's address shows the still frame at that time instead (round(t * 60) steps, as neatfx render).
-// Each canvas reports its state in data-state: "loading", "running", "still" or "error".
+// generated GLSL ES step shader, the renderer's billboard, mesh and tone shaders, the emission
+// settings and neatfx render's camera. WebGL 2 has no compute shaders, so each 1/60 s step is a
+// transform feedback pass: the step shader reads every element record from one buffer and writes
+// the next record into the other, then the two swap. Particles are drawn from the records as
+// instanced billboards; beams and plane quads are built here from the records read back, as
+// render/geometry.cpp builds them (ribbons along each beam's curve, quads with projective weights),
+// and drawn with the renderer's mesh shader; additive light is tone-mapped from a float buffer as
+// neatfx's renderer does; a trail effect's points are copies of the records in a ring of rows,
+// dropped on fx::System's clock. `?t=SECONDS` in the page's address shows the still frame at that
+// time instead (round(t * 60) steps, as neatfx render). Each canvas reports its state in
+// data-state: "loading", "running", "still" or "error".
 'use strict';
 (function () {
   const RECORD_BYTES = 64;  // four vec4 (shader/generate.h, glsl:: and webgl::)
+  const RECORD_FLOATS = RECORD_BYTES / 4;  // position + size, colour + alpha, velocity + age, life
+  const MESH_FLOATS = 10;  // render::MeshVertex: position, colour + alpha, uv, q
 
   // fx::EmissionClock::due (src/fx/system.cpp), step for step: bursts, then the rate with its
   // fraction carried to the next step.
@@ -32,6 +37,81 @@
       this.accumulator = Math.max(0, this.accumulator - whole);
       return want + whole;
     }
+  }
+
+  // Small vector helpers over [x, y, z] arrays.
+  const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+  const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+  const lerp = (a, b, t) => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
+  const clamp = (x, lo, hi) => Math.min(Math.max(x, lo), hi);
+
+  // fx::bezier_point (src/fx/class_beam.cpp): de Casteljau.
+  function bezier_point(control, t) {
+    if (control.length === 0) return [0, 0, 0];
+    const p = control.map((c) => c.slice());
+    for (let level = p.length - 1; level > 0; --level)
+      for (let i = 0; i < level; ++i) p[i] = lerp(p[i], p[i + 1], t);
+    return p[0];
+  }
+
+  // fx::curve_point: the Bezier curve, a uniform Catmull-Rom spline (ends repeated) or straight
+  // segments through `points`.
+  function curve_point(curve, points, t) {
+    const n = points.length;
+    if (curve === 'bezier' || n < 2) return bezier_point(points, t);
+    const x = clamp(t, 0, 1) * (n - 1);
+    const i = Math.min(Math.floor(x), n - 2), u = x - i;
+    const p1 = points[i], p2 = points[i + 1];
+    if (curve === 'polyline') return lerp(p1, p2, u);
+    const p0 = i > 0 ? points[i - 1] : p1, p3 = i + 2 < n ? points[i + 2] : p2;
+    const u2 = u * u, u3 = u2 * u;
+    const w = [-0.5 * u3 + u2 - 0.5 * u, 1.5 * u3 - 2.5 * u2 + 1, -1.5 * u3 + 2 * u2 + 0.5 * u, 0.5 * u3 - 0.5 * u2];
+    return [0, 1, 2].map((c) => p0[c] * w[0] + p1[c] * w[1] + p2[c] * w[2] + p3[c] * w[3]);
+  }
+
+  // render::append_ribbon with cross_section (the glow gives a soft line): triangles facing `eye`
+  // around the tangent, the side flipped where it would twist between points.
+  function append_ribbon(out, points, eye) {
+    const n = points.length;
+    if (n < 2) return;
+    let last_side = [0, 0, 0];
+    const edges = [];
+    for (let i = 0; i < n; ++i) {
+      const tangent = sub(points[i + 1 < n ? i + 1 : n - 1].position, points[i === 0 ? 0 : i - 1].position);
+      let side = cross(tangent, sub(eye, points[i].position));
+      const len = Math.sqrt(dot(side, side));
+      if (len > 1e-12 && Number.isFinite(len)) {
+        side = side.map((c) => c / len);
+        if (dot(side, last_side) < 0) side = side.map((c) => -c);
+        last_side = side;
+      } else {
+        side = last_side;  // tangent along the view ray (or a repeated point)
+      }
+      const p = points[i].position, h = 0.5 * points[i].width, c = points[i].colour;
+      edges.push([[p[0] - side[0] * h, p[1] - side[1] * h, p[2] - side[2] * h, ...c, 0.5, 0, 1],
+                  [p[0] + side[0] * h, p[1] + side[1] * h, p[2] + side[2] * h, ...c, 0.5, 1, 1]]);
+    }
+    for (let i = 0; i + 1 < n; ++i)
+      out.push(edges[i][0], edges[i][1], edges[i + 1][1], edges[i][0], edges[i + 1][1], edges[i + 1][0]);
+  }
+
+  // render::plane_quad: corners with uv (0,0) (1,0) (1,1) (0,1) and, for a convex quad, the
+  // projective weights q (Heckbert's quad mapping) that keep the texture from creasing.
+  function plane_quad(p, c) {
+    const uv = [[0, 0], [1, 0], [1, 1], [0, 1]], q = [1, 1, 1, 1];
+    const e = sub(p[2], p[0]), f = sub(p[3], p[1]), g = sub(p[1], p[0]);
+    const nrm = cross(e, f), nn = dot(nrm, nrm);
+    if (nn > 1e-12 * dot(e, e) * dot(f, f)) {
+      const s = dot(cross(g, f), nrm) / nn, t = dot(cross(g, e), nrm) / nn, edge = 1e-3;
+      if (s > edge && s < 1 - edge && t > edge && t < 1 - edge) {
+        q[0] = 1 / (1 - s);
+        q[2] = 1 / s;
+        q[1] = 1 / (1 - t);
+        q[3] = 1 / t;
+      }
+    }
+    return [0, 1, 2, 3].map((k) => [...p[k], ...c[k], ...uv[k], q[k]]);
   }
 
   function fail(canvas, message) {
@@ -73,12 +153,13 @@
       this.gl = gl;
       const sh = data.shaders;
       this.step_program = program(gl, sh.step, STEP_FRAGMENT, 'particle step', (p) => {
-        data.attributes.forEach((name, k) => gl.bindAttribLocation(p, k, name));
+        data.step.attributes.forEach((a, k) => gl.bindAttribLocation(p, k, a.name));
         gl.transformFeedbackVaryings(p, data.outputs, gl.INTERLEAVED_ATTRIBS);
       });
       this.billboard = program(gl, sh.billboard_vertex, sh.particle_fragment, 'billboard');
       this.tone = program(gl, sh.tone_vertex, sh.tone_fragment, 'tone map');
-      this.capacity = data.capacity;
+      this.capacity = data.capacity;  // owners: particles, beams or quads
+      this.records = data.capacity * data.elements;
       // The two record buffers, a step VAO reading each and a draw VAO instancing from each.
       this.buffers = [0, 1].map(() => gl.createBuffer());
       const corners = gl.createBuffer();  // the renderer's quad: two triangles of -0.5..0.5 corners
@@ -89,12 +170,25 @@
         const vao = gl.createVertexArray();
         gl.bindVertexArray(vao);
         gl.bindBuffer(gl.ARRAY_BUFFER, b);
-        for (let k = 0; k < 4; ++k) {
+        data.step.attributes.forEach((a, k) => {
           gl.enableVertexAttribArray(k);
-          gl.vertexAttribPointer(k, 4, gl.FLOAT, false, RECORD_BYTES, 16 * k);
-        }
+          gl.vertexAttribPointer(k, 4, gl.FLOAT, false, RECORD_BYTES, a.offset);
+        });
         return vao;
       });
+      // Plane corners read their quad's corners from the records before the step, copied into a
+      // float texture (shader::webgl::kRecordTexture); the buffers fill whole rows of it.
+      this.buffer_bytes = this.records * RECORD_BYTES;
+      if (data.step.texture) {
+        const w = data.step.texture_width, h = Math.ceil(this.records * 4 / w);
+        this.records_texture = { texture: gl.createTexture(), width: w, height: h };
+        gl.bindTexture(gl.TEXTURE_2D, this.records_texture.texture);
+        gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, w, h);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+        gl.bindTexture(gl.TEXTURE_2D, null);
+        this.buffer_bytes = w * h * 16;
+      }
       this.draw_vaos = this.buffers.map((b) => {
         const vao = gl.createVertexArray();
         gl.bindVertexArray(vao);
@@ -113,6 +207,7 @@
         return vao;
       });
       if (data.trail) this.make_trail(corners);
+      if (data.geometry !== 'particles') this.make_mesh();
       this.tone_vao = gl.createVertexArray();
       this.feedback = gl.createTransformFeedback();
       gl.bindVertexArray(null);
@@ -153,6 +248,76 @@
       this.row_step = new Array(t.length).fill(0);
     }
 
+    // Beams and plane quads: the records read back each frame, the triangles built from them into
+    // a stream buffer in render::MeshVertex's layout, drawn with the renderer's mesh shader.
+    make_mesh() {
+      const gl = this.gl;
+      this.mesh = program(gl, this.d.shaders.mesh_vertex, this.d.shaders.particle_fragment, 'mesh');
+      this.mesh_buffer = gl.createBuffer();
+      this.mesh_vao = gl.createVertexArray();
+      gl.bindVertexArray(this.mesh_vao);
+      gl.bindBuffer(gl.ARRAY_BUFFER, this.mesh_buffer);
+      [[0, 3, 0], [1, 4, 3], [2, 2, 7], [3, 1, 9]].forEach(([loc, size, at]) => {  // a_pos a_colour a_uv a_q
+        gl.enableVertexAttribArray(loc);
+        gl.vertexAttribPointer(loc, size, gl.FLOAT, false, MESH_FLOATS * 4, at * 4);
+      });
+      gl.bindVertexArray(null);
+      this.readback = new Float32Array(this.records * RECORD_FLOATS);
+    }
+
+    // The live owners' triangles (render::build_beams, render::build_planes), from the records now.
+    build_mesh() {
+      const gl = this.gl, d = this.d, r = this.readback, E = d.elements, out = [];
+      gl.bindBuffer(gl.COPY_READ_BUFFER, this.buffers[this.current]);
+      gl.getBufferSubData(gl.COPY_READ_BUFFER, 0, r);
+      gl.bindBuffer(gl.COPY_READ_BUFFER, null);
+      const at = (e, f) => r.subarray(e * RECORD_FLOATS + f, e * RECORD_FLOATS + f + 4);
+      const alive = (o) => r[o * E * RECORD_FLOATS + 14] > 0.5;
+      if (d.geometry === 'curves') {
+        const b = d.beam, segments = b.segments;
+        for (let o = 0; o < this.capacity; ++o) {
+          if (!alive(o)) continue;
+          // fx::System::beam_sample: position, colour and (size, alpha) along the same curve.
+          const pos = [], rgb = [], size_alpha = [];
+          for (let k = 0; k < E; ++k) {
+            const p = at(o * E + k, 0), c = at(o * E + k, 4);
+            pos.push([p[0], p[1], p[2]]);
+            rgb.push([c[0], c[1], c[2]]);
+            size_alpha.push([p[3], c[3], 0]);
+          }
+          const points = [];
+          for (let s = 0; s <= segments; ++s) {
+            const t = s / segments;
+            const c = curve_point(b.curve, rgb, t), sa = curve_point(b.curve, size_alpha, t);
+            const end = Math.min(t, 1 - t) / b.tip;  // soft tips
+            const fade = end >= 1 ? 1 : end * end * (3 - 2 * end);
+            points.push({ position: curve_point(b.curve, pos, t), width: b.width,
+                          colour: [clamp(c[0], 0, 1), clamp(c[1], 0, 1), clamp(c[2], 0, 1), clamp(sa[1], 0, 1) * fade] });
+          }
+          append_ribbon(out, points, d.eye);
+        }
+      } else {
+        const quads = [];
+        for (let o = 0; o < this.capacity; ++o) {
+          if (!alive(o)) continue;
+          const p = [], c = [], centre = [0, 0, 0];
+          for (let k = 0; k < 4; ++k) {
+            const x = at(o * 4 + k, 0), y = at(o * 4 + k, 4);
+            p.push([x[0], x[1], x[2]]);
+            c.push([y[0], y[1], y[2], y[3]]);
+            for (let j = 0; j < 3; ++j) centre[j] += 0.25 * x[j];
+          }
+          const v = sub(centre, d.eye);
+          quads.push({ v: plane_quad(p, c), depth: dot(v, v) });
+        }
+        if (d.blend === 'alpha') quads.sort((a, b) => b.depth - a.depth);  // back to front (stable)
+        for (const q of quads) out.push(q.v[0], q.v[1], q.v[2], q.v[0], q.v[2], q.v[3]);
+      }
+      const data = new Float32Array(out.length * MESH_FLOATS);
+      out.forEach((v, k) => data.set(v, k * MESH_FLOATS));
+      return data;
+    }
+
     // The additive light's float buffer (RGBA16F, as the renderer's); without float render targets
     // the light is drawn straight, clipped instead of tone-mapped, and the page says so.
     make_hdr() {
@@ -179,7 +344,7 @@
     // Every slot free, time 0: the effect starts again.
     reset() {
       const gl = this.gl;
-      const zeros = new Float32Array(this.capacity * RECORD_BYTES / 4);
+      const zeros = new Float32Array(this.buffer_bytes / 4);
       for (const b of this.buffers) {
         gl.bindBuffer(gl.ARRAY_BUFFER, b);
         gl.bufferData(gl.ARRAY_BUFFER, zeros, gl.DYNAMIC_COPY);
@@ -208,11 +373,16 @@
       // life, so the free ones always follow the ring's position: this step's new particles go into
       // the run of free slots there, and what does not fit is dropped, not banked (fx::System caps
       // its particles so). A slot whose particle dies early waits for the longest life.
-      const want = this.clock.due(time), life = this.d.emission.ttl_max + this.d.step_seconds;
+      // Beams do not emit: every one whose slot is free (it died) is reborn there.
       let due = 0;
-      while (due < want && due < this.capacity && this.free_at[(this.ring + due) % this.capacity] <= time) {
-        this.free_at[(this.ring + due) % this.capacity] = time + life;
-        ++due;
+      if (!this.d.emits) {
+        due = this.capacity;
+      } else {
+        const want = this.clock.due(time), life = this.d.emission.ttl_max + this.d.step_seconds;
+        while (due < want && due < this.capacity && this.free_at[(this.ring + due) % this.capacity] <= time) {
+          this.free_at[(this.ring + due) % this.capacity] = time + life;
+          ++due;
+        }
       }
       // fx::System::step_fixed's drop clock: at most one drop a step, the slack absorbing drift.
       let drop = false;
@@ -226,6 +396,15 @@
         }
       }
       gl.useProgram(p);
+      const rt = this.records_texture;
+      if (rt) {  // the records now, as the step's texture on unit 1
+        gl.activeTexture(gl.TEXTURE1);
+        gl.bindTexture(gl.TEXTURE_2D, rt.texture);
+        gl.bindBuffer(gl.PIXEL_UNPACK_BUFFER, this.buffers[this.current]);
+        gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, rt.width, rt.height, gl.RGBA, gl.FLOAT, 0);
+        gl.bindBuffer(gl.PIXEL_UNPACK_BUFFER, null);
+        gl.uniform1i(gl.getUniformLocation(p, this.d.step.texture), 1);
+      }
       gl.uniform1ui(gl.getUniformLocation(p, 'u_capacity'), this.capacity);
       gl.uniform1ui(gl.getUniformLocation(p, 'u_emit_start'), this.ring);
       gl.uniform1ui(gl.getUniformLocation(p, 'u_emit'), due);
@@ -237,12 +416,16 @@
       gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, this.buffers[next]);
       gl.enable(gl.RASTERIZER_DISCARD);
       gl.beginTransformFeedback(gl.POINTS);
-      gl.drawArrays(gl.POINTS, 0, this.capacity);
+      gl.drawArrays(gl.POINTS, 0, this.records);
       gl.endTransformFeedback();
       gl.disable(gl.RASTERIZER_DISCARD);
       gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, null);
       gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, null);
       gl.bindVertexArray(null);
+      if (rt) {
+        gl.bindTexture(gl.TEXTURE_2D, null);
+        gl.activeTexture(gl.TEXTURE0);
+      }
       this.current = next;
       if (drop) {  // the records after this step's move into the head row
         const row_bytes = this.capacity * RECORD_BYTES;
@@ -253,13 +436,14 @@
         gl.bindBuffer(gl.COPY_WRITE_BUFFER, null);
         this.trail_head = (this.trail_head + 1) % this.d.trail.length;
       }
-      this.ring = (this.ring + due) % this.capacity;
+      if (this.d.emits) this.ring = (this.ring + due) % this.capacity;
       this.serial += due;
       this.steps += 1;
       if (this.d.restart_seconds > 0 && this.steps * this.d.step_seconds >= this.d.restart_seconds) this.reset();
     }
 
-    // The live records as the renderer draws generic particles (render/renderer.cpp).
+    // The live records as the renderer draws them (render/renderer.cpp): billboards, or beams' and
+    // planes' triangles.
     draw() {
       const gl = this.gl, d = this.d, bg = d.background, w = this.canvas.width, h = this.canvas.height;
       gl.viewport(0, 0, w, h);
@@ -280,16 +464,25 @@
       gl.activeTexture(gl.TEXTURE0);
       gl.bindTexture(gl.TEXTURE_2D, this.texture);
       if (this.d.trail) this.draw_trail();
-      const b = this.billboard;
+      const b = this.mesh || this.billboard;
       gl.useProgram(b);
       gl.uniformMatrix4fv(gl.getUniformLocation(b, 'u_view'), false, d.view);
       gl.uniformMatrix4fv(gl.getUniformLocation(b, 'u_proj'), false, d.projection);
-      gl.uniform3f(gl.getUniformLocation(b, 'u_origin'), 0, 0, 0);
       gl.uniform1i(gl.getUniformLocation(b, 'u_texture'), 0);
       gl.uniform1i(gl.getUniformLocation(b, 'u_textured'), 1);
       gl.uniform1f(gl.getUniformLocation(b, 'u_intensity'), 1);
-      gl.bindVertexArray(this.draw_vaos[this.current]);
-      gl.drawArraysInstanced(gl.TRIANGLES, 0, 6, this.capacity);
+      if (this.mesh) {
+        const vertices = this.build_mesh();
+        gl.bindVertexArray(this.mesh_vao);
+        gl.bindBuffer(gl.ARRAY_BUFFER, this.mesh_buffer);
+        gl.bufferData(gl.ARRAY_BUFFER, vertices, gl.STREAM_DRAW);
+        gl.bindBuffer(gl.ARRAY_BUFFER, null);
+        if (vertices.length > 0) gl.drawArrays(gl.TRIANGLES, 0, vertices.length / MESH_FLOATS);
+      } else {
+        gl.uniform3f(gl.getUniformLocation(b, 'u_origin'), 0, 0, 0);
+        gl.bindVertexArray(this.draw_vaos[this.current]);
+        gl.drawArraysInstanced(gl.TRIANGLES, 0, 6, this.capacity);
+      }
       if (this.hdr) {  // tone-map the light onto the background
         gl.bindFramebuffer(gl.FRAMEBUFFER, null);
         gl.useProgram(this.tone);
@@ -388,7 +581,7 @@
     if (data.capped) {
       const note = document.createElement('p');
       note.className = 'preview-note';
-      note.textContent = 'The preview simulates at most ' + data.capacity + ' particles.';
+      note.textContent = 'The preview simulates at most ' + data.capacity + ' ' + data.owners + '.';
       canvas.insertAdjacentElement('afterend', note);
     }
     const glow = new Image();

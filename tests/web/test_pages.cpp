@@ -15,8 +15,11 @@
 
 #include "fx/system.h"
 #include "io/effect_file.h"
+#include "neat/genome.h"
 #include "neat/random.h"
 #include "render/framing.h"
+#include "render/geometry.h"
+#include "render/renderer.h"
 #include "shader/generate.h"
 #include "tests/fx/minimal_effect.h"
 #include "web/assets.h"
@@ -44,7 +47,22 @@ size_t count(const std::string& text, const std::string& what) {
 }
 
 /// A preview that is not there, for pages whose preview does not matter.
-Preview no_preview() { return Preview{"", "webgl: the beam class (curves through moving control points): none", 0, 0}; }
+Preview no_preview() {
+    return Preview{"", "webgl: recurrent connections (per-particle network state) cannot be generated", 0, 0};
+}
+
+/// A generic effect whose first output feeds itself back (network state per particle, which no
+/// generated code holds).
+fx::CheckedEffect recurrent_effect(Rng& rng) {
+    fx::Effect e = fixtures::minimal_effect(fx::EffectClass::Generic, rng).edit();
+    neat::NodeId out = 0;
+    for (const neat::NodeGene& n : e.genome.nodes)
+        if (n.kind == neat::NodeKind::Output) out = n.id;
+    neat::Innovation next = 0;
+    for (const neat::ConnectionGene& c : e.genome.connections) next = std::max(next, c.innovation + 1);
+    e.genome.connections.push_back({next, out, out, 0.5, true});
+    return fx::CheckedEffect::check_or_throw(std::move(e));
+}
 
 TEST(WebHtml, EscapesEverythingThatCouldBecomeMarkup) {
     EXPECT_EQ(escape_html(kHostile), kHostileEscaped);
@@ -180,12 +198,12 @@ TEST(WebPages, InvalidIdsAreRefusedAnywhere) {
 }
 
 TEST(WebPages, AnEffectWebGlCannotShowGetsTheReasonAndTheServersGif) {
-    const std::string page = effect_page(record("00000000000000c3", "beam"), {}, {}, no_preview());
-    EXPECT_NE(page.find("No live preview: webgl: the beam class"), std::string::npos);
+    const std::string page = effect_page(record("00000000000000c3", "recurrent"), {}, {}, no_preview());
+    EXPECT_NE(page.find("No live preview: webgl: recurrent connections"), std::string::npos);
     EXPECT_NE(page.find("<img src=\"/api/effects/00000000000000c3/preview.gif\""), std::string::npos);
     EXPECT_EQ(page.find("<canvas"), std::string::npos);
     EXPECT_EQ(page.find("preview.js"), std::string::npos);
-    EXPECT_THROW((void)standalone_page("beam", no_preview()), PageError);
+    EXPECT_THROW((void)standalone_page("recurrent", no_preview()), PageError);
 }
 
 TEST(WebPages, ThePreviewDataCannotEndItsScriptElement) {
@@ -260,11 +278,9 @@ TEST(WebPreview, TheDataHoldsNeatfxRendersCameraAndTheGeneratedShaders) {
 
 TEST(WebPreview, WhatWebGlCannotShowIsNamedNotThrown) {
     Rng rng(3);
-    const Preview beam = make_preview(fixtures::minimal_effect(fx::EffectClass::Beam, rng));
-    EXPECT_EQ(beam.data_json, "");
-    EXPECT_NE(beam.unsupported.find("webgl: the beam class"), std::string::npos);
-    const Preview plane = make_preview(fixtures::minimal_effect(fx::EffectClass::Plane, rng));
-    EXPECT_NE(plane.unsupported.find("webgl: the plane class"), std::string::npos);
+    const Preview recurrent = make_preview(recurrent_effect(rng));
+    EXPECT_EQ(recurrent.data_json, "");
+    EXPECT_EQ(recurrent.unsupported, "webgl: recurrent connections (per-particle network state) cannot be generated");
     // A trail effect is shown: its heads stepped by the shader, its points kept by the page.
     const Preview trail = make_preview(fixtures::minimal_effect(fx::EffectClass::Trail, rng));
     ASSERT_EQ(trail.unsupported, "");
@@ -272,6 +288,59 @@ TEST(WebPreview, WhatWebGlCannotShowIsNamedNotThrown) {
     EXPECT_EQ(t["length"], 16);
     EXPECT_DOUBLE_EQ(t["life"].get<double>(), fx::trail_life(fixtures::minimal_effect(fx::EffectClass::Trail, rng)->settings));
     EXPECT_FALSE(nlohmann::json::parse(make_preview(fixtures::minimal_effect(fx::EffectClass::Generic, rng)).data_json).contains("trail"));
+}
+
+TEST(WebPreview, BeamsAndPlanesAreShownAsNeatfxRenderDrawsThem) {
+    Rng rng(4);
+    fx::Effect b = fixtures::minimal_effect(fx::EffectClass::Beam, rng).edit();
+    b.settings.control_points = 9;
+    b.settings.beams_per_system = 5;
+    b.settings.beam_curve = fx::BeamCurve::Spline;
+    const fx::CheckedEffect beam_effect = fx::CheckedEffect::check_or_throw(std::move(b));
+    const Preview beam = make_preview(beam_effect);
+    ASSERT_EQ(beam.unsupported, "");
+    const nlohmann::json d = nlohmann::json::parse(beam.data_json);
+    // Five beams of nine control point records, all born at once and reborn where they die.
+    EXPECT_EQ(d["geometry"], "curves");
+    EXPECT_EQ(d["capacity"], 5);
+    EXPECT_EQ(d["elements"], 9);
+    EXPECT_EQ(d["emits"], false);
+    EXPECT_EQ(d["restart_seconds"], 0.0);
+    EXPECT_EQ(d["shaders"]["step"].get<std::string>(), shader::generate(beam_effect, shader::Backend::WebGl, 1));
+    // The ribbons of render::build_beams: the curve, its tessellation and width, the soft tips, the
+    // eye they face, the renderer's mesh shader.
+    EXPECT_EQ(d["beam"]["curve"], "spline");
+    EXPECT_EQ(d["beam"]["segments"], render::RenderStyle{}.beam_segments);
+    EXPECT_FLOAT_EQ(d["beam"]["width"].get<float>(), 2.0f * beam_effect->settings.particle_size);
+    EXPECT_FLOAT_EQ(d["beam"]["tip"].get<float>(), render::kBeamTip);
+    const glm::vec3 eye = render::auto_frame(beam_effect, 1, render::kDefaultFovDeg, 1.0f).eye();
+    for (int k = 0; k < 3; ++k) EXPECT_FLOAT_EQ(d["eye"][k].get<float>(), eye[k]) << k;
+    EXPECT_EQ(d["shaders"]["mesh_vertex"].get<std::string>().rfind("#version 300 es\n", 0), 0u);
+    EXPECT_EQ(d["step"]["texture"], "");
+
+    const fx::CheckedEffect plane_effect = fixtures::minimal_effect(fx::EffectClass::Plane, rng);
+    const nlohmann::json q = nlohmann::json::parse(make_preview(plane_effect).data_json);
+    // Quads emitted up to max_particles, four corner records each, which read their quads' corners
+    // from the records' texture.
+    EXPECT_EQ(q["geometry"], "quads");
+    EXPECT_EQ(q["capacity"], plane_effect->settings.max_particles);
+    EXPECT_EQ(q["elements"], 4);
+    EXPECT_EQ(q["emits"], true);
+    EXPECT_EQ(q["owners"], "sheets");
+    EXPECT_EQ(q["step"]["texture"], shader::webgl::kRecordTexture);
+    EXPECT_EQ(q["step"]["texture_width"], shader::webgl::kRecordTextureWidth);
+    EXPECT_FALSE(q.contains("beam"));
+}
+
+TEST(WebPreview, TheRecordsAPageKeepsAreBounded) {
+    Rng rng(6);
+    fx::Effect b = fixtures::minimal_effect(fx::EffectClass::Beam, rng).edit();
+    b.settings.beams_per_system = 100000;  // 3.2 million control points
+    b.settings.control_points = 32;
+    const nlohmann::json d = nlohmann::json::parse(make_preview(fx::CheckedEffect::check_or_throw(std::move(b))).data_json);
+    EXPECT_EQ(d["capacity"], kMaxPreviewParticles / 32);
+    EXPECT_EQ(d["capped"], true);
+    EXPECT_EQ(d["owners"], "beams");
 }
 
 }  // namespace

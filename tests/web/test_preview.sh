@@ -2,14 +2,18 @@
 # The live WebGL 2 preview in headless Chromium (check_preview.mjs: Debian's chromium-headless-shell,
 # software WebGL 2 through SwiftShader, puppeteer-core from tests/export/godot4/node_modules).
 # 1. Pages of `neatfx export webgl`, served from 127.0.0.1, for several effects (the generator's
-#    golden effect, random networks, alpha blending, repeating bursts, input T, a trail): the preview runs
-#    with no WebGL, shader or page error, its canvas has lit pixels that change between two frames.
+#    golden effect, random networks, alpha blending, repeating bursts, input T, a trail, beams in
+#    other velocity frames and with pinned ends, planes with the Vy output and alpha-blended): the
+#    preview runs with no WebGL, shader or page error, its canvas has lit pixels that change between
+#    two frames.
 # 2. The effect page of the gallery (web::effect_page, written by web_page_fixture with its assets at
 #    /assets/): the same, and its lineage and children links are there.
 # 3. The match: the page's still frame at 3 s against `neatfx render --warmup 3` (same size, same
 #    camera, same time) in the mean colour of the lit pixels and the box they fill, within what
-#    other seeds of the same render differ by (check_preview.mjs, compare); a different effect's
-#    render must fail the same comparison.
+#    other seeds of the same render differ by (check_preview.mjs, compare), for generic effects, a
+#    trail, beams and planes; a different effect's render must fail the same comparison (a
+#    generic page against another generic effect, a beam page against a plane, a plane page
+#    against a beam), and pages that draw no beams or no quads must fail it.
 # Usage: test_preview.sh NEATFX WEB_PAGE_FIXTURE SOURCE_DIR WORK_DIR
 set -u
 NEATFX=$1
@@ -42,10 +46,23 @@ jq '.settings.emission_rate = 0 | .settings.burst_count = 40 | .settings.burst_i
 loop="$SRC/tests/io/data/v3/generic_time_loop.neatfx"
 # A trail effect whose particles reach max_particles: the page's slots and trail points.
 "$NEATFX" random --class trail --seed 4 -o "$WORK/trail4.neatfx" >/dev/null || fail "neatfx random"
+# Beams (sphere frame, spline through points jittered on a ring; cylinder frame about the beam's
+# axis, polyline, pinned ends), 40 of them so that a still shows their distribution rather than
+# three draws, and planes (cartesian, box; cylinder frame with the Vy output; alpha blending, sorted
+# back to front).
+"$NEATFX" random --class beam --seed 1 -o "$WORK/beam1_three.neatfx" >/dev/null || fail "neatfx random"
+jq '.settings.beams_per_system = 40' "$WORK/beam1_three.neatfx" >"$WORK/beam1.neatfx" || fail "jq"
+"$NEATFX" random --class beam --seed 3 -o "$WORK/beam3.neatfx" >/dev/null || fail "neatfx random"
+jq '.settings.beam_pin_ends = true | .settings.beams_per_system = 40' "$WORK/beam3.neatfx" >"$WORK/beam3_pinned.neatfx" ||
+  fail "jq"
+"$NEATFX" random --class plane --seed 5 -o "$WORK/plane5.neatfx" >/dev/null || fail "neatfx random"
+"$NEATFX" random --class plane --seed 4 -o "$WORK/plane4.neatfx" >/dev/null || fail "neatfx random"
+jq '.settings.blend = "alpha"' "$WORK/plane5.neatfx" >"$WORK/plane5_alpha.neatfx" || fail "jq"
 
 # 1. The standalone pages run.
 for f in "$golden" "$WORK/random7.neatfx" "$WORK/gaussian11.neatfx" "$WORK/alpha.neatfx" "$WORK/burst.neatfx" "$loop" \
-         "$WORK/trail4.neatfx"; do
+         "$WORK/trail4.neatfx" "$WORK/beam1.neatfx" "$WORK/beam3_pinned.neatfx" "$WORK/plane5.neatfx" "$WORK/plane4.neatfx" \
+         "$WORK/plane5_alpha.neatfx"; do
   b=$(basename "$f" .neatfx)
   "$NEATFX" export webgl "$f" -o "$WORK/$b" >"$WORK/export.log" 2>&1 || fail "neatfx export webgl $f: $(cat "$WORK/export.log")"
   for a in index.html preview.js style.css glow.png; do [ -s "$WORK/$b/$a" ] || fail "export webgl $b did not write $a"; done
@@ -72,7 +89,8 @@ still() {  # still NAME EFFECT_PAGE_DIR RENDERS_OF: the page of NAME against the
   done
   check --serve "$2" --still 3 "${refs[@]}" --save "$WORK/$1_page.png" /
 }
-for f in "$golden" "$WORK/random7.neatfx" "$WORK/alpha.neatfx" "$loop" "$WORK/trail4.neatfx"; do
+for f in "$golden" "$WORK/random7.neatfx" "$WORK/alpha.neatfx" "$loop" "$WORK/trail4.neatfx" "$WORK/beam1.neatfx" \
+         "$WORK/beam3_pinned.neatfx" "$WORK/plane5.neatfx" "$WORK/plane4.neatfx" "$WORK/plane5_alpha.neatfx"; do
   b=$(basename "$f" .neatfx)
   echo "match: $b"
   still "$b" "$WORK/$b" "$f" || fail "the page of $b does not match neatfx render"
@@ -83,6 +101,28 @@ mkdir -p "$WORK/control"
 cp "$WORK/evolved/"{index.html,preview.js,style.css,glow.png} "$WORK/control/"
 still control "$WORK/control" "$WORK/random7.neatfx" && fail "another effect's render matched the page"
 grep -q '^FAIL: mean' "$WORK/check.log" || fail "the control did not fail on colour"
+control() {  # control NAME PAGE_OF RENDERS_OF: the page of PAGE_OF must not match the renders of RENDERS_OF
+  echo "negative control: the page of $2 against the renders of $3"
+  rm -rf "$WORK/$1"
+  mkdir -p "$WORK/$1"
+  cp "$WORK/$2/"{index.html,preview.js,style.css,glow.png} "$WORK/$1/" || fail "cp"
+  still "$1" "$WORK/$1" "$WORK/$3.neatfx" && fail "the page of $2 matched the renders of $3"
+  grep -q '^FAIL: ' "$WORK/check.log" || fail "the control $1 did not fail"
+}
+control beam_vs_plane beam1 plane5
+control plane_vs_beam plane5 beam1
+# A page that steps the beams and planes but draws none of them: no light, so no match.
+for b in beam1 plane5; do
+  echo "negative control: the page of $b drawing nothing"
+  rm -rf "$WORK/${b}_dark"
+  mkdir -p "$WORK/${b}_dark"
+  cp "$WORK/$b/"{index.html,style.css,glow.png} "$WORK/${b}_dark/" || fail "cp"
+  sed 's/if (vertices.length > 0) gl.drawArrays(gl.TRIANGLES/if (false) gl.drawArrays(gl.TRIANGLES/' "$WORK/$b/preview.js" \
+    >"$WORK/${b}_dark/preview.js" || fail "sed"
+  cmp -s "$WORK/$b/preview.js" "$WORK/${b}_dark/preview.js" && fail "the control did not change preview.js"
+  still "${b}_dark" "$WORK/${b}_dark" "$WORK/$b.neatfx" && fail "a page drawing no $b matched its render"
+  grep -q '^FAIL: no lit pixels' "$WORK/check.log" || fail "the dark $b page did not fail for its missing light"
+done
 
 # The trail effect's page drew trail points: more lit pixels than the same page without them.
 jq '.settings.trail_size = 0' "$WORK/trail4.neatfx" >"$WORK/no_trail.neatfx" || fail "jq"
@@ -93,9 +133,4 @@ with=$(head -n 1 "$WORK/trail4_lit.json" 2>/dev/null)
 without=$(grep '^{' "$WORK/check.log" | jq '.page.lit')
 [ -n "$with" ] && [ "$without" -lt "$with" ] || fail "the trail points added no light ($without lit pixels without them, ${with:-?} with)"
 
-# What WebGL 2 cannot show is refused by name, and nothing is written.
-"$NEATFX" random --class beam --seed 4 -o "$WORK/beam.neatfx" >/dev/null || fail "neatfx random"
-"$NEATFX" export webgl "$WORK/beam.neatfx" -o "$WORK/beam" >"$WORK/export.log" 2>&1 && fail "a beam was exported"
-grep -q "webgl: the beam class" "$WORK/export.log" || fail "the beam refusal does not name it: $(cat "$WORK/export.log")"
-[ -e "$WORK/beam" ] && fail "a refused export made its folder"
-echo "ok: previews run, the effect page links its lineage, and the stills match neatfx render"
+echo "ok: previews run for every class, the effect page links its lineage, and the stills match neatfx render"
