@@ -1,8 +1,8 @@
 # web/: the gallery's pages as HTML and their live WebGL 2 previews (the GLSL ES step shader from
-# shader/, the renderer's shaders, the framing camera). preview.js and style.css are real files here,
-# embedded into the library at build time (embed.cmake), never downloaded.
+# shader/, the renderer's shaders, the framing camera). preview.js, mesh.js and style.css are real
+# files here, embedded into the library at build time (embed.cmake), never downloaded.
 set(embedded)
-foreach(pair "preview.js;kPreviewJs" "style.css;kStyleCss")
+foreach(pair "preview.js;kPreviewJs" "mesh.js;kMeshJs" "style.css;kStyleCss")
   list(GET pair 0 file)
   list(GET pair 1 name)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/embedded_${name}.cpp)

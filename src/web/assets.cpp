@@ -18,14 +18,16 @@ namespace {
 struct Named {
     std::string_view name, type;
 };
-constexpr std::array<Named, 3> kAssets = {{
+constexpr std::array<Named, 4> kAssets = {{
     {"preview.js", "text/javascript; charset=utf-8"},
+    {"mesh.js", "text/javascript; charset=utf-8"},
     {"style.css", "text/css; charset=utf-8"},
     {"glow.png", "image/png"},
 }};
 
 std::string_view bytes_of(std::string_view name) {
     if (name == "preview.js") return kPreviewJs;
+    if (name == "mesh.js") return kMeshJs;
     if (name == "style.css") return kStyleCss;
     static const std::string glow = render::encode_png(render::glow_image()).value_or("");
     return glow;

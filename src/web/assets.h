@@ -1,6 +1,7 @@
 // The fixed set of files the gallery pages load besides themselves: the preview runtime
-// (preview.js), the stylesheet (style.css), both kept as real files in src/web/ and embedded at
-// build time, and the glow sprite (glow.png, render::glow_image). Nothing else is ever served.
+// (preview.js and mesh.js, its beams' and planes' geometry), the stylesheet (style.css), kept as
+// real files in src/web/ and embedded at build time, and the glow sprite (glow.png,
+// render::glow_image). Nothing else is ever served.
 #pragma once
 
 #include <filesystem>
@@ -18,7 +19,8 @@ struct Asset {
     std::string_view bytes;         ///< lives as long as the program
 };
 
-/// The asset called `name` ("preview.js", "style.css", "glow.png"), nullopt for any other name.
+/// The asset called `name` ("preview.js", "mesh.js", "style.css", "glow.png"), nullopt for any
+/// other name.
 std::optional<Asset> asset(std::string_view name);
 
 /// The names asset() knows.

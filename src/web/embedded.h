@@ -7,6 +7,7 @@
 namespace neatfx::web {
 
 extern const std::string_view kPreviewJs;  ///< src/web/preview.js
+extern const std::string_view kMeshJs;     ///< src/web/mesh.js
 extern const std::string_view kStyleCss;   ///< src/web/style.css
 
 }  // namespace neatfx::web

@@ -85,7 +85,8 @@ std::string preview_block(const Preview& p, std::string_view prefix, const std::
            "\" data-preview=\"nfx-preview-data\" data-glow=\"" + asset_url(prefix, "glow.png") +
            "\"></canvas>\n<script type=\"application/json\" id=\"nfx-preview-data\">" + data +
            "</script>\n<figcaption>Live preview (WebGL 2), simulated in this page.</figcaption>\n</figure>\n"
-           "<script src=\"" + asset_url(prefix, "preview.js") + "\"></script>\n";
+           "<script src=\"" + asset_url(prefix, "mesh.js") + "\"></script>\n<script src=\"" +
+           asset_url(prefix, "preview.js") + "\"></script>\n";
 }
 
 }  // namespace

@@ -203,6 +203,7 @@ TEST(WebPages, AnEffectWebGlCannotShowGetsTheReasonAndTheServersGif) {
     EXPECT_NE(page.find("<img src=\"/api/effects/00000000000000c3/preview.gif\""), std::string::npos);
     EXPECT_EQ(page.find("<canvas"), std::string::npos);
     EXPECT_EQ(page.find("preview.js"), std::string::npos);
+    EXPECT_EQ(page.find("mesh.js"), std::string::npos);
     EXPECT_THROW((void)standalone_page("recurrent", no_preview()), PageError);
 }
 
@@ -212,11 +213,13 @@ TEST(WebPages, ThePreviewDataCannotEndItsScriptElement) {
     EXPECT_EQ(page.find("</script><script>alert"), std::string::npos);
     EXPECT_NE(page.find("{\"x\":\"<\\/script><script>alert(1)<\\/script>\"}</script>"), std::string::npos);
     EXPECT_NE(page.find("<canvas id=\"nfx-preview\" class=\"nfx-preview\" width=\"64\" height=\"64\""), std::string::npos);
-    EXPECT_NE(page.find("<script src=\"/assets/preview.js\"></script>"), std::string::npos);
+    // The beams' and planes' geometry first: the runtime calls it.
+    EXPECT_NE(page.find("<script src=\"/assets/mesh.js\"></script>\n<script src=\"/assets/preview.js\"></script>"),
+              std::string::npos);
     EXPECT_NE(page.find("data-glow=\"/assets/glow.png\""), std::string::npos);
     // The standalone page loads the same assets from beside itself.
     const std::string alone = standalone_page("x & y", p);
-    EXPECT_NE(alone.find("<script src=\"preview.js\"></script>"), std::string::npos);
+    EXPECT_NE(alone.find("<script src=\"mesh.js\"></script>\n<script src=\"preview.js\"></script>"), std::string::npos);
     EXPECT_NE(alone.find("<h1>x &amp; y</h1>"), std::string::npos);
 }
 
@@ -231,6 +234,10 @@ TEST(WebAssets, OnlyTheFixedNamesAndTheFilesThemselves) {
     ASSERT_TRUE(js.has_value());
     EXPECT_EQ(js->content_type, "text/javascript; charset=utf-8");
     EXPECT_EQ(std::string(js->bytes), read(kSource / "src/web/preview.js"));  // embedded at build time
+    const auto mesh = asset("mesh.js");
+    ASSERT_TRUE(mesh.has_value());
+    EXPECT_EQ(mesh->content_type, "text/javascript; charset=utf-8");
+    EXPECT_EQ(std::string(mesh->bytes), read(kSource / "src/web/mesh.js"));
     const auto css = asset("style.css");
     ASSERT_TRUE(css.has_value());
     EXPECT_EQ(std::string(css->bytes), read(kSource / "src/web/style.css"));
@@ -240,7 +247,7 @@ TEST(WebAssets, OnlyTheFixedNamesAndTheFilesThemselves) {
     EXPECT_EQ(glow->bytes.substr(0, 8), std::string_view("\x89PNG\r\n\x1a\n", 8));
     for (const char* name : {"", "index.html", "../preview.js", "preview.js/", "PREVIEW.JS", "/preview.js", "record.h"})
         EXPECT_FALSE(asset(name).has_value()) << name;
-    EXPECT_EQ(asset_names().size(), 3u);
+    EXPECT_EQ(asset_names().size(), 4u);
 }
 
 TEST(WebPreview, TheDataHoldsNeatfxRendersCameraAndTheGeneratedShaders) {

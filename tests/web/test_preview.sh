@@ -65,7 +65,7 @@ for f in "$golden" "$WORK/random7.neatfx" "$WORK/gaussian11.neatfx" "$WORK/alpha
          "$WORK/plane5_alpha.neatfx"; do
   b=$(basename "$f" .neatfx)
   "$NEATFX" export webgl "$f" -o "$WORK/$b" >"$WORK/export.log" 2>&1 || fail "neatfx export webgl $f: $(cat "$WORK/export.log")"
-  for a in index.html preview.js style.css glow.png; do [ -s "$WORK/$b/$a" ] || fail "export webgl $b did not write $a"; done
+  for a in index.html preview.js mesh.js style.css glow.png; do [ -s "$WORK/$b/$a" ] || fail "export webgl $b did not write $a"; done
   check --serve "$WORK/$b" / || fail "the preview of $b"
 done
 
@@ -98,14 +98,14 @@ for f in "$golden" "$WORK/random7.neatfx" "$WORK/alpha.neatfx" "$loop" "$WORK/tr
 done
 echo "negative control: the golden effect's page against the renders of random7"
 mkdir -p "$WORK/control"
-cp "$WORK/evolved/"{index.html,preview.js,style.css,glow.png} "$WORK/control/"
+cp "$WORK/evolved/"{index.html,preview.js,mesh.js,style.css,glow.png} "$WORK/control/"
 still control "$WORK/control" "$WORK/random7.neatfx" && fail "another effect's render matched the page"
 grep -q '^FAIL: mean' "$WORK/check.log" || fail "the control did not fail on colour"
 control() {  # control NAME PAGE_OF RENDERS_OF: the page of PAGE_OF must not match the renders of RENDERS_OF
   echo "negative control: the page of $2 against the renders of $3"
   rm -rf "$WORK/$1"
   mkdir -p "$WORK/$1"
-  cp "$WORK/$2/"{index.html,preview.js,style.css,glow.png} "$WORK/$1/" || fail "cp"
+  cp "$WORK/$2/"{index.html,preview.js,mesh.js,style.css,glow.png} "$WORK/$1/" || fail "cp"
   still "$1" "$WORK/$1" "$WORK/$3.neatfx" && fail "the page of $2 matched the renders of $3"
   grep -q '^FAIL: ' "$WORK/check.log" || fail "the control $1 did not fail"
 }
@@ -116,7 +116,7 @@ for b in beam1 plane5; do
   echo "negative control: the page of $b drawing nothing"
   rm -rf "$WORK/${b}_dark"
   mkdir -p "$WORK/${b}_dark"
-  cp "$WORK/$b/"{index.html,style.css,glow.png} "$WORK/${b}_dark/" || fail "cp"
+  cp "$WORK/$b/"{index.html,mesh.js,style.css,glow.png} "$WORK/${b}_dark/" || fail "cp"
   sed 's/if (vertices.length > 0) gl.drawArrays(gl.TRIANGLES/if (false) gl.drawArrays(gl.TRIANGLES/' "$WORK/$b/preview.js" \
     >"$WORK/${b}_dark/preview.js" || fail "sed"
   cmp -s "$WORK/$b/preview.js" "$WORK/${b}_dark/preview.js" && fail "the control did not change preview.js"
