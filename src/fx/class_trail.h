@@ -45,6 +45,12 @@ public:
     /// size times trail_size. Before deaths, so a particle dying now leaves its last point in a
     /// row nobody reads.
     void drop(size_t first, const TrailSource& src, size_t n);
+    static constexpr size_t kRowColumns = 8;  ///< columns of a row (a trail point's floats)
+    /// The head row's columns from particle `first`, where this step's drop writes (to prefetch).
+    template <class Out>
+    void drop_columns(size_t first, Out& out) const {
+        for (const auto& c : cols_) out.push_back(c.data() + head_ * capacity_ + first);
+    }
     /// After every chunk has dropped: the head moves on.
     void advance();
     /// Particle o was born now: its points are the rows from here on.
@@ -72,6 +78,7 @@ public:
 
 private:
     enum Col : int { TX, TY, TZ, TR, TG, TB, TSize, TAlpha, kCols };
+    static_assert(kCols == kRowColumns);
     std::array<AlignedVector<float>, kCols> cols_;  ///< per row and particle
     std::vector<uint32_t> row_step_;  ///< per row: internal step of its drop
     std::vector<uint64_t> birth_;     ///< per particle: drops_ when it was born

@@ -72,6 +72,7 @@ void System::ensure_threads(size_t threads) {
         auto s = std::make_unique<ThreadScratch>();
         for (auto& c : s->cols) c.assign(lanes, 0.0f);
         s->state.assign(state_.size(), nullptr);
+        s->next.reserve(kCols + state_.size() + 2 + TrailRing::kRowColumns);
         scratch_.push_back(std::move(s));
     }
 }
@@ -108,6 +109,9 @@ void System::step_fixed(net::ThreadPool* pool) {
     if (num_chunks > 0) {
         const size_t threads = pool && num_chunks > 1 ? pool->size() : 1;
         ensure_threads(threads);
+        // Out of cache, each chunk prefetches the next one's columns while its network computes.
+        const size_t bytes = count_ * per_owner_ * (kCols + state_.size()) * sizeof(float);
+        const bool stream = net::streams_from_memory(bytes);
         if (threads > 1) {
             // Runs of neighbouring chunks per task (about 4 tasks a thread): few task hand-outs,
             // and each thread streams through contiguous memory.
@@ -115,10 +119,10 @@ void System::step_fixed(net::ThreadPool* pool) {
             const size_t tasks = (num_chunks + per_task - 1) / per_task;
             pool->run(tasks, [&](size_t task, size_t thread) {
                 const size_t end = std::min(num_chunks, (task + 1) * per_task);
-                for (size_t c = task * per_task; c < end; ++c) update_chunk(c, thread);
+                for (size_t c = task * per_task; c < end; ++c) update_chunk(c, thread, stream && c + 1 < end);
             });
         } else {
-            for (size_t c = 0; c < num_chunks; ++c) update_chunk(c, 0);
+            for (size_t c = 0; c < num_chunks; ++c) update_chunk(c, 0, stream && c + 1 < num_chunks);
         }
         resolve_deaths(num_chunks);
     }

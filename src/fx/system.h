@@ -149,7 +149,7 @@ private:
     void emit();
     void spawn(size_t count_to_add);
     void init_owner(size_t o);
-    void update_chunk(size_t chunk, size_t thread);
+    void update_chunk(size_t chunk, size_t thread, bool prefetch_next);
     const float* life_fractions(size_t o0, size_t n, ThreadScratch& sc) const;
     const float* gravity_ages(size_t o0, size_t n, ThreadScratch& sc) const;
     void resolve_deaths(size_t num_chunks);

@@ -13,7 +13,7 @@
 
 namespace neatfx::fx {
 
-void System::update_chunk(size_t chunk, size_t thread) {
+void System::update_chunk(size_t chunk, size_t thread, bool prefetch_next) {
     const EffectSettings& s = effect_.settings;
     const size_t E = per_owner_;
     const size_t o0 = chunk * chunk_owners_, o1 = std::min(count_, o0 + chunk_owners_);
@@ -82,9 +82,25 @@ void System::update_chunk(size_t chunk, size_t thread) {
     }
     for (size_t k = 0; k < state_.size(); ++k) sc.state[k] = state_[k].data() + e0;
 
+    // The next chunk's columns, fetched while the network computes (its owners' ages and lives
+    // too where they are as long as the elements, and where a trail drop writes).
+    sc.next.clear();
+    size_t next_lanes = 0;
+    if (prefetch_next) {
+        const size_t q0 = o1 * E;
+        next_lanes = (std::min(count_, o1 + chunk_owners_) - o1) * E;
+        for (auto& c : cols_) sc.next.push_back(c.data() + q0);
+        for (auto& c : state_) sc.next.push_back(c.data() + q0);
+        if (E == 1) {
+            sc.next.push_back(age_.data() + o1);
+            sc.next.push_back(ttl_.data() + o1);
+        }
+        if (trail_.dropping()) trail_.drop_columns(o1, sc.next);
+    }
     const net::BatchIO io{std::span<const float* const>(in.data(), ni),
                           std::span<float* const>(out.data(), no),
-                          std::span<float* const>(sc.state.data(), sc.state.size())};
+                          std::span<float* const>(sc.state.data(), sc.state.size()),
+                          std::span<const float* const>(sc.next.data(), sc.next.size()), next_lanes};
     nets_[thread]->evaluate(io, n, nullptr);
 
     // --- bounded outputs and P += S*V*T, gravity, the look and the life curves ---

@@ -1,7 +1,9 @@
 // Structure-of-arrays particle columns handed to an evaluator: one float array per input, per
-// output and per state slot of a Program, each at least `count` long.
+// output and per state slot of a Program, each at least `count` long; and the columns the caller
+// reads next, which the evaluator fetches into cache while it computes.
 #pragma once
 
+#include <cstddef>
 #include <span>
 
 namespace neatfx::net {
@@ -13,6 +15,11 @@ struct BatchIO {
     /// Zero a particle's state when it spawns. Output and state columns must not overlap
     /// any other column.
     std::span<float* const> state;
+    /// Columns of the caller's next work, `prefetch_lanes` floats each: fetched into cache while
+    /// this evaluation computes (for a caller whose data is out of cache), so memory streams under
+    /// the arithmetic. Changes no result.
+    std::span<const float* const> prefetch = {};
+    size_t prefetch_lanes = 0;
 };
 
 }  // namespace neatfx::net

@@ -12,7 +12,7 @@
 namespace neatfx::net {
 
 void eval_block_dispatch(const Program& p, const uint8_t* in_range, float* const* cols,
-                         size_t lanes);                                        // batched_simd.cpp
+                         size_t lanes, const Fetch& fetch);                    // batched_simd.cpp
 size_t chunk_lanes_dispatch();                                                 // batched_simd.cpp
 
 namespace {
@@ -48,6 +48,12 @@ std::vector<uint8_t> clamp_free_nodes(const Program& p) {
     return in_range;
 }
 
+/// An evaluation whose columns are larger than this streams from memory: each block then
+/// prefetches the next one's columns while it computes. Below it (the columns in L2 or L3) the
+/// prefetches cost more than they save: the crossover measured on Zen 5 lies between 8 and
+/// 16 MiB (bench/RESULTS.md).
+constexpr size_t kStreamBytes = size_t{12} << 20;
+
 /// Largest power of two <= x (x >= 1).
 size_t floor_pow2(size_t x) {
     size_t p = 1;
@@ -80,9 +86,19 @@ void BatchedNetwork::make_scratch(Scratch& s) const {
     std::fill(s.data.get(), s.data.get() + columns * block_, 0.0f);
     std::fill(s.data.get() + computed * block_, s.data.get() + (computed + 1) * block_, 1.0f);
     s.cols.assign(p.num_values, nullptr);
+    s.fetch.assign(p.num_inputs + p.num_state_slots + p.num_outputs, nullptr);
 }
 
-void BatchedNetwork::run_block(Scratch& s, const BatchIO& io, size_t offset, size_t lanes) const {
+Fetch BatchedNetwork::next_block(Scratch& s, const BatchIO& io, size_t offset) const {
+    size_t n = 0;
+    for (const float* c : io.inputs) s.fetch[n++] = c + offset;
+    for (const float* c : io.state) s.fetch[n++] = c + offset;
+    for (const float* c : io.outputs) s.fetch[n++] = c + offset;
+    return {s.fetch.data(), n, block_};
+}
+
+void BatchedNetwork::run_block(Scratch& s, const BatchIO& io, size_t offset, size_t lanes,
+                               const Fetch& fetch) const {
     const Program& p = program_;
     const size_t B = block_;
     float* base = s.data.get();
@@ -118,7 +134,7 @@ void BatchedNetwork::run_block(Scratch& s, const BatchIO& io, size_t offset, siz
         for (uint32_t o = 0; o < p.num_outputs; ++o) s.cols[p.output_index[o]] = tail_out + o * B;
     }
 
-    eval_block_dispatch(p, in_range_.data(), s.cols.data(), B);
+    eval_block_dispatch(p, in_range_.data(), s.cols.data(), B, fetch);
 
     // New state: the values of the state-source nodes in this activation.
     for (uint32_t k = 0; k < p.num_state_slots; ++k)
@@ -142,11 +158,20 @@ void BatchedNetwork::evaluate(const BatchIO& io, size_t count, ThreadPool* pool)
     // straddle block boundaries in the output and state columns between cores.
     const size_t per_task = std::max<size_t>(1, num_blocks / (threads * 8));
     const size_t num_tasks = (num_blocks + per_task - 1) / per_task;
+    const size_t io_columns = io.inputs.size() + io.outputs.size() + io.state.size();
+    const bool stream = streams_from_memory(count * io_columns * sizeof(float));
+    const Fetch caller{io.prefetch.data(), io.prefetch.size(), io.prefetch_lanes};
     auto task = [&](size_t t, size_t thread) {
         const size_t end = std::min(num_blocks, (t + 1) * per_task);
         for (size_t b = t * per_task; b < end; ++b) {
             const size_t offset = b * B;
-            run_block(scratch_[thread], io, offset, std::min(B, count - offset));
+            // The task's next block if it is whole and the data streams; the caller's next work
+            // after the last block.
+            Fetch fetch;
+            if (stream && b + 1 < end && offset + 2 * B <= count)
+                fetch = next_block(scratch_[thread], io, offset + B);
+            else if (b + 1 == num_blocks) fetch = caller;
+            run_block(scratch_[thread], io, offset, std::min(B, count - offset), fetch);
         }
     };
     if (pool && num_tasks > 1) {
@@ -155,6 +180,8 @@ void BatchedNetwork::evaluate(const BatchIO& io, size_t count, ThreadPool* pool)
         for (size_t t = 0; t < num_tasks; ++t) task(t, 0);
     }
 }
+
+bool streams_from_memory(size_t bytes) { return bytes > kStreamBytes; }
 
 void batched_evaluate(const Program& program, const BatchIO& io, size_t count,
                       ThreadPool* pool) {

@@ -1,10 +1,11 @@
 // The batched evaluator's SIMD kernel, compiled per Highway target and chosen at run time: per
 // node, the weighted sources summed in edge order (the reference's operations), then the
 // activation, four accumulators at a time; without the input clamps where the range analysis
-// (net/batched.cpp) proved them idle.
+// (net/batched.cpp) proved them idle; a few cache lines of the next work prefetched per step.
 #include <cstddef>
 #include <cstdint>
 
+#include "net/batched_fetch.h"
 #include "net/program.h"
 
 #undef HWY_TARGET_INCLUDE
@@ -18,16 +19,34 @@ HWY_BEFORE_NAMESPACE();
 namespace neatfx::net::HWY_NAMESPACE {
 namespace {
 
+/// Walks the lines of the columns to prefetch a few per kernel step, across the columns line by
+/// line, so every column streams at once (memory-level parallelism) under the arithmetic.
+struct Prefetcher {
+    const float* const* cols;
+    size_t ncols, lines, per_step;
+    size_t col = 0, line = 0;
+    HWY_INLINE void step() {
+        for (size_t k = 0; k < per_step && line < lines; ++k) {
+            __builtin_prefetch(cols[col] + line * 16, 0, 3);  // 16 floats: one 64-byte line
+            if (++col == ncols) {
+                col = 0;
+                ++line;
+            }
+        }
+    }
+};
+
 /// One node over `lanes` lanes (a multiple of 4 vectors) with activation A; kInRange: its sum is
 /// known finite and within A's input clamp (ActivateInRange).
 template <neat::Activation A, bool kInRange>
 HWY_NOINLINE void NodeLoop(const uint32_t* HWY_RESTRICT src, const float* HWY_RESTRICT w,
                            uint32_t k, float* const* HWY_RESTRICT cols, float* HWY_RESTRICT out,
-                           size_t lanes) {
+                           size_t lanes, Prefetcher& pf) {
     const hn::ScalableTag<float> d;
     using V = hn::Vec<decltype(d)>;
     const size_t N = hn::Lanes(d);
     for (size_t i = 0; i < lanes; i += 4 * N) {
+        pf.step();
         V a0 = hn::Zero(d), a1 = hn::Zero(d), a2 = hn::Zero(d), a3 = hn::Zero(d);
         if (k > 0) {
             const float* s = cols[src[0]] + i;
@@ -56,10 +75,17 @@ HWY_NOINLINE void NodeLoop(const uint32_t* HWY_RESTRICT src, const float* HWY_RE
     }
 }
 
+/// Lanes per kernel chunk (four vectors): blocks are multiples of this.
+size_t ChunkLanes() { return 4 * hn::Lanes(hn::ScalableTag<float>()); }
+
 /// Evaluates every node of `p` over one block; cols[dense index] points at the block's lane 0;
-/// in_range[k]: node k's sum needs no clamp.
-void EvalBlock(const Program& p, const uint8_t* in_range, float* const* cols, size_t lanes) {
+/// in_range[k]: node k's sum needs no clamp. Prefetches `fetch`'s columns on the way.
+void EvalBlock(const Program& p, const uint8_t* in_range, float* const* cols, size_t lanes,
+               const Fetch& fetch) {
     using neat::Activation;
+    const size_t steps = p.nodes.size() * (lanes / ChunkLanes());
+    const size_t lines = (fetch.lanes + 15) / 16;
+    Prefetcher pf{fetch.cols, fetch.count, lines, steps ? (fetch.count * lines + steps - 1) / steps : 0};
     for (size_t n = 0; n < p.nodes.size(); ++n) {
         const ProgramNode& node = p.nodes[n];
         const uint32_t* src = p.edge_source.data() + node.first_edge;
@@ -69,8 +95,8 @@ void EvalBlock(const Program& p, const uint8_t* in_range, float* const* cols, si
         switch (node.activation) {
 #define NEATFX_CASE(NAME)                                                          \
     case Activation::NAME:                                                         \
-        if (in_range[n]) NodeLoop<Activation::NAME, true>(src, w, k, cols, out, lanes); \
-        else NodeLoop<Activation::NAME, false>(src, w, k, cols, out, lanes);          \
+        if (in_range[n]) NodeLoop<Activation::NAME, true>(src, w, k, cols, out, lanes, pf); \
+        else NodeLoop<Activation::NAME, false>(src, w, k, cols, out, lanes, pf);          \
         break;
             NEATFX_CASE(BipolarSigmoid)
             NEATFX_CASE(Tanh)
@@ -88,9 +114,6 @@ void EvalBlock(const Program& p, const uint8_t* in_range, float* const* cols, si
     }
 }
 
-/// Lanes per kernel chunk (four vectors): blocks are multiples of this.
-size_t ChunkLanes() { return 4 * hn::Lanes(hn::ScalableTag<float>()); }
-
 }  // namespace
 }  // namespace neatfx::net::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
@@ -103,8 +126,8 @@ HWY_EXPORT(ChunkLanes);
 
 /// Dispatching entry points used by net/batched.cpp.
 void eval_block_dispatch(const Program& p, const uint8_t* in_range, float* const* cols,
-                         size_t lanes) {
-    HWY_DYNAMIC_DISPATCH(EvalBlock)(p, in_range, cols, lanes);
+                         size_t lanes, const Fetch& fetch) {
+    HWY_DYNAMIC_DISPATCH(EvalBlock)(p, in_range, cols, lanes, fetch);
 }
 size_t chunk_lanes_dispatch() { return HWY_DYNAMIC_DISPATCH(ChunkLanes)(); }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fx_test_util.h"
+#include "net/batched.h"
 #include "tests/fx/minimal_effect.h"
 
 namespace neatfx::fx {
@@ -203,6 +204,28 @@ TEST(Step, ThreadCountDoesNotChangeTheResult) {
         EXPECT_GT(a.element_count(), 5000u) << class_name(cls);
         EXPECT_EQ(a.state_hash(), b.state_hash()) << class_name(cls);
         EXPECT_EQ(a.state_hash(), c.state_hash()) << class_name(cls);
+    }
+}
+
+TEST(Step, ASystemOutOfCacheIsTheSameForAnyThreadCount) {
+    // Large enough that each chunk prefetches the next one's columns (and a trail's drop row):
+    // the prefetches change nothing, and tasks' ends differ between thread counts.
+    net::ThreadPool two(2);
+    for (EffectClass cls : {EffectClass::Generic, EffectClass::Trail}) {
+        Effect e = busy_effect(cls, neat::Activation::Sine, 4);
+        e.settings.max_particles = 300000;
+        e.settings.emission_rate = 300000.0f;
+        e.settings.ttl_min = e.settings.ttl_max = 2.0f;  // full after a second
+        if (cls == EffectClass::Trail) e.settings.trail_length = 4;  // 300k x 4 points
+        System a(testing::checked(e), 4), b(testing::checked(e), 4);
+        a.prefill();
+        b.prefill();
+        for (int i = 0; i < 12; ++i) {
+            a.step_fixed(&two);
+            b.step_fixed(nullptr);
+        }
+        ASSERT_TRUE(net::streams_from_memory(a.element_count() * 12 * sizeof(float))) << class_name(cls);
+        EXPECT_EQ(a.state_hash(), b.state_hash()) << class_name(cls);
     }
 }
 

@@ -156,6 +156,46 @@ TEST(Batched, ResultIsBitIdenticalForAnyThreadCount) {
     }
 }
 
+TEST(Batched, ColumnsOutOfCacheGiveTheSameResultAsInCache) {
+    // One evaluation over columns too large for the caches prefetches a block ahead, and one
+    // with io.prefetch fetches the caller's columns: bit for bit what evaluating the same
+    // particles in cache-sized pieces gives.
+    Rng rng(17);
+    ThreadPool pool2(2);
+    for (int gi = 0; gi < 3; ++gi) {
+        const Program p = compile(test::random_genome(rng));
+        const size_t columns = p.num_inputs + p.num_outputs + p.num_state_slots;
+        size_t count = 1000;
+        while (!streams_from_memory(count * columns * sizeof(float))) count *= 2;
+        count += 1234;  // a partial last block
+        const size_t piece = 4096;
+        ASSERT_FALSE(streams_from_memory(piece * columns * sizeof(float)));
+        Columns whole(p, count), pieces(p, count);
+        fill_inputs(whole, rng);
+        pieces.in = whole.in;
+        BatchedNetwork a(p), b(p);
+        for (int step = 0; step < 2; ++step) {
+            a.evaluate(whole.io(), count, gi == 1 ? &pool2 : nullptr);
+            for (size_t at = 0; at < count; at += piece) {
+                std::vector<const float*> in;
+                std::vector<float*> out, state;
+                for (auto& c : pieces.in) in.push_back(c.data() + at);
+                for (auto& c : pieces.out) out.push_back(c.data() + at);
+                for (auto& c : pieces.state) state.push_back(c.data() + at);
+                const size_t n = std::min(piece, count - at);
+                std::vector<const float*> next;  // the next piece's inputs, as a caller would
+                if (at + piece < count)
+                    for (auto& c : pieces.in) next.push_back(c.data() + at + piece);
+                b.evaluate({in, out, state, next, std::min(piece, count - std::min(count, at + piece))}, n);
+            }
+        }
+        for (uint32_t o = 0; o < p.num_outputs; ++o)
+            ASSERT_EQ(std::memcmp(whole.out[o].data(), pieces.out[o].data(), count * 4), 0) << o;
+        for (uint32_t k = 0; k < p.num_state_slots; ++k)
+            ASSERT_EQ(std::memcmp(whole.state[k].data(), pieces.state[k].data(), count * 4), 0) << k;
+    }
+}
+
 TEST(Batched, ZeroCountTouchesNothingAndBlockIsChunkMultiple) {
     Rng rng(11);
     const Program p = compile(test::random_genome(rng));
