@@ -36,12 +36,17 @@ struct Prefetcher {
     }
 };
 
+/// Nothing to prefetch: the kernel as it is in cache.
+struct NoPrefetch {
+    HWY_INLINE void step() {}
+};
+
 /// One node over `lanes` lanes (a multiple of 4 vectors) with activation A; kInRange: its sum is
-/// known finite and within A's input clamp (ActivateInRange).
-template <neat::Activation A, bool kInRange>
+/// known finite and within A's input clamp (ActivateInRange); pf prefetches as it goes.
+template <neat::Activation A, bool kInRange, class P>
 HWY_NOINLINE void NodeLoop(const uint32_t* HWY_RESTRICT src, const float* HWY_RESTRICT w,
                            uint32_t k, float* const* HWY_RESTRICT cols, float* HWY_RESTRICT out,
-                           size_t lanes, Prefetcher& pf) {
+                           size_t lanes, P& pf) {
     const hn::ScalableTag<float> d;
     using V = hn::Vec<decltype(d)>;
     const size_t N = hn::Lanes(d);
@@ -78,14 +83,11 @@ HWY_NOINLINE void NodeLoop(const uint32_t* HWY_RESTRICT src, const float* HWY_RE
 /// Lanes per kernel chunk (four vectors): blocks are multiples of this.
 size_t ChunkLanes() { return 4 * hn::Lanes(hn::ScalableTag<float>()); }
 
-/// Evaluates every node of `p` over one block; cols[dense index] points at the block's lane 0;
-/// in_range[k]: node k's sum needs no clamp. Prefetches `fetch`'s columns on the way.
-void EvalBlock(const Program& p, const uint8_t* in_range, float* const* cols, size_t lanes,
-               const Fetch& fetch) {
+/// Every node of `p` over one block; cols[dense index] points at the block's lane 0;
+/// in_range[k]: node k's sum needs no clamp.
+template <class P>
+void EvalNodes(const Program& p, const uint8_t* in_range, float* const* cols, size_t lanes, P& pf) {
     using neat::Activation;
-    const size_t steps = p.nodes.size() * (lanes / ChunkLanes());
-    const size_t lines = (fetch.lanes + 15) / 16;
-    Prefetcher pf{fetch.cols, fetch.count, lines, steps ? (fetch.count * lines + steps - 1) / steps : 0};
     for (size_t n = 0; n < p.nodes.size(); ++n) {
         const ProgramNode& node = p.nodes[n];
         const uint32_t* src = p.edge_source.data() + node.first_edge;
@@ -96,7 +98,7 @@ void EvalBlock(const Program& p, const uint8_t* in_range, float* const* cols, si
 #define NEATFX_CASE(NAME)                                                          \
     case Activation::NAME:                                                         \
         if (in_range[n]) NodeLoop<Activation::NAME, true>(src, w, k, cols, out, lanes, pf); \
-        else NodeLoop<Activation::NAME, false>(src, w, k, cols, out, lanes, pf);          \
+        else NodeLoop<Activation::NAME, false>(src, w, k, cols, out, lanes, pf);         \
         break;
             NEATFX_CASE(BipolarSigmoid)
             NEATFX_CASE(Tanh)
@@ -112,6 +114,20 @@ void EvalBlock(const Program& p, const uint8_t* in_range, float* const* cols, si
 #undef NEATFX_CASE
         }
     }
+}
+
+/// Evaluates one block (EvalNodes), prefetching `fetch`'s columns spread over its kernel steps.
+void EvalBlock(const Program& p, const uint8_t* in_range, float* const* cols, size_t lanes,
+               const Fetch& fetch) {
+    const size_t steps = p.nodes.size() * (lanes / ChunkLanes());
+    if (fetch.count == 0 || steps == 0) {
+        NoPrefetch none;
+        EvalNodes(p, in_range, cols, lanes, none);
+        return;
+    }
+    const size_t lines = (fetch.lanes + 15) / 16;
+    Prefetcher pf{fetch.cols, fetch.count, lines, (fetch.count * lines + steps - 1) / steps};
+    EvalNodes(p, in_range, cols, lanes, pf);
 }
 
 }  // namespace
