@@ -1,4 +1,4 @@
-// `neatfx evolve-to TARGET [--seconds S | --evaluations N] [--seed S] [--json] -o DIR`: the
+// `neatfx evolve-to TARGET [--seconds S | --evaluations N] [--seed S] [--camera Y,P,D] [--json] -o DIR`: the
 // search toward a target effect or a reference clip (search/target_search.h, clip/target.h);
 // writes the nine closest candidates that differ from each other, closest first. A bad target
 // or budget writes nothing.
@@ -14,6 +14,7 @@
 #include "cli/commands.h"
 #include "evo/variation.h"
 #include "cli/effect_cli_util.h"
+#include "cli/render_cli_util.h"
 #include "cli/search_cli_util.h"
 #include "clip/clip.h"
 #include "clip/target.h"
@@ -27,6 +28,7 @@ namespace {
 struct EvolveToOptions {
     std::string target, dir;
     std::string cls = "generic";  ///< the candidates' class for a clip target
+    std::string camera;           ///< a clip target's camera "yaw,pitch,dist"; "": auto-framed
     std::optional<uint64_t> seed;
     std::optional<double> seconds;
     std::optional<size_t> evaluations;
@@ -49,12 +51,20 @@ int run_evolve_to(const EvolveToOptions& o) {
     std::error_code ec;
     if (std::filesystem::exists(o.dir, ec) && !std::filesystem::is_directory(o.dir, ec))
         return fail(o.dir + ": exists and is not a folder");
+    std::optional<render::CameraPose> camera;
+    if (!o.camera.empty()) {
+        if (!clip::is_clip_path(o.target))
+            return fail("--camera is for a clip target (an effect target is compared by what it does, seen from no camera)");
+        camera = parse_camera(o.camera);
+        if (!camera) return fail(camera_error(o.camera));
+    }
     evo::EffectAsset target;
     std::optional<clip::ClipTarget> clip_target;
     search::TargetDistance by_clip;
     try {
         if (clip::is_clip_path(o.target)) {
             clip_target = clip::clip_target(clip::read_clip(o.target));
+            clip_target->splat.camera = camera;  // the clip's own camera, when the designer knows it
             // The candidates' class and default settings: the editor's reset of one of the class
             // is the template the search breeds from (its class and designer-fixed settings).
             const fx::EffectClass cls = *fx::class_from_name(o.cls);
@@ -121,6 +131,8 @@ void register_evolve_to(CLI::App& app) {
     cmd->add_option("--seed", o->seed, "Seed (default: a fresh one, printed)");
     cmd->add_option("--threads", o->threads, "Threads, the caller included (default: one per core)")
         ->check(CLI::Range(0, 256));
+    cmd->add_option("--camera", o->camera,
+                    "The clip's orbit camera yaw,pitch,dist (degrees, degrees, units; default: auto-framed, as neatfx render)");
     add_search_tuning(*cmd, o->tuning);
     cmd->add_flag("--json", o->json, "End with one JSON line: target, floor, start, best, closed, evaluations, seconds");
     cmd->add_option("-o,--output", o->dir, "Output folder (candidate_1.neatfx ... candidate_9.neatfx)")->required();

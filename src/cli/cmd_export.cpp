@@ -66,7 +66,7 @@ int run_godot(const ExportOptions& o) {
     request.height = size->second;
     if (!o.camera.empty()) {
         request.camera = parse_camera(o.camera);
-        if (!request.camera) return fail_with(kCmd, "--camera \"" + o.camera + "\": expected yaw,pitch,dist (dist > 0)");
+        if (!request.camera) return fail_with(kCmd, camera_error(o.camera));
     }
     return report(kCmd, o.input, exports::export_godot(file->effect, request));
 }

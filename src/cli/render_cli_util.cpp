@@ -82,11 +82,15 @@ void add_view_options(CLI::App& cmd, ViewCliOptions& o) {
     cmd.add_flag("--trail-ribbon", o.trail_ribbon, "Draw trails as connected ribbons");
 }
 
+std::string camera_error(const std::string& text) {
+    return "--camera \"" + text + "\": expected yaw,pitch,dist (dist > 0)";
+}
+
 std::string apply_view_options(const ViewCliOptions& o, const std::string& input, render::FrameOptions& fo) {
     fo.seed = o.seed;
     if (!o.camera.empty()) {
         fo.camera = parse_camera(o.camera);
-        if (!fo.camera) return "--camera \"" + o.camera + "\": expected yaw,pitch,dist (dist > 0)";
+        if (!fo.camera) return camera_error(o.camera);
     }
     if (!o.blend.empty()) fo.style.blend = fx::blend_from_name(o.blend);
     fo.style.trail_ribbon = o.trail_ribbon;

@@ -209,7 +209,7 @@ Frames splat(const fx::CheckedEffect& effect, const SplatOptions& o) {
     out.count = std::max(o.frames, 1);
     out.fps = o.fps;
     out.rgb.assign(size_t(out.count) * kPixels * 3, 0.0f);
-    const render::OrbitCamera cam = render::auto_frame(effect, o.seed, o.fov_deg, o.aspect);
+    const render::OrbitCamera cam = render::view_camera(effect, o.camera, o.seed, o.fov_deg, o.aspect);
     const float tan_half = std::tan(glm::radians(cam.fov_deg) * 0.5f);
     const Projector pr{cam.projection(o.aspect) * cam.view(), o.aspect, (kSide * 0.5f) / tan_half};
     fx::System sys(effect, o.seed);

@@ -2,10 +2,12 @@
 // per-pixel median over the frames, then features of the foreground (coverage, brightness,
 // centroid and spread over time, colour, motion, a coarse occupancy map). A candidate effect gets
 // the same descriptor from frames made by a CPU splat of its projected elements (no GL), with the
-// camera `neatfx render` frames it with (docs/architecture.md, "Clip targets").
+// camera the clip was made with, or the one `neatfx render` frames it with (docs/architecture.md,
+// "Clip targets").
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "clip/clip.h"
@@ -35,10 +37,11 @@ struct SplatOptions {
     uint64_t seed = 1;     ///< the System's seed (and the auto-framing probe's)
     float aspect = 1.0f;   ///< width / height of the clip it is compared with
     float fov_deg = render::kDefaultFovDeg;
+    std::optional<render::CameraPose> camera;  ///< the clip's camera; nullopt: auto-framed, as neatfx render
 };
 
 /// The effect's frames: each element (particles and their trails, beam curves, plane quads)
-/// projected with render::auto_frame's camera and splatted additively at kSide x kSide, its
+/// projected with render::view_camera's camera and splatted additively at kSide x kSide, its
 /// colour times alpha times its projected area, then tone-mapped as the renderer does.
 Frames splat(const fx::CheckedEffect& effect, const SplatOptions& options);
 

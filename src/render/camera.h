@@ -10,6 +10,13 @@ namespace neatfx::render {
 /// renders, the exports, the editor's cells, zoom view and thumbnails, the clip splat.
 inline constexpr float kDefaultFovDeg = 45.0f;
 
+/// An explicit orbit pose (the CLI's --camera yaw,pitch,dist), aimed at the effect's view centre.
+struct CameraPose {
+    float yaw_deg = 30.0f;    ///< degrees
+    float pitch_deg = 20.0f;  ///< degrees
+    float distance = 10.0f;   ///< units
+};
+
 struct OrbitCamera {
     float yaw_deg = 30.0f;    ///< degrees around +y, 0 = looking from +z towards -z
     float pitch_deg = 20.0f;  ///< degrees above the xz plane, clamped to +-89

@@ -100,4 +100,17 @@ OrbitCamera auto_frame(const fx::CheckedEffect& effect, uint64_t seed, float fov
     return frame_bounds(effect_bounds(effect, seed), fov_deg, aspect);
 }
 
+OrbitCamera view_camera(const fx::CheckedEffect& effect, const std::optional<CameraPose>& pose, uint64_t seed,
+                        float fov_deg, float aspect) {
+    if (!pose) return auto_frame(effect, seed, fov_deg, aspect);
+    OrbitCamera cam;
+    cam.yaw_deg = pose->yaw_deg;
+    cam.pitch_deg = pose->pitch_deg;
+    cam.distance = pose->distance;
+    cam.fov_deg = fov_deg;
+    const fx::Vec3 c = fx::view_centre(effect->cls, effect->settings);
+    cam.target = glm::vec3(c.x, c.y, c.z);
+    return cam;
+}
+
 }  // namespace neatfx::render

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 
 #include <glm/glm.hpp>
@@ -50,5 +51,10 @@ OrbitCamera frame_bounds(const Bounds& box, float fov_deg, float aspect);
 
 /// frame_bounds(effect_bounds(effect, seed), fov_deg, aspect).
 OrbitCamera auto_frame(const fx::CheckedEffect& effect, uint64_t seed, float fov_deg, float aspect = 1.0f);
+
+/// The view of `effect`: `pose` aimed at its view centre (fx::view_centre) with `fov_deg`, or
+/// without a pose auto_frame's.
+OrbitCamera view_camera(const fx::CheckedEffect& effect, const std::optional<CameraPose>& pose, uint64_t seed,
+                        float fov_deg, float aspect);
 
 }  // namespace neatfx::render

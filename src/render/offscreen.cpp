@@ -36,17 +36,8 @@ bool OffscreenEffect::restart(std::string* error) {
 OffscreenEffect::OffscreenEffect(const fx::CheckedEffect& effect, const FrameOptions& options,
                                  Renderer& renderer, RenderTarget target)
     : effect_(effect), options_(options), renderer_(&renderer), target_(std::move(target)) {
-    if (options_.camera) {
-        camera_.yaw_deg = options_.camera->yaw_deg;
-        camera_.pitch_deg = options_.camera->pitch_deg;
-        camera_.distance = options_.camera->distance;
-        camera_.fov_deg = options_.fov_deg;
-        const fx::Vec3 c = fx::view_centre(effect_->cls, effect_->settings);
-        camera_.target = glm::vec3(c.x, c.y, c.z);
-    } else {
-        camera_ = auto_frame(effect_, options_.seed, options_.fov_deg,
-                             float(options_.width) / float(std::max(options_.height, 1)));
-    }
+    camera_ = view_camera(effect_, options_.camera, options_.seed, options_.fov_deg,
+                          float(options_.width) / float(std::max(options_.height, 1)));
     camera_.far_plane = std::max(1000.0f, camera_.distance * 4.0f);
 }
 

@@ -20,13 +20,6 @@
 
 namespace neatfx::render {
 
-/// An explicit orbit pose (the CLI's --camera yaw,pitch,dist).
-struct CameraPose {
-    float yaw_deg = 30.0f;    ///< degrees
-    float pitch_deg = 20.0f;  ///< degrees
-    float distance = 10.0f;   ///< units
-};
-
 struct FrameOptions {
     int width = 512;   ///< pixels
     int height = 512;  ///< pixels

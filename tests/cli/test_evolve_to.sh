@@ -32,6 +32,13 @@ cmp -s "$dir/run/candidate_1.neatfx" "$dir/again/candidate_1.neatfx" || fail "--
 expect 0 "$neatfx" render "$target" -o "$dir/target.gif" --frames 20 --fps 15 --size 96x96
 run "$dir/target.gif" 30 "$dir/run_clip"
 case $last in *'"evaluations":30'*'"seconds":'*) ;; *) fail "toward a clip: the last line is $last" ;; esac
+# A clip from a given camera, and the search told it: a run, and a distance other than framed.
+expect 0 "$neatfx" render "$target" -o "$dir/side.gif" --frames 20 --fps 15 --size 96x96 --camera 120,50,30
+run "$dir/side.gif" 30 "$dir/run_side"
+framed_start=$(printf '%s' "$last" | jq .start)
+expect 0 "$neatfx" evolve-to "$dir/side.gif" --camera 120,50,30 --evaluations 30 --seed 3 --json -o "$dir/run_side_camera"
+camera_start=$(tail -n 1 "$dir/out" | jq .start)
+[ "$camera_start" != "$framed_start" ] || fail "--camera changed nothing: start $camera_start both ways"
 
 # Bad targets and budgets: exit 1 with the reason, nothing written.
 printf 'not json' >"$dir/broken.neatfx"
@@ -53,6 +60,9 @@ bad "$dir/sheet.png: a flipbook sheet needs its sidecar $dir/sheet.json" "$dir/s
 printf '{"grid": {"columns": 2, "rows": 2}, "cell": {"width": 8, "height": 8}, "frames": 9}' >"$dir/sheet.json"
 bad "$dir/sheet.json: frames: 9 do not fit a 2x2 grid" "$dir/sheet.png" --evaluations 20
 bad "$dir/frames: no .png frames in the folder" "$dir/frames" --evaluations 20
+bad "--camera is for a clip target" "$target" --camera 120,50,30 --evaluations 20
+bad '--camera "120,50": expected yaw,pitch,dist (dist > 0)' "$dir/target.gif" --camera 120,50 --evaluations 20
+bad '--camera "1,2,-3": expected yaw,pitch,dist (dist > 0)' "$dir/target.gif" --camera 1,2,-3 --evaluations 20
 expect 2 "$neatfx" evolve-to "$dir/target.gif" --class nope --evaluations 20 -o "$dir/none"
 bad "evaluations: must be 9..10000000, got 5" "$target" --evaluations 5
 bad "evaluations: must be 9..10000000, got 99999999" "$target" --evaluations 99999999

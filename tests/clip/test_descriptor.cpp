@@ -1,6 +1,7 @@
 // clip/descriptor.h and clip/target.h against the GL render: each of the eight benchmark targets
 // rendered headless (EGL) into a GIF and read back is closer, by clip_distance (the search's), to
 // its own effect than to any other target (it prints the distances: the splat's calibration); a
+// clip seen from a given camera is closer to its effect when the splat is told that camera; a
 // static backdrop drops out with the median.
 #include <gtest/gtest.h>
 
@@ -15,6 +16,7 @@
 #include "clip/descriptor.h"
 #include "clip/target.h"
 #include "io/effect_file.h"
+#include "render/framing.h"
 #include "render/gif.h"
 #include "render/gl_context.h"
 #include "render/offscreen.h"
@@ -31,9 +33,10 @@ constexpr double kFps = 15.0, kWarmup = 3.0;
 /// The effect's frames as `neatfx render --frames 30 --fps 15 --size 128x128` draws them,
 /// through a GIF file and read_clip.
 std::optional<Clip> rendered_clip(const fx::CheckedEffect& effect, render::Renderer& renderer, const fs::path& gif,
-                                  std::string* error) {
+                                  std::string* error, std::optional<render::CameraPose> camera = std::nullopt) {
     render::FrameOptions fo;
     fo.width = fo.height = kSize;
+    fo.camera = camera;
     auto off = render::OffscreenEffect::create(effect, fo, renderer, error);
     if (!off) return std::nullopt;
     std::vector<render::Image> frames;
@@ -101,6 +104,32 @@ TEST(ClipDescriptor, ARenderedClipIsClosestToItsOwnEffect) {
         std::printf("%-40s clip to its splat %.3f, to the nearest other (%s) %.3f\n",
                     fs::path(names[i]).filename().c_str(), own, fs::path(names[nearest]).filename().c_str(), nearest_other);
         EXPECT_LT(own, nearest_other) << names[i] << " is closer to " << names[nearest];
+    }
+    fs::remove(gif);
+}
+
+TEST(ClipDescriptor, AClipFromAGivenCameraIsCloserWhenTheSplatHasThatCamera) {
+    // Seen from the side and far off (not neatfx render's framing), the clip matches its own
+    // effect better when the splat projects from the same camera than when it frames by itself.
+    std::string error;
+    auto context = render::create_headless_context(&error);
+    ASSERT_TRUE(context) << "no headless OpenGL: " << error;
+    auto renderer = render::Renderer::create(&error);
+    ASSERT_TRUE(renderer) << error;
+    const fs::path gif = fs::temp_directory_path() / "neatfx_clip_camera.gif";
+    for (const char* name : {"campfire", "vortex", "spiral"}) {
+        const fs::path file = fs::path(NEATFX_SOURCE_DIR) / "bench" / "targets" / (std::string(name) + ".neatfx");
+        const fx::CheckedEffect effect = io::load_effect(file.string()).effect;
+        const render::CameraPose pose{120.0f, 50.0f, 2.5f * render::auto_frame(effect, 1, render::kDefaultFovDeg).distance};
+        auto clip = rendered_clip(effect, *renderer, gif, &error, pose);
+        ASSERT_TRUE(clip) << error;
+        ClipTarget given = clip_target(*clip);
+        const ClipTarget framed = given;
+        given.splat.camera = pose;
+        const double with_camera = clip_distance(given, effect), framed_itself = clip_distance(framed, effect);
+        std::printf("%-10s from yaw 120, pitch 50, %.1f units: with the camera %.3f, framed by itself %.3f\n", name,
+                    pose.distance, with_camera, framed_itself);
+        EXPECT_LT(with_camera, framed_itself) << name;
     }
     fs::remove(gif);
 }
