@@ -148,14 +148,8 @@ std::string readme(const fx::CheckedEffect& effect, bool has_script) {
 }  // namespace
 
 render::OrbitCamera godot_camera(const fx::CheckedEffect& effect, const GodotRequest& q) {
-    render::OrbitCamera cam;
-    if (q.camera) {
-        cam.yaw_deg = q.camera->yaw_deg;
-        cam.pitch_deg = q.camera->pitch_deg;
-        cam.distance = q.camera->distance;
-    } else {
-        cam = render::auto_frame(effect, q.seed, render::kDefaultFovDeg, float(q.width) / float(std::max(q.height, 1)));
-    }
+    render::OrbitCamera cam = render::view_camera(effect, q.camera, q.seed, render::kDefaultFovDeg,
+                                                  float(q.width) / float(std::max(q.height, 1)));
     cam.far_plane = std::max(1000.0f, cam.distance * 4.0f);
     return cam;
 }
