@@ -73,5 +73,5 @@ add_library(neatfx_app STATIC
 )
 target_compile_options(neatfx_app PRIVATE ${NEATFX_WARNINGS})
 target_compile_definitions(neatfx_app PRIVATE NEATFX_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
-target_link_libraries(neatfx_app PUBLIC neatfx_app_core neatfx_iec neatfx_search neatfx_render neatfx_export neatfx_server neatfx_imgui_backends
+target_link_libraries(neatfx_app PUBLIC neatfx_app_core neatfx_iec neatfx_search neatfx_render neatfx_export neatfx_clip neatfx_server neatfx_imgui_backends
                       PkgConfig::APP_EPOXY nlohmann_json::nlohmann_json)

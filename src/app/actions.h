@@ -27,7 +27,7 @@ struct TowardTarget {
     Kind kind = Kind::Candidate;
     int generation = 0;          ///< Star: the starred candidate's generation
     int slot = 0;                ///< Candidate: a slot of the generation on screen; Star: its slot
-    std::filesystem::path file;  ///< File: a typed path (made full as Open's)
+    std::filesystem::path file;  ///< File: a typed path (made full as Open's), an effect or a clip
 };
 
 /// What Publish sends (publish_dialog.h fills it in).

@@ -1,8 +1,10 @@
-// The editor's Evolve toward (app.h, actions.h): the target chosen as a candidate, a star or an
-// effect file, the search started on threads of its own, and its nine entered when it ends.
+// The editor's Evolve toward (app.h, actions.h): the target chosen as a candidate, a star, an
+// effect file or a reference clip, the search started on threads of its own, and its nine entered
+// when it ends.
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #define GLFW_INCLUDE_NONE
@@ -10,6 +12,8 @@
 
 #include "app/app.h"
 #include "app/preferences.h"
+#include "clip/clip.h"
+#include "clip/target.h"
 #include "io/effect_file.h"
 
 namespace neatfx::app {
@@ -27,6 +31,7 @@ void App::start_evolve_toward(const TowardTarget& target, double seconds) {
     if (toward_job_) return error("a search is running: wait for it or cancel it (status bar)");
     evo::EffectAsset asset;
     std::string name;
+    std::optional<search::TargetDistance> by_clip;
     switch (target.kind) {
         case TowardTarget::Kind::Candidate:
             if (target.slot < 0 || target.slot >= iec::kCandidates) return error("select a candidate to evolve toward");
@@ -44,14 +49,26 @@ void App::start_evolve_toward(const TowardTarget& target, double seconds) {
         }
         case TowardTarget::Kind::File: {
             const std::filesystem::path path = full_path(target.file.string(), effects_folder());
-            if (path.empty() || !path.has_filename()) return error("type the path of a .neatfx file to evolve toward");
+            if (path.empty() || !path.has_filename())
+                return error("type the path of a .neatfx file or a clip (.gif, .png, a folder of .png) to evolve toward");
             try {
-                asset = io::load_effect(path);
+                if (clip::is_clip_path(path)) {
+                    // A clip is judged by its look; the candidates are of the class on screen,
+                    // bred from its first candidate's settings (as the CLI's --class template).
+                    auto want = std::make_shared<const clip::ClipTarget>(clip::clip_target(clip::read_clip(path)));
+                    asset = session_.candidate(0);
+                    by_clip = search::TargetDistance{
+                        [want](const fx::CheckedEffect& e) { return clip::clip_distance(*want, e); }, clip::kNoiseFloor};
+                } else {
+                    asset = io::load_effect(path);
+                }
             } catch (const io::EffectFileError& e) {
+                return error(e.what());
+            } catch (const clip::ClipError& e) {
                 return error(e.what());
             }
             remember_folder(prefs_, path.parent_path().string());
-            name = asset.metadata.name.empty() ? path.stem().string() : asset.metadata.name;
+            name = by_clip || asset.metadata.name.empty() ? path.stem().string() : asset.metadata.name;
             break;
         }
     }
@@ -59,7 +76,8 @@ void App::start_evolve_toward(const TowardTarget& target, double seconds) {
     if (const std::string bad = search::validate_search(o); !bad.empty()) return error("evolve toward: " + bad);
     toward_name_ = iec::clean_text(name, 120);
     toward_started_frame_ = frame_;
-    toward_job_ = std::make_unique<search::BackgroundSearch>(std::move(asset), o);
+    toward_job_ = by_clip ? std::make_unique<search::BackgroundSearch>(std::move(asset), std::move(*by_clip), o)
+                          : std::make_unique<search::BackgroundSearch>(std::move(asset), o);
 }
 
 void App::cancel_evolve_toward() {

@@ -62,7 +62,7 @@ void TowardDialog::Draw(const iec::Session& session, const View& view, Actions& 
             ImGui::EndCombo();
         }
     }
-    choice("An effect file (.neatfx)", K::File, true, "file");
+    choice("A file: an effect (.neatfx) or a clip (.gif, a flipbook .png, a folder of .png)", K::File, true, "file");
     if (kind == K::File) {
         ImGui::SetNextItemWidth(420.0f);
         ImGui::InputText("Path##toward", path, sizeof path, ImGuiInputTextFlags_AutoSelectAll);

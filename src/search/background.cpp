@@ -1,5 +1,5 @@
 // The background search (search/background.h): a std::jthread that owns the search's thread
-// pool, its progress in atomics.
+// pool, its progress in atomics; toward an effect's behaviour or a TargetDistance.
 #include "search/background.h"
 
 #include <algorithm>
@@ -12,7 +12,17 @@
 namespace neatfx::search {
 
 BackgroundSearch::BackgroundSearch(evo::EffectAsset target, SearchOptions options, size_t threads)
+    : BackgroundSearch(std::move(target), std::nullopt, std::move(options), threads) {}
+
+BackgroundSearch::BackgroundSearch(evo::EffectAsset like, TargetDistance fitness, SearchOptions options,
+                                   size_t threads)
+    : BackgroundSearch(std::move(like), std::optional<TargetDistance>(std::move(fitness)), std::move(options),
+                       threads) {}
+
+BackgroundSearch::BackgroundSearch(evo::EffectAsset target, std::optional<TargetDistance> fitness,
+                                   SearchOptions options, size_t threads)
     : target_(std::move(target)),
+      fitness_(std::move(fitness)),
       options_(std::move(options)),
       threads_(threads > 0 ? threads : std::max<size_t>(2, std::thread::hardware_concurrency()) - 1),
       started_(std::chrono::steady_clock::now()),
@@ -20,10 +30,12 @@ BackgroundSearch::BackgroundSearch(evo::EffectAsset target, SearchOptions option
     thread_ = std::jthread([this] {
         try {
             net::ThreadPool pool(threads_);
-            result_ = search_toward(target_, options_, &pool, [this](size_t evaluations, double best) {
+            const SearchProgress progress = [this](size_t evaluations, double best) {
                 evaluations_.store(evaluations, std::memory_order_relaxed);
                 best_.store(best, std::memory_order_relaxed);
-            }, &cancel_);
+            };
+            result_ = fitness_ ? search_toward(target_, *fitness_, options_, &pool, progress, &cancel_)
+                               : search_toward(target_, options_, &pool, progress, &cancel_);
         } catch (const std::exception& e) {
             error_ = e.what();
         }

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -20,6 +21,9 @@ public:
     /// that thread included (0: one fewer than the cores, at least one, so the caller's thread
     /// keeps a core).
     BackgroundSearch(evo::EffectAsset target, SearchOptions options, size_t threads = 0);
+    /// The same toward `fitness` (a reference clip's look): candidates like `like`
+    /// (search_toward's second form).
+    BackgroundSearch(evo::EffectAsset like, TargetDistance fitness, SearchOptions options, size_t threads = 0);
     /// Cancels and joins.
     ~BackgroundSearch();
     BackgroundSearch(const BackgroundSearch&) = delete;
@@ -44,7 +48,11 @@ public:
     const SearchOptions& options() const { return options_; }
 
 private:
+    BackgroundSearch(evo::EffectAsset target, std::optional<TargetDistance> fitness, SearchOptions options,
+                     size_t threads);
+
     evo::EffectAsset target_;
+    std::optional<TargetDistance> fitness_;  ///< set: toward it, with target_ as the template
     SearchOptions options_;
     size_t threads_;  ///< of the search's own pool, the worker included
     std::chrono::steady_clock::time_point started_;

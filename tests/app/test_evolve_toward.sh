@@ -11,7 +11,8 @@
 # Then the selected candidate as the target with 60 s, cancelled with a click on Cancel while it
 # runs: the session (and its file) stay as they were. Then a typed file that does not exist (its
 # error, nothing starts) and bench/targets/campfire.neatfx typed (a third generation, "toward
-# campfire").
+# campfire"). Then reference clips typed: a .gif that is no GIF (its error) and campfire rendered to
+# a GIF by neatfx render (a fourth generation, "toward campfire_clip").
 set -euo pipefail
 
 NEATFX=$1
@@ -124,5 +125,27 @@ state_is '.last_toward.outcome == "entered" and .last_toward.target == "campfire
   || fail "the file's search: $(jq -c '{last_toward, generations, current, status}' "$CAP/state.json")"
 wait_for "generation 2 saved" session_is '.current == 2 and .generations[2].source == "toward campfire" and .generations[2].parent == 0'
 capture toward-campfire >/dev/null
+
+note "Evolve toward... a .gif that is not a GIF: its error, nothing changes"
+printf 'not a gif' >"$WORK/broken.gif"
+file_target "$WORK/broken.gif"
+click_at .toward_dialog.start
+wait_for "the clip's error" state_is '.status | contains("broken.gif") and contains("cannot read the GIF")'
+state_is '.toward == null and .generations == 3 and .last_toward.count == 3' >/dev/null \
+  || fail "a broken clip started something: $(jq -c '{toward, generations, last_toward}' "$CAP/state.json")"
+
+note "Evolve toward... a clip of campfire (neatfx render to a GIF), typed, 2 s"
+"$NEATFX" render "$SOURCE_DIR/bench/targets/campfire.neatfx" -o "$WORK/campfire_clip.gif" --frames 20 --fps 15 \
+  --size 96x96 >"$WORK/render.log" 2>&1 || fail "neatfx render: $(cat "$WORK/render.log")"
+file_target "$WORK/campfire_clip.gif"
+click_at .toward_dialog.budget_2
+wait_for "2 s chosen" state_is '.toward_dialog.seconds == 2'
+click_at .toward_dialog.start
+wait_for "the clip's search to end" state_is '.last_toward.count == 4 and .toward == null'
+state_is '.last_toward.outcome == "entered" and .last_toward.target == "campfire_clip" and .generations == 4 and .current == 3' >/dev/null \
+  || fail "the clip's search: $(jq -c '{last_toward, generations, current, status}' "$CAP/state.json")"
+wait_for "generation 3 saved" session_is '.current == 3 and .generations[3].source == "toward campfire_clip" and .generations[3].origin == "search"'
+wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
+capture toward-clip >/dev/null
 kill_editor
-note "ok: screenshots in $WORK (toward-dialog.png, toward-running.png, toward-1.png, cancelled.png, toward-campfire.png)"
+note "ok: screenshots in $WORK (toward-dialog.png, toward-running.png, toward-1.png, cancelled.png, toward-campfire.png, toward-clip.png)"

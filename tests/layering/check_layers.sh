@@ -43,7 +43,7 @@ server    neat net fx evo io shader render export gallery web
 # the evolution session, no GUI: the core and the search
 iec       neat net fx evo io search
 # the editor: all but cli
-app       neat net fx evo io search research capi render shader export iec gallery web server
+app       neat net fx evo io search research capi render shader export clip iec gallery web server
 # the neatfx command: all
 cli       neat net fx evo io search research capi render shader export clip iec gallery web server app
 # benchmarks: all but app, cli
