@@ -108,43 +108,50 @@ file_target() {
   xdotool type --delay 20 "$1"
 }
 
+# refused PATH TEXT: PATH typed as the target and Start: TEXT and PATH's name in the status bar,
+# nothing started and the session as it was.
+refused() {
+  local before
+  before=$(jq -c '{generations, current, count: .last_toward.count}' "$CAP/state.json")
+  file_target "$1"
+  click_at .toward_dialog.start
+  wait_for "the error for $(basename "$1")" state_is ".status | contains(\"$(basename "$1")\") and contains(\"$2\")"
+  state_is '.toward == null' >/dev/null && [ "$(jq -c '{generations, current, count: .last_toward.count}' "$CAP/state.json")" = "$before" ] \
+    || fail "$1 started something: $(jq -c '{toward, generations, last_toward}' "$CAP/state.json")"
+}
+
+# searched PATH NAME: PATH typed as the target, 2 s, Start: a new search generation "toward NAME",
+# a child of the one on screen, entered and saved.
+searched() {
+  local gens cur count
+  gens=$(jq .generations "$CAP/state.json")
+  cur=$(jq .current "$CAP/state.json")
+  count=$(jq .last_toward.count "$CAP/state.json")
+  file_target "$1"
+  click_at .toward_dialog.budget_2
+  wait_for "2 s chosen" state_is '.toward_dialog.seconds == 2'
+  click_at .toward_dialog.start
+  wait_for "the search toward $2 to end" state_is ".last_toward.count == $((count + 1)) and .toward == null"
+  state_is ".last_toward.outcome == \"entered\" and .last_toward.target == \"$2\" and .generations == $((gens + 1)) and .current == $gens" >/dev/null \
+    || fail "the search toward $2: $(jq -c '{last_toward, generations, current, status}' "$CAP/state.json")"
+  wait_for "generation $gens saved" session_is ".current == $gens and .generations[$gens].source == \"toward $2\" and .generations[$gens].origin == \"search\" and .generations[$gens].parent == $cur"
+}
+
 note "Evolve toward... a file that does not exist: its error, nothing changes"
-file_target "$WORK/missing.neatfx"
-click_at .toward_dialog.start
-wait_for "the error" state_is '.status | contains("missing.neatfx") and contains("cannot open")'
-state_is '.toward == null and .generations == 2 and .last_toward.count == 2' >/dev/null \
-  || fail "a missing file started something: $(jq -c '{toward, generations, last_toward}' "$CAP/state.json")"
+refused "$WORK/missing.neatfx" "cannot open"
 
 note "Evolve toward... bench/targets/campfire.neatfx, typed, 2 s"
-file_target "$SOURCE_DIR/bench/targets/campfire.neatfx"
-click_at .toward_dialog.budget_2
-wait_for "2 s chosen" state_is '.toward_dialog.seconds == 2'
-click_at .toward_dialog.start
-wait_for "the search to end" state_is '.last_toward.count == 3 and .toward == null'
-state_is '.last_toward.outcome == "entered" and .last_toward.target == "campfire" and .generations == 3 and .current == 2' >/dev/null \
-  || fail "the file's search: $(jq -c '{last_toward, generations, current, status}' "$CAP/state.json")"
-wait_for "generation 2 saved" session_is '.current == 2 and .generations[2].source == "toward campfire" and .generations[2].parent == 0'
+searched "$SOURCE_DIR/bench/targets/campfire.neatfx" campfire
 capture toward-campfire >/dev/null
 
 note "Evolve toward... a .gif that is not a GIF: its error, nothing changes"
 printf 'not a gif' >"$WORK/broken.gif"
-file_target "$WORK/broken.gif"
-click_at .toward_dialog.start
-wait_for "the clip's error" state_is '.status | contains("broken.gif") and contains("cannot read the GIF")'
-state_is '.toward == null and .generations == 3 and .last_toward.count == 3' >/dev/null \
-  || fail "a broken clip started something: $(jq -c '{toward, generations, last_toward}' "$CAP/state.json")"
+refused "$WORK/broken.gif" "cannot read the GIF"
 
 note "Evolve toward... a clip of campfire (neatfx render to a GIF), typed, 2 s"
 "$NEATFX" render "$SOURCE_DIR/bench/targets/campfire.neatfx" -o "$WORK/campfire_clip.gif" --frames 20 --fps 15 \
   --size 96x96 >"$WORK/render.log" 2>&1 || fail "neatfx render: $(cat "$WORK/render.log")"
-file_target "$WORK/campfire_clip.gif"
-click_at .toward_dialog.budget_2
-wait_for "2 s chosen" state_is '.toward_dialog.seconds == 2'
-click_at .toward_dialog.start
-wait_for "the clip's search to end" state_is '.last_toward.count == 4 and .toward == null'
-state_is '.last_toward.outcome == "entered" and .last_toward.target == "campfire_clip" and .generations == 4 and .current == 3' >/dev/null \
-  || fail "the clip's search: $(jq -c '{last_toward, generations, current, status}' "$CAP/state.json")"
-wait_for "generation 3 saved" session_is '.current == 3 and .generations[3].source == "toward campfire_clip" and .generations[3].origin == "search"'
+searched "$WORK/campfire_clip.gif" campfire_clip
 wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
 capture toward-clip >/dev/null
 kill_editor
