@@ -116,12 +116,26 @@ struct GalleryServer::Impl {
         return user;
     }
 
-    void publish(const Request& req, Response& res) {
+    /// The body is read here rather than by httplib, whatever its declared type: httplib caps a
+    /// body declared as a form (curl's default for --data-binary) at 8 KiB and merges its text
+    /// into the query's parameters. The body cap (413 past it) still applies.
+    void publish(const Request& req, Response& res, const httplib::ContentReader& read) {
+        std::string body;
+        if (req.is_multipart_form_data()) {
+            read([](const httplib::MultipartFormData&) { return true; }, [](const char*, size_t) { return true; });
+            return refuse(res, 415, "send the effect file itself as the body (curl --data-binary @FILE), not a form");
+        }
+        if (!read([&body](const char* data, size_t size) {
+                body.append(data, size);
+                return true;
+            })) {
+            return;  // httplib answers (413 past the cap, 400 for a broken body) through the error handler
+        }
         const auto user = writer(req, res);
         if (!user) return;
         if (req.get_param_value_count("title") != 1) return refuse(res, 400, "give the title once: ?title=T");
         gallery::Upload upload;
-        upload.body = req.body;
+        upload.body = std::move(body);
         const std::string title = req.get_param_value("title");
         upload.title = title;
         for (size_t i = 0; i < req.get_param_value_count("parent"); ++i) upload.parents.push_back(req.get_param_value("parent", i));
@@ -218,7 +232,7 @@ struct GalleryServer::Impl {
 
     void routes() {
         static const std::string kId = "([^/]+)";
-        http.Post("/api/effects", [this](const Request& q, Response& r) { publish(q, r); });
+        http.Post("/api/effects", [this](const Request& q, Response& r, const httplib::ContentReader& read) { publish(q, r, read); });
         http.Get("/api/effects", [this](const Request& q, Response& r) { list(q, r); });
         http.Get("/api/effects/" + kId, [this](const Request& q, Response& r) { file(q, r); });
         http.Get("/api/effects/" + kId + "/lineage", [this](const Request& q, Response& r) { lineage(q, r, true); });

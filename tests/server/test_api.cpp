@@ -51,6 +51,30 @@ TEST_F(ServerTest, PublishesAndReadsBackTheExactBytes) {
     EXPECT_EQ(rows[0]["parents"], json::array());
 }
 
+// `curl --data-binary @FILE` declares its body a form (application/x-www-form-urlencoded), and
+// httplib on its own caps a form at 8 KiB and reads its text as parameters: the file must still
+// be taken as it is. A real form (curl -F) is refused by name.
+TEST_F(ServerTest, APublishSentAsCurlSendsItIsTheFileAsItIs) {
+    const std::string file = effect_file(5) + "\n";
+    ASSERT_GT(file.size(), 8192u);
+    const httplib::Headers auth{{"Authorization", "Bearer " + ada_}};
+    const auto r = client_->Post("/api/effects?title=Sparks", auth, file, "application/x-www-form-urlencoded");
+    ASSERT_TRUE(r);
+    ASSERT_EQ(r->status, 201) << r->body;
+    const std::string id = body_json(r).value("id", "");
+    const auto back = client_->Get("/api/effects/" + id);
+    ASSERT_TRUE(back);
+    EXPECT_EQ(back->body, file);
+    EXPECT_EQ(store_->record(id)->title, "Sparks");
+
+    const httplib::MultipartFormDataItems form{{"file", file, "sparks.neatfx", "application/json"}};
+    const auto f = client_->Post("/api/effects?title=Form", auth, form);
+    ASSERT_TRUE(f);
+    EXPECT_EQ(f->status, 415) << f->body;
+    EXPECT_NE(body_json(f).value("error", "").find("--data-binary"), std::string::npos) << f->body;
+    EXPECT_EQ(store_->effect_count(), 1);
+}
+
 TEST_F(ServerTest, ListsNewestOrTopInPages) {
     const std::string a = publish(effect_file(1), "a");
     const std::string b = publish(effect_file(2), "b");
