@@ -34,6 +34,7 @@ int run_bench_serve(const BenchServeOptions& o) {
     if (o.json) {
         nlohmann::json j{{"db", db},
                          {"readers", o.load.readers},
+                         {"reader_loops", o.load.reader_loops},
                          {"publishers", o.load.publishers},
                          {"server_threads", r.server_threads},
                          {"seconds", r.seconds},
@@ -48,8 +49,8 @@ int run_bench_serve(const BenchServeOptions& o) {
                          {"publish", latency_json(r.publish)}};
         std::printf("%s\n", j.dump().c_str());
     } else {
-        std::printf("bench serve: %s, %d readers, %d publishers, %d server threads, %.1f s\n", db.c_str(), o.load.readers,
-                    o.load.publishers, r.server_threads, r.seconds);
+        std::printf("bench serve: %s, %d readers on %d event loops, %d publishers, %d server threads, %.1f s\n", db.c_str(),
+                    o.load.readers, o.load.reader_loops, o.load.publishers, r.server_threads, r.seconds);
         const auto row = [](const char* name, const server::Latency& l) {
             std::printf("  %-8s %8lld requests  p50 %7.2f ms  p99 %7.2f ms  max %7.2f ms\n", name,
                         static_cast<long long>(l.count), l.p50_ms, l.p99_ms, l.max_ms);
@@ -71,7 +72,10 @@ void register_bench_serve(CLI::App& bench) {
     auto o = std::make_shared<BenchServeOptions>();
     auto* cmd = bench.add_subcommand("serve", "The gallery server under concurrent readers and publishers (loopback)");
     cmd->add_option("--db", o->load.db, "sqlite:PATH or postgresql://... (default: SQLite in a temporary folder)");
-    cmd->add_option("--readers", o->load.readers, "Reader threads (list and file)")->capture_default_str()->check(CLI::Range(1, 2000));
+    cmd->add_option("--readers", o->load.readers, "Readers (list and file), each on its own connection")->capture_default_str()->check(CLI::Range(1, 2000));
+    cmd->add_option("--reader-loops", o->load.reader_loops, "Threads that drive the readers' connections (event loops)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 64));
     cmd->add_option("--publishers", o->load.publishers, "Publisher threads")->capture_default_str()->check(CLI::Range(1, 500));
     cmd->add_option("--seconds", o->load.seconds, "Duration")->capture_default_str()->check(CLI::Range(0.1, 3600.0));
     cmd->add_option("--threads", o->load.threads, "Server HTTP threads (0: one per client and 8 more)")->capture_default_str();

@@ -8,6 +8,7 @@ add_library(neatfx_server STATIC
   client.cpp
   json.cpp
   load.cpp
+  load_readers.cpp
   pages.cpp
   previews.cpp
   rate_limit.cpp

@@ -1,5 +1,5 @@
-// The load run (load.h): a server on a thread, reader and publisher threads on httplib clients,
-// latencies per request kind, and the final byte-for-byte check.
+// The load run (load.h): a server on a thread, publisher threads on httplib clients, the readers
+// on one event loop (load_readers.h), latencies per request kind, and the final byte-for-byte check.
 #include "server/load.h"
 
 #include <httplib.h>
@@ -22,6 +22,7 @@
 #include "io/effect_file.h"
 #include "neat/random.h"
 #include "server/client.h"
+#include "server/load_readers.h"
 #include "server/server.h"
 
 namespace neatfx::server {
@@ -47,11 +48,11 @@ double ms_since(Clock::time_point t) { return std::chrono::duration<double, std:
 /// What the threads share: the effects published so far, the errors, the latencies.
 struct Shared {
     std::mutex mutex;
-    /// (id, bytes), each shared so that a reader's pick under the mutex is a pointer copy, not
-    /// a copy of the file (which held every other reader back).
-    std::vector<std::shared_ptr<const std::pair<std::string, std::string>>> published;
-    std::vector<double> list_ms, file_ms, publish_ms;
-    int64_t errors = 0, mismatched = 0;
+    /// Each shared, so that a reader's pick under the mutex is a pointer copy, not a copy of the
+    /// file (which held the readers back).
+    std::vector<PublishedEffect> published;
+    std::vector<double> publish_ms;
+    int64_t errors = 0;
     std::vector<std::string> samples;
 
     void error(const std::string& what) {
@@ -111,49 +112,12 @@ LoadReport run_load(const LoadOptions& options) {
         const std::string bytes = next_file();
         const PublishAnswer a = publish(url, tokens.empty() ? store->add_user("bench-seed") : tokens[0], "seed", {}, bytes);
         if (!a.ok()) throw std::runtime_error("bench serve: the seed publish failed: " + a.error);
-        shared.published.push_back(std::make_shared<const std::pair<std::string, std::string>>(a.id, bytes));
+        shared.published.push_back(std::make_shared<PublishedEffect::element_type>(a.id, bytes));
     }
 
     const auto started = Clock::now();
     const auto deadline = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.seconds));
     std::vector<std::thread> threads;
-    for (int r = 0; r < options.readers; ++r) {
-        threads.emplace_back([&, r] {
-            httplib::Client c(url);
-            c.set_keep_alive(true);
-            c.set_tcp_nodelay(true);
-            Rng rng(options.seed * 7919 + static_cast<uint64_t>(r));
-            std::vector<double> list_ms, file_ms;
-            for (int64_t i = 0; Clock::now() < deadline; ++i) {
-                const auto t = Clock::now();
-                if (i % 2 == 0) {
-                    const auto res = c.Get("/api/effects?sort=new&limit=20");
-                    list_ms.push_back(ms_since(t));
-                    if (!res || res->status != 200 || !nlohmann::json::parse(res->body, nullptr, false).is_array()) {
-                        shared.error(describe(res, "list", list_ms.back()));
-                    }
-                    continue;
-                }
-                std::shared_ptr<const std::pair<std::string, std::string>> pick;
-                {
-                    std::lock_guard lock(shared.mutex);
-                    pick = shared.published[rng.below(shared.published.size())];
-                }
-                const auto t2 = Clock::now();
-                const auto res = c.Get("/api/effects/" + pick->first);
-                file_ms.push_back(ms_since(t2));
-                if (!res || res->status != 200) {
-                    shared.error(describe(res, "file", file_ms.back()));
-                } else if (res->body != pick->second) {
-                    std::lock_guard lock(shared.mutex);
-                    ++shared.mismatched;
-                }
-            }
-            std::lock_guard lock(shared.mutex);
-            shared.list_ms.insert(shared.list_ms.end(), list_ms.begin(), list_ms.end());
-            shared.file_ms.insert(shared.file_ms.end(), file_ms.begin(), file_ms.end());
-        });
-    }
     for (int p = 0; p < options.publishers; ++p) {
         threads.emplace_back([&, p] {
             httplib::Client c(url);
@@ -172,13 +136,16 @@ LoadReport run_load(const LoadOptions& options) {
                     continue;
                 }
                 std::lock_guard lock(shared.mutex);
-                shared.published.push_back(
-                    std::make_shared<const std::pair<std::string, std::string>>(j["id"].get<std::string>(), bytes));
+                shared.published.push_back(std::make_shared<PublishedEffect::element_type>(j["id"].get<std::string>(), bytes));
             }
             std::lock_guard lock(shared.mutex);
             shared.publish_ms.insert(shared.publish_ms.end(), ms.begin(), ms.end());
         });
     }
+    ReaderResults read = run_readers(port, options.readers, options.reader_loops, deadline, options.seed, [&shared](Rng& rng) {
+        std::lock_guard lock(shared.mutex);
+        return shared.published[rng.below(shared.published.size())];
+    });
     for (auto& t : threads) t.join();
     report.seconds = ms_since(started) / 1000.0;
 
@@ -195,12 +162,13 @@ LoadReport run_load(const LoadOptions& options) {
     serving.join();
     report.published = static_cast<int64_t>(shared.published.size());
     report.stored = store->effect_count();
-    report.list = summarise(shared.list_ms);
-    report.file = summarise(shared.file_ms);
+    report.list = summarise(std::move(read.list_ms));
+    report.file = summarise(std::move(read.file_ms));
     report.publish = summarise(shared.publish_ms);
-    report.errors = shared.errors;
-    report.error_samples = shared.samples;
-    report.mismatched_reads = shared.mismatched;
+    report.errors = shared.errors + read.errors;
+    report.error_samples = read.samples;
+    report.error_samples.insert(report.error_samples.end(), shared.samples.begin(), shared.samples.end());
+    report.mismatched_reads = read.mismatched;
     std::error_code ec;
     std::filesystem::remove_all(scratch, ec);
     return report;

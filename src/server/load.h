@@ -11,7 +11,8 @@ namespace neatfx::server {
 
 struct LoadOptions {
     std::string db;       ///< the store's address; "" = SQLite in a fresh temporary folder
-    int readers = 200;    ///< threads, each on its own keep-alive connection
+    int readers = 200;    ///< keep-alive connections, each with no pause between requests
+    int reader_loops = 2; ///< threads the readers' connections are shared out over (load_readers.h)
     int publishers = 20;  ///< threads, each with its own token
     double seconds = 60;
     int threads = 0;      ///< the server's HTTP threads; 0 = one per client and 8 more
