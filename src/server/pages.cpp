@@ -49,11 +49,15 @@ void Pages::gallery(const httplib::Request& req, httplib::Response& res) {
     list.sort = query.sort == "top" ? gallery::Sort::Top : gallery::Sort::New;
     list.limit = static_cast<size_t>(limit) + 1;  // one more: is there a next page?
     list.offset = offset;
+    const std::string key = "page/" + query.sort + "/" + std::to_string(limit) + "/" + std::to_string(offset);
     try {
-        std::vector<gallery::EffectRecord> items = store_.list(list);
-        const bool more = items.size() > static_cast<size_t>(limit);
-        if (more) items.pop_back();
-        res.set_content(web::gallery_page(items, query, more), kHtml);
+        const SharedText page = lists_.answer(key, [this, list, query, limit] {
+            std::vector<gallery::EffectRecord> items = store_.list(list);
+            const bool more = items.size() > static_cast<size_t>(limit);
+            if (more) items.pop_back();
+            return web::gallery_page(items, query, more);
+        });
+        res.set_content(*page, kHtml);
     } catch (const gallery::StoreError& e) {
         page_error(res, e.kind == gallery::ErrorKind::BadInput ? 400 : 500, e.what());
     } catch (const web::PageError& e) {  // a stored record the pages refuse

@@ -66,8 +66,8 @@ struct GalleryServer::Impl {
           options(std::move(o)),
           limiter(options.writes_per_second, options.write_burst, options.clock),
           previews(options.data / "previews", options.preview),
-          pages(s),
-          files(options.file_cache_bytes) {
+          files(options.file_cache_bytes),
+          pages(s, lists) {
         if (!options.now) {
             options.now = [] {
                 return std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -267,9 +267,9 @@ struct GalleryServer::Impl {
     ServerOptions options;
     RateLimiter limiter;
     Previews previews;
-    Pages pages;
     FileCache files;
     ListCache lists;
+    Pages pages;  ///< after lists, which it keeps its gallery pages in
     httplib::Server http;
     socket_t listening = -1;  ///< the listening socket, once bind() has made it
 };

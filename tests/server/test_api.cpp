@@ -92,6 +92,28 @@ TEST_F(ServerTest, ListsNewestOrTopInPages) {
     }
 }
 
+// The gallery page is kept between writes, and each publish and rating remakes it before its
+// answer: what was acknowledged is on the next page asked for.
+TEST_F(ServerTest, TheGalleryPageShowsEachWriteAsSoonAsItIsAnswered) {
+    const auto page = [this](const std::string& query) {
+        const auto r = client_->Get("/" + query);
+        EXPECT_TRUE(r && r->status == 200);
+        return r ? r->body : "";
+    };
+    const std::string empty = page("");
+    EXPECT_EQ(empty.find("Aurora"), std::string::npos);
+    const std::string a = publish(effect_file(1), "Aurora");
+    EXPECT_NE(page("").find("Aurora"), std::string::npos);
+    EXPECT_EQ(page("?sort=top").find("Borealis"), std::string::npos);  // asked for before the write: kept, then remade
+    publish(effect_file(2), "Borealis");
+    EXPECT_NE(page("").find("Borealis"), std::string::npos);
+    EXPECT_NE(page("?sort=top").find("Borealis"), std::string::npos);
+    EXPECT_EQ(page("").find("4.0 of 5"), std::string::npos);
+    ASSERT_EQ(rate(*client_, a, bob_, R"({"stars": 4})")->status, 200);
+    EXPECT_NE(page("").find("4.0 of 5 (1 rating"), std::string::npos);
+    EXPECT_EQ(page("?limit=1").find("Aurora"), std::string::npos);  // another page of the same sort
+}
+
 TEST_F(ServerTest, LineageOfACrossoverAndChildren) {
     const std::string a = publish(effect_file(1), "a");
     const std::string b = publish(effect_file(2), "b", "&parent=" + a);
