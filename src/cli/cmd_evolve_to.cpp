@@ -14,7 +14,6 @@
 #include "cli/commands.h"
 #include "evo/variation.h"
 #include "cli/effect_cli_util.h"
-#include "cli/render_cli_util.h"
 #include "cli/search_cli_util.h"
 #include "clip/clip.h"
 #include "clip/target.h"
@@ -51,13 +50,9 @@ int run_evolve_to(const EvolveToOptions& o) {
     std::error_code ec;
     if (std::filesystem::exists(o.dir, ec) && !std::filesystem::is_directory(o.dir, ec))
         return fail(o.dir + ": exists and is not a folder");
-    std::optional<render::CameraPose> camera;
-    if (!o.camera.empty()) {
-        if (!clip::is_clip_path(o.target))
-            return fail("--camera is for a clip target (an effect target is compared by what it does, seen from no camera)");
-        camera = parse_camera(o.camera);
-        if (!camera) return fail(camera_error(o.camera));
-    }
+    std::string camera_error;
+    const std::optional<render::CameraPose> camera = clip::target_camera(o.target, o.camera, "--camera", &camera_error);
+    if (!camera_error.empty()) return fail(camera_error);
     evo::EffectAsset target;
     std::optional<clip::ClipTarget> clip_target;
     search::TargetDistance by_clip;

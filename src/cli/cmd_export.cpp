@@ -12,6 +12,7 @@
 #include "export/godot.h"
 #include "export/godot4.h"
 #include "io/atomic_write.h"
+#include "render/camera.h"
 #include "shader/generate.h"
 #include "web/assets.h"
 
@@ -65,8 +66,8 @@ int run_godot(const ExportOptions& o) {
     request.width = size->first;
     request.height = size->second;
     if (!o.camera.empty()) {
-        request.camera = parse_camera(o.camera);
-        if (!request.camera) return fail_with(kCmd, camera_error(o.camera));
+        request.camera = render::parse_camera_pose(o.camera);
+        if (!request.camera) return fail_with(kCmd, render::camera_pose_error("--camera", o.camera));
     }
     return report(kCmd, o.input, exports::export_godot(file->effect, request));
 }

@@ -1,13 +1,13 @@
 #include "cli/render_cli_util.h"
 
 #include <cctype>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <system_error>
 
 #include <unistd.h>
 
+#include "render/camera.h"
 #include "render/render_target.h"
 
 namespace neatfx::cli {
@@ -37,16 +37,6 @@ std::optional<std::pair<int, int>> parse_size(const std::string& text) {
         return std::nullopt;
     }
     return std::pair{w, h};
-}
-
-std::optional<render::CameraPose> parse_camera(const std::string& text) {
-    float yaw = 0, pitch = 0, dist = 0;
-    char extra = 0;
-    if (std::sscanf(text.c_str(), "%f,%f,%f%c", &yaw, &pitch, &dist, &extra) != 3) return std::nullopt;
-    if (!std::isfinite(yaw) || !std::isfinite(pitch) || !(dist > 0.0f) || dist > 1e5f) {
-        return std::nullopt;
-    }
-    return render::CameraPose{yaw, pitch, dist};
 }
 
 std::optional<glm::vec4> parse_colour(const std::string& text) {
@@ -82,15 +72,11 @@ void add_view_options(CLI::App& cmd, ViewCliOptions& o) {
     cmd.add_flag("--trail-ribbon", o.trail_ribbon, "Draw trails as connected ribbons");
 }
 
-std::string camera_error(const std::string& text) {
-    return "--camera \"" + text + "\": expected yaw,pitch,dist (dist > 0)";
-}
-
 std::string apply_view_options(const ViewCliOptions& o, const std::string& input, render::FrameOptions& fo) {
     fo.seed = o.seed;
     if (!o.camera.empty()) {
-        fo.camera = parse_camera(o.camera);
-        if (!fo.camera) return camera_error(o.camera);
+        fo.camera = render::parse_camera_pose(o.camera);
+        if (!fo.camera) return render::camera_pose_error("--camera", o.camera);
     }
     if (!o.blend.empty()) fo.style.blend = fx::blend_from_name(o.blend);
     fo.style.trail_ribbon = o.trail_ribbon;

@@ -34,10 +34,6 @@ std::optional<GlSetup> start_gl(const char* cmd);
 
 /// "WxH" (e.g. 512x512) with each side 1..render::kMaxTargetSide, else nullopt.
 std::optional<std::pair<int, int>> parse_size(const std::string& text);
-/// "yaw,pitch,dist" in degrees, degrees, units (dist > 0), else nullopt.
-std::optional<render::CameraPose> parse_camera(const std::string& text);
-/// What a bad --camera `text` is told.
-std::string camera_error(const std::string& text);
 /// "#RRGGBB" or "RRGGBB" (optionally "#RRGGBBAA"), else nullopt; channels 0..1.
 std::optional<glm::vec4> parse_colour(const std::string& text);
 

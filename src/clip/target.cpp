@@ -22,4 +22,18 @@ double clip_distance(const ClipTarget& target, const fx::CheckedEffect& effect) 
     return descriptor_distance(target.want, describe(splat(effect, target.splat)));
 }
 
+std::optional<render::CameraPose> target_camera(const std::filesystem::path& path, const std::string& text,
+                                                std::string_view field, std::string* error) {
+    error->clear();
+    if (text.empty()) return std::nullopt;
+    if (!is_clip_path(path)) {
+        *error = std::string(field) +
+                 " is for a clip target (an effect target is compared by what it does, seen from no camera)";
+        return std::nullopt;
+    }
+    std::optional<render::CameraPose> pose = render::parse_camera_pose(text);
+    if (!pose) *error = render::camera_pose_error(field, text);
+    return pose;
+}
+
 }  // namespace neatfx::clip

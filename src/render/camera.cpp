@@ -2,10 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace neatfx::render {
+
+std::optional<CameraPose> parse_camera_pose(const std::string& text) {
+    float yaw = 0, pitch = 0, dist = 0;
+    char extra = 0;
+    if (std::sscanf(text.c_str(), "%f,%f,%f%c", &yaw, &pitch, &dist, &extra) != 3) return std::nullopt;
+    if (!std::isfinite(yaw) || !std::isfinite(pitch) || !(dist > 0.0f) || dist > kMaxPoseDistance) return std::nullopt;
+    return CameraPose{yaw, pitch, dist};
+}
+
+std::string camera_pose_error(std::string_view field, const std::string& text) {
+    return std::string(field) + " \"" + text + "\": expected yaw,pitch,dist (dist > 0)";
+}
 
 glm::vec3 OrbitCamera::eye() const {
     const float yaw = glm::radians(yaw_deg);

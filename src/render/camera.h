@@ -1,6 +1,11 @@
 // The orbit camera: it circles a target point (the system) at a yaw, pitch and distance, with
-// a vertical field of view. World space is y-up, right-handed, in the effect's units.
+// a vertical field of view. World space is y-up, right-handed, in the effect's units. Also the
+// text of an explicit pose ("yaw,pitch,dist"), read the same by the CLI and the editor.
 #pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
 
 #include <glm/glm.hpp>
 
@@ -16,6 +21,16 @@ struct CameraPose {
     float pitch_deg = 20.0f;  ///< degrees
     float distance = 10.0f;   ///< units
 };
+
+/// The farthest pose distance a typed pose may ask for, units.
+inline constexpr float kMaxPoseDistance = 1e5f;
+
+/// "yaw,pitch,dist": degrees, degrees, units (finite, 0 < dist <= kMaxPoseDistance), nothing
+/// after; else nullopt. What `neatfx render --camera` and the editor's Evolve toward take.
+std::optional<CameraPose> parse_camera_pose(const std::string& text);
+/// What a pose text parse_camera_pose refuses is told, `field` naming where it was typed
+/// ("--camera" on the command line, "camera" in the editor).
+std::string camera_pose_error(std::string_view field, const std::string& text);
 
 struct OrbitCamera {
     float yaw_deg = 30.0f;    ///< degrees around +y, 0 = looking from +z towards -z
