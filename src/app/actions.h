@@ -28,6 +28,7 @@ struct TowardTarget {
     int generation = 0;          ///< Star: the starred candidate's generation
     int slot = 0;                ///< Candidate: a slot of the generation on screen; Star: its slot
     std::filesystem::path file;  ///< File: a typed path (made full as Open's), an effect or a clip
+    std::string camera;          ///< File, a clip: its camera "yaw,pitch,dist" as typed; "" framed automatically
 };
 
 /// What Publish sends (publish_dialog.h fills it in).

@@ -238,6 +238,7 @@ private:
         std::string outcome;         ///< "entered", "cancelled" or "failed"
         std::string target;          ///< its target's name
         size_t evaluations = 0;      ///< candidates it tried
+        double start = 0.0;          ///< the closest distance of its first nine random candidates
         uint64_t frames_during = 0;  ///< window frames drawn while it ran
         int cancel_ms = 0;           ///< from Cancel to the first frame that saw it end
     } last_toward_;

@@ -93,6 +93,7 @@ nlohmann::json App::test_state() const {
                         {"outcome", last_toward_.outcome},
                         {"target", last_toward_.target},
                         {"evaluations", last_toward_.evaluations},
+                        {"start", last_toward_.start},
                         {"frames_during", last_toward_.frames_during},
                         {"cancel_ms", last_toward_.cancel_ms}};
     j["last_export"] = {{"count", last_export_.count},

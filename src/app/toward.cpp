@@ -1,11 +1,12 @@
 // The editor's Evolve toward (app.h, actions.h): the target chosen as a candidate, a star, an
-// effect file or a reference clip, the search started on threads of its own, and its nine entered
-// when it ends.
+// effect file or a reference clip (framed automatically or seen from its typed camera), the
+// search started on threads of its own, and its nine entered when it ends.
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -51,11 +52,17 @@ void App::start_evolve_toward(const TowardTarget& target, double seconds) {
             const std::filesystem::path path = full_path(target.file.string(), effects_folder());
             if (path.empty() || !path.has_filename())
                 return error("type the path of a .neatfx file or a clip (.gif, .png, a folder of .png) to evolve toward");
+            std::string camera_error;
+            const std::optional<render::CameraPose> camera = clip::target_camera(path, target.camera, "camera", &camera_error);
+            if (!camera_error.empty()) return error(path.filename().string() + ": " + camera_error);
             try {
                 if (clip::is_clip_path(path)) {
-                    // A clip is judged by its look; the candidates are of the class on screen,
-                    // bred from its first candidate's settings (as the CLI's --class template).
-                    auto want = std::make_shared<const clip::ClipTarget>(clip::clip_target(clip::read_clip(path)));
+                    // A clip is judged by its look, seen from its own camera when the designer
+                    // typed it; the candidates are of the class on screen, bred from its first
+                    // candidate's settings (as the CLI's --class template).
+                    clip::ClipTarget clip_target = clip::clip_target(clip::read_clip(path));
+                    clip_target.splat.camera = camera;
+                    auto want = std::make_shared<const clip::ClipTarget>(std::move(clip_target));
                     asset = session_.candidate(0);
                     by_clip = search::TargetDistance{
                         [want](const fx::CheckedEffect& e) { return clip::clip_distance(*want, e); }, clip::kNoiseFloor};
@@ -92,6 +99,7 @@ void App::poll_toward() {
     ++last_toward_.count;
     last_toward_.target = toward_name_;
     last_toward_.evaluations = r.evaluations;
+    last_toward_.start = r.start;
     last_toward_.frames_during = frame_ - toward_started_frame_;
     last_toward_.cancel_ms = 0;
     if (!toward_job_->error().empty()) {
@@ -109,8 +117,9 @@ void App::poll_toward() {
         mode_ = Mode::Grid;  // the nine are the news
         char text[256];
         std::snprintf(text, sizeof text,
-                      "Nine toward %s, the closest first (distance %.3f, noise floor %.3f; %zu tried): Ctrl+Z goes back",
-                      toward_name_.c_str(), r.best, r.floor, r.evaluations);
+                      "Nine toward %s, the closest first (distance %.3f from %.3f at the start, noise floor %.3f; "
+                      "%zu tried): Ctrl+Z goes back",
+                      toward_name_.c_str(), r.best, r.start, r.floor, r.evaluations);
         info(text);
     }
     toward_job_.reset();

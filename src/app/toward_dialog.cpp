@@ -67,6 +67,24 @@ void TowardDialog::Draw(const iec::Session& session, const View& view, Actions& 
         ImGui::SetNextItemWidth(420.0f);
         ImGui::InputText("Path##toward", path, sizeof path, ImGuiInputTextFlags_AutoSelectAll);
         probe.rect("toward_dialog/path", last_item_rect());
+        // A clip filmed from another side is judged from that side (neatfx evolve-to --camera).
+        ImGui::AlignTextToFramePadding();
+        ImGui::TextUnformatted("A clip's camera:");
+        ImGui::SameLine();
+        if (ImGui::RadioButton("framed automatically", !typed_camera)) typed_camera = false;
+        probe.rect("toward_dialog/camera_auto", last_item_rect());
+        ImGui::SameLine();
+        if (ImGui::RadioButton("filmed from", typed_camera)) typed_camera = true;
+        probe.rect("toward_dialog/camera_typed", last_item_rect());
+        ImGui::BeginDisabled(!typed_camera);
+        ImGui::SetNextItemWidth(160.0f);
+        ImGui::InputTextWithHint("##toward_camera", "120,50,30", camera, sizeof camera, ImGuiInputTextFlags_AutoSelectAll);
+        probe.rect("toward_dialog/camera_text", last_item_rect());
+        ImGui::SameLine();
+        ImGui::TextUnformatted("yaw, pitch, distance (degrees, degrees, units)");
+        ImGui::EndDisabled();
+        ImGui::TextDisabled("as neatfx render --camera takes it; for clips only (an effect is judged by what it does)");
+        probe.value("toward_dialog/camera", typed_camera ? std::string(camera) : std::string("framed"));
     }
     ImGui::Separator();
     ImGui::AlignTextToFramePadding();
@@ -77,7 +95,9 @@ void TowardDialog::Draw(const iec::Session& session, const View& view, Actions& 
         if (ImGui::RadioButton(label.c_str(), seconds == s)) seconds = s;
         probe.rect("toward_dialog/budget_" + std::to_string(s), last_item_rect());
     }
-    const bool ready = kind == K::Candidate ? view.target_slot >= 0 : kind == K::Star ? !favs.empty() : path[0] != '\0';
+    const bool ready = kind == K::Candidate ? view.target_slot >= 0
+                       : kind == K::Star    ? !favs.empty()
+                                            : path[0] != '\0' && (!typed_camera || camera[0] != '\0');
     ImGui::BeginDisabled(!ready);
     const bool go = ImGui::Button("Start");
     ImGui::EndDisabled();
@@ -92,7 +112,7 @@ void TowardDialog::Draw(const iec::Session& session, const View& view, Actions& 
         t.kind = kind;
         if (kind == K::Candidate) t.generation = session.current(), t.slot = view.target_slot;
         if (kind == K::Star) t.generation = favs[static_cast<size_t>(star)].generation, t.slot = favs[static_cast<size_t>(star)].slot;
-        if (kind == K::File) t.file = path;
+        if (kind == K::File) t.file = path, t.camera = typed_camera ? camera : "";
         act.start_evolve_toward(t, seconds);
         ImGui::CloseCurrentPopup();
     }

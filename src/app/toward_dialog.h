@@ -1,5 +1,6 @@
-// The Evolve toward dialog (a target: the selected candidate, a star or an effect file; a budget
-// in seconds) and the running search's progress bar with its Cancel button in the status bar.
+// The Evolve toward dialog (a target: the selected candidate, a star, or an effect or clip file
+// with the clip's camera, framed automatically or typed; a budget in seconds) and the running
+// search's progress bar with its Cancel button in the status bar.
 #pragma once
 
 #include <string>
@@ -18,6 +19,8 @@ struct TowardDialog {
     int star = 0;       ///< index into the session's favourites
     int seconds = 10;   ///< one of kTowardBudgets
     char path[1024] = "";
+    bool typed_camera = false;  ///< a clip's camera typed below, else framed automatically
+    char camera[64] = "";       ///< "yaw,pitch,dist" as neatfx render --camera takes it
 
     /// The toolbar's button: the dialog opens next frame, on the selected candidate when there
     /// is one, else on the first star, else on a file.

@@ -12,7 +12,10 @@
 # runs: the session (and its file) stay as they were. Then a typed file that does not exist (its
 # error, nothing starts) and bench/targets/campfire.neatfx typed (a third generation, "toward
 # campfire"). Then reference clips typed: a .gif that is no GIF (its error) and campfire rendered to
-# a GIF by neatfx render (a fourth generation, "toward campfire_clip").
+# a GIF by neatfx render (a fourth generation, "toward campfire_clip"). Then a camera typed: a
+# malformed pose and a camera with an effect target (their errors), and campfire rendered side-on
+# by neatfx render --camera, typed with that camera: its search starts at another distance than
+# the same search framed automatically (the editor restarted on the same session state).
 set -euo pipefail
 
 NEATFX=$1
@@ -99,35 +102,46 @@ state_is '.generations == 2 and .current == 0 and .selection == [2]' >/dev/null 
 capture cancelled >/dev/null
 cmp -s "$SESSION" "$WORK/before-cancel.json" || fail "a cancelled search changed the session file"
 
-# file_target PATH: the dialog open on a file, PATH typed over the path it proposes.
+# file_target PATH [CAMERA]: the dialog open on a file, PATH typed over the path it proposes; the
+# clip's camera CAMERA typed ("filmed from"), else "framed automatically" clicked.
 file_target() {
   open_toward
   click_at .toward_dialog.file
   wait_for "a file chosen" state_is '.toward_dialog.kind == "file" and .toward_dialog.path != null'
   click_at .toward_dialog.path
   xdotool type --delay 20 "$1"
+  if [ -n "${2:-}" ]; then
+    click_at .toward_dialog.camera_typed
+    wait_for "a typed camera chosen" state_is '.toward_dialog.camera != "framed"'
+    click_at .toward_dialog.camera_text
+    xdotool type --delay 20 "$2"
+    wait_for "the camera $2 typed" state_is ".toward_dialog.camera == \"$2\""
+  else
+    click_at .toward_dialog.camera_auto
+    wait_for "the camera framed automatically" state_is '.toward_dialog.camera == "framed"'
+  fi
 }
 
-# refused PATH TEXT: PATH typed as the target and Start: TEXT and PATH's name in the status bar,
-# nothing started and the session as it was.
+# refused PATH TEXT [CAMERA]: PATH (with CAMERA) typed as the target and Start: TEXT and PATH's
+# name in the status bar, nothing started and the session as it was.
 refused() {
   local before
   before=$(jq -c '{generations, current, count: .last_toward.count}' "$CAP/state.json")
-  file_target "$1"
+  file_target "$1" "${3:-}"
   click_at .toward_dialog.start
   wait_for "the error for $(basename "$1")" state_is ".status | contains(\"$(basename "$1")\") and contains(\"$2\")"
   state_is '.toward == null' >/dev/null && [ "$(jq -c '{generations, current, count: .last_toward.count}' "$CAP/state.json")" = "$before" ] \
     || fail "$1 started something: $(jq -c '{toward, generations, last_toward}' "$CAP/state.json")"
 }
 
-# searched PATH NAME: PATH typed as the target, 2 s, Start: a new search generation "toward NAME",
-# a child of the one on screen, entered and saved.
+# searched PATH NAME [CAMERA]: PATH (with CAMERA) typed as the target, 2 s, Start: a new search
+# generation "toward NAME", a child of the one on screen, entered and saved.
 searched() {
   local gens cur count
   gens=$(jq .generations "$CAP/state.json")
   cur=$(jq .current "$CAP/state.json")
   count=$(jq .last_toward.count "$CAP/state.json")
-  file_target "$1"
+  file_target "$1" "${3:-}"
   click_at .toward_dialog.budget_2
   wait_for "2 s chosen" state_is '.toward_dialog.seconds == 2'
   click_at .toward_dialog.start
@@ -154,5 +168,49 @@ note "Evolve toward... a clip of campfire (neatfx render to a GIF), typed, 2 s"
 searched "$WORK/campfire_clip.gif" campfire_clip
 wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
 capture toward-clip >/dev/null
+
+note "Evolve toward... the clip with a malformed camera, and an effect with a camera: their errors"
+refused "$WORK/campfire_clip.gif" 'camera \"120,50\": expected yaw,pitch,dist (dist > 0)' 120,50
+refused "$WORK/campfire_clip.gif" 'camera \"1,2,-3\": expected yaw,pitch,dist (dist > 0)' 1,2,-3
+refused "$SOURCE_DIR/bench/targets/campfire.neatfx" "campfire.neatfx: camera is for a clip target" 120,50,30
+
+# A clip of campfire filmed side-on and far off (neatfx render --camera, as test_evolve_to.sh makes
+# one), searched from one session state three times: seen from its camera, then framed
+# automatically twice, the editor restarted on a copy of the session file before each, so every
+# search has the same seed and breeds from the same candidates. The two framed searches start at
+# the same distance; the one with the camera at another, as the clip is seen from elsewhere.
+note "Evolve toward... campfire filmed side-on, typed with its camera 120,50,30, 2 s"
+"$NEATFX" render "$SOURCE_DIR/bench/targets/campfire.neatfx" -o "$WORK/side_clip.gif" --frames 20 --fps 15 \
+  --size 96x96 --camera 120,50,30 >"$WORK/render.log" 2>&1 || fail "neatfx render --camera: $(cat "$WORK/render.log")"
+cp "$SESSION" "$WORK/before-side.json"
+# again CAPTURE_DIR: the editor restarted on the session file as it was before the first side-on
+# search.
+again() {
+  kill_editor
+  cp "$WORK/before-side.json" "$SESSION"
+  start_editor "$1"
+  wait_for "the session reopened" state_is "$(jq -c '.current' "$WORK/before-side.json") == .current"
+}
+again "$WORK/cap-camera"
+file_target "$WORK/side_clip.gif" 120,50,30
+capture toward-camera-dialog >/dev/null
+xdotool key Escape
+wait_for "the dialog closed" state_is '.toward_dialog.kind == null'
+searched "$WORK/side_clip.gif" side_clip 120,50,30
+wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
+capture toward-side-camera >/dev/null
+with_camera=$(jq .last_toward.start "$CAP/state.json")
+state_is ".status | contains(\"from $(printf '%.3f' "$with_camera") at the start\")" >/dev/null \
+  || fail "the status does not give the start distance $with_camera: $(jq -r .status "$CAP/state.json")"
+note "Evolve toward... the same clip from the same session state, framed automatically, twice"
+again "$WORK/cap-framed"
+searched "$WORK/side_clip.gif" side_clip
+framed=$(jq .last_toward.start "$CAP/state.json")
+again "$WORK/cap-framed-again"
+searched "$WORK/side_clip.gif" side_clip
+framed_again=$(jq .last_toward.start "$CAP/state.json")
+note "start distance toward side_clip: with its camera $with_camera, framed automatically $framed and $framed_again"
+[ "$framed" = "$framed_again" ] || fail "the same session state and clip started at $framed and then $framed_again"
+[ "$with_camera" != "$framed" ] || fail "the typed camera changed nothing: the start distance is $framed both ways"
 kill_editor
-note "ok: screenshots in $WORK (toward-dialog.png, toward-running.png, toward-1.png, cancelled.png, toward-campfire.png, toward-clip.png)"
+note "ok: screenshots in $WORK (toward-dialog.png, toward-running.png, toward-1.png, cancelled.png, toward-campfire.png, toward-clip.png, toward-camera-dialog.png, toward-side-camera.png)"
