@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -12,6 +13,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // ImGui::TabItemCalcSize: a tab's size as the tab bar lays it out
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
@@ -334,7 +336,9 @@ void App::frame_ui() {
     probe_.begin_frame();
     toolbar_.Draw(session_, view(), *this, dialogs_, probe_);
 
-    const float side = std::clamp(vp->WorkSize.x * 0.3f, 300.0f, 420.0f);  // room for the six tabs' names
+    // A share of the window, and never less than the tabs' whole names need: a narrow window
+    // narrows the stage, not the tabs (ImGui would shrink them and cut their names).
+    const float side = std::max(std::clamp(vp->WorkSize.x * 0.3f, 300.0f, 420.0f), side_tabs_width_);
     const float status_h = ImGui::GetFrameHeightWithSpacing();
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     ImGui::BeginChild("##stage", ImVec2(avail.x - side - ImGui::GetStyle().ItemSpacing.x, avail.y - status_h), false,
@@ -349,13 +353,19 @@ void App::frame_ui() {
                       ImGuiWindowFlags_AlwaysUseWindowPadding | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
     // Narrower tab padding, so the six names fit whole; ImGui lays the tabs out in BeginTabBar and
     // EndTabBar as well as in each BeginTabItem, so all three get it (and the content does not).
-    const auto tab_padding = [] { ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(5.0f, ImGui::GetStyle().FramePadding.y)); };
+    constexpr float kTabPadding = 5.0f;
+    const auto tab_padding = [] { ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(kTabPadding, ImGui::GetStyle().FramePadding.y)); };
     tab_padding();
     const bool tabs = ImGui::BeginTabBar("##tabs");
     ImGui::PopStyleVar();
     if (tabs) {
+        // What the names need whole, as ImGui lays tabs out: each tab's own size (its label and
+        // padding), the inner spacing between them, inside the panel's window padding.
+        const ImGuiStyle& style = ImGui::GetStyle();
+        float tabs_width = 2.0f * style.WindowPadding.x - style.ItemInnerSpacing.x;
         auto tab = [&](const char* name, const char* help, auto&& draw) {
             tab_padding();
+            tabs_width += ImGui::TabItemCalcSize(name, false).x + style.ItemInnerSpacing.x;
             const bool open = ImGui::BeginTabItem(name);
             ImGui::PopStyleVar();
             probe_.rect(std::string("tabs/") + name, last_item_rect());
@@ -379,6 +389,7 @@ void App::frame_ui() {
         tab_padding();
         ImGui::EndTabBar();
         ImGui::PopStyleVar();
+        side_tabs_width_ = std::ceil(tabs_width);
     }
     ImGui::EndChild();
     thumbnails_.draw_queued(*renderer_, prefs_.background, view_style(), 1);  // one a frame: the rest wait

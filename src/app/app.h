@@ -199,6 +199,7 @@ private:
     uint64_t frame_ = 0;
     StatusMessage status_;
     std::string side_tab_;  ///< the side panel's open tab this frame ("Effect", ...)
+    float side_tabs_width_ = 0;  ///< the side panel's width its tabs' whole names need, as last drawn (px)
 
     // The panels, each with its own state.
     Toolbar toolbar_;

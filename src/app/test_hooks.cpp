@@ -13,6 +13,7 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <imgui.h>
 
 namespace neatfx::app {
 
@@ -55,6 +56,7 @@ nlohmann::json App::test_state() const {
     j["cameras"] = cams;
     j["status"] = status_.text;
     j["tab"] = side_tab_;
+    j["window"] = {ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y};
     j["thumbnails_waiting"] = thumbnails_.queued();
     j["typing"] = settings_panel_.typing.id != 0;
     j["keyboard_taken"] = keyboard_taken();

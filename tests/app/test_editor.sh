@@ -346,5 +346,17 @@ click_at '.open_dialog.open'
 wait_for "campfire.neatfx opened" session_is "(.generations | length) == $((N0 + 3)) and .generations[-1].source == \"campfire.neatfx\""
 wait_for "the dialog closed" state_is '.keyboard_taken == false'
 note "history $TREE.png, library $LIBRARY.png, browser $BROWSER.png"
+
+note "A narrow window: the side panel keeps the six tabs' names whole and the stage narrows"
+TABS_WIDE=$(jq -c '.tabs | map_values(.[2])' "$CAP/state.json")
+CELL_WIDE=$(jq '.cell_images[0][2]' "$CAP/state.json")
+xdotool windowsize "$WID" 900 700
+wait_for "the window at 900 x 700" state_is '.window == [900, 700]'
+wait_for "the stage laid out again" state_is ".cell_images[0][2] < $CELL_WIDE"
+NARROW=$(capture narrow)
+TABS_NARROW=$(jq -c '.tabs | map_values(.[2])' "$NARROW.json")
+[ "$TABS_NARROW" = "$TABS_WIDE" ] || fail "the tabs shrank in a 900 px window (their names cut): $TABS_WIDE at first, $TABS_NARROW now"
+jq -e '([.tabs[] | .[0] + .[2]] | max) <= .window[0]' "$NARROW.json" >/dev/null \
+  || fail "a tab reaches past the window's right edge: $(jq -c .tabs "$NARROW.json")"
 kill_editor
-note "ok: screenshots in $WORK (grid-1.png, zoom.png, exporting.png, cancelled.png, reopened-1.png, typed.png, stars.png, history.png, library.png, browser.png, ...)"
+note "ok: screenshots in $WORK (grid-1.png, zoom.png, exporting.png, cancelled.png, reopened-1.png, typed.png, stars.png, history.png, library.png, browser.png, narrow.png, ...)"
