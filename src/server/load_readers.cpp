@@ -186,8 +186,12 @@ private:
             error(reader, "answer " + reader.in.substr(0, std::min<size_t>(head_end, reader.in.find("\r\n"))), ms);
         } else if (reader.pick) {
             if (body != reader.pick->second) ++results_.mismatched;
-        } else if (body.empty() || body.front() != '[' || !nlohmann::json::accept(body)) {
-            error(reader, "not a JSON array", ms);
+        } else if (body != valid_list_) {  // the same bytes as the last list that parsed are as good
+            if (body.empty() || body.front() != '[' || !nlohmann::json::accept(body)) {
+                error(reader, "not a JSON array", ms);
+            } else {
+                valid_list_ = body;
+            }
         }
         const auto connection = header(std::string_view(reader.in).substr(0, head_end + 2), "connection");
         if (connection && *connection == "close") disconnect(reader);  // the next request connects anew
@@ -227,6 +231,7 @@ private:
     sockaddr_in address_{};
     int epoll_ = -1;
     std::string broken_;  ///< why the answer receive() just ended is broken
+    std::string valid_list_;  ///< the last list answer that parsed as a JSON array (lists change only on writes)
     ReaderResults results_;
 };
 
