@@ -31,7 +31,7 @@ SharedText FileCache::get(const std::string& id) {
     std::shared_lock lock(mutex_);
     const auto it = entries_.find(id);
     if (it == entries_.end()) return nullptr;
-    it->second.used.store(ticks(), std::memory_order_relaxed);
+    it->second.used.store(true, std::memory_order_relaxed);
     return it->second.bytes;
 }
 
@@ -39,15 +39,29 @@ void FileCache::put(const std::string& id, SharedText bytes) {
     if (!bytes || bytes->size() > capacity_) return;
     std::unique_lock lock(mutex_);
     const size_t size = bytes->size();
-    if (!entries_.try_emplace(id, std::move(bytes), ticks()).second) return;  // a file never changes
+    const size_t slot = free_.empty() ? ring_.size() : free_.back();
+    const auto [it, added] = entries_.try_emplace(id, std::move(bytes), slot);
+    if (!added) return;  // a file never changes
+    if (slot == ring_.size()) {
+        ring_.push_back(&*it);
+    } else {
+        free_.pop_back();
+        ring_[slot] = &*it;
+    }
     used_ += size;
-    while (used_ > capacity_) {
-        auto oldest = entries_.begin();
-        for (auto it = entries_.begin(); it != entries_.end(); ++it) {
-            if (it->second.used.load(std::memory_order_relaxed) < oldest->second.used.load(std::memory_order_relaxed)) oldest = it;
-        }
-        used_ -= oldest->second.bytes->size();
-        entries_.erase(oldest);
+    while (used_ > capacity_) drop_one(&*it);
+}
+
+void FileCache::drop_one(const Node* keep) {
+    for (;; hand_ = (hand_ + 1) % ring_.size()) {
+        Node* node = ring_[hand_];
+        if (!node || node == keep) continue;
+        if (node->second.used.exchange(false, std::memory_order_relaxed)) continue;  // a second chance
+        used_ -= node->second.bytes->size();
+        ring_[hand_] = nullptr;
+        free_.push_back(hand_);
+        entries_.erase(entries_.find(node->first));
+        return;
     }
 }
 

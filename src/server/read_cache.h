@@ -17,6 +17,7 @@
 #include <set>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 namespace neatfx::server {
 
@@ -41,28 +42,38 @@ private:
 };
 
 /// Published files by id, at most `capacity` bytes of them in all (0: none kept). Lookups share
-/// the lock (a reader descheduled while holding it delays no other reader); a hit only stamps
-/// its entry.
+/// the lock (a reader descheduled while holding it delays no other reader); a hit only marks its
+/// entry as used. Room is made by the CLOCK rule, LRU's usual stand-in: a hand sweeps the entries
+/// in turn, unmarking the used and dropping the first unused, so a put costs a few steps however
+/// many files are kept (finding the least recently used exactly cost a scan of every entry under
+/// the exclusive lock, which held back every read once the files outgrew the cache).
 class FileCache {
 public:
     explicit FileCache(size_t capacity) : capacity_(capacity) {}
-    /// The file, or null when not kept; a hit becomes the most recently used.
+    /// The file, or null when not kept; a hit marks it used.
     SharedText get(const std::string& id);
-    /// Keeps the file, dropping the least recently used ones past the capacity; a file larger
-    /// than the whole capacity is not kept.
+    /// Keeps the file, dropping files not used since the hand last passed them until the kept fit
+    /// the capacity (never the file being put); a file larger than the whole capacity is not kept.
     void put(const std::string& id, SharedText bytes);
     size_t bytes() const;
 
 private:
     struct Entry {
-        Entry(SharedText b, int64_t t) : bytes(std::move(b)), used(t) {}
+        Entry(SharedText b, size_t s) : bytes(std::move(b)), slot(s) {}
         SharedText bytes;
-        std::atomic<int64_t> used;  ///< the steady clock's count at the last hit
+        size_t slot;                     ///< its place on the clock (ring_)
+        std::atomic<bool> used{false};  ///< read since the hand last passed it
     };
+    using Node = std::pair<const std::string, Entry>;
+    void drop_one(const Node* keep);
+
     mutable WriterFirstLock mutex_;
     const size_t capacity_;
     size_t used_ = 0;
     std::unordered_map<std::string, Entry> entries_;
+    std::vector<Node*> ring_;   ///< the entries by slot (their nodes stay put as the map grows); null: free
+    std::vector<size_t> free_;  ///< free slots of ring_
+    size_t hand_ = 0;
 };
 
 /// Answers kept at most; answers of older generations make room first.

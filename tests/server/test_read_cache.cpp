@@ -1,5 +1,5 @@
-// The read caches (server/read_cache.h): the file cache's byte bound and least-recently-used
-// order, the list cache's remakes after a write, generations and age; and over HTTP, that an
+// The read caches (server/read_cache.h): the file cache's byte bound and its CLOCK order (read
+// files stay, unread ones go), the list cache's remakes after a write, generations and age; and over HTTP, that an
 // acknowledged publish or rating is in the very next list while other clients keep it busy.
 #include <atomic>
 #include <chrono>
@@ -20,7 +20,7 @@ using nlohmann::json;
 
 SharedText text(size_t n, char c) { return std::make_shared<const std::string>(n, c); }
 
-TEST(FileCache, KeepsAtMostItsBytesAndDropsTheLeastRecentlyUsed) {
+TEST(FileCache, KeepsAtMostItsBytesAndDropsOneNotReadSinceTheHandPassed) {
     FileCache cache(100);
     cache.put("a", text(40, 'a'));
     cache.put("b", text(40, 'b'));
@@ -39,6 +39,21 @@ TEST(FileCache, KeepsAtMostItsBytesAndDropsTheLeastRecentlyUsed) {
     FileCache none(0);
     none.put("a", text(1, 'a'));
     EXPECT_FALSE(none.get("a"));
+}
+
+// Many more files than fit: the ten read between every two puts are never dropped, the bytes
+// stay within the bound, and the files that go are the unread ones.
+TEST(FileCache, FilesReadBetweenPutsStayWhileThousandsPassThrough) {
+    FileCache cache(1000);
+    for (int k = 0; k < 10; ++k) cache.put("hot" + std::to_string(k), text(10, 'h'));
+    for (int k = 0; k < 5000; ++k) {
+        cache.put("cold" + std::to_string(k), text(10, 'c'));
+        for (int h = 0; h < 10; ++h) ASSERT_TRUE(cache.get("hot" + std::to_string(h))) << "hot " << h << " after " << k << " puts";
+        ASSERT_LE(cache.bytes(), 1000u);
+    }
+    EXPECT_EQ(cache.bytes(), 1000u);
+    EXPECT_FALSE(cache.get("cold0"));
+    EXPECT_TRUE(cache.get("cold4999"));  // the file just put is never the one dropped for it
 }
 
 /// A maker of answers "NAME 1", "NAME 2", ... counting its calls in `calls`.
