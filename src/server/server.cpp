@@ -146,6 +146,8 @@ struct GalleryServer::Impl {
         if (result.record || result.kind == gallery::ErrorKind::Storage) lists.written();
         if (result.too_large) return refuse(res, 413, result.error);
         if (!result.record) return refuse(res, status_for(result.kind), result.error);
+        // The bytes stored are the body as it came: its first reads need not go to the store.
+        files.put(result.record->id, std::make_shared<const std::string>(upload.body));
         res.set_header("Location", effect_url(result.record->id));
         answer(res, 201, {{"id", result.record->id}, {"url", effect_url(result.record->id)}});
     }

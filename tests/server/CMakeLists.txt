@@ -4,7 +4,7 @@ add_executable(test_server server_fixture.cpp test_api.cpp test_backlog.cpp test
                            test_read_cache.cpp)
 target_compile_options(test_server PRIVATE ${NEATFX_WARNINGS})
 target_include_directories(test_server PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(test_server PRIVATE neatfx_server PkgConfig::HTTPLIB GTest::gtest_main)
+target_link_libraries(test_server PRIVATE neatfx_server PkgConfig::HTTPLIB PkgConfig::SQLITE3 GTest::gtest_main)
 gtest_discover_tests(test_server DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 add_executable(test_server_crash server_fixture.cpp test_crash.cpp)

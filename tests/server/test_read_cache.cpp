@@ -1,6 +1,8 @@
 // The read caches (server/read_cache.h): the file cache's byte bound and its CLOCK order (read
 // files stay, unread ones go), the list cache's remakes after a write, generations and age; and over HTTP, that an
 // acknowledged publish or rating is in the very next list while other clients keep it busy.
+#include <sqlite3.h>
+
 #include <atomic>
 #include <chrono>
 #include <future>
@@ -178,6 +180,24 @@ TEST_F(ServerTest, AnAcknowledgedRatingIsInTheNextTopList) {
     EXPECT_EQ(listed_ids(*client_, "sort=top&limit=2"), (std::vector<std::string>{b, a}));
     rate(b, bob_, 1);  // b's mean 3 < a's 4
     EXPECT_EQ(listed_ids(*client_, "sort=top&limit=2"), (std::vector<std::string>{a, b}));
+}
+
+// A publish keeps its bytes in the file cache: its first read does not go to the store. Shown by
+// changing the stored row behind the server's back (never done in use) before that read.
+TEST_F(ServerTest, AJustPublishedFileIsReadFromMemory) {
+    const std::string file = effect_file(6);
+    const std::string id = publish(file);
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open((dir_ / "gallery.sqlite").string().c_str(), &db), SQLITE_OK);
+    sqlite3_busy_timeout(db, 5000);
+    const std::string sql = "UPDATE effects SET file = x'7b7d' WHERE id = '" + id + "'";
+    ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+    ASSERT_EQ(sqlite3_changes(db), 1);
+    sqlite3_close(db);
+    ASSERT_EQ(*store_->file(id), "{}");  // the store now holds other bytes
+    const auto r = client_->Get("/api/effects/" + id);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->body, file);
 }
 
 TEST_F(ServerTest, AFileReadTwiceIsTheSameBytesAndUnknownIdsStay404) {
