@@ -27,47 +27,91 @@ int64_t ticks() { return std::chrono::steady_clock::now().time_since_epoch().cou
 
 }  // namespace
 
-SharedText FileCache::get(const std::string& id) {
-    std::shared_lock lock(mutex_);
-    const auto it = entries_.find(id);
-    if (it == entries_.end()) return nullptr;
-    it->second.used.store(true, std::memory_order_relaxed);
-    return it->second.bytes;
+/// One shard of the file cache: its files, their clock and its lock.
+class FileCache::Shard {
+public:
+    explicit Shard(size_t capacity) : capacity_(capacity) {}
+
+    SharedText get(const std::string& id) {
+        std::shared_lock lock(mutex_);
+        const auto it = entries_.find(id);
+        if (it == entries_.end()) return nullptr;
+        it->second.used.store(true, std::memory_order_relaxed);
+        return it->second.bytes;
+    }
+
+    void put(const std::string& id, SharedText bytes) {
+        if (!bytes || bytes->size() > capacity_) return;
+        std::unique_lock lock(mutex_);
+        const size_t size = bytes->size();
+        const size_t slot = free_.empty() ? ring_.size() : free_.back();
+        const auto [it, added] = entries_.try_emplace(id, std::move(bytes), slot);
+        if (!added) return;  // a file never changes
+        if (slot == ring_.size()) {
+            ring_.push_back(&*it);
+        } else {
+            free_.pop_back();
+            ring_[slot] = &*it;
+        }
+        used_ += size;
+        while (used_ > capacity_) drop_one(&*it);
+    }
+
+    size_t bytes() const {
+        std::shared_lock lock(mutex_);
+        return used_;
+    }
+
+private:
+    struct Entry {
+        Entry(SharedText b, size_t s) : bytes(std::move(b)), slot(s) {}
+        SharedText bytes;
+        size_t slot;                    ///< its place on the clock (ring_)
+        std::atomic<bool> used{false};  ///< read since the hand last passed it
+    };
+    using Node = std::pair<const std::string, Entry>;
+
+    /// Drops the first file after the hand not used since it last passed (not `keep`). There is
+    /// one: the kept are over the capacity, and `keep` alone is within it.
+    void drop_one(const Node* keep) {
+        for (;; hand_ = (hand_ + 1) % ring_.size()) {
+            Node* node = ring_[hand_];
+            if (!node || node == keep) continue;
+            if (node->second.used.exchange(false, std::memory_order_relaxed)) continue;  // a second chance
+            used_ -= node->second.bytes->size();
+            ring_[hand_] = nullptr;
+            free_.push_back(hand_);
+            entries_.erase(entries_.find(node->first));
+            return;
+        }
+    }
+
+    mutable WriterFirstLock mutex_;
+    const size_t capacity_;
+    size_t used_ = 0;
+    std::unordered_map<std::string, Entry> entries_;
+    std::vector<Node*> ring_;   ///< the entries by slot (their nodes stay put as the map grows); null: free
+    std::vector<size_t> free_;  ///< free slots of ring_
+    size_t hand_ = 0;
+};
+
+FileCache::FileCache(size_t capacity) {
+    const size_t n = capacity >= kShardedFrom ? kShards : 1;
+    for (size_t k = 0; k < n; ++k) shards_.push_back(std::make_unique<Shard>(capacity / n));
 }
 
-void FileCache::put(const std::string& id, SharedText bytes) {
-    if (!bytes || bytes->size() > capacity_) return;
-    std::unique_lock lock(mutex_);
-    const size_t size = bytes->size();
-    const size_t slot = free_.empty() ? ring_.size() : free_.back();
-    const auto [it, added] = entries_.try_emplace(id, std::move(bytes), slot);
-    if (!added) return;  // a file never changes
-    if (slot == ring_.size()) {
-        ring_.push_back(&*it);
-    } else {
-        free_.pop_back();
-        ring_[slot] = &*it;
-    }
-    used_ += size;
-    while (used_ > capacity_) drop_one(&*it);
-}
+FileCache::~FileCache() = default;
 
-void FileCache::drop_one(const Node* keep) {
-    for (;; hand_ = (hand_ + 1) % ring_.size()) {
-        Node* node = ring_[hand_];
-        if (!node || node == keep) continue;
-        if (node->second.used.exchange(false, std::memory_order_relaxed)) continue;  // a second chance
-        used_ -= node->second.bytes->size();
-        ring_[hand_] = nullptr;
-        free_.push_back(hand_);
-        entries_.erase(entries_.find(node->first));
-        return;
-    }
-}
+FileCache::Shard& FileCache::shard(const std::string& id) const { return *shards_[std::hash<std::string>{}(id) % shards_.size()]; }
+
+SharedText FileCache::get(const std::string& id) { return shard(id).get(id); }
+
+void FileCache::put(const std::string& id, SharedText bytes) { shard(id).put(id, std::move(bytes)); }
 
 size_t FileCache::bytes() const {
-    std::shared_lock lock(mutex_);
-    return used_;
+    size_t sum = 0;
+    for (const auto& s : shards_) sum += s->bytes();
+    return sum;
 }
 
 SharedText ListCache::answer(const std::string& query, const Make& make) {

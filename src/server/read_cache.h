@@ -41,39 +41,35 @@ private:
     pthread_rwlock_t lock_;
 };
 
-/// Published files by id, at most `capacity` bytes of them in all (0: none kept). Lookups share
-/// the lock (a reader descheduled while holding it delays no other reader); a hit only marks its
-/// entry as used. Room is made by the CLOCK rule, LRU's usual stand-in: a hand sweeps the entries
-/// in turn, unmarking the used and dropping the first unused, so a put costs a few steps however
-/// many files are kept (finding the least recently used exactly cost a scan of every entry under
-/// the exclusive lock, which held back every read once the files outgrew the cache).
+/// Published files by id, at most `capacity` bytes of them in all (0: none kept). From
+/// kShardedFrom bytes the files are shared out by id over kShards shards, each with a share of
+/// the capacity and a lock of its own, so a put holds back only its shard's readers. Lookups share
+/// a shard's lock (a reader descheduled while holding it delays no other reader); a hit only
+/// marks its entry as used. Room is made by the CLOCK rule, LRU's usual stand-in: a hand sweeps a
+/// shard's entries in turn, unmarking the used and dropping the first unused, so a put costs a
+/// few steps however many files are kept (an exact least-recently-used search scanned every
+/// entry under the exclusive lock, which held back every read once the files outgrew the cache).
 class FileCache {
 public:
-    explicit FileCache(size_t capacity) : capacity_(capacity) {}
+    static constexpr size_t kShards = 16;
+    static constexpr size_t kShardedFrom = size_t{16} << 20;
+
+    explicit FileCache(size_t capacity);
+    ~FileCache();
+    FileCache(const FileCache&) = delete;
+    FileCache& operator=(const FileCache&) = delete;
     /// The file, or null when not kept; a hit marks it used.
     SharedText get(const std::string& id);
-    /// Keeps the file, dropping files not used since the hand last passed them until the kept fit
-    /// the capacity (never the file being put); a file larger than the whole capacity is not kept.
+    /// Keeps the file, dropping files of its shard not used since the hand last passed them until
+    /// the shard's fit its share (never the file being put); a file larger than a shard's share is
+    /// not kept.
     void put(const std::string& id, SharedText bytes);
     size_t bytes() const;
 
 private:
-    struct Entry {
-        Entry(SharedText b, size_t s) : bytes(std::move(b)), slot(s) {}
-        SharedText bytes;
-        size_t slot;                     ///< its place on the clock (ring_)
-        std::atomic<bool> used{false};  ///< read since the hand last passed it
-    };
-    using Node = std::pair<const std::string, Entry>;
-    void drop_one(const Node* keep);
-
-    mutable WriterFirstLock mutex_;
-    const size_t capacity_;
-    size_t used_ = 0;
-    std::unordered_map<std::string, Entry> entries_;
-    std::vector<Node*> ring_;   ///< the entries by slot (their nodes stay put as the map grows); null: free
-    std::vector<size_t> free_;  ///< free slots of ring_
-    size_t hand_ = 0;
+    class Shard;
+    Shard& shard(const std::string& id) const;
+    std::vector<std::unique_ptr<Shard>> shards_;
 };
 
 /// Answers kept at most; answers of older generations make room first.

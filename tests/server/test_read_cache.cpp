@@ -58,6 +58,22 @@ TEST(FileCache, FilesReadBetweenPutsStayWhileThousandsPassThrough) {
     EXPECT_TRUE(cache.get("cold4999"));  // the file just put is never the one dropped for it
 }
 
+// From kShardedFrom bytes the files are shared out over shards: the whole stays within the
+// capacity and near it, and the files read between puts still stay.
+TEST(FileCache, AShardedCacheKeepsItsBoundAndWhatIsRead) {
+    const size_t capacity = FileCache::kShardedFrom, size = 128 << 10;
+    FileCache cache(capacity);
+    for (int k = 0; k < 4; ++k) cache.put("hot" + std::to_string(k), text(size, 'h'));
+    for (int k = 0; k < 400; ++k) {
+        cache.put("cold" + std::to_string(k), text(size, 'c'));
+        for (int h = 0; h < 4; ++h) ASSERT_TRUE(cache.get("hot" + std::to_string(h))) << "hot " << h << " after " << k << " puts";
+    }
+    EXPECT_LE(cache.bytes(), capacity);
+    EXPECT_GE(cache.bytes(), capacity - FileCache::kShards * size);  // each shard within one file of full
+    cache.put("big", text(capacity / FileCache::kShards + 1, 'b'));  // over a shard's share: not kept
+    EXPECT_FALSE(cache.get("big"));
+}
+
 /// A maker of answers "NAME 1", "NAME 2", ... counting its calls in `calls`.
 ListCache::Make counting(const std::string& name, std::atomic<int>& calls) {
     return [name, &calls] { return name + " " + std::to_string(++calls); };
