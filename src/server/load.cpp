@@ -1,5 +1,5 @@
 // The load run (load.h): a server on a thread, publisher threads on httplib clients, the readers
-// on one event loop (load_readers.h), latencies per request kind, and the final byte-for-byte check.
+// on event loops (load_readers.h), latencies per request kind, and the final byte-for-byte check.
 #include "server/load.h"
 
 #include <httplib.h>

@@ -1,5 +1,5 @@
-// The load's readers (load_readers.h): non-blocking loopback sockets on one epoll set, each
-// connection sending its next GET as soon as the last answer is read and checked. The server is
+// The load's readers (load_readers.h): loopback sockets on an epoll set per loop, read without
+// blocking, each connection sending its next GET as soon as the last answer is read and checked. The server is
 // ours (httplib), so an answer is a status line, headers with Content-Length, and the body.
 #include "server/load_readers.h"
 
