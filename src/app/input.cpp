@@ -46,8 +46,7 @@ void InputQueue::key(GLFWwindow* w, int key, int scancode, int action, int mods)
     // batch of events is for its path field, so holding starts now, not when the dialog opens.
     if (action == GLFW_PRESS && (mods & GLFW_MOD_CONTROL) != 0 && !q->keyboard_taken_() &&
         (key == GLFW_KEY_S || key == GLFW_KEY_O || key == GLFW_KEY_E)) {
-        q->hold();
-        q->hold_for_shortcut_ = true;  // the shortcut itself still fires (holding() stays false)
+        q->hold(true);  // the shortcut itself still fires (holding() stays false)
         ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
         q->pressed_this_frame_.push_back(key);
         return;
@@ -75,6 +74,9 @@ void InputQueue::character(GLFWwindow* w, unsigned c) {
 void InputQueue::mouse(GLFWwindow* w, int button, int action, int mods) {
     if (action != GLFW_PRESS) return;
     InputQueue* q = of(w);
+    // ImGui 1.86 gives the characters of a click's frame to the field active before it, so what
+    // is typed after a press waits for the next frame: for the field the click makes active.
+    q->hold(true);
     double x = 0, y = 0;
     glfwGetCursorPos(w, &x, &y);
     Click c;
@@ -131,26 +133,27 @@ void InputQueue::deliver_held() {
         ImGui_ImplGlfw_KeyCallback(window_, h.key, h.scancode, h.action, h.mods);
     }
     held_.clear();
-    holding_ = false;
+    holding_ = hold_is_brief_ = false;
 }
 
 void InputQueue::end_frame(bool field_pending) {
-    if (field_pending) hold();
+    if (field_pending) hold(false);
     else if (holding_) flush_held_ = true;  // still held until deliver_held hands everything over
-    hold_for_shortcut_ = false;
 }
 
-void InputQueue::hold() {
+void InputQueue::hold(bool brief) {
     if (!holding_) {
         held_.clear();
         holding_since_ = glfwGetTime();
+        hold_is_brief_ = brief;
     }
+    if (!brief) hold_is_brief_ = false;
     holding_ = true;
     flush_held_ = false;  // a field is (again) about to take the keyboard: keep holding
 }
 
 void InputQueue::drop_held() {
-    holding_ = false;
+    holding_ = hold_is_brief_ = false;
     flush_held_ = false;
     held_.clear();
 }

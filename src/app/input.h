@@ -1,7 +1,8 @@
 // The editor's input queue around ImGui's GLFW backend: key presses never lost inside one frame,
 // mouse presses queued with their times for double clicks, and what is typed while a field is
-// about to take the keyboard held back and delivered to it in order. Panels read this frame's
-// clicks; App reads the keys and characters for its shortcuts.
+// about to take the keyboard (a dialog opening, a click in a field) held back and delivered to
+// it in order. Panels read this frame's clicks; App reads the keys and characters for its
+// shortcuts.
 #pragma once
 
 #include <array>
@@ -37,7 +38,7 @@ public:
     /// is typed is held back for it; once it has the keyboard, released in order.
     void end_frame(bool field_pending);
     /// Typed characters are being held for a field (shortcuts are off meanwhile).
-    bool holding() const { return holding_ && !hold_for_shortcut_; }
+    bool holding() const { return holding_ && !hold_is_brief_; }
     /// This frame's presses; a panel that handles one clears them.
     std::vector<Click>& clicks() { return clicks_; }
     /// Key presses (GLFW key, mods) and typed characters since the last call.
@@ -48,7 +49,8 @@ private:
     static void key(GLFWwindow* w, int key, int scancode, int action, int mods);
     static void character(GLFWwindow* w, unsigned c);
     static void mouse(GLFWwindow* w, int button, int action, int mods);
-    void hold();
+    /// Holds what is typed from now on; `brief`: only until the next frame, shortcuts on.
+    void hold(bool brief);
     void drop_held();
 
     GLFWwindow* window_ = nullptr;
@@ -63,7 +65,9 @@ private:
     };
     std::vector<Held> held_;
     bool holding_ = false, flush_held_ = false;
-    bool hold_for_shortcut_ = false;  ///< held since a Ctrl+S/O/E press of this frame's events
+    /// Held only until the next frame, since a Ctrl+S/O/E press or a mouse press among the
+    /// frame's events: shortcuts still fire (holding() is false).
+    bool hold_is_brief_ = false;
     double holding_since_ = 0.0;
     std::vector<Click> queued_clicks_, clicks_;
     std::vector<int> pressed_this_frame_;               ///< keys pressed since the last NewFrame

@@ -6,12 +6,23 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gallery/record.h"
 #include "gallery/repository.h"
 
 namespace neatfx::server {
+
+/// A gallery server's address as a person types or pastes it: "http://host:port", "host:port"
+/// (http assumed) or either with a trailing '/'. `url` is "http://host:port" for the calls below;
+/// when empty, `error` names what is wrong (a scheme other than http, no host, a path, a port
+/// outside 1-65535).
+struct ServerAddress {
+    std::string url;
+    std::string error;
+};
+ServerAddress parse_server_address(std::string_view typed);
 
 struct PublishAnswer {
     int status = 0;      ///< the HTTP status; 0 when the server could not be reached
@@ -22,7 +33,7 @@ struct PublishAnswer {
 };
 
 /// POST /api/effects?title=T&parent=... with `file` as the body and the Bearer token.
-/// `server`: "http://host:port".
+/// `server`: as parse_server_address takes it; a malformed one is an error answer (status 0).
 PublishAnswer publish(const std::string& server, const std::string& token, const std::string& title,
                       const std::vector<std::string>& parents, const std::string& file);
 

@@ -12,9 +12,15 @@ export XDG_DATA_HOME=$WORK/data  # the dialogs' default folders: never the user'
 export XDG_CONFIG_HOME=$WORK/config  # the preferences file: never the user's own
 PREFS=$XDG_CONFIG_HOME/neatfx/preferences.json
 
-# On failure, what the editor and Xvfb printed comes with the message: CI shows only this output.
+# On failure, the editor's last state and what it and Xvfb printed come with the message: CI
+# shows only this output.
 fail() {
   echo "FAIL: $*" >&2
+  if [ -n "${CAP:-}" ] && [ -s "$CAP/state.json" ]; then  # the editor's last state, its rectangles left out
+    echo "--- the editor's state:" >&2
+    jq -c 'del(.. | select(type == "array" and length == 4 and all(type == "number")))' "$CAP/state.json" 2>&1 | head -c 4000 >&2
+    echo >&2
+  fi
   for log in "$WORK/editor.log" "$WORK/xvfb.log"; do
     if [ -s "$log" ]; then echo "--- last lines of $log:" >&2; tail -n 40 "$log" >&2; fi
   done

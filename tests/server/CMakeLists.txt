@@ -1,6 +1,6 @@
 # The gallery server's tests: the API, hostile requests and the load run over loopback (in-process server),
 # and the kill -9 crash test against the neatfx binary.
-add_executable(test_server server_fixture.cpp test_api.cpp test_backlog.cpp test_client_cap.cpp test_hostile.cpp test_load.cpp
+add_executable(test_server server_fixture.cpp test_api.cpp test_backlog.cpp test_client_address.cpp test_client_cap.cpp test_hostile.cpp test_load.cpp
                            test_read_cache.cpp)
 target_compile_options(test_server PRIVATE ${NEATFX_WARNINGS})
 target_include_directories(test_server PRIVATE ${PROJECT_SOURCE_DIR})
