@@ -1,7 +1,8 @@
 #!/bin/sh
 # `neatfx serve --add-user`, `neatfx serve` and `neatfx publish` as a user runs them: the token
 # alone on the last line, the listening address, a publish that is acknowledged with its id, a
-# publish refused (an invalid file, a wrong token), a clean stop on SIGTERM.
+# publish refused (an invalid file, a wrong token, an unknown parent, an absurd port), a server
+# address with a trailing '/', a clean stop on SIGTERM.
 # Usage: test_serve_cli.sh NEATFX WORKDIR
 set -u
 bin=$1
@@ -43,6 +44,11 @@ grep -q "HTTP 401" "$work/wrong.err" || fail "a wrong token: $(cat "$work/wrong.
 "$bin" publish "$work/beam.neatfx" --server "$url" --title "Beam" --parent 00000000deadbeef --token-file "$work/token" \
     2> "$work/parent.err" && fail "an unknown parent was accepted"
 grep -q "HTTP 404" "$work/parent.err" || fail "an unknown parent: $(cat "$work/parent.err")"
+"$bin" publish "$work/beam.neatfx" --server "${url}99999999999" --title "Beam" --token-file "$work/token" \
+    2> "$work/port.err" && fail "a server address with an absurd port was published to"
+grep -q "port that is not a number from 1 to 65535" "$work/port.err" || fail "an absurd port: $(cat "$work/port.err")"
+"$bin" publish "$work/beam.neatfx" --server "$url/" --title "Slash" --token-file "$work/token" > /dev/null ||
+    fail "a server address with a trailing / (as a browser shows it) was refused"
 
 kill -TERM "$pid"
 wait "$pid"
