@@ -133,16 +133,21 @@ TEST_P(StoreTest, UnknownAndMalformedIdsReadAsMissing) {
 
 TEST_P(StoreTest, BadParentsStoreNothing) {
     const std::string a = store_->publish(pub("a")).id;
-    const auto expect_refused = [&](std::vector<std::string> parents, ErrorKind kind) {
+    const auto expect_refused = [&](std::vector<std::string> parents, ErrorKind kind, const std::string& says = "",
+                                    const std::string& author = "ada") {
+        Publication p = pub("child", parents);
+        p.author = author;
         try {
-            store_->publish(pub("child", parents));
-            ADD_FAILURE() << "published with bad parents";
+            store_->publish(p);
+            ADD_FAILURE() << "published with bad parents or author";
         } catch (const StoreError& e) {
             EXPECT_EQ(e.kind, kind) << e.what();
+            EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
         }
         EXPECT_EQ(store_->effect_count(), 1);
     };
-    expect_refused({a, "00000000deadbeef"}, ErrorKind::NotFound);
+    expect_refused({a, "00000000deadbeef", "00000000deadbee0"}, ErrorKind::NotFound, "parent 00000000deadbeef: no such effect");
+    expect_refused({a}, ErrorKind::NotFound, "no such user: nobody", "nobody");
     expect_refused({"../etc/passwd"}, ErrorKind::BadInput);
     expect_refused({a, a}, ErrorKind::BadInput);
     expect_refused(std::vector<std::string>(65, a), ErrorKind::BadInput);
