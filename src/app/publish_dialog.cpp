@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "app/style.h"
+#include "server/client.h"
 
 namespace neatfx::app {
 
@@ -60,6 +61,11 @@ void PublishDialog::Draw(const View& view, Actions& act, Probe& probe) {
     ImGui::SetNextItemWidth(420.0f);
     ImGui::InputTextWithHint("Server", "http://host:port", server, sizeof server, f);
     probe.rect("publish_dialog/server", last_item_rect());
+    // A malformed address is said under its field as it is typed, and cannot be published to.
+    const server::ServerAddress address = server::parse_server_address(server);
+    const std::string address_problem = server[0] != '\0' ? address.error : "";
+    if (!address_problem.empty()) ImGui::TextColored(kColourError, "%s", address_problem.c_str());
+    probe.value("publish_dialog/server_problem", address_problem);
     ImGui::SetNextItemWidth(420.0f);
     ImGui::InputTextWithHint("Token", "neatfx serve --add-user NAME prints one", token, sizeof token,
                              f | ImGuiInputTextFlags_Password);
@@ -73,8 +79,10 @@ void PublishDialog::Draw(const View& view, Actions& act, Probe& probe) {
     ImGui::TextDisabled(branch_of[0] != '\0' ? "Its lineage on the gallery goes on from that effect."
                                              : "No gallery effect it descends from: it starts a lineage of its own.");
     ImGui::TextDisabled("The server and token are kept in the preferences file (mode 0600).");
-    const bool ready = title[0] != '\0' && server[0] != '\0' && token[0] != '\0' && slot >= 0;
-    ImGui::BeginDisabled(!ready || view.publishing || waiting_for > 0);
+    const bool ready = title[0] != '\0' && !address.url.empty() && token[0] != '\0' && slot >= 0;
+    const bool can_publish = ready && !view.publishing && waiting_for == 0;
+    probe.value("publish_dialog/can_publish", can_publish);
+    ImGui::BeginDisabled(!can_publish);
     const bool go = ImGui::Button("Publish");
     ImGui::EndDisabled();
     probe.rect("publish_dialog/publish", last_item_rect());

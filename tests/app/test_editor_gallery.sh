@@ -9,7 +9,7 @@
 # Gallery tab, the server's address typed (Enter lists it): the newest 24 with their thumbnails
 # and a next page; Top rated lists 24 too; Newest, Next: the first effect alone on page 2; a click
 # opens it as a seed (a new generation); candidate 3 selected; Publish... (Branch of: the first
-# effect's id), title, a server with a port past 65535 (a message, not a crash), then the right
+# effect's id), title, a server with a port past 65535 (a message under the field, Publish does nothing), then the right
 # server and a wrong token typed: the server's 401 shows and the dialog keeps its fields; the right token: "Published: SERVER/effects/ID", and the API lists the new effect
 # with the first as its parent. The preferences file holds the token with mode 0600. A server
 # that cannot be reached gives a message in the tab. The session file keeps both gallery links:
@@ -102,20 +102,23 @@ type_into() {
   xdotool type --delay 20 "$2"
 }
 type_into title "Branch of first light"
-note "a port past 65535: a message in the dialog, not a crash"
+note "a port past 65535: said under the field as it is typed, and Publish does nothing"
 type_into server "${URL}99999999999"
 wait_for "the address typed" state_is ".publish_dialog.server_text == \"${URL}99999999999\""
 type_into token "0000000000000000000000000000000000000000000000000000000000000000"
 wait_for "the fields typed" state_is '.publish_dialog.title_text == "Branch of first light" and .publish_dialog.token_set'
-click_at .publish_dialog.publish
-wait_for "the address refused" state_is '.last_publish.count == 1'
-state_is '.publish_dialog.failed | contains("port that is not a number from 1 to 65535")' >/dev/null \
+state_is '(.publish_dialog.server_problem | contains("port that is not a number from 1 to 65535")) and .publish_dialog.can_publish == false' >/dev/null \
   || fail "an absurd port: $(jq -c .publish_dialog "$CAP/state.json")"
+capture publish-bad-address >/dev/null
+click_at .publish_dialog.publish
+sleep 1
+state_is '.last_publish.count == 0 and .publish_dialog.waiting == false' >/dev/null \
+  || fail "Publish started with a malformed address: $(jq -c '{last_publish, publish_dialog}' "$CAP/state.json")"
 type_into server "$URL"
-wait_for "the server typed" state_is ".publish_dialog.server_text == \"$URL\""
+wait_for "the server typed, its message gone" state_is ".publish_dialog.server_text == \"$URL\" and .publish_dialog.server_problem == \"\" and .publish_dialog.can_publish"
 capture publish-dialog >/dev/null
 click_at .publish_dialog.publish
-wait_for "the refusal" state_is '.last_publish.count == 2'
+wait_for "the refusal" state_is '.last_publish.count == 1'
 state_is '.last_publish.outcome == "failed" and (.last_publish.error | startswith("HTTP 401")) and (.status | contains("401"))' >/dev/null \
   || fail "a wrong token: $(jq -c '{last_publish, status}' "$CAP/state.json")"
 state_is ".publish_dialog.slot == 2 and .publish_dialog.title_text == \"Branch of first light\" and .publish_dialog.branch_of_text == \"$FIRST\" and (.publish_dialog.failed | startswith(\"HTTP 401\"))" >/dev/null \
@@ -125,7 +128,7 @@ capture publish-refused >/dev/null
 note "the right token: published"
 type_into token "$TOKEN"
 click_at .publish_dialog.publish
-wait_for "the answer" state_is '.last_publish.count == 3'
+wait_for "the answer" state_is '.last_publish.count == 2'
 state_is '.last_publish.outcome == "published"' >/dev/null || fail "publish: $(jq -c '{last_publish, status}' "$CAP/state.json")"
 NEW=$(jq -r .last_publish.id "$CAP/state.json")
 state_is ".status == \"Published: $URL/effects/$NEW\"" >/dev/null || fail "status: $(jq -r .status "$CAP/state.json")"
@@ -167,4 +170,4 @@ click_at .toolbar.publish
 wait_for "the Publish dialog, Branch of the published candidate" \
   state_is ".publish_dialog.slot == 2 and .publish_dialog.branch_of_text == \"$NEW\""
 kill_editor
-note "ok: screenshots in $WORK (gallery-tab.png, publish-dialog.png, publish-refused.png, gallery-unreachable.png)"
+note "ok: screenshots in $WORK (gallery-tab.png, publish-bad-address.png, publish-dialog.png, publish-refused.png, gallery-unreachable.png)"
