@@ -2,6 +2,7 @@
 #include "server/client.h"
 
 #include <cctype>
+#include <optional>
 #include <string_view>
 #include <utility>
 
@@ -23,22 +24,20 @@ bool host_char(char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '_';
 }
 
-/// An answer of type A that only says why the call was not made.
-template <class A>
-A refused(std::string error) {
-    A a;
-    a.error = std::move(error);
-    return a;
-}
-
-/// The client for a valid address (parse_server_address's url: cpp-httplib throws on a scheme
-/// it lacks and on a port past int's range, so nothing else reaches its constructor).
-httplib::Client connect(const std::string& url) {
-    httplib::Client c(url);
-    c.set_connection_timeout(kTimeoutSeconds);
-    c.set_read_timeout(kTimeoutSeconds);
-    c.set_write_timeout(kTimeoutSeconds);
-    c.set_tcp_nodelay(true);
+/// The client for `server`, else nullopt with `error` set to what is wrong with the address:
+/// cpp-httplib throws on a scheme it lacks and on a port past int's range, so only an address
+/// parse_server_address made reaches its constructor.
+std::optional<httplib::Client> connect(const std::string& server, std::string& error) {
+    const ServerAddress at = parse_server_address(server);
+    if (at.url.empty()) {
+        error = at.error;
+        return std::nullopt;
+    }
+    std::optional<httplib::Client> c(std::in_place, at.url);
+    c->set_connection_timeout(kTimeoutSeconds);
+    c->set_read_timeout(kTimeoutSeconds);
+    c->set_write_timeout(kTimeoutSeconds);
+    c->set_tcp_nodelay(true);
     return c;
 }
 
@@ -68,7 +67,7 @@ ServerAddress parse_server_address(std::string_view typed) {
     while (!rest.empty() && rest.back() == '/') rest.remove_suffix(1);
     if (rest.empty()) return bad("is empty: type http://host:port");
     std::string_view host = rest, port;
-    if (!rest.empty() && rest.front() == '[') {  // [::1]:8080
+    if (rest.front() == '[') {  // [::1]:8080
         const size_t close = rest.find(']');
         if (close == std::string_view::npos) return bad("has a '[' with no ']'");
         host = rest.substr(0, close + 1);
@@ -103,12 +102,11 @@ PublishAnswer publish(const std::string& server, const std::string& token, const
                       const std::vector<std::string>& parents, const std::string& file) {
     httplib::Params params{{"title", title}};
     for (const auto& p : parents) params.emplace("parent", p);
-    const ServerAddress at = parse_server_address(server);
-    if (at.url.empty()) return refused<PublishAnswer>(at.error);
-    auto c = connect(at.url);
-    const httplib::Headers headers{{"Authorization", "Bearer " + token}};
-    const auto r = c.Post(httplib::append_query_params("/api/effects", params), headers, file, "application/json");
     PublishAnswer out;
+    auto c = connect(server, out.error);
+    if (!c) return out;
+    const httplib::Headers headers{{"Authorization", "Bearer " + token}};
+    const auto r = c->Post(httplib::append_query_params("/api/effects", params), headers, file, "application/json");
     out.status = r ? r->status : 0;
     if (out.status == 201) {
         const auto j = nlohmann::json::parse(r->body, nullptr, false);
@@ -128,11 +126,10 @@ ListAnswer list(const std::string& server, gallery::Sort sort, size_t limit, int
     const httplib::Params params{{"sort", sort == gallery::Sort::Top ? "top" : "new"},
                                  {"limit", std::to_string(limit)},
                                  {"offset", std::to_string(offset)}};
-    const ServerAddress at = parse_server_address(server);
-    if (at.url.empty()) return refused<ListAnswer>(at.error);
-    auto c = connect(at.url);
-    const auto r = c.Get(httplib::append_query_params("/api/effects", params));
     ListAnswer out;
+    auto c = connect(server, out.error);
+    if (!c) return out;
+    const auto r = c->Get(httplib::append_query_params("/api/effects", params));
     out.status = r ? r->status : 0;
     if (out.status != 200) {
         out.error = error_of(r);
@@ -162,11 +159,10 @@ FileAnswer fetch_file(const std::string& server, const std::string& id) {
         out.error = "\"" + id.substr(0, 64) + "\" is not a gallery id (16 hex digits)";
         return out;
     }
-    const ServerAddress at = parse_server_address(server);
-    if (at.url.empty()) return refused<FileAnswer>(at.error);
-    auto c = connect(at.url);
+    auto c = connect(server, out.error);
+    if (!c) return out;
     // No file bigger than an upload may be is read: the download stops there.
-    const auto r = c.Get("/api/effects/" + id, [](uint64_t done, uint64_t) { return done <= gallery::kMaxUploadBytes; });
+    const auto r = c->Get("/api/effects/" + id, [](uint64_t done, uint64_t) { return done <= gallery::kMaxUploadBytes; });
     out.status = r ? r->status : 0;
     if (out.status == 200) {
         out.bytes = r->body;
