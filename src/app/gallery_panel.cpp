@@ -67,6 +67,7 @@ void GalleryPanel::Draw(const View& view, Actions& act, Thumbnails& thumbnails, 
     if (!server_set) {
         server = view.prefs->gallery_server;
         server_set = true;
+        list_first_look = !server.empty();
     }
     if (job.valid() && job.wait_for(std::chrono::seconds(0)) == std::future_status::ready) page = job.get();
     const bool loading = job.valid();
@@ -79,10 +80,20 @@ void GalleryPanel::Draw(const View& view, Actions& act, Thumbnails& thumbnails, 
     probe.rect("gallery/server", last_item_rect());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The gallery server (neatfx serve prints its address)");
     server = buf;
+    // A malformed address is said under its field as it is typed, and is not asked for.
+    const std::string address_problem = server.empty() ? "" : server::parse_server_address(server).error;
     ImGui::SameLine();
-    ImGui::BeginDisabled(loading);
-    bool refresh = ImGui::Button("Refresh") || enter;
+    ImGui::BeginDisabled(loading || !address_problem.empty());
+    bool refresh = ImGui::Button("Refresh") || (enter && address_problem.empty());
     probe.rect("gallery/refresh", last_item_rect());
+    ImGui::EndDisabled();
+    if (!address_problem.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, kColourError);
+        ImGui::TextWrapped("%s", address_problem.c_str());
+        ImGui::PopStyleColor();
+    }
+    probe.value("gallery/server_problem", address_problem);
+    ImGui::BeginDisabled(loading);
     if (ImGui::RadioButton("Newest", sort == gallery::Sort::New) && sort != gallery::Sort::New) {
         sort = gallery::Sort::New;
         offset = 0;
@@ -112,11 +123,9 @@ void GalleryPanel::Draw(const View& view, Actions& act, Thumbnails& thumbnails, 
     ImGui::EndDisabled();
     probe.rect("gallery/next", last_item_rect());
     ImGui::EndDisabled();
-    if (!listed && !server.empty()) refresh = true;  // the first look at the tab lists the gallery
-    if (refresh) {
-        listed = true;
-        fetch(view, act);
-    }
+    if (list_first_look && address_problem.empty()) refresh = true;
+    list_first_look = false;
+    if (refresh) fetch(view, act);
 
     probe.value("gallery/loading", job.valid());
     probe.value("gallery/offset", offset);

@@ -52,7 +52,9 @@ struct GalleryPanel {
     int64_t offset = 0;
     std::future<GalleryPage> job;  ///< the page being fetched, if any
     std::optional<GalleryPage> page;
-    bool listed = false;  ///< the first listing was asked for
+    /// The first look at the tab lists the gallery of the preferences' address, if it has one;
+    /// an address typed later is asked for only by Refresh or Enter.
+    bool list_first_look = false;
 
     void Draw(const View& view, Actions& act, Thumbnails& thumbnails, Probe& probe);
 

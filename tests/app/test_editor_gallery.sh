@@ -57,11 +57,22 @@ note "server $URL, first effect $FIRST and 24 more; editor on :$DISP"
 start_editor "$CAP"
 wait_for "nine live candidates" state_is '[.particles[] | select(. > 0)] | length == 9'
 
-note "the Gallery tab, the server typed, Enter"
+note "the Gallery tab: a port past 65535 said under the field as it is typed, Enter asks for nothing"
 click_tab_at .tabs.Gallery
 wait_for "the Gallery tab" state_is '.tab == "Gallery"'
 click_at .gallery.server
+xdotool type --delay 20 "${URL}99999999999"
+wait_for "the message under the field" state_is '.gallery.server_problem | contains("port that is not a number from 1 to 65535")'
+xdotool key Return
+sleep 1
+state_is '.gallery.loading == false and .gallery.entries == null and .gallery.error == null' >/dev/null \
+  || fail "a malformed address was asked for: $(jq -c '.gallery | del(.rows)' "$CAP/state.json")"
+xdotool mousemove --window "$WID" 640 400  # no tooltip over the message in the picture
+capture gallery-bad-address >/dev/null
+note "the server typed over it, Enter"
+click_at .gallery.server
 xdotool type --delay 20 "$URL"
+wait_for "its message gone" state_is '.gallery.server_problem == ""'
 xdotool key Return
 wait_for "the newest 24 listed" state_is '.gallery.entries | length == 24 and .[0].title == "More 24" and .[23].title == "More 1" and all(.opened)'
 wait_for "their thumbnails" state_is '[.gallery.entries[].thumbnail] | all'
@@ -169,5 +180,10 @@ wait_for "candidate 3 selected" state_is ".selection == [2] and .candidate_ids[2
 click_at .toolbar.publish
 wait_for "the Publish dialog, Branch of the published candidate" \
   state_is ".publish_dialog.slot == 2 and .publish_dialog.branch_of_text == \"$NEW\""
+xdotool key Escape
+wait_for "the dialog closed" state_is '.publish_dialog == null'
+note "the first look at the Gallery tab asks the preferences' server (stopped: its message)"
+click_tab_at .tabs.Gallery
+wait_for "the message" state_is '.tab == "Gallery" and (.gallery.error | test("cannot reach"))'
 kill_editor
-note "ok: screenshots in $WORK (gallery-tab.png, publish-bad-address.png, publish-dialog.png, publish-refused.png, gallery-unreachable.png)"
+note "ok: screenshots in $WORK (gallery-bad-address.png, gallery-tab.png, publish-bad-address.png, publish-dialog.png, publish-refused.png, gallery-unreachable.png)"
