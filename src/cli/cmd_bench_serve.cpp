@@ -41,6 +41,7 @@ int run_bench_serve(const BenchServeOptions& o) {
                          {"errors", r.errors},
                          {"error_samples", r.error_samples},
                          {"published", r.published},
+                         {"slow_publishes", r.slow_publishes},
                          {"stored", r.stored},
                          {"identical", r.identical},
                          {"mismatched_reads", r.mismatched_reads},
@@ -58,8 +59,9 @@ int run_bench_serve(const BenchServeOptions& o) {
         row("list", r.list);
         row("file", r.file);
         row("publish", r.publish);
-        std::printf("  errors %lld; published %lld (stored %lld), read back byte-identical %lld; mismatched reads %lld\n",
-                    static_cast<long long>(r.errors), static_cast<long long>(r.published), static_cast<long long>(r.stored),
+        std::printf("  errors %lld; published %lld (%lld after more than %.0f s, stored %lld), read back byte-identical %lld; mismatched reads %lld\n",
+                    static_cast<long long>(r.errors), static_cast<long long>(r.published),
+                    static_cast<long long>(r.slow_publishes), o.load.slow_publish_ms / 1000.0, static_cast<long long>(r.stored),
                     static_cast<long long>(r.identical), static_cast<long long>(r.mismatched_reads));
         for (const auto& s : r.error_samples) std::printf("  error: %s\n", s.c_str());
     }

@@ -17,7 +17,6 @@ namespace neatfx::server {
 
 namespace {
 
-constexpr int kTimeoutSeconds = 30;
 constexpr size_t kMaxHostChars = 253;  // a DNS name's limit
 
 bool host_char(char c) {
@@ -34,9 +33,9 @@ std::optional<httplib::Client> connect(const std::string& server, std::string& e
         return std::nullopt;
     }
     std::optional<httplib::Client> c(std::in_place, at.url);
-    c->set_connection_timeout(kTimeoutSeconds);
-    c->set_read_timeout(kTimeoutSeconds);
-    c->set_write_timeout(kTimeoutSeconds);
+    c->set_connection_timeout(kClientTimeoutSeconds);
+    c->set_read_timeout(kClientTimeoutSeconds);
+    c->set_write_timeout(kClientTimeoutSeconds);
     c->set_tcp_nodelay(true);
     return c;
 }

@@ -24,6 +24,9 @@ struct ServerAddress {
 };
 ServerAddress parse_server_address(std::string_view typed);
 
+/// How long neatfx's own calls wait to connect, to send, and for each part of an answer.
+inline constexpr int kClientTimeoutSeconds = 30;
+
 struct PublishAnswer {
     int status = 0;      ///< the HTTP status; 0 when the server could not be reached
     std::string id;      ///< 201: the new effect's id

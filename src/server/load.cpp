@@ -53,6 +53,7 @@ struct Shared {
     std::vector<PublishedEffect> published;
     std::vector<double> publish_ms;
     int64_t errors = 0;
+    int64_t slow_publishes = 0;
     std::vector<std::string> samples;
 
     void error(const std::string& what) {
@@ -123,6 +124,9 @@ LoadReport run_load(const LoadOptions& options) {
             httplib::Client c(url);
             c.set_keep_alive(true);
             c.set_tcp_nodelay(true);
+            c.set_connection_timeout(kClientTimeoutSeconds);
+            c.set_read_timeout(kClientTimeoutSeconds);
+            c.set_write_timeout(kClientTimeoutSeconds);
             const httplib::Headers auth{{"Authorization", "Bearer " + tokens[static_cast<size_t>(p)]}};
             std::vector<double> ms;
             while (Clock::now() < deadline) {
@@ -137,6 +141,7 @@ LoadReport run_load(const LoadOptions& options) {
                 }
                 std::lock_guard lock(shared.mutex);
                 shared.published.push_back(std::make_shared<PublishedEffect::element_type>(j["id"].get<std::string>(), bytes));
+                if (ms.back() > options.slow_publish_ms) ++shared.slow_publishes;
             }
             std::lock_guard lock(shared.mutex);
             shared.publish_ms.insert(shared.publish_ms.end(), ms.begin(), ms.end());
@@ -161,6 +166,7 @@ LoadReport run_load(const LoadOptions& options) {
     srv.stop();
     serving.join();
     report.published = static_cast<int64_t>(shared.published.size());
+    report.slow_publishes = shared.slow_publishes;
     report.stored = store->effect_count();
     report.list = summarise(std::move(read.list_ms));
     report.file = summarise(std::move(read.file_ms));

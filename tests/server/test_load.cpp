@@ -28,8 +28,11 @@ TEST(Load, AShortRunHasNoErrorsAndReadsEveryPublishBack) {
     o.publishers = 2;
     o.seconds = 1.5;
     o.reader_loops = 2;
+    o.slow_publish_ms = 0.0;  // every publish of the run counts as slow: the count is theirs, seeds left out
     const LoadReport r = run_load(o);
     EXPECT_EQ(r.errors, 0) << (r.error_samples.empty() ? "" : r.error_samples[0]);
+    EXPECT_EQ(r.slow_publishes, r.published - o.publishers);
+    EXPECT_EQ(r.slow_publishes, r.publish.count);
     EXPECT_EQ(r.mismatched_reads, 0);
     EXPECT_GT(r.list.count, 20);
     EXPECT_GT(r.file.count, 20);
