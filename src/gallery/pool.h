@@ -1,9 +1,10 @@
 // A bounded pool of database connections shared by the server's threads: a thread takes one
-// (made on demand, up to the bound; else it waits for one to come back) and returns it when the
-// lease ends. A connection that failed mid-call is dropped rather than returned.
+// (made on demand, up to the bound; else it waits, first come first served, for one to come
+// back) and returns it when the lease ends. A connection that failed mid-call is dropped.
 #pragma once
 
 #include <condition_variable>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -37,42 +38,79 @@ public:
         bool broken_ = false;
     };
 
-    /// A connection for this thread; throws what the factory throws.
+    /// A connection for this thread; throws what the factory throws. Waiters are served in the
+    /// order they came: a returned connection (or the room to make one) goes to the oldest
+    /// waiter, so a thread that asks later cannot take it first (see `Waiter`).
     Lease take() {
         std::unique_lock lock(mutex_);
-        free_cv_.wait(lock, [this] { return !idle_.empty() || made_ < bound_; });
-        if (!idle_.empty()) {
-            auto c = std::move(idle_.back());
+        Waiter me;
+        if (waiters_.empty() && !idle_.empty()) {
+            me.connection = std::move(idle_.back());
             idle_.pop_back();
-            return Lease(*this, std::move(c));
+        } else if (waiters_.empty() && made_ < bound_) {
+            ++made_;
+            me.may_make = true;
+        } else {
+            waiters_.push_back(&me);
+            me.served.wait(lock, [&me] { return me.connection != nullptr || me.may_make; });
         }
-        ++made_;
+        if (me.connection) return Lease(*this, std::move(me.connection));
         lock.unlock();
         try {
             return Lease(*this, make_());
         } catch (...) {
             lock.lock();
             --made_;
-            free_cv_.notify_one();
+            hand_on();
             throw;
         }
     }
 
+    /// Threads waiting in take() now.
+    size_t waiting() const {
+        std::lock_guard lock(mutex_);
+        return waiters_.size();
+    }
+
 private:
+    /// A thread waiting in take(). Under load a woken thread may wait long for a core; with one
+    /// shared condition variable, threads that asked later but were running took the connections
+    /// that came back before it ran (bench/RESULTS.md, "Where PostgreSQL's publishes wait").
+    struct Waiter {
+        std::condition_variable served;
+        std::unique_ptr<Connection> connection;  ///< handed to it
+        bool may_make = false;                   ///< or the room to make one
+    };
+
+    /// Gives the oldest waiter the room to make a connection, if there is room (mutex_ held).
+    void hand_on() {
+        if (waiters_.empty() || made_ >= bound_) return;
+        Waiter* w = waiters_.front();
+        waiters_.pop_front();
+        ++made_;
+        w->may_make = true;
+        w->served.notify_one();
+    }
+
     void put_back(std::unique_ptr<Connection> c, bool broken) {
         std::lock_guard lock(mutex_);
         if (broken || c == nullptr) {
             --made_;
+            hand_on();
+        } else if (!waiters_.empty()) {
+            Waiter* w = waiters_.front();
+            waiters_.pop_front();
+            w->connection = std::move(c);
+            w->served.notify_one();
         } else {
             idle_.push_back(std::move(c));
         }
-        free_cv_.notify_one();
     }
 
     size_t bound_;
     std::function<std::unique_ptr<Connection>()> make_;
-    std::mutex mutex_;
-    std::condition_variable free_cv_;
+    mutable std::mutex mutex_;
+    std::deque<Waiter*> waiters_;  ///< oldest first
     std::vector<std::unique_ptr<Connection>> idle_;
     size_t made_ = 0;
 };

@@ -12,7 +12,7 @@ target_compile_definitions(neatfx_pg_cluster PRIVATE NEATFX_PG_BINDIR="${NEATFX_
 target_include_directories(neatfx_pg_cluster PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neatfx_pg_cluster PUBLIC PkgConfig::PQXX GTest::gtest)
 
-add_executable(test_gallery test_store.cpp)
+add_executable(test_gallery test_pool.cpp test_store.cpp)
 target_compile_options(test_gallery PRIVATE ${NEATFX_WARNINGS})
 target_link_libraries(test_gallery PRIVATE neatfx_gallery neatfx_pg_cluster GTest::gtest_main)
 add_test(NAME gallery_store COMMAND test_gallery)
