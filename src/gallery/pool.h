@@ -82,14 +82,20 @@ private:
         bool may_make = false;                   ///< or the room to make one
     };
 
+    /// The oldest waiter, taken off the queue (mutex_ held, a waiter there). It is woken when
+    /// the caller's lock is released.
+    Waiter& oldest() {
+        Waiter* w = waiters_.front();
+        waiters_.pop_front();
+        w->served.notify_one();
+        return *w;
+    }
+
     /// Gives the oldest waiter the room to make a connection, if there is room (mutex_ held).
     void hand_on() {
         if (waiters_.empty() || made_ >= bound_) return;
-        Waiter* w = waiters_.front();
-        waiters_.pop_front();
         ++made_;
-        w->may_make = true;
-        w->served.notify_one();
+        oldest().may_make = true;
     }
 
     void put_back(std::unique_ptr<Connection> c, bool broken) {
@@ -98,10 +104,7 @@ private:
             --made_;
             hand_on();
         } else if (!waiters_.empty()) {
-            Waiter* w = waiters_.front();
-            waiters_.pop_front();
-            w->connection = std::move(c);
-            w->served.notify_one();
+            oldest().connection = std::move(c);
         } else {
             idle_.push_back(std::move(c));
         }

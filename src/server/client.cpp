@@ -23,6 +23,17 @@ bool host_char(char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '_';
 }
 
+}  // namespace
+
+void use_client_settings(httplib::Client& c) {
+    c.set_connection_timeout(kClientTimeoutSeconds);
+    c.set_read_timeout(kClientTimeoutSeconds);
+    c.set_write_timeout(kClientTimeoutSeconds);
+    c.set_tcp_nodelay(true);
+}
+
+namespace {
+
 /// The client for `server`, else nullopt with `error` set to what is wrong with the address:
 /// cpp-httplib throws on a scheme it lacks and on a port past int's range, so only an address
 /// parse_server_address made reaches its constructor.
@@ -33,10 +44,7 @@ std::optional<httplib::Client> connect(const std::string& server, std::string& e
         return std::nullopt;
     }
     std::optional<httplib::Client> c(std::in_place, at.url);
-    c->set_connection_timeout(kClientTimeoutSeconds);
-    c->set_read_timeout(kClientTimeoutSeconds);
-    c->set_write_timeout(kClientTimeoutSeconds);
-    c->set_tcp_nodelay(true);
+    use_client_settings(*c);
     return c;
 }
 

@@ -12,6 +12,10 @@
 #include "gallery/record.h"
 #include "gallery/repository.h"
 
+namespace httplib {
+class Client;
+}
+
 namespace neatfx::server {
 
 /// A gallery server's address as a person types or pastes it: "http://host:port", "host:port"
@@ -26,6 +30,10 @@ ServerAddress parse_server_address(std::string_view typed);
 
 /// How long neatfx's own calls wait to connect, to send, and for each part of an answer.
 inline constexpr int kClientTimeoutSeconds = 30;
+
+/// Gives `c` the settings of neatfx's own calls: the waits above, and TCP_NODELAY (httplib
+/// writes headers and body apart, and Nagle's algorithm would hold the body back).
+void use_client_settings(httplib::Client& c);
 
 struct PublishAnswer {
     int status = 0;      ///< the HTTP status; 0 when the server could not be reached

@@ -123,10 +123,7 @@ LoadReport run_load(const LoadOptions& options) {
         threads.emplace_back([&, p] {
             httplib::Client c(url);
             c.set_keep_alive(true);
-            c.set_tcp_nodelay(true);
-            c.set_connection_timeout(kClientTimeoutSeconds);
-            c.set_read_timeout(kClientTimeoutSeconds);
-            c.set_write_timeout(kClientTimeoutSeconds);
+            use_client_settings(c);
             const httplib::Headers auth{{"Authorization", "Bearer " + tokens[static_cast<size_t>(p)]}};
             std::vector<double> ms;
             while (Clock::now() < deadline) {
@@ -157,7 +154,7 @@ LoadReport run_load(const LoadOptions& options) {
     // Every acknowledged publish, read back through the server and compared.
     httplib::Client c(url);
     c.set_keep_alive(true);
-    c.set_tcp_nodelay(true);
+    use_client_settings(c);
     for (const auto& p : shared.published) {
         const auto& [id, bytes] = *p;
         const auto res = c.Get("/api/effects/" + id);
